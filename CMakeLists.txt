@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.16)
+# C must be enabled: VTK's InteractionStyle/Widgets drag in VTK::mpi, which needs MPI::MPI_C.
+project(SFAE VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+
+option(SFAE_BUILD_TESTS "Build the test suite" ON)
+option(SFAE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SFAE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(SFAE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms CommonSystem
+  CommonComputationalGeometry FiltersCore FiltersGeneral FiltersSources FiltersModeling
+  IOLegacy IOXML IOPLY IOImage IOGeometry
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  InteractionStyle InteractionWidgets TestingRendering)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# find_package(OpenImageIO) is broken on Debian 12; the pkg-config file works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Where the calibration and model parameters live. The binaries look here unless
+# SFAE_DATA_DIR is set in the environment or --data is given.
+set(SFAE_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# MPEG-4 core: plain C++ (no VTK), the single source of the standard's tables.
+add_subdirectory(filters/core)
+
+# VTK modules: filters (and widgets once they exist).
+vtk_module_find_modules(sfae_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_scan(
+  MODULE_FILES ${sfae_module_files}
+  REQUEST_MODULES SFAE::Filters
+  PROVIDES_MODULES sfae_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${sfae_modules}
+  INSTALL_EXPORT SFAEModules
+  HEADERS_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sfae
+  CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfae
+  VERSION ${PROJECT_VERSION}
+  SOVERSION 0)
+
+add_subdirectory(app)
+
+if(SFAE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

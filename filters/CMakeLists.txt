@@ -1,0 +1,15 @@
+# Every vtkSFAE*.h / .cxx pair in this folder is a class of the SFAE::Filters module;
+# helper sources (no VTK class) live in *.cpp files beside them.
+file(GLOB sfae_filter_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} vtkSFAE*.h)
+set(sfae_filter_classes)
+foreach(h IN LISTS sfae_filter_headers)
+  get_filename_component(c ${h} NAME_WE)
+  list(APPEND sfae_filter_classes ${c})
+endforeach()
+file(GLOB sfae_filter_private CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.cpp)
+file(GLOB sfae_filter_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} sfae*.h)
+vtk_module_add_module(SFAE::Filters
+  CLASSES ${sfae_filter_classes}
+  SOURCES ${sfae_filter_private}
+  PRIVATE_HEADERS ${sfae_filter_private_headers})
+vtk_module_link(SFAE::Filters PUBLIC sfae_core)

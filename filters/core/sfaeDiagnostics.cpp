@@ -1,0 +1,61 @@
+#include "sfaeDiagnostics.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
+
+namespace sfae
+{
+
+namespace
+{
+std::string location(const std::string& file, int line)
+{
+  return line > 0 ? file + ":" + std::to_string(line) : file;
+}
+} // namespace
+
+InputError::InputError(std::string file, int line, std::string message)
+    : std::runtime_error(location(file, line) + ": " + message), File(std::move(file)), Line(line),
+      Message(std::move(message))
+{
+}
+
+std::string Warning::text() const
+{
+  return location(file, line) + ": warning: " + message;
+}
+
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string& tmpPath)>& writer)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw std::runtime_error(path + ": output directory '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw std::runtime_error(path + ": output directory '" + dir.string() +
+                             "' is not writable: " + std::strerror(errno));
+  // Same directory, so the rename is atomic; the pid keeps parallel writers apart, the leading
+  // dot keeps the temporary out of globs over the output folder, and the extension stays last
+  // because some writers (OpenImageIO) choose the format from it.
+  const fs::path tmp = dir / ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                              target.extension().string());
+  try
+  {
+    writer(tmp.string());
+    if (!fs::exists(tmp, ec)) throw std::runtime_error(path + ": the writer produced no file");
+    fs::rename(tmp, target);
+  }
+  catch (...)
+  {
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+} // namespace sfae

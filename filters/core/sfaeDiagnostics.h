@@ -1,0 +1,44 @@
+// Errors and warnings about user input, and the atomic file writes every output goes through.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sfae
+{
+
+/// Bad input: names the file, the line (0 when the problem is not tied to a line) and what was
+/// expected. what() reads "FILE:LINE: MESSAGE", the form compilers use, so editors can jump there.
+class InputError : public std::runtime_error
+{
+public:
+  InputError(std::string file, int line, std::string message);
+  const std::string& file() const { return File; }
+  int line() const { return Line; }
+  const std::string& message() const { return Message; }
+
+private:
+  std::string File;
+  int Line;
+  std::string Message;
+};
+
+/// A problem that did not stop the reader.
+struct Warning
+{
+  std::string file;
+  int line = 0;
+  std::string message;
+  std::string text() const; ///< "FILE:LINE: warning: MESSAGE"
+};
+
+/// Writes `path` through `writer`, which receives a temporary name beside it; the temporary is
+/// renamed over `path` only when `writer` returns without throwing, so an existing file is never
+/// left half-overwritten. The temporary is removed on failure. Throws std::runtime_error with the
+/// path and the reason when the directory does not exist or is not writable.
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string& tmpPath)>& writer);
+
+} // namespace sfae

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs what SFAE needs from Debian 12 packages (only what is missing), then configures and
+# builds in ./build (Release, both cores). Idempotent: a second run with nothing changed takes a
+# few seconds. The one place in the project that installs anything.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkgconf git
+  libvtk9-dev python3-vtk9 python3-numpy
+  libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build=${SFAE_BUILD_DIR:-build}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+    ${SFAE_CMAKE_ARGS:-}
+fi
+cmake --build "$build" -j "$(nproc)"

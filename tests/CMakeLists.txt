@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: every tests/unit/test_*.cpp goes into one GoogleTest binary. Tests that run the
+# sfae executable find it through SFAE_EXE; fixtures through SFAE_TEST_DATA.
+file(GLOB sfae_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(sfae_unit_tests ${sfae_unit_sources})
+target_link_libraries(sfae_unit_tests PRIVATE sfae_core SFAE::Filters GTest::gtest_main
+  nlohmann_json::nlohmann_json glm::glm ${VTK_LIBRARIES})
+target_compile_definitions(sfae_unit_tests PRIVATE
+  SFAE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SFAE_EXE="$<TARGET_FILE:sfae>"
+  SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+vtk_module_autoinit(TARGETS sfae_unit_tests MODULES ${VTK_LIBRARIES})
+add_dependencies(sfae_unit_tests sfae)
+gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
+file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+if(sfae_gui_sources)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_executable(sfae_gui_tests ${sfae_gui_sources})
+  target_link_libraries(sfae_gui_tests PRIVATE sfae_core SFAE::Filters GTest::gtest_main
+    nlohmann_json::nlohmann_json glm::glm ${VTK_LIBRARIES})
+  target_compile_definitions(sfae_gui_tests PRIVATE
+    SFAE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    SFAE_EXE="$<TARGET_FILE:sfae>"
+    SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  vtk_module_autoinit(TARGETS sfae_gui_tests MODULES ${VTK_LIBRARIES})
+  add_dependencies(sfae_gui_tests sfae)
+  add_test(NAME gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+    $<TARGET_FILE:sfae_gui_tests>)
+  set_tests_properties(gui PROPERTIES TIMEOUT 900 LABELS gui)
+endif()
