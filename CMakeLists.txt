@@ -29,7 +29,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeneral FiltersSources FiltersModeling
   IOLegacy IOXML IOPLY IOImage IOGeometry
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle InteractionWidgets TestingRendering)
+  InteractionStyle InteractionWidgets RenderingLabel TestingRendering)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm CONFIG REQUIRED)
@@ -48,7 +48,7 @@ add_subdirectory(filters/core)
 vtk_module_find_modules(sfae_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${sfae_module_files}
-  REQUEST_MODULES SFAE::Filters
+  REQUEST_MODULES SFAE::Filters SFAE::Widgets
   PROVIDES_MODULES sfae_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

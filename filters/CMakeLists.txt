@@ -11,5 +11,5 @@ file(GLOB sfae_filter_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   SOURCES ${sfae_filter_private}
-  PRIVATE_HEADERS ${sfae_filter_private_headers})
+  HEADERS ${sfae_filter_private_headers})
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)

@@ -5,7 +5,7 @@ include(GoogleTest)
 # sfae executable find it through SFAE_EXE; fixtures through SFAE_TEST_DATA.
 file(GLOB sfae_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(sfae_unit_tests ${sfae_unit_sources})
-target_link_libraries(sfae_unit_tests PRIVATE sfae_core SFAE::Filters GTest::gtest_main
+target_link_libraries(sfae_unit_tests PRIVATE sfae_core SFAE::Filters SFAE::Widgets GTest::gtest_main
   nlohmann_json::nlohmann_json glm::glm ${VTK_LIBRARIES})
 target_compile_definitions(sfae_unit_tests PRIVATE
   SFAE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -31,4 +31,7 @@ if(sfae_gui_sources)
   add_test(NAME gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
     $<TARGET_FILE:sfae_gui_tests>)
   set_tests_properties(gui PROPERTIES TIMEOUT 900 LABELS gui)
+endif()
+if(TARGET sfae_gui_tests)
+  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets)
 endif()

@@ -1,0 +1,65 @@
+// The scene every SFAE picture is made in: the face actor coloured by its BaseColor albedo with
+// a skin-like material, a three-point light rig, a soft background and camera presets. The viewer
+// and the headless renderer share it, so a frame rendered in batch looks like the window.
+#pragma once
+
+#include "SFAEWidgetsModule.h"
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <optional>
+#include <string>
+
+class vtkActor;
+class vtkAlgorithmOutput;
+class vtkPolyDataMapper;
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace sfae
+{
+
+enum class CameraPreset
+{
+  Front,
+  Side,         ///< the face's left profile (camera on +x)
+  ThreeQuarter, ///< 35 degrees towards the face's left, slightly from above
+  Closeup       ///< front, framed on eyes to chin
+};
+
+/// "front", "side", "three-quarter" (or "3/4"), "closeup"; nullopt for anything else.
+std::optional<CameraPreset> parseCameraPreset(const std::string& name);
+const char* cameraPresetName(CameraPreset preset);
+
+class SFAEWIDGETS_EXPORT FaceScene
+{
+public:
+  FaceScene();
+  ~FaceScene();
+  FaceScene(const FaceScene&) = delete;
+  FaceScene& operator=(const FaceScene&) = delete;
+
+  /// The face geometry (any polydata; coloured by its BaseColor point array when present).
+  void setInputConnection(vtkAlgorithmOutput* port);
+  /// Puts the renderer into a window (the window keeps its own size and settings).
+  void attach(vtkRenderWindow* window);
+
+  /// Places the camera for a preset around the face's bounds (call after the input updated).
+  void setCamera(CameraPreset preset);
+  CameraPreset camera() const { return Preset; }
+  /// Colour by BaseColor (default) or by a scalar array through a lookup table set by the caller.
+  void useBaseColor();
+
+  vtkRenderer* renderer() const;
+  vtkActor* faceActor() const;
+  vtkPolyDataMapper* faceMapper() const;
+
+private:
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  CameraPreset Preset = CameraPreset::Front;
+};
+
+} // namespace sfae
