@@ -1,0 +1,119 @@
+#include "sfaeMeshIO.h"
+
+#include "sfaeDiagnostics.h"
+
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace sfae
+{
+
+std::string meshExtension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext;
+}
+
+bool isWritableMeshExtension(const std::string& ext)
+{
+  return ext == ".vtp" || ext == ".vtk" || ext == ".ply";
+}
+
+void writeMesh(vtkPolyData* mesh, const std::string& path)
+{
+  const std::string ext = meshExtension(path);
+  if (!isWritableMeshExtension(ext))
+    throw std::runtime_error(path + ": unknown mesh format '" + ext +
+                             "' (expected .vtp, .vtk or .ply)");
+  writeFileAtomically(
+      path,
+      [&](const std::string& tmp)
+      {
+        int ok = 0;
+        if (ext == ".vtp")
+        {
+          vtkNew<vtkXMLPolyDataWriter> w;
+          w->SetFileName(tmp.c_str());
+          w->SetInputData(mesh);
+          w->SetDataModeToAppended();
+          w->SetCompressorTypeToZLib();
+          w->EncodeAppendedDataOff();
+          ok = w->Write();
+        }
+        else if (ext == ".vtk")
+        {
+          vtkNew<vtkPolyDataWriter> w;
+          w->SetFileName(tmp.c_str());
+          w->SetInputData(mesh);
+          w->SetFileVersion(42); // 4.2: what pre-9.0 readers and most tools understand
+          w->SetFileTypeToBinary();
+          ok = w->Write();
+        }
+        else
+        {
+          vtkNew<vtkPLYWriter> w;
+          w->SetFileName(tmp.c_str());
+          w->SetInputData(mesh);
+          w->SetFileTypeToBinary();
+          if (mesh->GetPointData()->GetArray("BaseColor"))
+          {
+            w->SetArrayName("BaseColor");
+            w->SetColorModeToDefault();
+          }
+          ok = w->Write();
+        }
+        // VTK writers report failure (a full disk among them) through their return value.
+        if (!ok) throw std::runtime_error(path + ": write failed (disk full or not writable?)");
+      });
+}
+
+vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, 0, "model file not found");
+  if (fs::is_directory(path, ec))
+    throw InputError(path, 0, "is a directory, expected a model file (.vtp or .vtk)");
+  if (!std::ifstream(path).good()) throw InputError(path, 0, "cannot be read (permissions?)");
+  const std::string ext = meshExtension(path);
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (ext == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName(path.c_str());
+    if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a VTK XML PolyData file");
+    r->Update();
+    if (r->GetErrorCode() != 0 || !r->GetOutput())
+      throw InputError(path, 0, "could not be parsed as VTK XML PolyData");
+    mesh = r->GetOutput();
+  }
+  else if (ext == ".vtk")
+  {
+    vtkNew<vtkPolyDataReader> r;
+    r->SetFileName(path.c_str());
+    if (!r->IsFilePolyData()) throw InputError(path, 0, "not a legacy VTK polydata file");
+    r->Update();
+    if (r->GetErrorCode() != 0 || !r->GetOutput())
+      throw InputError(path, 0, "could not be parsed as legacy VTK polydata");
+    mesh = r->GetOutput();
+  }
+  else
+    throw InputError(path, 0, "unknown model format '" + ext + "' (expected .vtp or .vtk)");
+  if (mesh->GetNumberOfPolys() == 0) throw InputError(path, 0, "the mesh has no triangles");
+  return mesh;
+}
+
+} // namespace sfae
