@@ -1,0 +1,88 @@
+#include "sfaeFapSequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sfae
+{
+
+double FapSequence::duration() const
+{
+  if (frames.empty()) return 0.0;
+  return double(frames.back().frameNumber - frames.front().frameNumber + 1) / fps;
+}
+
+double FapSequence::timeOf(std::size_t index) const
+{
+  return double(frames.at(index).frameNumber - frames.front().frameNumber) / fps;
+}
+
+double FapSequence::value(std::size_t index, int fapNumber) const
+{
+  if (fapNumber < 3 || fapNumber > kNumFaps)
+    throw std::out_of_range("FapSequence::value: FAP " + std::to_string(fapNumber) +
+                            " is not a low-level FAP (3.." + std::to_string(kNumFaps) + ")");
+  return frames.at(index)[fapNumber];
+}
+
+std::size_t FapSequence::frameAtTime(double t) const
+{
+  if (frames.empty()) throw std::out_of_range("FapSequence::frameAtTime: empty sequence");
+  if (!(t > 0.0)) return 0; // also NaN
+  // The frame counted from the origin; the small epsilon keeps t = k / fps on frame k despite
+  // rounding in the division the caller did.
+  const double offset = std::floor(t * fps + 1e-9);
+  const double last = double(frames.back().frameNumber - frames.front().frameNumber);
+  if (offset >= last) return frames.size() - 1;
+  const long long target = frames.front().frameNumber + static_cast<long long>(offset);
+  // First frame after the target, then one back: the frame in effect (gaps hold).
+  auto it = std::upper_bound(frames.begin(), frames.end(), target,
+                             [](long long n, const FapFrame& f) { return n < f.frameNumber; });
+  return static_cast<std::size_t>(it - frames.begin()) - 1;
+}
+
+void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy)
+{
+  FapFrame previous; // all zero: the neutral face every stream starts from (§9.2)
+  for (FapFrame& f : seq.frames)
+  {
+    const FapFrame& fill = policy == UnmaskedPolicy::Hold ? previous : FapFrame{};
+    for (int i = 2; i < kNumFaps; ++i)
+      if (!f.mask[i]) f.value[i] = fill.value[i];
+    if (!f.mask[0]) f.viseme = fill.viseme;
+    if (!f.mask[1]) f.expression = fill.expression;
+    f.value[0] = f.value[1] = 0.0; // records carry FAPs 1/2
+    previous = f;
+  }
+}
+
+void interpolateLeftRight(FapFrame& frame)
+{
+  for (int n = 3; n <= kNumFaps; ++n)
+  {
+    const int m = mirrorFap(n);
+    if (m <= n) continue; // each pair once
+    if (frame[n] == 0.0 && frame[m] != 0.0)
+      frame[n] = frame[m];
+    else if (frame[m] == 0.0 && frame[n] != 0.0)
+      frame[m] = frame[n];
+  }
+}
+
+void interpolateInnerOuterLip(FapFrame& frame)
+{
+  // Xface pairs the inner-lip FAPs 4..13 with the outer-lip FAPs 51..60 (same order, +47);
+  // the corner raises 12/13 only ever fill the outer ones.
+  for (int inner = 4; inner <= 13; ++inner)
+  {
+    const int outer = inner + 47;
+    const bool bothWays = inner <= 11;
+    if (frame[outer] == 0.0 && frame[inner] != 0.0)
+      frame[outer] = frame[inner];
+    else if (bothWays && frame[inner] == 0.0 && frame[outer] != 0.0)
+      frame[inner] = frame[outer];
+  }
+}
+
+} // namespace sfae
