@@ -124,7 +124,9 @@ std::string codeList(const Json& list)
   for (const Json& c : list)
   {
     if (!s.empty()) s += ", ";
-    s += num(c["code"]) + " " + c["name"].get<std::string>() + " (" + num(c["frames"]) + " frames)";
+    const int frames = c["frames"].get<int>();
+    s += num(c["code"]) + " " + c["name"].get<std::string>() + " (in " + std::to_string(frames) +
+         (frames == 1 ? " frame)" : " frames)");
   }
   return s;
 }

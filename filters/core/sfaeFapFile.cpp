@@ -244,8 +244,10 @@ private:
     m.greta = t.size() == kGretaMaskFlags;
     for (std::size_t i = 0; i < t.size(); ++i)
       if (!isFlag(t[i].text))
-        fail(line, "mask flag " + std::to_string(i + 1) + " is " + quoted(t[i].text) +
-                       ", expected 0 or 1");
+        fail(line, "mask flag " + std::to_string(i + 1) +
+                       (i < kNumFaps ? " (FAP " + std::to_string(i + 1) + ")"
+                                     : std::string(" (Greta's unused slot)")) +
+                       " is " + quoted(t[i].text) + ", expected 0 or 1");
     for (int i = 0; i < kNumFaps; ++i)
       m.sent[i] = t[i].text == "1";
     m.gretaSlot = m.greta && t[kNumFaps].text == "1";
