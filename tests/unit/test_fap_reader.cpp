@@ -477,3 +477,95 @@ TEST(FapSequence, ApplyUnmaskedPolicyIsIdempotent)
   for (std::size_t i = 0; i < s.size(); ++i)
     EXPECT_EQ(s.frames[i].value, z.frames[i].value);
 }
+
+namespace
+{
+FapSequence example(const std::string& name)
+{
+  const std::string path = std::string(SFAE_TEST_DATA) + "/../../examples/fap/" + name;
+  const FapReadResult r = readFapFile(path);
+  EXPECT_TRUE(r.warnings.empty()) << name;
+  return r.sequence;
+}
+
+std::set<int> fapsSent(const FapSequence& s)
+{
+  std::set<int> used;
+  for (const FapFrame& f : s.frames)
+    for (int i = 0; i < kNumFaps; ++i)
+      if (f.mask[i]) used.insert(i + 1);
+  return used;
+}
+
+/// Every value within the table's range, and no jump between frames larger than `maxStep` of
+/// that range (the examples are meant to be smooth); eyelids may move three times as fast
+/// (a blink closes in about 80 ms, two frames).
+void expectPlausible(const FapSequence& s, double maxStep)
+{
+  for (std::size_t k = 0; k < s.size(); ++k)
+    for (int n = 3; n <= kNumFaps; ++n)
+    {
+      const FapInfo& info = fap(n);
+      EXPECT_GE(s.value(k, n), info.minValue) << info.name << " frame " << k;
+      EXPECT_LE(s.value(k, n), info.maxValue) << info.name << " frame " << k;
+      if (k == 0) continue;
+      const double step = (n >= 19 && n <= 22 ? 3 : 1) * maxStep;
+      EXPECT_LE(std::fabs(s.value(k, n) - s.value(k - 1, n)),
+                step * (info.maxValue - info.minValue))
+          << info.name << " frame " << k;
+    }
+}
+} // namespace
+
+TEST(FapExamples, SmileBuildsUpAndRelaxes)
+{
+  const FapSequence s = example("smile.fap");
+  EXPECT_DOUBLE_EQ(s.duration(), 2.0);
+  EXPECT_EQ(fapsSent(s), (std::set<int>{3, 12, 13, 31, 32, 33, 34, 35, 36, 53, 54, 59, 60}));
+  expectPlausible(s, 0.05);
+  const std::size_t peak = s.frameAtTime(0.9);
+  for (int n : {12, 13, 59, 60, 53, 54})
+  {
+    EXPECT_EQ(s.value(0, n), 0.0);
+    EXPECT_EQ(s.value(s.size() - 1, n), 0.0);
+    EXPECT_GT(s.value(peak, n), 100.0) << n;
+  }
+  EXPECT_GT(s.value(peak, 3), 0.0);
+  EXPECT_LT(s.value(peak, 3), s.value(peak, 12)); // "a little" jaw
+}
+
+TEST(FapExamples, TalkUsesVisemesAndJaw)
+{
+  const FapSequence s = example("talk.fap");
+  EXPECT_EQ(fapsSent(s), (std::set<int>{1, 3}));
+  expectPlausible(s, 0.15);
+  std::set<int> visemes;
+  for (const FapFrame& f : s.frames)
+  {
+    visemes.insert(f.viseme.select1);
+    // A closed-lips viseme at full weight never has the jaw open.
+    if (f.viseme.select1 == 1 && f.viseme.blend == 63)
+    {
+      EXPECT_EQ(f[3], 0.0);
+    }
+  }
+  EXPECT_EQ(visemes, (std::set<int>{0, 1, 4, 7, 10, 12, 14}));
+}
+
+TEST(FapExamples, LookAroundMovesEyesLidsAndHead)
+{
+  const FapSequence s = example("look_around.fap");
+  EXPECT_EQ(fapsSent(s), (std::set<int>{19, 20, 21, 22, 23, 24, 25, 26, 48, 49}));
+  expectPlausible(s, 0.1); // saccades are fast, but still spread over a few frames
+  double maxLid = 0, minYaw = 0, maxYaw = 0;
+  for (std::size_t k = 0; k < s.size(); ++k)
+  {
+    maxLid = std::max(maxLid, s.value(k, 19));
+    minYaw = std::min(minYaw, s.value(k, 23));
+    maxYaw = std::max(maxYaw, s.value(k, 23));
+    EXPECT_EQ(s.value(k, 23), s.value(k, 24)); // both eyes look the same way
+  }
+  EXPECT_GE(maxLid, 900.0); // blinks close the lid
+  EXPECT_LT(minYaw, -10000.0);
+  EXPECT_GT(maxYaw, 10000.0);
+}
