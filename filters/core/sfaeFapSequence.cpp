@@ -10,7 +10,8 @@ namespace sfae
 double FapSequence::duration() const
 {
   if (frames.empty()) return 0.0;
-  return double(frames.back().frameNumber - frames.front().frameNumber + 1) / fps;
+  // In double: frame numbers go up to INT_MAX, so the +1 must not overflow an int.
+  return (double(frames.back().frameNumber) - double(frames.front().frameNumber) + 1.0) / fps;
 }
 
 double FapSequence::timeOf(std::size_t index) const

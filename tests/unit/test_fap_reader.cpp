@@ -569,3 +569,18 @@ TEST(FapExamples, LookAroundMovesEyesLidsAndHead)
   EXPECT_LT(minYaw, -10000.0);
   EXPECT_GT(maxYaw, 10000.0);
 }
+
+TEST(FapSequence, LargestFrameNumbers)
+{
+  std::string mask;
+  for (int n = 1; n <= kNumFaps; ++n)
+    mask += n == 3 ? "1 " : "0 ";
+  std::istringstream file("2.1 far 25 2\n" + mask + "\n0 1\n" + mask + "\n2147483647 2\n");
+  const FapReadResult r = readFap(file, "far.fap");
+  ASSERT_EQ(r.sequence.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.sequence.duration(), 2147483648.0 / 25);
+  EXPECT_EQ(r.sequence.frameAtTime(1e12), 1u);
+  EXPECT_EQ(r.sequence.frameAtTime(1000.0), 0u);
+  std::istringstream beyond("2.1 far 25 1\n" + mask + "\n2147483648 2\n");
+  EXPECT_THROW(readFap(beyond, "far.fap"), InputError);
+}
