@@ -3,6 +3,8 @@
 #include "sfaeFapFile.h"
 #include "test_fap_bad_cases.h"
 
+#include "cli_runner.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,35 +20,8 @@ using nlohmann::json;
 
 namespace
 {
-struct CliRun
-{
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p)
-{
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs `sfae <args>` with stdout and stderr captured in files.
-CliRun runSfae(const std::string& args)
-{
-  const fs::path dir = fs::path(SFAE_BINARY_DIR) / "test_tmp" / "fap_info_cli";
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + SFAE_EXE + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  const int raw = std::system(cmd.c_str());
-  CliRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using sfae::test::CliRun;
+using sfae::test::runSfae;
 
 std::string quote(const std::string& s)
 {
