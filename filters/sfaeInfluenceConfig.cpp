@@ -1,0 +1,111 @@
+#include "sfaeInfluenceConfig.h"
+
+#include "sfaeMpeg4Tables.h"
+#include "sfaeRigJson.h"
+
+namespace sfae
+{
+namespace
+{
+using nlohmann::json;
+
+// Fills `spec` from `entry`, keys absent in `entry` keeping what `spec` already holds (the
+// "default" block is read first, then each FAP's entry over a copy of it).
+void readSpec(const json& entry, const std::string& file, const std::string& key,
+              InfluenceSpec& spec)
+{
+  if (!entry.is_object()) rigjson::fail(file, key, "expected an object");
+  for (auto it = entry.begin(); it != entry.end(); ++it)
+  {
+    const std::string k = key + "." + it.key();
+    if (it.key() == "_doc") continue;
+    if (it.key() == "radii")
+    {
+      spec.radii = rigjson::vec3(*it, file, k);
+      for (double r : spec.radii)
+        if (!(r > 0)) rigjson::fail(file, k, "radii must be positive");
+    }
+    else if (it.key() == "unit")
+    {
+      spec.radiiUnit = rigjson::text(*it, file, k);
+      if (!rigjson::isLengthUnit(spec.radiiUnit))
+        rigjson::fail(file, k, "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
+    }
+    else if (it.key() == "rotate_deg")
+      spec.rotationDeg = rigjson::vec3(*it, file, k);
+    else if (it.key() == "areas")
+    {
+      if (!it->is_object()) rigjson::fail(file, k, "expected an object {area name: weight}");
+      spec.areas.clear();
+      for (auto a = it->begin(); a != it->end(); ++a)
+        spec.areas[a.key()] = rigjson::number(*a, file, k + "." + a.key(), 0.0, 2.0);
+    }
+    else if (it.key() == "other_areas")
+      spec.otherAreas = rigjson::number(*it, file, k, 0.0, 2.0);
+    else
+      rigjson::fail(file, k, "unknown key (expected radii, unit, rotate_deg, areas, other_areas)");
+  }
+}
+
+// The right-side twin of a left entry: mirrored in x, so y and z rotations change sign.
+InfluenceSpec mirrorSpec(const InfluenceSpec& s, int fap)
+{
+  InfluenceSpec m = s;
+  m.fap = fap;
+  m.rotationDeg = {s.rotationDeg[0], -s.rotationDeg[1], -s.rotationDeg[2]};
+  m.areas.clear();
+  for (const auto& [name, w] : s.areas)
+    m.areas[rigjson::mirrorAreaName(name)] = w;
+  m.mirrored = true;
+  return m;
+}
+} // namespace
+
+InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bool, 68>& rigidFaps)
+{
+  const json root = rigjson::loadFile(path);
+  if (!root.is_object()) rigjson::fail(path, "(root)", "expected an object");
+  InfluenceConfig cfg;
+  cfg.file = path;
+  if (auto it = root.find("area_smoothing_iterations"); it != root.end())
+    cfg.smoothingIterations =
+        static_cast<int>(rigjson::number(*it, path, "area_smoothing_iterations", 0, 100));
+
+  InfluenceSpec defaults;
+  defaults.radii = {1, 1, 1};
+  if (auto it = root.find("default"); it != root.end()) readSpec(*it, path, "default", defaults);
+
+  const json& faps = rigjson::member(root, "faps", path, "");
+  if (!faps.is_object()) rigjson::fail(path, "faps", "expected an object keyed by FAP name");
+  for (auto it = faps.begin(); it != faps.end(); ++it)
+  {
+    if (it.key() == "_doc") continue;
+    const std::string key = "faps." + it.key();
+    const int n = rigjson::fapNumber(it.key(), path, key);
+    const FapInfo& info = fap(n);
+    if (info.kind != FapKind::Translation)
+      rigjson::fail(path, key, "FAP " + std::to_string(n) + " is not translational");
+    if (rigidFaps[n - 1])
+      rigjson::fail(path, key, "FAP " + std::string(info.name) + " is rigid (rigid.json)");
+    InfluenceSpec spec = defaults;
+    spec.fap = n;
+    readSpec(*it, path, key, spec);
+    cfg.faps[n] = spec;
+  }
+  // A missing side is the mirror of the other one, which keeps the face symmetric by design.
+  for (const auto& f : fapTable())
+  {
+    if (f.kind != FapKind::Translation || rigidFaps[f.number - 1]) continue;
+    if (cfg.faps.count(f.number)) continue;
+    const int twin = mirrorFap(f.number);
+    if (twin != f.number && cfg.faps.count(twin) && !cfg.faps[twin].mirrored)
+      cfg.faps[f.number] = mirrorSpec(cfg.faps[twin], f.number);
+    else
+      rigjson::fail(path, "faps." + std::string(f.name),
+                    "missing (every translational FAP not in rigid.json needs an entry here, "
+                    "or its left/right twin does)");
+  }
+  return cfg;
+}
+
+} // namespace sfae

@@ -1,0 +1,36 @@
+// data/influence.json: the area of influence of every FAP that deforms the skin locally
+// (paper eq. 3). See the "_doc" strings in that file for the format; this is its validated form.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+
+namespace sfae
+{
+
+/// The ellipsoid and the specific-area weights W'k of one FAP.
+struct InfluenceSpec
+{
+  int fap = 0;
+  std::array<double, 3> radii{};       ///< semi-axes along the rotated x, y, z, in `radiiUnit`
+  std::string radiiUnit = "cm";        ///< "cm" or a neutral-face distance: IRISD0, ES0, ENS0...
+  std::array<double, 3> rotationDeg{}; ///< ellipsoid axes = Rz * Ry * Rx applied to x, y, z
+  std::map<std::string, double> areas; ///< W'k by specific-area name
+  double otherAreas = 0;               ///< W'k of every area not named in `areas`
+  bool mirrored = false;               ///< derived from the other side's entry
+};
+
+struct InfluenceConfig
+{
+  std::string file;
+  int smoothingIterations = 0;       ///< passes of W'k smoothing across area borders (0 = none)
+  std::map<int, InfluenceSpec> faps; ///< by FAP number
+};
+
+/// Reads and validates the file. `rigidFaps` are FAPs handled by rigid.json (jaw, eyeballs):
+/// they must not appear here; every other translational FAP must (or its mirror must). Throws
+/// sfae::InputError naming the file and the key.
+InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bool, 68>& rigidFaps);
+
+} // namespace sfae

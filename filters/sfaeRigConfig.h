@@ -1,0 +1,85 @@
+// data/rigid.json: the parts that move as (blended) rigid bodies — the jaw, the eyeballs and
+// pupils, the tongue roll — and the collision rules that keep the lids and lips outside the
+// eyeballs and teeth. Validated form of the file; see its "_doc" strings for the meaning.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sfae
+{
+
+/// A smooth 0..1 ramp along one axis: 0 at `zero`, 1 at `full` (both offsets from the feature
+/// point's coordinate, in `unit`), smoothstep between.
+struct RigFade
+{
+  int axis = 1; ///< 1 = y, 2 = z
+  int featurePoint = 0;
+  double full = 0, zero = 0;
+  std::string unit = "cm";
+};
+
+/// How much one specific area follows the jaw.
+struct RigJawArea
+{
+  double weight = 1;
+  std::vector<RigFade> fades;
+};
+
+struct RigJaw
+{
+  int openFap = 3, thrustFap = 14, shiftFap = 15;
+  int referenceFp = 201;               ///< the point whose motion the FAPs prescribe (2.1)
+  std::vector<int> hingeFps;           ///< hinge pivot = mean of these FPs (x set to 0) + offset
+  std::array<double, 3> hingeOffset{}; ///< in hingeOffsetUnit
+  std::string hingeOffsetUnit = "cm";
+  std::array<double, 3> axis{1, 0, 0}; ///< hinge direction (normalised on load)
+  int smoothingIterations = 0;
+  std::map<std::string, RigJawArea> areas; ///< by specific-area name; others do not move
+};
+
+struct RigEye
+{
+  std::string part;                  ///< Part name: eyeball_l / eyeball_r
+  std::string irisArea, pupilArea;   ///< SpecificArea names
+  std::vector<std::string> lidAreas; ///< kept outside this eyeball
+  int yawFap = 0, pitchFap = 0, thrustFap = 0, dilateFap = 0;
+  int pupilFp = 0;     ///< 3.5 / 3.6: fixes the neutral optical axis
+  int centreIndex = 0; ///< tuple of EyeballCenters
+};
+
+struct RigLips
+{
+  std::vector<std::string> upperAreas, lowerAreas; ///< kept in front of upper / lower teeth
+  std::string upperTeethPart = "teeth_upper", lowerTeethPart = "teeth_lower";
+  double clearance = 0.02; ///< cm
+  double cell = 0.1;       ///< cm, resolution of the teeth depth map
+};
+
+struct RigTongue
+{
+  int rollFap = 47;
+  std::string area = "tongue";
+  int axisFp = 602, leftFp = 603, rightFp = 604;
+};
+
+struct RigConfig
+{
+  std::string file;
+  RigJaw jaw;
+  std::vector<RigEye> eyes;
+  double lidClearance = 0.05;                              ///< cm beyond the eyeball radius
+  double pupilMinFraction = 0.15, pupilMaxFraction = 0.85; ///< of the iris radius
+  RigLips lips;
+  RigTongue tongue;
+  /// FAPs handled here rather than by influence.json (jaw, eyeball rotation/thrust/dilation).
+  std::array<bool, 68> rigidFaps{};
+};
+
+/// Reads and validates rigid.json; throws sfae::InputError naming the file and the key.
+RigConfig loadRigConfig(const std::string& path);
+
+} // namespace sfae

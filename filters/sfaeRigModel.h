@@ -1,0 +1,137 @@
+// The per-model precomputation of vtkSFAEFapDeformFilter and its per-frame evaluation, in plain
+// C++ over plain arrays (the filter only moves data between VTK arrays and this).
+//
+// Built once per model and calibration (RigModel::build): for every eq.-3 FAP the list of the
+// points inside its ellipsoid with their weights W(d) * W'k, turned into a per-point list so a
+// frame is one pass over the influenced points; the jaw weights; the eyeball, pupil, iris,
+// lid, lip and tongue point lists. A frame (RigModel::deform) then costs about the number of
+// influenced points.
+//
+// Order of a frame (each step in the frame of the previous one):
+//   1. eq. 3: x += sum_f W(d_f) W'k,f * FAP_f * FAPU_f * direction_f   (this sum is the
+//      "Displacement" output: the local part, before any rigid motion)
+//   2. tongue roll about the tongue's long axis (through 6.2, along z)
+//   3. lips kept in front of their teeth (upper lip: upper teeth; lower lip: lower teeth, both
+//      still in the jaw's own frame)
+//   4. eyes: pupil dilation, then eyeball rotation (R = Ry(yaw) Rx(pitch), about the centre)
+//      and thrust; the lids are then pushed forward (along z only, so their vertical FAP motion
+//      stays exact) to stay clearance outside the (thrust-moved) eyeball sphere
+//   5. jaw: blended rotation about the hinge by w * theta plus translation w * t, where theta
+//      makes the reference point 2.1 move down by exactly open_jaw * MNS.
+// Feature points that are no vertex of the mesh (7.1, maybe 6.x) are carried as extra
+// "virtual" samples after the mesh points, taking the specific area and part of the nearest
+// vertex, so their moved positions are known too.
+#pragma once
+
+#include "sfaeFapu.h"
+#include "sfaeHighLevelFaps.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeInfluenceWeight.h"
+#include "sfaeRigConfig.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sfae
+{
+
+/// What the rig needs to know about a face model (the model contract's arrays).
+struct RigModelInput
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int64_t, 3>> triangles;
+  std::vector<int> specificArea; ///< per point, id into areaNames (-1 = none)
+  std::vector<std::string> areaNames;
+  std::vector<int> part; ///< per point, id into partNames (-1 = none)
+  std::vector<std::string> partNames;
+  std::vector<int> featurePoint; ///< per point, FP code or -1
+  std::vector<int> fpCodes;      ///< FeaturePointCodes
+  std::vector<std::array<double, 3>> fpPositions;
+  Fapu fapu;
+  std::vector<std::array<double, 3>> eyeballCenters; ///< left, right (may be empty)
+  double eyeballRadius = 0;
+};
+
+/// The area of influence of one FAP, for display and tests.
+struct RigInfluence
+{
+  int fap = 0;
+  std::vector<int64_t> pointIds; ///< mesh points only
+  std::vector<float> weights;    ///< W(d) * W'k, 1 at the feature point
+  std::array<double, 3> centre{};
+  std::array<double, 3> radii{};               ///< cm
+  std::array<std::array<double, 3>, 3> axes{}; ///< axes[i] = direction of radii[i]
+};
+
+class RigModel
+{
+public:
+  /// Throws sfae::InputError (calibration names unknown to the model, naming file and key) or
+  /// std::runtime_error (the model lacks what the contract promises).
+  void build(const RigModelInput& in, const InfluenceConfig& influence, const RigConfig& rig,
+             InfluenceWeight weight);
+
+  /// Deforms one frame. `faps` = effective low-level values (index n-1). Writes the moved
+  /// points (mesh points only), the eq.-3 displacement per mesh point and the moved position
+  /// of every feature point (in fpCodes order).
+  void deform(const FapVector& faps, std::vector<float>& points, std::vector<float>& displacement,
+              std::vector<float>& fpPositions) const;
+
+  const RigInfluence* influence(int fap) const;
+  /// Jaw weight of every mesh point (0 = still, 1 = moves with the jaw).
+  std::vector<float> jawWeights() const;
+  /// Angle (rad) about the hinge axis that moves the reference point down by `down` cm.
+  double jawAngleFor(double down) const;
+  /// The jaw angle a frame produces (from its open_jaw value).
+  double jawAngleOf(const FapVector& faps) const;
+  int numberOfPoints() const { return NumPoints; }
+
+private:
+  struct Eye
+  {
+    std::array<double, 3> centre{}, axis{};
+    double radius = 0, pupilAngle = 0, irisAngle = 0;
+    std::vector<int> samples, pupil, iris, lids;
+    int yawFap = 0, pitchFap = 0, thrustFap = 0, dilateFap = 0;
+  };
+  struct TeethMap
+  {
+    double x0 = 0, y0 = 0, cell = 1;
+    int nx = 0, ny = 0;
+    std::vector<float> zmax; ///< -inf where no tooth
+    std::vector<int> lipSamples;
+    double depthAt(double x, double y) const;
+  };
+
+  int NumPoints = 0;
+  int NumSamples = 0;
+  std::vector<std::array<double, 3>> Neutral; ///< samples: mesh points then virtual FPs
+  std::vector<int> FpSample;                  ///< per fpCodes entry
+  Fapu Units;
+  double LidClearance = 0, PupilMin = 0, PupilMax = 0, LipClearance = 0;
+
+  // eq. 3, per sample: entries [Offsets[i], Offsets[i+1]) of (FapSlot, Weight).
+  std::vector<int> EqFaps;                  ///< FAP number per slot
+  std::vector<std::array<double, 3>> EqDir; ///< unit size * direction per slot
+  std::vector<int> Offsets, Slot;
+  std::vector<float> Weight;
+  std::vector<RigInfluence> Influences; ///< per slot
+
+  // jaw
+  std::vector<int> JawSamples;
+  std::vector<float> JawWeight;
+  std::array<double, 3> Hinge{}, HingeAxis{}, JawReference{};
+  int OpenFap = 0, ThrustFap = 0, ShiftFap = 0;
+
+  std::vector<Eye> Eyes;
+  TeethMap UpperTeeth, LowerTeeth;
+
+  // tongue roll
+  std::vector<int> TongueSamples;
+  int TongueRollFap = 0, TongueAxisSample = -1;
+  double TongueHalfWidth = 0;
+};
+
+} // namespace sfae

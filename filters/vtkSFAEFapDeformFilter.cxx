@@ -1,0 +1,391 @@
+#include "vtkSFAEFapDeformFilter.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeHighLevelFaps.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeRigConfig.h"
+#include "sfaeRigModel.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkSFAEFapDeformFilter);
+
+struct vtkSFAEFapDeformFilter::Internals
+{
+  // Calibration, keyed by the resolved file names it was read from.
+  std::string InfluencePath, RigidPath, VisemePath, ExpressionPath;
+  bool ConfigLoaded = false;
+  sfae::InfluenceConfig InfluenceCfg;
+  sfae::RigConfig Rig;
+  sfae::HighLevelLibrary HighLevel;
+  int ConfigGeneration = 0;
+
+  // The model the rig was built for.
+  vtkPolyData* ModelPointer = nullptr;
+  vtkMTimeType ModelTime = 0;
+  int ModelGeneration = -1;
+  int ModelWeight = -1;
+  bool ModelBuilt = false;
+  sfae::RigModel Model;
+  std::map<int, vtkSFAEFapDeformFilter::Influence> Influences; // filled on request
+
+  sfae::FapVector Effective{};
+  std::vector<float> Points, Displacement, FpPositions;
+};
+
+namespace
+{
+std::string resolve(const char* name, const char* fallback)
+{
+  return name && *name ? std::string(name) : sfae::dataFile(fallback);
+}
+
+vtkStringArray* stringArray(vtkFieldData* fd, const char* name)
+{
+  return fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+}
+
+std::vector<std::string> names(vtkStringArray* a)
+{
+  std::vector<std::string> out;
+  if (a)
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+      out.push_back(a->GetValue(i));
+  return out;
+}
+
+std::vector<int> intPointArray(vtkPolyData* pd, const char* name, bool required)
+{
+  vtkDataArray* a = pd->GetPointData()->GetArray(name);
+  const vtkIdType n = pd->GetNumberOfPoints();
+  if (!a)
+  {
+    if (required) throw std::runtime_error(std::string("the model has no point array ") + name);
+    return std::vector<int>(n, -1);
+  }
+  if (a->GetNumberOfTuples() != n)
+    throw std::runtime_error(std::string("point array ") + name + " has the wrong length");
+  std::vector<int> out(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    out[i] = static_cast<int>(a->GetComponent(i, 0));
+  return out;
+}
+
+sfae::RigModelInput extractModel(vtkPolyData* pd)
+{
+  sfae::RigModelInput in;
+  const vtkIdType n = pd->GetNumberOfPoints();
+  in.points.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    pd->GetPoint(i, in.points[i].data());
+  if (vtkCellArray* polys = pd->GetPolys())
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+        in.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+  }
+  in.specificArea = intPointArray(pd, "SpecificArea", true);
+  in.part = intPointArray(pd, "Part", false);
+  in.featurePoint = intPointArray(pd, "FeaturePoint", false);
+  vtkFieldData* fd = pd->GetFieldData();
+  in.areaNames = names(stringArray(fd, "SpecificAreaNames"));
+  if (in.areaNames.empty()) throw std::runtime_error("the model has no SpecificAreaNames");
+  in.partNames = names(stringArray(fd, "PartNames"));
+
+  vtkDataArray* codes = fd->GetArray("FeaturePointCodes");
+  vtkDataArray* positions = fd->GetArray("FeaturePointPositions");
+  if (!codes || !positions || positions->GetNumberOfComponents() != 3 ||
+      codes->GetNumberOfTuples() != positions->GetNumberOfTuples())
+    throw std::runtime_error("the model has no consistent FeaturePointCodes/FeaturePointPositions");
+  for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+  {
+    in.fpCodes.push_back(static_cast<int>(codes->GetComponent(k, 0)));
+    std::array<double, 3> p;
+    positions->GetTuple(k, p.data());
+    in.fpPositions.push_back(p);
+  }
+  vtkDataArray* fapu = fd->GetArray("FAPU");
+  if (!fapu || fapu->GetNumberOfValues() < 5) throw std::runtime_error("the model has no FAPU");
+  in.fapu = sfae::Fapu{fapu->GetComponent(0, 0), fapu->GetComponent(1, 0), fapu->GetComponent(2, 0),
+                       fapu->GetComponent(3, 0), fapu->GetComponent(4, 0)};
+  if (fapu->GetNumberOfComponents() == 5)
+    in.fapu =
+        sfae::Fapu{fapu->GetComponent(0, 0), fapu->GetComponent(0, 1), fapu->GetComponent(0, 2),
+                   fapu->GetComponent(0, 3), fapu->GetComponent(0, 4)};
+  vtkDataArray* centres = fd->GetArray("EyeballCenters");
+  vtkDataArray* radius = fd->GetArray("EyeballRadius");
+  if (centres && radius && centres->GetNumberOfComponents() == 3 &&
+      centres->GetNumberOfTuples() >= 2 && radius->GetNumberOfValues() >= 1)
+  {
+    for (vtkIdType k = 0; k < 2; ++k)
+    {
+      std::array<double, 3> c;
+      centres->GetTuple(k, c.data());
+      in.eyeballCenters.push_back(c);
+    }
+    in.eyeballRadius = radius->GetComponent(0, 0);
+  }
+  return in;
+}
+} // namespace
+
+vtkSFAEFapDeformFilter::vtkSFAEFapDeformFilter() : Impl(std::make_unique<Internals>()) {}
+
+vtkSFAEFapDeformFilter::~vtkSFAEFapDeformFilter()
+{
+  this->SetCalibrationFile(nullptr);
+  this->SetRigidFile(nullptr);
+  this->SetVisemeFile(nullptr);
+  this->SetExpressionFile(nullptr);
+}
+
+void vtkSFAEFapDeformFilter::SetFap(int n, double value)
+{
+  if (n < 3 || n > sfae::kNumFaps)
+  {
+    vtkErrorMacro(<< "SetFap: FAP " << n
+                  << " is not a low-level FAP (3..68); use SetViseme / "
+                     "SetExpression for FAPs 1 and 2");
+    return;
+  }
+  if (this->Frame.value[n - 1] == value && this->Frame.mask[n - 1]) return;
+  this->Frame.set(n, value);
+  this->Modified();
+}
+
+double vtkSFAEFapDeformFilter::GetFap(int n) const
+{
+  return n >= 1 && n <= sfae::kNumFaps ? this->Frame.value[n - 1] : 0.0;
+}
+
+double vtkSFAEFapDeformFilter::GetEffectiveFap(int n) const
+{
+  return n >= 1 && n <= sfae::kNumFaps ? this->Impl->Effective[n - 1] : 0.0;
+}
+
+void vtkSFAEFapDeformFilter::SetViseme(int select1, int select2, int blend)
+{
+  sfae::VisemeRecord& r = this->Frame.viseme;
+  if (this->Frame.mask[0] && r.select1 == select1 && r.select2 == select2 && r.blend == blend)
+    return;
+  r.select1 = select1;
+  r.select2 = select2;
+  r.blend = blend;
+  this->Frame.mask[0] = true;
+  this->Modified();
+}
+
+void vtkSFAEFapDeformFilter::SetExpression(int select1, int intensity1, int select2, int intensity2)
+{
+  sfae::ExpressionRecord& r = this->Frame.expression;
+  if (this->Frame.mask[1] && r.select1 == select1 && r.intensity1 == intensity1 &&
+      r.select2 == select2 && r.intensity2 == intensity2)
+    return;
+  r.select1 = select1;
+  r.intensity1 = intensity1;
+  r.select2 = select2;
+  r.intensity2 = intensity2;
+  this->Frame.mask[1] = true;
+  this->Modified();
+}
+
+void vtkSFAEFapDeformFilter::SetFrame(const sfae::FapFrame& f)
+{
+  const sfae::FapFrame& c = this->Frame;
+  const bool same =
+      c.value == f.value && c.mask == f.mask && c.viseme.select1 == f.viseme.select1 &&
+      c.viseme.select2 == f.viseme.select2 && c.viseme.blend == f.viseme.blend &&
+      c.viseme.def == f.viseme.def && c.expression.select1 == f.expression.select1 &&
+      c.expression.intensity1 == f.expression.intensity1 &&
+      c.expression.select2 == f.expression.select2 &&
+      c.expression.intensity2 == f.expression.intensity2 &&
+      c.expression.initFace == f.expression.initFace && c.expression.def == f.expression.def;
+  if (same) return; // frameNumber alone does not change the face
+  this->Frame = f;
+  this->Modified();
+}
+
+void vtkSFAEFapDeformFilter::ResetFaps()
+{
+  this->SetFrame(sfae::FapFrame{});
+}
+
+const vtkSFAEFapDeformFilter::Influence* vtkSFAEFapDeformFilter::GetInfluence(int fap)
+{
+  Internals& I = *this->Impl;
+  if (!I.ModelBuilt) return nullptr;
+  auto it = I.Influences.find(fap);
+  if (it != I.Influences.end()) return &it->second;
+  const sfae::RigInfluence* r = I.Model.influence(fap);
+  if (!r) return nullptr;
+  Influence& out = I.Influences[fap];
+  out.Fap = fap;
+  out.PointIds.assign(r->pointIds.begin(), r->pointIds.end());
+  out.Weights = r->weights;
+  for (int i = 0; i < 3; ++i)
+  {
+    out.Centre[i] = r->centre[i];
+    out.Radii[i] = r->radii[i];
+    for (int j = 0; j < 3; ++j)
+      out.Axes[i][j] = r->axes[i][j];
+  }
+  return &out;
+}
+
+std::vector<float> vtkSFAEFapDeformFilter::GetJawWeights() const
+{
+  return this->Impl->ModelBuilt ? this->Impl->Model.jawWeights() : std::vector<float>{};
+}
+
+int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  Internals& I = *this->Impl;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro(<< "no input face model");
+    return 0;
+  }
+
+  // Calibration: read again only when a file name changed (or the last read failed).
+  const std::string inf = resolve(this->CalibrationFile, "influence.json");
+  const std::string rig = resolve(this->RigidFile, "rigid.json");
+  const std::string vis = resolve(this->VisemeFile, "visemes.json");
+  const std::string exp = resolve(this->ExpressionFile, "expressions.json");
+  if (!I.ConfigLoaded || inf != I.InfluencePath || rig != I.RigidPath || vis != I.VisemePath ||
+      exp != I.ExpressionPath)
+  {
+    I.ConfigLoaded = false;
+    I.ModelBuilt = false;
+    try
+    {
+      I.Rig = sfae::loadRigConfig(rig);
+      I.InfluenceCfg = sfae::loadInfluenceConfig(inf, I.Rig.rigidFaps);
+      I.HighLevel = sfae::HighLevelLibrary{};
+      sfae::loadVisemes(vis, I.HighLevel);
+      sfae::loadExpressions(exp, I.HighLevel);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    I.InfluencePath = inf;
+    I.RigidPath = rig;
+    I.VisemePath = vis;
+    I.ExpressionPath = exp;
+    I.ConfigLoaded = true;
+    ++I.ConfigGeneration;
+  }
+
+  // The rig: rebuilt when the model, the calibration or the weight function changed.
+  if (!I.ModelBuilt || I.ModelPointer != input || I.ModelTime != input->GetMTime() ||
+      I.ModelGeneration != I.ConfigGeneration || I.ModelWeight != this->WeightFunction)
+  {
+    I.ModelBuilt = false;
+    I.Influences.clear();
+    try
+    {
+      I.Model.build(extractModel(input), I.InfluenceCfg, I.Rig,
+                    static_cast<sfae::InfluenceWeight>(this->WeightFunction));
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+    I.ModelPointer = input;
+    I.ModelTime = input->GetMTime();
+    I.ModelGeneration = I.ConfigGeneration;
+    I.ModelWeight = this->WeightFunction;
+    I.ModelBuilt = true;
+  }
+
+  I.Effective = sfae::effectiveFaps(this->Frame, I.HighLevel);
+  I.Model.deform(I.Effective, I.Points, I.Displacement, I.FpPositions);
+  this->JawAngle = I.Model.jawAngleOf(I.Effective);
+
+  output->CopyStructure(input);
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(n);
+  std::copy(I.Points.begin(), I.Points.end(),
+            static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0));
+  output->SetPoints(points);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+
+  vtkNew<vtkFloatArray> displacement;
+  displacement->SetName("Displacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  std::copy(I.Displacement.begin(), I.Displacement.end(), displacement->GetPointer(0));
+  output->GetPointData()->AddArray(displacement);
+
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("FAPValues");
+  values->SetNumberOfTuples(sfae::kNumFaps);
+  for (int i = 0; i < sfae::kNumFaps; ++i)
+    values->SetValue(i, I.Effective[i]);
+  output->GetFieldData()->AddArray(values);
+  vtkNew<vtkFloatArray> fps;
+  fps->SetName("FeaturePointPositions");
+  fps->SetNumberOfComponents(3);
+  fps->SetNumberOfTuples(static_cast<vtkIdType>(I.FpPositions.size() / 3));
+  std::copy(I.FpPositions.begin(), I.FpPositions.end(), fps->GetPointer(0));
+  output->GetFieldData()->AddArray(fps);
+  return 1;
+}
+
+void vtkSFAEFapDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* weightNames[] = {"RaisedCosine", "SmoothStep", "Wendland"};
+  os << indent << "WeightFunction: " << weightNames[this->WeightFunction] << "\n";
+  os << indent
+     << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(default)")
+     << "\n";
+  os << indent << "RigidFile: " << (this->RigidFile ? this->RigidFile : "(default)") << "\n";
+  os << indent << "VisemeFile: " << (this->VisemeFile ? this->VisemeFile : "(default)") << "\n";
+  os << indent << "ExpressionFile: " << (this->ExpressionFile ? this->ExpressionFile : "(default)")
+     << "\n";
+  int sent = 0;
+  for (int i = 2; i < sfae::kNumFaps; ++i)
+    sent += this->Frame.mask[i] ? 1 : 0;
+  os << indent << "Low-level FAPs sent: " << sent << "\n";
+  os << indent << "Viseme: "
+     << (this->Frame.mask[0] ? std::to_string(this->Frame.viseme.select1) + "/" +
+                                   std::to_string(this->Frame.viseme.select2) + " blend " +
+                                   std::to_string(this->Frame.viseme.blend)
+                             : std::string("not sent"))
+     << "\n";
+  os << indent << "Expression: "
+     << (this->Frame.mask[1] ? std::to_string(this->Frame.expression.select1) + "@" +
+                                   std::to_string(this->Frame.expression.intensity1) + " + " +
+                                   std::to_string(this->Frame.expression.select2) + "@" +
+                                   std::to_string(this->Frame.expression.intensity2)
+                             : std::string("not sent"))
+     << "\n";
+}

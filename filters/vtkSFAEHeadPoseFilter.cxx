@@ -1,0 +1,222 @@
+#include "vtkSFAEHeadPoseFilter.h"
+
+#include "sfaeInfluenceWeight.h"
+#include "sfaeMpeg4Tables.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkSFAEHeadPoseFilter);
+
+namespace
+{
+void mul(const double a[3][3], const double b[3][3], double r[3][3])
+{
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+}
+
+// Axis and angle of a rotation matrix, so the neck can turn by a fraction of the angle.
+void axisAngle(const double m[3][3], double axis[3], double& angle)
+{
+  const double c = 0.5 * (m[0][0] + m[1][1] + m[2][2] - 1.0);
+  angle = std::acos(std::max(-1.0, std::min(1.0, c)));
+  axis[0] = m[2][1] - m[1][2];
+  axis[1] = m[0][2] - m[2][0];
+  axis[2] = m[1][0] - m[0][1];
+  double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (len < 1e-12)
+  {
+    if (angle < 1e-9)
+    {
+      axis[0] = 1, axis[1] = 0, axis[2] = 0, angle = 0;
+      return;
+    }
+    // angle ~ pi: the axis is the column of (m + I) with the largest norm.
+    int best = 0;
+    double bestLen = -1;
+    for (int j = 0; j < 3; ++j)
+    {
+      const double v[3] = {m[0][j] + (j == 0), m[1][j] + (j == 1), m[2][j] + (j == 2)};
+      const double l = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      if (l > bestLen) bestLen = l, best = j;
+    }
+    axis[0] = m[0][best] + (best == 0);
+    axis[1] = m[1][best] + (best == 1);
+    axis[2] = m[2][best] + (best == 2);
+    len = std::sqrt(bestLen);
+  }
+  for (int i = 0; i < 3; ++i)
+    axis[i] /= len;
+}
+
+void rodrigues(const double axis[3], double angle, double m[3][3])
+{
+  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+  const double x = axis[0], y = axis[1], z = axis[2];
+  m[0][0] = t * x * x + c, m[0][1] = t * x * y - s * z, m[0][2] = t * x * z + s * y;
+  m[1][0] = t * x * y + s * z, m[1][1] = t * y * y + c, m[1][2] = t * y * z - s * x;
+  m[2][0] = t * x * z - s * y, m[2][1] = t * y * z + s * x, m[2][2] = t * z * z + c;
+}
+} // namespace
+
+void vtkSFAEHeadPoseFilter::RotationMatrix(double pitch, double yaw, double roll, double m[3][3])
+{
+  const double cp = std::cos(pitch), sp = std::sin(pitch);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const double rx[3][3] = {{1, 0, 0}, {0, cp, -sp}, {0, sp, cp}};
+  const double ry[3][3] = {{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}};
+  const double rz[3][3] = {{cr, -sr, 0}, {sr, cr, 0}, {0, 0, 1}};
+  double xz[3][3];
+  mul(rx, rz, xz);
+  mul(ry, xz, m);
+}
+
+int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                       vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n == 0) return 1;
+
+  vtkFieldData* fd = input->GetFieldData();
+  vtkDataArray* faps = fd->GetArray("FAPValues");
+  if (!faps || faps->GetNumberOfValues() < sfae::kNumFaps)
+  {
+    vtkDebugMacro(<< "no FAPValues field: the head stays at rest");
+    return 1;
+  }
+  auto value = [&](const char* name)
+  {
+    const int number = *sfae::fapByName(name);
+    const double v = faps->GetComponent(number - 1, 0) * sfae::kAngleUnit;
+    return std::isfinite(v) ? v : 0.0;
+  };
+  const double pitch = value("head_pitch"), yaw = value("head_yaw"), roll = value("head_roll");
+  if (pitch == 0 && yaw == 0 && roll == 0) return 1;
+
+  vtkDataArray* codes = fd->GetArray("FeaturePointCodes");
+  vtkDataArray* positions = fd->GetArray("FeaturePointPositions");
+  double pivot[3] = {0, 0, 0};
+  bool found = false;
+  const int spine = sfae::fap(*sfae::fapByName("head_pitch")).featurePoint;
+  if (codes && positions && positions->GetNumberOfComponents() == 3)
+    for (vtkIdType k = 0; k < codes->GetNumberOfTuples() && !found; ++k)
+      if (static_cast<int>(codes->GetComponent(k, 0)) == spine)
+      {
+        positions->GetTuple(k, pivot);
+        found = true;
+      }
+  if (!found)
+  {
+    vtkErrorMacro(<< "the model has no feature point " << sfae::featurePointName(spine)
+                  << " (FeaturePointCodes/FeaturePointPositions): no centre of head rotation");
+    return 0;
+  }
+
+  double full[3][3];
+  RotationMatrix(pitch, yaw, roll, full);
+  double axis[3], angle;
+  axisAngle(full, axis, angle);
+  const double fade = this->NeckFadeLength;
+  auto weightAt = [&](double y)
+  {
+    if (fade <= 0 || y >= pivot[1]) return 1.0;
+    return sfae::smoothRamp(1.0 - (pivot[1] - y) / fade);
+  };
+  auto rotationFor = [&](double w, double m[3][3])
+  {
+    if (w >= 1.0)
+      std::copy(&full[0][0], &full[0][0] + 9, &m[0][0]);
+    else
+      rodrigues(axis, w * angle, m);
+  };
+
+  vtkPoints* inPts = input->GetPoints();
+  vtkNew<vtkPoints> outPts;
+  outPts->SetDataTypeToFloat();
+  outPts->SetNumberOfPoints(n);
+  vtkDataArray* inNormals = input->GetPointData()->GetNormals();
+  vtkNew<vtkFloatArray> outNormals;
+  if (inNormals)
+  {
+    outNormals->SetName(inNormals->GetName() ? inNormals->GetName() : "Normals");
+    outNormals->SetNumberOfComponents(3);
+    outNormals->SetNumberOfTuples(n);
+  }
+  vtkSMPTools::For(0, n,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     double m[3][3];
+                     double lastW = -1;
+                     for (vtkIdType i = begin; i < end; ++i)
+                     {
+                       double p[3];
+                       inPts->GetPoint(i, p);
+                       const double w = weightAt(p[1]);
+                       if (w != lastW) rotationFor(w, m), lastW = w;
+                       const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};
+                       double q[3];
+                       for (int a = 0; a < 3; ++a)
+                         q[a] = pivot[a] + m[a][0] * r[0] + m[a][1] * r[1] + m[a][2] * r[2];
+                       outPts->SetPoint(i, q);
+                       if (inNormals)
+                       {
+                         double nrm[3];
+                         inNormals->GetTuple(i, nrm);
+                         float o[3];
+                         for (int a = 0; a < 3; ++a)
+                           o[a] = static_cast<float>(m[a][0] * nrm[0] + m[a][1] * nrm[1] +
+                                                     m[a][2] * nrm[2]);
+                         outNormals->SetTypedTuple(i, o);
+                       }
+                     }
+                   });
+  output->SetPoints(outPts);
+  if (inNormals) output->GetPointData()->SetNormals(outNormals);
+
+  if (codes && positions)
+  {
+    vtkNew<vtkFloatArray> fps;
+    fps->SetName("FeaturePointPositions");
+    fps->SetNumberOfComponents(3);
+    fps->SetNumberOfTuples(positions->GetNumberOfTuples());
+    for (vtkIdType k = 0; k < positions->GetNumberOfTuples(); ++k)
+    {
+      double p[3], m[3][3];
+      positions->GetTuple(k, p);
+      rotationFor(weightAt(p[1]), m);
+      const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};
+      for (int a = 0; a < 3; ++a)
+        p[a] = pivot[a] + m[a][0] * r[0] + m[a][1] * r[1] + m[a][2] * r[2];
+      fps->SetTuple(k, p);
+    }
+    output->GetFieldData()->AddArray(fps);
+  }
+  return 1;
+}
+
+void vtkSFAEHeadPoseFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NeckFadeLength: " << this->NeckFadeLength << " cm\n";
+}
