@@ -21,6 +21,7 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -30,6 +31,7 @@ struct vtkSFAEFapDeformFilter::Internals
 {
   // Calibration, keyed by the resolved file names it was read from.
   std::string InfluencePath, RigidPath, VisemePath, ExpressionPath;
+  std::string Stamp; // modification times of the four files when they were read
   bool ConfigLoaded = false;
   sfae::InfluenceConfig InfluenceCfg;
   sfae::RigConfig Rig;
@@ -51,6 +53,21 @@ struct vtkSFAEFapDeformFilter::Internals
 
 namespace
 {
+// The files' modification times, so an edited calibration is picked up on the next update
+// (the viewer's live tuning) for the price of four stat calls per frame.
+std::string stampOf(const std::vector<std::string>& files)
+{
+  std::string stamp;
+  for (const auto& f : files)
+  {
+    std::error_code ec;
+    const auto t = std::filesystem::last_write_time(f, ec);
+    stamp += ec ? std::string("-") : std::to_string(t.time_since_epoch().count());
+    stamp += ";";
+  }
+  return stamp;
+}
+
 std::string resolve(const char* name, const char* fallback)
 {
   return name && *name ? std::string(name) : sfae::dataFile(fallback);
@@ -272,8 +289,9 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   const std::string rig = resolve(this->RigidFile, "rigid.json");
   const std::string vis = resolve(this->VisemeFile, "visemes.json");
   const std::string exp = resolve(this->ExpressionFile, "expressions.json");
+  const std::string stamp = stampOf({inf, rig, vis, exp});
   if (!I.ConfigLoaded || inf != I.InfluencePath || rig != I.RigidPath || vis != I.VisemePath ||
-      exp != I.ExpressionPath)
+      exp != I.ExpressionPath || stamp != I.Stamp)
   {
     I.ConfigLoaded = false;
     I.ModelBuilt = false;
@@ -294,6 +312,7 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
     I.RigidPath = rig;
     I.VisemePath = vis;
     I.ExpressionPath = exp;
+    I.Stamp = stamp;
     I.ConfigLoaded = true;
     ++I.ConfigGeneration;
   }

@@ -17,7 +17,9 @@
 // downstream; field "FeaturePointPositions" replaced by the moved positions.
 //
 // The per-model work (who is influenced, by how much) is done once and redone only when the
-// input model, a calibration file name or the weight function changes.
+// input model (pointer or MTime), a calibration file (its name or its modification time on
+// disk) or the weight function changes. Note that editing a file on disk does not Modified()
+// the filter: call Modified() (or change a FAP) to make the pipeline re-execute.
 #pragma once
 
 #include "SFAEFiltersModule.h"
