@@ -13,3 +13,5 @@ vtk_module_add_module(SFAE::Filters
   SOURCES ${sfae_filter_private}
   PRIVATE_HEADERS ${sfae_filter_private_headers})
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
+# The face source reads its parameters with nlohmann-json and uses GLM vectors internally.
+vtk_module_link(SFAE::Filters PRIVATE nlohmann_json::nlohmann_json glm::glm)

@@ -1,0 +1,432 @@
+// Labels of the built face: specific areas, albedo, feature points, forehead rows, FAPU.
+#include "sfaeFaceBuild.h"
+
+#include "sfaeMpeg4Tables.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sfae::face
+{
+
+std::string_view areaName(int area)
+{
+  static const char* names[NumAreas] = {"scalp",
+                                        "forehead",
+                                        "brow_l",
+                                        "brow_r",
+                                        "upper_lid_l",
+                                        "lower_lid_l",
+                                        "upper_lid_r",
+                                        "lower_lid_r",
+                                        "nose",
+                                        "cheek_l",
+                                        "cheek_r",
+                                        "nasolabial_inner_l",
+                                        "nasolabial_outer_l",
+                                        "nasolabial_inner_r",
+                                        "nasolabial_outer_r",
+                                        "upper_lip",
+                                        "lower_lip",
+                                        "lip_corner_l",
+                                        "lip_corner_r",
+                                        "chin",
+                                        "jaw_l",
+                                        "jaw_r",
+                                        "ear_l",
+                                        "ear_r",
+                                        "neck",
+                                        "eyeball_l",
+                                        "iris_l",
+                                        "pupil_l",
+                                        "eyeball_r",
+                                        "iris_r",
+                                        "pupil_r",
+                                        "teeth_upper",
+                                        "teeth_lower",
+                                        "tongue",
+                                        "cavity_upper",
+                                        "cavity_lower"};
+  return area >= 0 && area < NumAreas ? names[area] : "";
+}
+
+std::string_view partName(int part)
+{
+  static const char* names[NumParts] = {"skin",        "eyeball_l", "eyeball_r", "teeth_upper",
+                                        "teeth_lower", "tongue",    "cavity"};
+  return part >= 0 && part < NumParts ? names[part] : "";
+}
+
+namespace
+{
+unsigned char byte(double v)
+{
+  return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+}
+Rgb mix(const Rgb& a, const Rgb& b, double t)
+{
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+} // namespace
+
+void Builder::label()
+{
+  const size_t n = M.points.size();
+  const double muNL = S.mouthMu(P.mouthRings[P.nasolabialRing]);
+  const EllipticFrame& mf = S.mouthFrame();
+  auto browLine = [&](double s)
+  {
+    const double t =
+        (std::abs(s) - 0.5 * (P.browInnerS + P.browOuterS)) / (0.5 * (P.browOuterS - P.browInnerS));
+    return P.browY + P.browArch * (1 - t * t);
+  };
+
+  // ---- specific areas of the skin
+  for (size_t v = 0; v < n; ++v)
+  {
+    if (M.part[v] != PartSkin) continue;
+    const VertexTag& t = tags[v];
+    const glm::dvec3& x = M.points[v];
+    const double s = t.s, y = t.y, as = std::abs(s);
+    const bool left = s > 0 || (s == 0 && x.x >= 0);
+    const double azDeg = std::abs(S.azimuth(s)) * 180.0 / M_PI;
+    const double yj = P.jawLine(azDeg);
+    int a = -1;
+    if (t.region == RegionEar)
+      a = t.side > 0 ? EarL : EarR;
+    else if (t.region == RegionEye && t.ring <= P.lidRings)
+      a = t.sn >= 0 ? (t.side > 0 ? UpperLidL : UpperLidR) : (t.side > 0 ? LowerLidL : LowerLidR);
+    else if (t.dome || y > P.hairlineY)
+      a = (y <= P.hairlineY + 1e-9 && as <= P.foreheadHalfWidth) ? Forehead : Scalp;
+    else if (y < yj - 0.3 * P.jawSoftness)
+      a = Neck;
+    else if (azDeg > 95)
+      a = Scalp;
+    else
+    {
+      double mu, cn, sn;
+      mf.coords(s, y, mu, cn, sn);
+      const double k = sn >= 0 ? P.mouthStretchUp : P.mouthStretchDown;
+      const double scale = P.mouthFocus * std::sqrt(std::pow(std::sinh(mu), 2) + sn * sn) * k;
+      const double dNL = (mu - muNL) * scale;
+      const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / M_PI;
+      const double rho = S.lipCoordinate(s, y);
+      const bool nose = (P.noseHeight(y) > 0.02 && as < 1.1 * P.noseHalfWidth(y)) ||
+                        std::hypot((as - 1.0) / 0.8, (y - (P.mouthY + 2.45)) / 0.6) < 1;
+      const bool brow = as >= P.browInnerS - 0.3 && as <= P.browOuterS + 0.2 &&
+                        std::abs(y - browLine(s)) < P.browHalfHeight;
+      if (brow)
+        a = left ? BrowL : BrowR;
+      else if (y >= P.eyeBlock[3] - 1e-9)
+        a = as <= P.foreheadHalfWidth ? Forehead : Scalp;
+      else if (std::hypot(as - P.mouthFocus, y - P.mouthY) < P.lipCornerRadius)
+        a = left ? LipCornerL : LipCornerR;
+      else if (nose && y > P.mouthY + 1.2)
+        a = Nose;
+      else if (nu > P.nasolabialBottom - 10 && nu < P.nasolabialTop &&
+               std::abs(dNL) < P.nasolabialZone && y < P.eyeY - 1.2)
+        a = dNL <= 0 ? (left ? NasolabialInnerL : NasolabialInnerR)
+                     : (left ? NasolabialOuterL : NasolabialOuterR);
+      else if (mu <= muNL && y >= P.mouthY)
+        a = UpperLip;
+      else if (mu <= muNL && rho > -2.0)
+        a = LowerLip;
+      else if (as < P.chinHalfWidth && y < P.mouthY)
+        a = Chin;
+      else if (y < P.mouthY + 0.8)
+        a = left ? JawL : JawR;
+      else
+        a = left ? CheekL : CheekR;
+    }
+    M.area[v] = a;
+  }
+
+  // ---- albedo
+  M.colour.resize(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    Rgb c = P.skin;
+    switch (M.area[v])
+    {
+    case EyeballL:
+    case EyeballR:
+      c = P.sclera;
+      break;
+    case IrisL:
+    case IrisR:
+      c = P.iris;
+      break;
+    case PupilL:
+    case PupilR:
+      c = P.pupil;
+      break;
+    case TeethUpper:
+    case TeethLower:
+      c = P.teeth;
+      break;
+    case Tongue:
+      c = P.tongue;
+      break;
+    case CavityUpper:
+    case CavityLower:
+      c = P.cavity;
+      break;
+    default:
+    {
+      const VertexTag& t = tags[v];
+      if (t.region == RegionEar || t.region == RegionEye) break;
+      const double rho = std::abs(S.lipCoordinate(t.s, t.y));
+      const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
+      c = mix(c, P.lips, lip);
+      const double as = std::abs(t.s);
+      if (!t.dome && as > P.browInnerS - 0.4 && as < P.browOuterS + 0.3)
+      {
+        const double taper = 1 - 0.6 * smoothstep(P.browInnerS, P.browOuterS, as);
+        const double d = std::abs(t.y - browLine(t.s)) / (P.browHalfHeight * taper);
+        const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.3, as) *
+                             (1 - smoothstep(P.browOuterS - 0.3, P.browOuterS + 0.3, as));
+        c = mix(c, P.brow, along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
+      }
+      const double hair = smoothstep(P.hairlineY - 0.2, P.hairlineY + 0.4,
+                                     M.points[v].y + 1.2 * std::pow(as / P.foreheadHalfWidth, 2));
+      const double back = smoothstep(80, 110, std::abs(S.azimuth(t.s)) * 180.0 / M_PI) *
+                          smoothstep(P.jawLine(180) + 1.0, P.jawLine(180) + 2.0, M.points[v].y);
+      c = mix(c, P.scalp, std::max(hair, back) * (t.region == RegionEar ? 0.0 : 1.0));
+    }
+    }
+    M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};
+  }
+
+  // ---- feature points fixed by the construction
+  auto ringVertex = [&](const RingBlock& rb, int r, auto pred)
+  {
+    for (size_t k = 0; k < rb.cn.size(); ++k)
+      if (pred(rb.cn[k], rb.sn[k])) return rb.ring[r][k];
+    throw std::runtime_error("face builder: a feature point vertex is missing from its ring");
+  };
+  auto isUp = [](double c, double s) { return c == 0 && s > 0; };
+  auto isDown = [](double c, double s) { return c == 0 && s < 0; };
+  auto isPlus = [](double c, double s) { return c == 1 && s == 0; };
+  auto isMinus = [](double c, double s) { return c == -1 && s == 0; };
+  const int Rv = P.vermilionRing;
+  fpVertex[202] = ringVertex(mouth, 0, isUp);
+  fpVertex[203] = ringVertex(mouth, 0, isDown);
+  fpVertex[204] = ringVertex(mouth, 0, isPlus);
+  fpVertex[205] = ringVertex(mouth, 0, isMinus);
+  fpVertex[801] = ringVertex(mouth, Rv, isUp);
+  fpVertex[802] = ringVertex(mouth, Rv, isDown);
+  fpVertex[803] = ringVertex(mouth, Rv, isPlus);
+  fpVertex[804] = ringVertex(mouth, Rv, isMinus);
+  // midpoints along the contours: the ring vertex closest to half the corner's x
+  auto closestOnRing = [&](int r, bool upper, double targetX)
+  {
+    int best = -1;
+    double bd = 1e30;
+    for (size_t k = 0; k < mouth.cn.size(); ++k)
+    {
+      if (upper ? mouth.sn[k] <= 0 : mouth.sn[k] >= 0) continue;
+      const int v = mouth.ring[r][k];
+      const double d = std::abs(M.points[v].x - targetX);
+      if (d < bd)
+      {
+        bd = d;
+        best = v;
+      }
+    }
+    return best;
+  };
+  const double x24 = M.points[fpVertex[204]].x, x83 = M.points[fpVertex[803]].x;
+  fpVertex[206] = closestOnRing(0, true, 0.5 * x24);
+  fpVertex[207] = closestOnRing(0, true, -0.5 * x24);
+  fpVertex[208] = closestOnRing(0, false, 0.5 * x24);
+  fpVertex[209] = closestOnRing(0, false, -0.5 * x24);
+  fpVertex[805] = closestOnRing(Rv, true, 0.5 * x83);
+  fpVertex[806] = closestOnRing(Rv, true, -0.5 * x83);
+  fpVertex[807] = closestOnRing(Rv, false, 0.5 * x83);
+  fpVertex[808] = closestOnRing(Rv, false, -0.5 * x83);
+  {
+    // Cupid's bow peaks: highest vertex of the upper vermilion border on each side
+    for (int sgn : {1, -1})
+    {
+      int best = -1;
+      for (size_t k = 0; k < mouth.cn.size(); ++k)
+      {
+        const int v = mouth.ring[Rv][k];
+        if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > 1.5) continue;
+        if (best < 0 || M.points[v].y > M.points[best].y) best = v;
+      }
+      fpVertex[sgn > 0 ? 810 : 809] = best;
+    }
+  }
+  for (int e = 0; e < 2; ++e)
+  {
+    const bool L = e == 0;
+    fpVertex[L ? 301 : 302] = ringVertex(eye[e], 0, isUp);
+    fpVertex[L ? 303 : 304] = ringVertex(eye[e], 0, isDown);
+    fpVertex[L ? 307 : 312] = ringVertex(eye[e], 0, isPlus);  // lateral canthus
+    fpVertex[L ? 311 : 308] = ringVertex(eye[e], 0, isMinus); // medial canthus
+    fpVertex[L ? 313 : 314] = ringVertex(eye[e], P.lidRings, isUp);
+    fpVertex[L ? 309 : 310] = ringVertex(eye[e], P.lidRings, isDown);
+    // ears: rim extremes and the contact points on the outermost ear ring
+    const RingBlock& er = ear[e];
+    int top = er.ring[0][0], bottom = top, backmost = top;
+    for (int v : er.ring[0])
+    {
+      if (M.points[v].y > M.points[top].y) top = v;
+      if (M.points[v].y < M.points[bottom].y) bottom = v;
+      if (M.points[v].z < M.points[backmost].z) backmost = v;
+    }
+    fpVertex[L ? 1001 : 1002] = top;
+    fpVertex[L ? 1003 : 1004] = backmost;
+    fpVertex[L ? 1005 : 1006] = bottom;
+    const int outer = static_cast<int>(er.ring.size()) - 2;
+    fpVertex[L ? 1007 : 1008] = ringVertex(er, outer, isMinus);
+    fpVertex[L ? 1009 : 1010] = ringVertex(er, outer, isPlus);
+  }
+  fpVertex[1104] = crownVertex;
+  fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairThickness, 0);
+  {
+    int backmost = backColumn.front();
+    for (int v : backColumn)
+      if (M.points[v].y > P.eyeY && M.points[v].z < M.points[backmost].z) backmost = v;
+    fpVertex[1106] = backmost;
+  }
+  fpPosition[701] = {P.spineTop[0], P.spineTop[1], P.spineTop[2]};
+  {
+    // the nose tip is the most forward skin point
+    int tip = -1;
+    for (size_t v = 0; v < n; ++v)
+      if (M.part[v] == PartSkin && (tip < 0 || M.points[v].z > M.points[tip].z)) tip = int(v);
+    fpVertex[903] = tip;
+  }
+
+  // ---- feature points from chart targets: the nearest free skin vertex of the chart
+  std::vector<int> owner(n, -1);
+  for (const auto& [code, v] : fpVertex)
+  {
+    if (owner[v] >= 0)
+      throw std::runtime_error("face builder: feature points " + featurePointName(owner[v]) +
+                               " and " + featurePointName(code) + " fall on one vertex");
+    owner[v] = code;
+  }
+  auto nearest = [&](double s, double y)
+  {
+    int best = -1;
+    double bd = 1e30;
+    for (size_t v = 0; v < n; ++v)
+    {
+      if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].dome || tags[v].region == RegionEar)
+        continue;
+      const double d = std::hypot(tags[v].s - s, tags[v].y - y);
+      if (d < bd)
+      {
+        bd = d;
+        best = int(v);
+      }
+    }
+    return best;
+  };
+  for (const auto& t : P.targets)
+  {
+    if (fpVertex.count(t.code) || fpPosition.count(t.code)) continue;
+    const double s = t.azimuth ? t.s * M_PI / 180.0 * P.scaleS : t.s;
+    for (int code : {t.code, mirrorFeaturePoint(t.code)})
+    {
+      if (fpVertex.count(code)) continue;
+      const int v = nearest(code == t.code ? s : -s, t.y);
+      fpVertex[code] = v;
+      owner[v] = code;
+    }
+  }
+
+  M.featurePoint.assign(n, -1);
+  for (const auto& [code, v] : fpVertex)
+    M.featurePoint[v] = code;
+  std::string missing;
+  for (const auto& fp : featurePointTable())
+  {
+    glm::dvec3 x;
+    if (auto it = fpVertex.find(fp.code); it != fpVertex.end())
+      x = M.points[it->second];
+    else if (auto jt = fpPosition.find(fp.code); jt != fpPosition.end())
+      x = jt->second;
+    else
+    {
+      missing += " " + featurePointName(fp.code);
+      continue;
+    }
+    M.fpCodes.push_back(fp.code);
+    M.fpPositions.push_back(x);
+  }
+  if (!missing.empty())
+    throw std::runtime_error("face builder: no place for feature point(s)" + missing +
+                             " (add them to feature_points.targets)");
+
+  // ---- forehead rows: grid rows from the brow line up to the hairline
+  M.foreheadRow.assign(n, -1);
+  M.foreheadU.assign(n, 0.0f);
+  int firstRow = -1;
+  for (size_t v = 0; v < n; ++v)
+  {
+    const VertexTag& t = tags[v];
+    if (t.region == RegionGrid && t.row >= 0 && t.y >= P.browY - P.browHalfHeight &&
+        (firstRow < 0 || t.row < firstRow))
+      firstRow = t.row;
+  }
+  for (size_t v = 0; v < n; ++v)
+  {
+    const VertexTag& t = tags[v];
+    if (M.part[v] != PartSkin || t.region != RegionGrid || t.row < firstRow ||
+        t.row > foreheadLastRow || std::abs(t.s) > P.foreheadHalfWidth)
+      continue;
+    M.foreheadRow[v] = t.row - firstRow;
+    M.foreheadU[v] = static_cast<float>(t.s / P.foreheadHalfWidth);
+  }
+
+  // ---- nasolabial lines: the ring vertices inside the furrow's extent
+  const int nl = P.nasolabialRing;
+  for (size_t k = 0; k < mouth.cn.size(); ++k)
+  {
+    const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / M_PI;
+    if (nu < P.nasolabialBottom || nu > P.nasolabialTop) continue;
+    const int v = mouth.ring[nl][k];
+    M.nasolabial[mouth.cn[k] > 0 ? 0 : 1].push_back(v);
+  }
+
+  // ---- texture chart
+  M.tcoords.resize(n);
+  for (size_t v = 0; v < n; ++v)
+  {
+    const double u = 0.5 + tags[v].s / (2 * M_PI * P.scaleS);
+    const double w = (M.points[v].y - P.neckBottomY) / (P.crownY - P.neckBottomY);
+    M.tcoords[v] = {static_cast<float>(u), static_cast<float>(w)};
+  }
+
+  // ---- FAPU from the feature points
+  M.fapu = measureFapu(
+      [&](int code) -> std::optional<Vec3>
+      {
+        for (size_t i = 0; i < M.fpCodes.size(); ++i)
+          if (M.fpCodes[i] == code)
+            return Vec3{M.fpPositions[i].x, M.fpPositions[i].y, M.fpPositions[i].z};
+        return std::nullopt;
+      });
+}
+
+FaceMesh buildFace(const Params& p)
+{
+  FaceMesh m;
+  Builder b(p, m);
+  b.buildSkin();
+  b.buildEyeballs();
+  b.buildTeeth();
+  b.buildTongue();
+  b.buildCavity();
+  b.label();
+  return m;
+}
+
+} // namespace sfae::face

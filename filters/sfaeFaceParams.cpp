@@ -1,0 +1,382 @@
+#include "sfaeFaceParams.h"
+
+#include "sfaeDiagnostics.h"
+#include "sfaeMpeg4Tables.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace sfae::face
+{
+
+double Curve::operator()(double t) const
+{
+  const size_t n = x.size();
+  if (n == 0) return 0.0;
+  if (n == 1 || t <= x.front()) return y.front();
+  if (t >= x.back()) return y.back();
+  const size_t i = std::upper_bound(x.begin(), x.end(), t) - x.begin() - 1;
+  const double h = x[i + 1] - x[i];
+  const double d = (y[i + 1] - y[i]) / h;
+  // Catmull-Rom tangent (non-uniform), zero at a local extremum and limited to 3x the secant
+  // (Fritsch-Carlson), so the curve stays between its knots.
+  auto tangent = [&](size_t k)
+  {
+    if (k == 0) return (y[1] - y[0]) / (x[1] - x[0]);
+    if (k == n - 1) return (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
+    const double dl = (y[k] - y[k - 1]) / (x[k] - x[k - 1]);
+    const double dr = (y[k + 1] - y[k]) / (x[k + 1] - x[k]);
+    if (dl * dr <= 0) return 0.0;
+    const double m = (y[k + 1] - y[k - 1]) / (x[k + 1] - x[k - 1]);
+    const double lim = 3.0 * std::min(std::abs(dl), std::abs(dr));
+    return std::copysign(std::min(std::abs(m), lim), m);
+  };
+  double m0 = tangent(i), m1 = tangent(i + 1);
+  if (d == 0) m0 = m1 = 0;
+  const double u = (t - x[i]) / h, u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * y[i] + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * y[i + 1] +
+         (u3 - u2) * h * m1;
+}
+
+namespace
+{
+using json = nlohmann::json;
+
+// Looks keys up by dotted path and reports problems as "FILE: key 'a.b': ...".
+class Reader
+{
+public:
+  Reader(const json& root, std::string file) : Root(root), File(std::move(file)) {}
+
+  const json& at(const std::string& path) const
+  {
+    // Split at dots; a key may itself contain dots (feature point names such as "2.10"), so
+    // the longest run of parts that names an existing key wins.
+    std::vector<std::string> parts;
+    std::stringstream ss(path);
+    for (std::string part; std::getline(ss, part, '.');)
+      parts.push_back(part);
+    const json* node = &Root;
+    for (size_t i = 0; i < parts.size();)
+    {
+      if (node->is_array())
+      {
+        const std::string& part = parts[i];
+        if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
+          fail(path, "expected an object, found an array");
+        const size_t idx = std::stoul(part);
+        if (idx >= node->size()) fail(path, "missing array element");
+        node = &(*node)[idx];
+        ++i;
+        continue;
+      }
+      if (!node->is_object()) fail(path, "missing key");
+      bool found = false;
+      for (size_t j = parts.size(); j > i && !found; --j)
+      {
+        std::string key = parts[i];
+        for (size_t q = i + 1; q < j; ++q)
+          key += "." + parts[q];
+        if (node->contains(key))
+        {
+          node = &(*node)[key];
+          i = j;
+          found = true;
+        }
+      }
+      if (!found) fail(path, "missing key");
+    }
+    return *node;
+  }
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const
+  {
+    throw InputError(File, 0, "key '" + path + "': " + what);
+  }
+  double num(const std::string& path) const
+  {
+    const json& v = at(path);
+    if (!v.is_number()) fail(path, "expected a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path, "expected a finite number");
+    return d;
+  }
+  double positive(const std::string& path) const
+  {
+    const double d = num(path);
+    if (d <= 0) fail(path, "expected a positive number");
+    return d;
+  }
+  int integer(const std::string& path, int lo, int hi) const
+  {
+    const json& v = at(path);
+    if (!v.is_number_integer()) fail(path, "expected an integer");
+    const int i = v.get<int>();
+    if (i < lo || i > hi)
+      fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return i;
+  }
+  std::vector<double> list(const std::string& path, size_t minSize, bool ascending = false) const
+  {
+    const json& v = at(path);
+    if (!v.is_array()) fail(path, "expected an array of numbers");
+    std::vector<double> out;
+    for (const auto& e : v)
+    {
+      if (!e.is_number()) fail(path, "expected an array of numbers");
+      out.push_back(e.get<double>());
+    }
+    if (out.size() < minSize)
+      fail(path, "expected at least " + std::to_string(minSize) + " numbers");
+    if (ascending)
+      for (size_t i = 1; i < out.size(); ++i)
+        if (!(out[i] > out[i - 1])) fail(path, "expected strictly ascending numbers");
+    return out;
+  }
+  template <size_t N> std::array<double, N> fixed(const std::string& path) const
+  {
+    const auto v = list(path, N);
+    if (v.size() != N) fail(path, "expected exactly " + std::to_string(N) + " numbers");
+    std::array<double, N> a{};
+    std::copy(v.begin(), v.end(), a.begin());
+    return a;
+  }
+  /// [[x, y], ...] with x strictly ascending.
+  Curve curve(const std::string& path) const
+  {
+    const json& v = at(path);
+    if (!v.is_array() || v.size() < 2) fail(path, "expected an array of at least two [x, y] pairs");
+    Curve c;
+    for (const auto& e : v)
+    {
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
+        fail(path, "expected [x, y] pairs of numbers");
+      c.x.push_back(e[0].get<double>());
+      c.y.push_back(e[1].get<double>());
+    }
+    for (size_t i = 1; i < c.x.size(); ++i)
+      if (!(c.x[i] > c.x[i - 1])) fail(path, "expected the x values in ascending order");
+    return c;
+  }
+  Rgb colour(const std::string& path) const
+  {
+    const auto v = fixed<3>(path);
+    for (double c : v)
+      if (c < 0 || c > 255) fail(path, "expected three values in 0..255");
+    return {v[0], v[1], v[2]};
+  }
+
+private:
+  const json& Root;
+  std::string File;
+};
+
+int lineOfByte(const std::string& text, size_t byte)
+{
+  byte = std::min(byte, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
+}
+} // namespace
+
+Params loadParams(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "cannot open the face parameter file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  json root;
+  try
+  {
+    root = json::parse(text);
+  }
+  catch (const json::parse_error& e)
+  {
+    throw InputError(file, lineOfByte(text, e.byte), std::string("invalid JSON: ") + e.what());
+  }
+  if (!root.is_object()) throw InputError(file, 1, "expected a JSON object");
+  const Reader r(root, file);
+
+  Params p;
+  p.file = file;
+  p.colFace = r.positive("mesh.column_spacing.face");
+  p.colSide = r.positive("mesh.column_spacing.side");
+  p.colBack = r.positive("mesh.column_spacing.back");
+  p.faceLimitS = r.positive("mesh.column_spacing.face_until_s");
+  p.sideLimitS = r.positive("mesh.column_spacing.side_until_s");
+  p.rowFace = r.positive("mesh.row_spacing.face");
+  p.rowNeck = r.positive("mesh.row_spacing.neck");
+  p.rowForehead = r.positive("mesh.row_spacing.forehead");
+  p.rowScalp = r.positive("mesh.row_spacing.scalp");
+  p.faceBottomY = r.num("mesh.row_spacing.face_from_y");
+
+  p.scaleS = r.positive("head.chart_scale");
+  p.neckBottomY = r.num("head.neck_bottom_y");
+  p.skullStartY = r.num("head.dome_start_y");
+  p.crownY = r.num("head.crown_y");
+  p.hairlineY = r.num("head.hairline_y");
+  p.halfWidth = r.curve("head.sections.half_width");
+  p.frontDepth = r.curve("head.sections.front_depth");
+  p.backDepth = r.curve("head.sections.back_depth");
+  p.frontExponent = r.curve("head.sections.front_exponent");
+  p.backExponent = r.curve("head.sections.back_exponent");
+  p.neckHalfWidth = r.curve("head.neck.half_width");
+  p.neckDepth = r.curve("head.neck.half_depth");
+  p.neckCentreZ = r.curve("head.neck.centre_z");
+  p.jawLine = r.curve("head.jaw_line.y_by_azimuth");
+  p.jawSoftness = r.positive("head.jaw_line.softness");
+  p.domeExponent = r.positive("head.dome_exponent");
+  if (!(p.neckBottomY < p.faceBottomY && p.faceBottomY < p.mouthY && p.skullStartY < p.crownY))
+    r.fail("head", "expected neck_bottom_y < face rows < dome_start_y < crown_y");
+
+  p.eyeS = r.positive("eyes.centre.0");
+  p.eyeY = r.num("eyes.centre.1");
+  p.eyeballZ = r.num("eyes.eyeball_centre_z");
+  p.eyeballRadius = r.positive("eyes.eyeball_radius");
+  p.irisRadius = r.positive("eyes.iris_radius");
+  p.pupilRatio = r.positive("eyes.pupil_to_iris");
+  p.eyeHalfWidth = r.positive("eyes.half_width");
+  p.canthalTilt = r.num("eyes.canthal_tilt");
+  p.lidGap = r.positive("eyes.lid_gap");
+  p.upperLidShape = r.positive("eyes.upper_lid_shape");
+  p.lowerLidShape = r.positive("eyes.lower_lid_shape");
+  p.lidPeakShift = r.num("eyes.lid_peak_shift");
+  p.eyeBlock = r.fixed<4>("eyes.block");
+  p.eyeFocus = r.positive("eyes.focus");
+  p.eyeStretchUp = r.positive("eyes.stretch_up");
+  p.eyeStretchDown = r.positive("eyes.stretch_down");
+  p.eyeRings = r.list("eyes.ring_heights", 3, true);
+  p.lidThickness = r.list("eyes.lid_thickness", 1);
+  p.lidRings = r.integer("eyes.lid_rings", 1, static_cast<int>(p.eyeRings.size()));
+  p.eyeballSegments = r.integer("eyes.eyeball_segments", 12, 96);
+  if (p.irisRadius >= p.eyeballRadius) r.fail("eyes.iris_radius", "must be below eyeball_radius");
+  if (p.eyeHalfWidth > p.eyeballRadius + p.lidGap)
+    r.fail("eyes.half_width", "the eye corners must lie on the lid sphere (<= radius + lid_gap)");
+
+  p.mouthY = r.num("mouth.centre_y");
+  p.mouthFocus = r.positive("mouth.half_width");
+  p.seamGap = r.positive("mouth.seam_gap");
+  p.mouthBlock = r.fixed<4>("mouth.block");
+  p.mouthStretchUp = r.positive("mouth.stretch_up");
+  p.mouthStretchDown = r.positive("mouth.stretch_down");
+  p.mouthRings = r.list("mouth.ring_heights", 4, true);
+  const int nm = static_cast<int>(p.mouthRings.size());
+  p.vermilionRing = r.integer("mouth.vermilion_ring", 1, nm - 1);
+  p.bowPeakS = r.positive("mouth.cupids_bow.peak_s");
+  p.bowPeak = r.num("mouth.cupids_bow.peak");
+  p.bowDip = r.num("mouth.cupids_bow.dip");
+  p.bowWidth = r.positive("mouth.cupids_bow.width");
+  p.upperLip = r.curve("mouth.upper_lip_profile");
+  p.lowerLip = r.curve("mouth.lower_lip_profile");
+  p.lipTaper = r.positive("mouth.lip_taper");
+  p.seamGroove = r.num("mouth.seam_groove.depth");
+  p.seamGrooveWidth = r.positive("mouth.seam_groove.width");
+  p.nasolabialRing = r.integer("nasolabial.ring", p.vermilionRing + 1, nm - 1);
+  p.nasolabialDepth = r.num("nasolabial.depth");
+  p.nasolabialWidth = r.positive("nasolabial.width");
+  p.nasolabialBulge = r.num("nasolabial.bulge");
+  p.nasolabialTop = r.num("nasolabial.from_degrees");
+  p.nasolabialBottom = r.num("nasolabial.to_degrees");
+
+  p.noseHeight = r.curve("nose.height_by_y");
+  p.noseHalfWidth = r.curve("nose.half_width_by_y");
+  p.noseRoundness = r.curve("nose.roundness_by_y");
+
+  p.earS = r.positive("ears.centre.0");
+  p.earY = r.num("ears.centre.1");
+  p.earFocus = r.positive("ears.half_length");
+  p.earProtrusion = r.positive("ears.protrusion");
+  p.earBack = r.num("ears.lean_back");
+  p.earBlock = r.fixed<4>("ears.block");
+  p.earRings = r.list("ears.ring_widths", 3, true);
+  p.earConcha = r.num("ears.concha_depth");
+
+  const json& bumps = r.at("bumps.list");
+  if (!bumps.is_array()) r.fail("bumps.list", "expected an array");
+  for (size_t i = 0; i < bumps.size(); ++i)
+  {
+    const std::string k = "bumps.list." + std::to_string(i);
+    Bump b;
+    const json& name = r.at(k + ".name");
+    if (!name.is_string()) r.fail(k + ".name", "expected a string");
+    b.name = name.get<std::string>();
+    b.s = r.num(k + ".centre.0");
+    b.y = r.num(k + ".centre.1");
+    b.rs = r.positive(k + ".radius.0");
+    b.ry = r.positive(k + ".radius.1");
+    b.height = r.num(k + ".height");
+    b.angle = bumps[i].contains("angle") ? r.num(k + ".angle") : 0.0;
+    b.mirror = b.s != 0;
+    p.bumps.push_back(b);
+  }
+
+  p.teethFrontZ = r.num("teeth.front_z");
+  p.teethArchDepth = r.positive("teeth.arch_depth");
+  p.teethHalfWidth = r.positive("teeth.arch_half_width");
+  p.teethHeight = r.positive("teeth.height");
+  p.teethThickness = r.positive("teeth.thickness");
+  p.tongueLength = r.positive("tongue.length");
+  p.tongueHalfWidth = r.positive("tongue.half_width");
+  p.tongueThickness = r.positive("tongue.thickness");
+  p.tongueFrontZ = r.num("tongue.tip_z");
+  p.cavityDepth = r.positive("cavity.depth");
+  p.cavityHalfWidth = r.positive("cavity.half_width");
+  p.cavityHalfHeight = r.positive("cavity.half_height");
+  p.cavityRimZ = r.num("cavity.rim_z");
+
+  p.browY = r.num("areas.brow.y");
+  p.browHalfHeight = r.positive("areas.brow.half_height");
+  p.browInnerS = r.positive("areas.brow.inner_s");
+  p.browOuterS = r.positive("areas.brow.outer_s");
+  p.browArch = r.num("areas.brow.arch");
+  p.lipCornerRadius = r.positive("areas.lip_corner_radius");
+  p.nasolabialZone = r.positive("areas.nasolabial_zone_width");
+  p.chinHalfWidth = r.positive("areas.chin_half_width");
+  p.foreheadHalfWidth = r.positive("areas.forehead_half_width");
+
+  const json& fps = r.at("feature_points.targets");
+  if (!fps.is_object()) r.fail("feature_points.targets", "expected an object");
+  for (auto it = fps.begin(); it != fps.end(); ++it)
+  {
+    const std::string k = "feature_points.targets." + it.key();
+    const auto code = parseFeaturePoint(it.key());
+    if (!code) r.fail(k, "not an MPEG-4 feature point name");
+    const json& v = it.value();
+    Params::Target t;
+    t.code = *code;
+    if (v.is_object() && v.contains("azimuth"))
+    {
+      t.azimuth = true;
+      t.s = r.num(k + ".azimuth");
+      t.y = r.num(k + ".y");
+    }
+    else
+    {
+      const auto a = r.fixed<2>(k);
+      t.s = a[0];
+      t.y = a[1];
+    }
+    p.targets.push_back(t);
+  }
+  p.hairThickness = r.positive("feature_points.hair_thickness");
+  p.spineTop = r.fixed<3>("feature_points.top_of_spine");
+
+  p.skin = r.colour("palette.skin");
+  p.lips = r.colour("palette.lips");
+  p.brow = r.colour("palette.brow");
+  p.sclera = r.colour("palette.sclera");
+  p.iris = r.colour("palette.iris");
+  p.pupil = r.colour("palette.pupil");
+  p.teeth = r.colour("palette.teeth");
+  p.tongue = r.colour("palette.tongue");
+  p.cavity = r.colour("palette.cavity");
+  p.scalp = r.colour("palette.scalp");
+  p.lipBlend = r.positive("palette.lip_blend");
+  p.browBlend = r.positive("palette.brow_blend");
+  return p;
+}
+
+} // namespace sfae::face

@@ -1,0 +1,516 @@
+// The skin: a chart grid over the whole head (columns by azimuth, rows by height, closed over
+// the crown with column-halving rows), with ring structures for the mouth, the eyes and the ears
+// stitched into rectangular blocks of grid cells.
+#include "sfaeFaceBuild.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace sfae::face
+{
+namespace
+{
+// Sorted knots (duplicates merged) subdivided into equal steps of about spacing(midpoint).
+std::vector<int> intervalCounts(const std::vector<double>& knots,
+                                const std::function<double(double)>& spacing)
+{
+  std::vector<int> n;
+  for (size_t i = 0; i + 1 < knots.size(); ++i)
+  {
+    const double len = knots[i + 1] - knots[i];
+    n.push_back(
+        std::max(1, static_cast<int>(std::lround(len / spacing(0.5 * (knots[i] + knots[i + 1]))))));
+  }
+  return n;
+}
+
+std::vector<double> sortedKnots(std::vector<double> k)
+{
+  std::sort(k.begin(), k.end());
+  std::vector<double> out;
+  for (double v : k)
+    if (out.empty() || v - out.back() > 1e-6) out.push_back(v);
+  return out;
+}
+
+std::vector<double> subdivide(const std::vector<double>& knots, const std::vector<int>& n)
+{
+  std::vector<double> v{knots.front()};
+  for (size_t i = 0; i + 1 < knots.size(); ++i)
+    for (int k = 1; k <= n[i]; ++k)
+      v.push_back(k == n[i] ? knots[i + 1] : knots[i] + (knots[i + 1] - knots[i]) * k / n[i]);
+  return v;
+}
+
+int indexOf(const std::vector<double>& v, double x, const char* what)
+{
+  for (size_t i = 0; i < v.size(); ++i)
+    if (std::abs(v[i] - x) < 1e-6) return static_cast<int>(i);
+  throw std::runtime_error(std::string("face builder: no grid line at the ") + what);
+}
+} // namespace
+
+int Builder::vertex(const glm::dvec3& x, int part, const VertexTag& tag)
+{
+  M.points.push_back(x);
+  M.part.push_back(part);
+  M.area.push_back(-1);
+  tags.push_back(tag);
+  return static_cast<int>(M.points.size()) - 1;
+}
+
+void Builder::triangle(int a, int b, int c)
+{
+  M.triangles.push_back({a, b, c});
+}
+
+void Builder::quad(int a, int b, int c, int d)
+{
+  const double ac = glm::distance(M.points[a], M.points[c]);
+  const double bd = glm::distance(M.points[b], M.points[d]);
+  if (ac <= bd)
+  {
+    triangle(a, b, c);
+    triangle(a, c, d);
+  }
+  else
+  {
+    triangle(a, b, d);
+    triangle(b, c, d);
+  }
+}
+
+void Builder::buildSkin()
+{
+  const double earHalf = 0.5 * (P.earBlock[1] - P.earBlock[0]);
+  const double backS = M_PI * P.scaleS;
+
+  // Columns: knots where the blocks need grid lines, dense at the front.
+  const std::vector<double> ck =
+      sortedKnots({0, P.eyeBlock[0], P.eyeS, P.eyeBlock[1], P.mouthBlock[1], P.earS - earHalf,
+                   P.earS, P.earS + earHalf, backS});
+  auto colSpacing = [&](double s)
+  {
+    if (s < P.faceLimitS) return P.colFace;
+    if (s < P.sideLimitS || std::abs(s - P.earS) < earHalf + 1.0) return P.colSide;
+    return P.colBack;
+  };
+  std::vector<int> cn = intervalCounts(ck, colSpacing);
+  // half the columns a multiple of 4, so the crown rows can halve the count three times
+  int half = 0;
+  for (int n : cn)
+    half += n;
+  while (half % 4 != 0)
+  {
+    ++cn.back();
+    ++half;
+  }
+  const std::vector<double> pos = subdivide(ck, cn);
+  const int Nc = 2 * half;
+  std::vector<double> colS(Nc);
+  for (int i = 0; i < Nc; ++i)
+    colS[i] = i < half ? -pos[half - i] : pos[i - half];
+  std::vector<double> uniformS(Nc);
+  for (int i = 0; i < Nc; ++i)
+    uniformS[i] = (-M_PI + 2 * M_PI * i / Nc) * P.scaleS;
+
+  // Rows: section rows up to the dome start, then the dome by arc length.
+  const std::vector<double> rk = sortedKnots(
+      {P.neckBottomY, P.faceBottomY, P.mouthBlock[2], P.mouthY, P.mouthBlock[3], P.eyeBlock[2],
+       P.eyeY, P.eyeBlock[3], P.earBlock[2], P.earBlock[3], P.skullStartY});
+  auto rowSpacing = [&](double y)
+  {
+    if (y < P.faceBottomY) return P.rowNeck;
+    if (y < P.eyeBlock[3]) return P.rowFace;
+    return P.rowForehead;
+  };
+  const std::vector<double> rowY = subdivide(rk, intervalCounts(rk, rowSpacing));
+  const int Js = static_cast<int>(rowY.size());
+
+  // dome rows: equal arc length along the front midline, fine up to the hairline
+  std::vector<double> domePhi;
+  {
+    const int n = 4000;
+    std::vector<double> arc(n + 1, 0.0);
+    glm::dvec3 prev = S.dome(0, 0);
+    for (int k = 1; k <= n; ++k)
+    {
+      const glm::dvec3 q = S.dome(0, 0.5 * M_PI * k / n);
+      arc[k] = arc[k - 1] + glm::distance(q, prev);
+      prev = q;
+    }
+    auto phiAt = [&](double len)
+    {
+      const size_t k = std::lower_bound(arc.begin(), arc.end(), len) - arc.begin();
+      return 0.5 * M_PI * std::min<size_t>(k, n) / n;
+    };
+    double lenHair = 0;
+    for (int k = 0; k <= n; ++k)
+      if (S.dome(0, 0.5 * M_PI * k / n).y <= P.hairlineY) lenHair = arc[k];
+    const int n1 = std::max(1, static_cast<int>(std::lround(lenHair / P.rowForehead)));
+    const int n2 = std::max(2, static_cast<int>(std::lround((arc[n] - lenHair) / P.rowScalp)));
+    for (int k = 1; k <= n1; ++k)
+      domePhi.push_back(phiAt(lenHair * k / n1));
+    for (int k = 1; k < n2; ++k)
+      domePhi.push_back(phiAt(lenHair + (arc[n] - lenHair) * k / n2));
+  }
+  const double phiHair = domePhi.empty() ? 0 : domePhi[0];
+  const int J = Js + static_cast<int>(domePhi.size());
+
+  // Column strides near the crown: halve the column count where the rows get short.
+  std::vector<int> stride(J, 1);
+  {
+    const double r0 = 0.5 * (P.halfWidth(P.skullStartY) +
+                             0.5 * (P.frontDepth(P.skullStartY) + P.backDepth(P.skullStartY)));
+    for (int j = Js; j < J; ++j)
+    {
+      stride[j] = stride[j - 1];
+      const double circ = 2 * M_PI * r0 * std::pow(std::cos(domePhi[j - Js]), P.domeExponent);
+      const double spacing = circ / (Nc / stride[j]);
+      if (spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 && Nc / stride[j] / 2 >= 8)
+        stride[j] *= 2;
+    }
+  }
+
+  // Blocks of removed cells: [i0, i1] x [j0, j1] grid lines.
+  struct Block
+  {
+    int i0, i1, j0, j1;
+  };
+  const Block mouthB{
+      indexOf(colS, P.mouthBlock[0], "mouth block"), indexOf(colS, P.mouthBlock[1], "mouth block"),
+      indexOf(rowY, P.mouthBlock[2], "mouth block"), indexOf(rowY, P.mouthBlock[3], "mouth block")};
+  const int ej0 = indexOf(rowY, P.eyeBlock[2], "eye block"),
+            ej1 = indexOf(rowY, P.eyeBlock[3], "eye block");
+  const Block eyeB[2] = {{indexOf(colS, P.eyeBlock[0], "eye block"),
+                          indexOf(colS, P.eyeBlock[1], "eye block"), ej0, ej1},
+                         {indexOf(colS, -P.eyeBlock[1], "eye block"),
+                          indexOf(colS, -P.eyeBlock[0], "eye block"), ej0, ej1}};
+  const int aj0 = indexOf(rowY, P.earBlock[2], "ear block"),
+            aj1 = indexOf(rowY, P.earBlock[3], "ear block");
+  const Block earB[2] = {{indexOf(colS, P.earS - earHalf, "ear block"),
+                          indexOf(colS, P.earS + earHalf, "ear block"), aj0, aj1},
+                         {indexOf(colS, -P.earS - earHalf, "ear block"),
+                          indexOf(colS, -P.earS + earHalf, "ear block"), aj0, aj1}};
+  const std::vector<Block> blocks{mouthB, eyeB[0], eyeB[1], earB[0], earB[1]};
+  for (const Block& b : blocks)
+    if (b.i1 - b.i0 < 2 || b.j1 - b.j0 < 2)
+      throw std::runtime_error("face builder: a feature block is narrower than two grid cells");
+  auto insideBlock = [&](int j, int i)
+  {
+    for (const Block& b : blocks)
+      if (i > b.i0 && i < b.i1 && j > b.j0 && j < b.j1) return true;
+    return false;
+  };
+  auto cellInBlock = [&](int j, int i)
+  {
+    for (const Block& b : blocks)
+      if (i >= b.i0 && i < b.i1 && j >= b.j0 && j < b.j1) return true;
+    return false;
+  };
+
+  // Grid vertices. Below the face and above the hairline the columns drift to equal azimuth
+  // steps, so the neck and the crown get evenly shaped cells.
+  std::vector<std::vector<int>> grid(J, std::vector<int>(Nc, -1));
+  auto neckBlend = [&](double y) { return 1 - smoothstep(P.neckBottomY, P.faceBottomY - 0.5, y); };
+  for (int j = 0; j < J; ++j)
+  {
+    for (int i = 0; i < Nc; i += stride[j])
+    {
+      if (j < Js && insideBlock(j, i)) continue;
+      VertexTag t;
+      t.row = j;
+      glm::dvec3 x;
+      if (j < Js)
+      {
+        const double w = neckBlend(rowY[j]);
+        t.s = colS[i] + w * (uniformS[i] - colS[i]);
+        t.y = rowY[j];
+        x = S.surface(t.s, t.y);
+      }
+      else
+      {
+        const double phi = domePhi[j - Js];
+        const double w = smoothstep(phiHair, 0.5 * M_PI, phi);
+        t.s = colS[i] + w * (uniformS[i] - colS[i]);
+        x = S.dome(t.s, phi);
+        t.y = x.y;
+        t.dome = true;
+      }
+      grid[j][i] = vertex(x, PartSkin, t);
+    }
+  }
+  {
+    VertexTag t;
+    t.dome = true;
+    t.y = P.crownY;
+    crownVertex = vertex(S.dome(0, 0.5 * M_PI), PartSkin, t);
+  }
+  foreheadFirstRow = ej1;
+  foreheadLastRow = ej1;
+  for (int j = ej1; j < J; ++j)
+    if (M.points[grid[j][half]].y <= P.hairlineY + 1e-9) foreheadLastRow = j;
+
+  // Grid cells.
+  for (int j = 0; j + 1 < J; ++j)
+  {
+    const int k0 = stride[j], k1 = stride[j + 1];
+    if (k0 == k1)
+    {
+      for (int i = 0; i < Nc; i += k0)
+      {
+        if (cellInBlock(j, i)) continue;
+        const int i1 = (i + k0) % Nc;
+        quad(grid[j][i], grid[j][i1], grid[j + 1][i1], grid[j + 1][i]);
+      }
+    }
+    else
+    {
+      for (int i = 0; i < Nc; i += k1)
+      {
+        const int a = grid[j][i], b = grid[j][(i + k0) % Nc], c = grid[j][(i + k1) % Nc];
+        const int A = grid[j + 1][i], C = grid[j + 1][(i + k1) % Nc];
+        triangle(a, b, A);
+        triangle(b, C, A);
+        triangle(b, c, C);
+      }
+    }
+  }
+  for (int i = 0; i < Nc; i += stride[J - 1])
+    triangle(grid[J - 1][i], grid[J - 1][(i + stride[J - 1]) % Nc], crownVertex);
+  for (int i = 0; i < Nc; i += stride[J - 1])
+    crownRow.push_back(grid[J - 1][i]);
+  for (int j = 0; j < J; ++j)
+    backColumn.push_back(grid[j][0]);
+
+  // Ring blocks.
+  enum Kind
+  {
+    Slit,
+    Welded,
+    Lids
+  };
+  const double R = P.eyeballRadius, Rl = P.eyeballRadius + P.lidGap;
+  for (int e = 0; e < 2; ++e)
+  {
+    const double side = e == 0 ? 1 : -1;
+    const glm::dvec3 c = S.section(side * P.eyeS, P.eyeY);
+    M.eyeCentre[e] = {c.x, P.eyeY, P.eyeballZ};
+  }
+  M.eyeRadius = R;
+
+  auto ringBlock = [&](const Block& b, const EllipticFrame& f, const std::vector<double>& heights,
+                       Kind kind, int region)
+  {
+    // boundary loop, counter-clockwise in the chart
+    std::vector<int> loop;
+    for (int i = b.i0; i < b.i1; ++i)
+      loop.push_back(grid[b.j0][i]);
+    for (int j = b.j0; j < b.j1; ++j)
+      loop.push_back(grid[j][b.i1]);
+    for (int i = b.i1; i > b.i0; --i)
+      loop.push_back(grid[b.j1][i]);
+    for (int j = b.j1; j > b.j0; --j)
+      loop.push_back(grid[j][b.i0]);
+    const int N = static_cast<int>(loop.size());
+    RingBlock rb;
+    rb.cn.resize(N);
+    rb.sn.resize(N);
+    std::vector<double> bs(N), by(N);
+    for (int k = 0; k < N; ++k)
+    {
+      bs[k] = tags[loop[k]].s;
+      by[k] = tags[loop[k]].y;
+      double mu;
+      f.coords(bs[k], by[k], mu, rb.cn[k], rb.sn[k]);
+    }
+    const int E = static_cast<int>(heights.size());
+    std::vector<std::vector<double>> rs(E, std::vector<double>(N)), ry = rs;
+    const double mu0 = std::asinh(P.irisRadius / f.a);
+    // Elliptic rings with two changes that keep the triangles at the foci (lip and eye corners,
+    // ear ends) well shaped: the angle is spread so that ring vertices are evenly spaced near
+    // the foci instead of bunching there, and each ring is pushed out beyond the focus by about
+    // its own height, so the rings turn round a corner like a fan.
+    auto spread = [](double c) { return 2.0 / M_PI * std::asin(std::clamp(c, -1.0, 1.0)); };
+    auto ellipse = [&](double mu, double c, double sn, double height, double& u, double& w)
+    {
+      const double push = 0.7 * height * std::pow(1 - std::abs(sn), 2);
+      u = f.a * std::cosh(mu) * spread(c) + (c > 0 ? push : c < 0 ? -push : 0.0);
+      w = f.a * std::sinh(mu) * sn * (sn >= 0 ? f.kPos : f.kNeg);
+    };
+    for (int r = 0; r < E; ++r)
+    {
+      const double mu = std::asinh(heights[r] / f.a);
+      for (int k = 0; k < N; ++k)
+      {
+        const double cnk = rb.cn[k], snk = rb.sn[k];
+        double u, w;
+        if (kind == Lids)
+        {
+          // the lid margin: an almond through the canthi, tangent to the iris at the middle
+          const double u0 = P.eyeHalfWidth * spread(cnk);
+          double w0 = snk >= 0 ? P.irisRadius * std::pow(std::abs(snk), P.upperLidShape) *
+                                     (1 + P.lidPeakShift * cnk)
+                               : -P.irisRadius * std::pow(std::abs(snk), P.lowerLidShape);
+          w0 += 0.5 * P.canthalTilt * cnk;
+          if (r == 0)
+          {
+            u = u0;
+            w = w0;
+          }
+          else
+          {
+            // elliptic ring plus the margin's deviation from its own ellipse, fading out
+            double ue, we, ub, wb;
+            ellipse(mu, cnk, snk, 0.0, ue, we);
+            ellipse(mu0, cnk, snk, 0.0, ub, wb);
+            const double decay = std::max(0.0, 1.0 - r / 3.0);
+            u = ue + decay * (u0 - ub);
+            w = we + decay * (w0 - wb);
+          }
+        }
+        else if (r == 0)
+        {
+          u = f.a * spread(cnk);
+          w = 0;
+          if (kind == Slit && snk != 0) w = snk > 0 ? 0.5 * P.seamGap : -0.5 * P.seamGap;
+        }
+        else
+        {
+          ellipse(mu, cnk, snk, heights[r], u, w);
+          if (region == RegionMouth && w > 0)
+          {
+            // the upper rings follow the Cupid's bow up to the vermilion border, then relax
+            const double lambda = std::clamp(1.0 - double(r - P.vermilionRing) / 3.0, 0.0, 1.0);
+            w *= 1 + S.bow(u) * lambda;
+          }
+        }
+        f.chart(u, w, rs[r][k], ry[r][k]);
+      }
+    }
+    // blend rings from the last ellipse to the rectangle of grid vertices
+    double gap = 0;
+    for (int k = 0; k < N; ++k)
+      gap += std::hypot(bs[k] - rs[E - 1][k], by[k] - ry[E - 1][k]);
+    gap /= N;
+    const int B = std::clamp(static_cast<int>(std::lround(gap / (1.1 * P.rowFace))) - 1, 0, 8);
+    for (int q = 1; q <= B; ++q)
+    {
+      const double t = double(q) / (B + 1);
+      std::vector<double> s2(N), y2(N);
+      for (int k = 0; k < N; ++k)
+      {
+        s2[k] = rs[E - 1][k] + t * (bs[k] - rs[E - 1][k]);
+        y2[k] = ry[E - 1][k] + t * (by[k] - ry[E - 1][k]);
+      }
+      rs.push_back(s2);
+      ry.push_back(y2);
+    }
+    const int T = static_cast<int>(rs.size()); // rings inside the boundary
+
+    // mirror partner across the focal axis (welded ring 0 of the ears)
+    std::vector<int> mirror(N);
+    for (int k = 0; k < N; ++k)
+    {
+      double u, w;
+      f.local(bs[k], by[k], u, w);
+      double best = 1e30;
+      for (int q = 0; q < N; ++q)
+      {
+        double u2, w2;
+        f.local(bs[q], by[q], u2, w2);
+        const double d = std::hypot(u2 - u, w2 + w);
+        if (d < best)
+        {
+          best = d;
+          mirror[k] = q;
+        }
+      }
+    }
+
+    const glm::dvec3 C = region == RegionEye ? M.eyeCentre[f.side > 0 ? 0 : 1] : glm::dvec3(0);
+    rb.ring.assign(T + 1, std::vector<int>(N, -1));
+    for (int r = 0; r < T; ++r)
+    {
+      for (int k = 0; k < N; ++k)
+      {
+        if (kind == Welded && r == 0 && mirror[k] < k)
+        {
+          rb.ring[0][k] = rb.ring[0][mirror[k]];
+          continue;
+        }
+        VertexTag t;
+        t.region = region;
+        t.s = rs[r][k];
+        t.y = ry[r][k];
+        t.side = f.side;
+        t.ring = r;
+        t.rings = T;
+        t.cn = rb.cn[k];
+        t.sn = rb.sn[k];
+        glm::dvec3 x = S.surface(t.s, t.y);
+        if (region == RegionEye)
+        {
+          const glm::dvec3 q = S.section(t.s, t.y);
+          if (r < P.lidRings)
+          {
+            // lids lie on a sphere just outside the eyeball; keep the chart's x, y where the
+            // sphere is seen face on, go radial towards its silhouette
+            const double thick = P.lidThickness[std::min<size_t>(r, P.lidThickness.size() - 1)];
+            const double Rr = Rl + thick;
+            const double dx = q.x - C.x, dy = q.y - C.y, d = std::hypot(dx, dy);
+            const glm::dvec3 radialPt = C + Rr * glm::normalize(x - C);
+            glm::dvec3 front = radialPt;
+            if (d < Rr) front = {q.x, q.y, C.z + std::sqrt(Rr * Rr - d * d)};
+            const double wr = smoothstep(0.85 * Rr, 0.98 * Rr, d);
+            x = front + wr * (radialPt - front);
+          }
+          const double minR = Rl + P.lidThickness.back();
+          if (glm::distance(x, C) < minR) x = C + minR * glm::normalize(x - C);
+        }
+        else if (region == RegionEar)
+        {
+          // the ear: a leaf pulled out of the head and leaning back; ring 0 is its rim
+          const double fall = std::pow(1.0 - double(r) / T, 1.3);
+          const double rim = std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          const double a = S.azimuth(t.s);
+          const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
+          const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};
+          const double concha =
+              t.sn < 0 ? -P.earConcha * bell((double(r) / T - 0.45) / 0.35) * rim : 0.0;
+          x += n * (P.earProtrusion * fall * rim + concha) + back * (P.earBack * fall * rim);
+        }
+        rb.ring[r][k] = vertex(x, PartSkin, t);
+      }
+    }
+    rb.ring[T] = loop;
+    for (int r = 0; r < T; ++r)
+      for (int k = 0; k < N; ++k)
+      {
+        const int k1 = (k + 1) % N;
+        const int a = rb.ring[r][k], bb = rb.ring[r][k1], c = rb.ring[r + 1][k1],
+                  d = rb.ring[r + 1][k];
+        if (a == bb) // welded rim at a focus: a fan triangle
+          triangle(a, d, c);
+        else
+          quad(a, d, c, bb);
+      }
+    return rb;
+  };
+
+  mouth = ringBlock(mouthB, S.mouthFrame(), P.mouthRings, Slit, RegionMouth);
+  std::vector<double> eyeHeights{P.irisRadius};
+  for (double h : P.eyeRings)
+    eyeHeights.push_back(h);
+  for (int e = 0; e < 2; ++e)
+  {
+    eye[e] = ringBlock(eyeB[e], S.eyeFrame(e == 0 ? 1 : -1), eyeHeights, Lids, RegionEye);
+    ear[e] = ringBlock(earB[e], S.earFrame(e == 0 ? 1 : -1), P.earRings, Welded, RegionEar);
+  }
+}
+
+} // namespace sfae::face
