@@ -299,7 +299,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     for (const auto& [s, d] : inside)
     {
       const int r = nearest[s] >= 0 ? rep[nearest[s]] : -1;
-      const double a = r >= 0 ? smooth[r] / normaliser : spec.otherAreas;
+      // Renormalising may lift a neighbour of the FP above its own weight; capping at the
+      // larger of 1 and the area's table weight keeps the FP the peak of its area.
+      const double a =
+          r >= 0 ? std::min(smooth[r] / normaliser, std::max(1.0, raw[r])) : spec.otherAreas;
       const double w = s == fpS ? 1.0 : influenceWeight(weightKind, d) * a;
       if (!(w > 1e-7)) continue;
       perSample[s].emplace_back(slot, static_cast<float>(w));

@@ -173,6 +173,12 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
                        double p[3];
                        inPts->GetPoint(i, p);
                        const double w = weightAt(p[1]);
+                       if (w <= 0) // below the fade: exactly still
+                       {
+                         outPts->SetPoint(i, p);
+                         if (inNormals) outNormals->SetTuple(i, inNormals->GetTuple3(i));
+                         continue;
+                       }
                        if (w != lastW) rotationFor(w, m), lastW = w;
                        const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};
                        double q[3];

@@ -34,7 +34,8 @@ constexpr int kWidth = 600, kHeight = 700;
 std::string galleryPath(const std::string& name)
 {
   // tests/data may not exist yet, so resolve the path lexically.
-  const std::filesystem::path root = std::filesystem::path(SFAE_TEST_DATA).parent_path().parent_path();
+  const std::filesystem::path root =
+      std::filesystem::path(SFAE_TEST_DATA).parent_path().parent_path();
   return (root / "examples" / "gallery" / name).lexically_normal().string();
 }
 
@@ -54,7 +55,8 @@ struct Shot
     for (int y = int(y0 * kHeight); y < int(y1 * kHeight); ++y)
       for (int x = int(x0 * kWidth); x < int(x1 * kWidth); ++x, ++n)
         for (int c = 0; c < 3; ++c)
-          sum += std::abs(int(rgb[3 * (y * kWidth + x) + c]) - int(o.rgb[3 * (y * kWidth + x) + c]));
+          sum +=
+              std::abs(int(rgb[3 * (y * kWidth + x) + c]) - int(o.rgb[3 * (y * kWidth + x) + c]));
     return n ? sum / n : 0;
   }
   double coverage() const // fraction of pixels that are not the background
@@ -184,17 +186,21 @@ const Shot& neutral()
   return s;
 }
 // Image regions (fractions of width/height, y from the bottom) of a front view.
-constexpr double kMouth[4] = {0.3, 0.7, 0.18, 0.4};
-constexpr double kBrows[4] = {0.2, 0.8, 0.55, 0.75};
+constexpr double kMouth[4] = {0.3, 0.7, 0.25, 0.45};
+constexpr double kBrows[4] = {0.15, 0.85, 0.76, 0.92};
 } // namespace
 
 TEST(DeformPictures, Smile)
 {
   ASSERT_GT(neutral().coverage(), 0.2);
-  const Shot s = render(faps({{"raise_l_cornerlip", 150}, {"raise_r_cornerlip", 150},
-                              {"raise_l_cornerlip_o", 170}, {"raise_r_cornerlip_o", 170},
-                              {"stretch_l_cornerlip_o", 120}, {"stretch_r_cornerlip_o", 120},
-                              {"lift_l_cheek", 60}, {"lift_r_cheek", 60}}),
+  const Shot s = render(faps({{"raise_l_cornerlip", 150},
+                              {"raise_r_cornerlip", 150},
+                              {"raise_l_cornerlip_o", 170},
+                              {"raise_r_cornerlip_o", 170},
+                              {"stretch_l_cornerlip_o", 120},
+                              {"stretch_r_cornerlip_o", 120},
+                              {"lift_l_cheek", 60},
+                              {"lift_r_cheek", 60}}),
                         "deform_smile.png");
   EXPECT_GT(s.diffIn(neutral(), kMouth[0], kMouth[1], kMouth[2], kMouth[3]),
             3 * s.diffIn(neutral(), kBrows[0], kBrows[1], kBrows[2], kBrows[3]) + 0.5);
@@ -202,13 +208,19 @@ TEST(DeformPictures, Smile)
 
 TEST(DeformPictures, FrownAndRaisedBrows)
 {
-  const Shot frown = render(faps({{"raise_l_i_eyebrow", -180}, {"raise_r_i_eyebrow", -180},
-                                  {"raise_l_m_eyebrow", -100}, {"raise_r_m_eyebrow", -100},
-                                  {"squeeze_l_eyebrow", 110}, {"squeeze_r_eyebrow", 110}}),
+  const Shot frown = render(faps({{"raise_l_i_eyebrow", -180},
+                                  {"raise_r_i_eyebrow", -180},
+                                  {"raise_l_m_eyebrow", -100},
+                                  {"raise_r_m_eyebrow", -100},
+                                  {"squeeze_l_eyebrow", 110},
+                                  {"squeeze_r_eyebrow", 110}}),
                             "deform_frown.png");
-  const Shot raised = render(faps({{"raise_l_i_eyebrow", 250}, {"raise_r_i_eyebrow", 250},
-                                   {"raise_l_m_eyebrow", 300}, {"raise_r_m_eyebrow", 300},
-                                   {"raise_l_o_eyebrow", 220}, {"raise_r_o_eyebrow", 220}}),
+  const Shot raised = render(faps({{"raise_l_i_eyebrow", 250},
+                                   {"raise_r_i_eyebrow", 250},
+                                   {"raise_l_m_eyebrow", 300},
+                                   {"raise_r_m_eyebrow", 300},
+                                   {"raise_l_o_eyebrow", 220},
+                                   {"raise_r_o_eyebrow", 220}}),
                              "deform_brows_raised.png");
   for (const Shot* s : {&frown, &raised})
     EXPECT_GT(s->diffIn(neutral(), kBrows[0], kBrows[1], kBrows[2], kBrows[3]),
@@ -245,7 +257,9 @@ TEST(DeformPictures, Visemes)
 
 TEST(DeformPictures, HeadAndEyesTurned)
 {
-  const Shot s = render(faps({{"head_yaw", 25000}, {"head_pitch", 6000}, {"yaw_l_eyeball", 30000},
+  const Shot s = render(faps({{"head_yaw", 25000},
+                              {"head_pitch", 6000},
+                              {"yaw_l_eyeball", 30000},
                               {"yaw_r_eyeball", 30000}}),
                         "deform_head_eyes.png");
   EXPECT_GT(s.diffIn(neutral(), 0, 1, 0, 1), 2.0);

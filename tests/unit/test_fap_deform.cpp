@@ -444,7 +444,7 @@ TEST(FapDeform, TongueRollCurlsTheSidesUp)
   {
     if (areaOf(face(), i) != tongue) continue;
     const P3 p0 = pointOf(face(), i), p = pointOf(out, i);
-    if (std::abs(p0[0] - axis[0]) > 0.8 * half && p0[1] >= axis[1] - 1e-6)
+    if (std::abs(p0[0] - axis[0]) > 0.8 * half)
     {
       EXPECT_GT(p[1] - p0[1], 0.0) << "a border point rises";
       ++sides;
