@@ -1,0 +1,239 @@
+#include "sfaeFxCalibration.h"
+
+#include "sfaeFxJson.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sfae
+{
+namespace fx
+{
+namespace
+{
+
+const std::vector<std::string> kLengthUnits = {"cm", "IRISD0", "ES0", "ENS0", "MNS0", "MW0"};
+
+Length readLength(const JsonNode& node)
+{
+  Length l;
+  if (node.isNumber())
+  {
+    l.value = node.positive();
+    return l;
+  }
+  if (!node.isObject()) node.fail("a length: a number (cm) or {\"value\": v, \"unit\": \"MW0\"}");
+  node.allowOnly({"value", "unit"});
+  l.value = node["value"].positive();
+  l.unit = node["unit"].oneOf(kLengthUnits);
+  return l;
+}
+
+Part readPart(const JsonNode& node)
+{
+  const std::string s = node.oneOf({"both", "positive", "negative"});
+  return s == "positive" ? Part::Positive : s == "negative" ? Part::Negative : Part::Both;
+}
+
+// {"terms": [{"fap": 12, "weight": 1, "part": "positive"}, ...], "clamp": "positive"}
+FapCombination readCombination(const JsonNode& node, Part defaultPart)
+{
+  FapCombination c;
+  node.allowOnly({"terms", "clamp", "full"});
+  const JsonNode terms = node["terms"];
+  if (terms.size() == 0) terms.fail("at least one term {\"fap\": ..., \"weight\": ...}");
+  for (size_t i = 0; i < terms.size(); ++i)
+  {
+    const JsonNode t = terms[i];
+    t.allowOnly({"fap", "weight", "part"});
+    FapCombination::Term term;
+    term.fap = t["fap"].fapNumber();
+    const FapInfo& info = fap(term.fap);
+    if (info.kind != FapKind::Translation)
+      t["fap"].fail("a translational FAP (FAP " + std::to_string(term.fap) + " is not)");
+    term.weight = t.has("weight") ? t["weight"].number() : 1.0;
+    term.part = t.has("part") ? readPart(t["part"]) : defaultPart;
+    c.terms.push_back(term);
+  }
+  c.clamp = node.has("clamp") ? readPart(node["clamp"]) : Part::Both;
+  return c;
+}
+
+std::map<std::string, double> readAreaWeights(const JsonNode& node)
+{
+  std::map<std::string, double> out;
+  for (const auto& [name, weight] : node.members())
+    out[name] = weight.number(0.0, 1.0);
+  if (out.empty()) node.fail("at least one area name with a weight in [0, 1]");
+  return out;
+}
+
+std::string sourceOf(const JsonFile& file, const JsonNode& node)
+{
+  return file.path() + ":" + std::to_string(file.lineOf(node.pointer()));
+}
+
+void checkFormat(const JsonNode& root, const std::string& format)
+{
+  if (root.has("format") && root["format"].string() != format)
+    root["format"].fail("\"" + format + "\"");
+}
+
+} // namespace
+
+double Length::cm(const Fapu& f) const
+{
+  if (unit == "IRISD0") return value * f.IRISD0;
+  if (unit == "ES0") return value * f.ES0;
+  if (unit == "ENS0") return value * f.ENS0;
+  if (unit == "MNS0") return value * f.MNS0;
+  if (unit == "MW0") return value * f.MW0;
+  return value;
+}
+
+double FapCombination::evaluate(const double* values) const
+{
+  double sum = 0;
+  for (const Term& t : terms)
+  {
+    double v = values[t.fap - 1];
+    if (t.part == Part::Positive) v = std::max(0.0, v);
+    if (t.part == Part::Negative) v = std::min(0.0, v);
+    sum += t.weight * v;
+  }
+  if (clamp == Part::Positive) sum = std::max(0.0, sum);
+  if (clamp == Part::Negative) sum = std::min(0.0, sum);
+  return sum;
+}
+
+FurrowCalibration loadFurrowCalibration(const std::string& path)
+{
+  const auto file = JsonFile::load(path);
+  const JsonNode root = file->root();
+  checkFormat(root, "sfae-furrows");
+  root.allowOnly({"format", "version", "furrows"});
+  FurrowCalibration cal;
+  cal.file = path;
+  const JsonNode list = root["furrows"];
+  for (size_t i = 0; i < list.size(); ++i)
+  {
+    const JsonNode f = list[i];
+    f.allowOnly({"name", "line_field", "inner_area", "outer_area", "bulge_areas", "feature_point",
+                 "radius", "K1", "K2", "drive"});
+    FurrowSpec s;
+    s.name = f["name"].string();
+    s.source = sourceOf(*file, f);
+    s.lineField = f.has("line_field") ? f["line_field"].string() : "";
+    s.innerArea = f["inner_area"].string();
+    s.outerArea = f["outer_area"].string();
+    s.bulgeAreas = readAreaWeights(f["bulge_areas"]);
+    if (s.bulgeAreas.count(s.innerArea))
+      f["bulge_areas"].fail("no weight for the inner area '" + s.innerArea +
+                            "' (zone A must not bulge)");
+    s.featurePoint = f["feature_point"].featurePoint();
+    s.radius = readLength(f["radius"]);
+    s.K1 = f["K1"].number(0.0, 100.0);
+    s.K2 = readLength(f["K2"]);
+    s.drive = readCombination(f["drive"], Part::Positive);
+    s.driveFull = f["drive"]["full"].positive();
+    cal.furrows.push_back(std::move(s));
+  }
+  return cal;
+}
+
+WrinkleCalibration loadWrinkleCalibration(const std::string& path)
+{
+  const auto file = JsonFile::load(path);
+  const JsonNode root = file->root();
+  checkFormat(root, "sfae-wrinkles");
+  root.allowOnly({"format", "version", "period_rows", "phase", "tilt_per_unit", "max_tilt",
+                  "fade_rows_bottom", "fade_rows_top", "fade_side_u", "midline_blend_u", "left",
+                  "right"});
+  WrinkleCalibration c;
+  c.file = path;
+  c.periodRows = root["period_rows"].number(2.0, 1000.0); // below 2 rows the grid cannot show it
+  c.phase = root.has("phase") ? root["phase"].number(-1.0, 1.0) : 0.0;
+  c.tiltPerUnit = root["tilt_per_unit"].number(0.0, 1.0);
+  c.maxTilt = root["max_tilt"].number(0.0, 1.2); // beyond ~70 degrees a normal flips sides
+  c.fadeRowsBottom = root["fade_rows_bottom"].number(0.0, 1000.0);
+  c.fadeRowsTop = root["fade_rows_top"].number(0.0, 1000.0);
+  c.fadeSideU = root["fade_side_u"].number(0.0, 1.0);
+  c.midlineBlendU = root["midline_blend_u"].number(0.0, 1.0);
+  c.left = readCombination(root["left"], Part::Positive);
+  c.right = readCombination(root["right"], Part::Positive);
+  return c;
+}
+
+AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
+{
+  const auto file = JsonFile::load(path);
+  const JsonNode root = file->root();
+  checkFormat(root, "sfae-auxiliary");
+  root.allowOnly({"format", "version", "deformations"});
+  AuxiliaryCalibration cal;
+  cal.file = path;
+  const JsonNode list = root["deformations"];
+  for (size_t i = 0; i < list.size(); ++i)
+  {
+    const JsonNode d = list[i];
+    d.allowOnly({"name", "region", "direction", "intensity", "unit", "scale"});
+    AuxiliarySpec s;
+    s.name = d["name"].string();
+    s.source = sourceOf(*file, d);
+    const JsonNode region = d["region"];
+    region.allowOnly({"centre", "offset", "radii", "areas"});
+    const JsonNode centre = region["centre"];
+    if (centre.isString())
+    {
+      s.centreFeaturePoints.push_back(centre.featurePoint());
+    }
+    else if (centre.isArray() && centre.size() > 0 && centre[size_t(0)].isString())
+    {
+      for (size_t k = 0; k < centre.size(); ++k)
+        s.centreFeaturePoints.push_back(centre[k].featurePoint());
+    }
+    else if (centre.isArray())
+    {
+      s.centrePosition = centre.vec3();
+    }
+    else
+    {
+      centre.fail("a feature point (\"4.1\"), a list of them (their mean) or a position [x, y, z]");
+    }
+    if (region.has("offset")) s.centreOffset = region["offset"].vec3();
+    const JsonNode radii = region["radii"];
+    if (radii.size() != 3) radii.fail("3 semi-axes (x, y, z)");
+    for (size_t k = 0; k < 3; ++k)
+      s.radii[k] = readLength(radii[k]);
+    s.areas = readAreaWeights(region["areas"]);
+
+    const JsonNode dir = d["direction"];
+    if (dir.isString())
+    {
+      dir.oneOf({"normal"});
+      s.alongNormal = true;
+    }
+    else
+    {
+      s.direction = dir.vec3();
+      const double n = std::sqrt(s.direction[0] * s.direction[0] + s.direction[1] * s.direction[1] +
+                                 s.direction[2] * s.direction[2]);
+      if (!(n > 0)) dir.fail("a non-zero vector or \"normal\"");
+      for (double& c : s.direction)
+        c /= n;
+    }
+    s.intensity = readCombination(d["intensity"], Part::Both);
+    const std::string unit = d["unit"].oneOf({"IRISD", "ES", "ENS", "MNS", "MW"});
+    s.unit = unit == "IRISD" ? FapUnit::IRISD
+             : unit == "ES"  ? FapUnit::ES
+             : unit == "ENS" ? FapUnit::ENS
+             : unit == "MNS" ? FapUnit::MNS
+                             : FapUnit::MW;
+    s.scale = d.has("scale") ? d["scale"].number(-100.0, 100.0) : 1.0;
+    cal.deformations.push_back(std::move(s));
+  }
+  return cal;
+}
+
+} // namespace fx
+} // namespace sfae

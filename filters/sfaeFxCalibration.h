@@ -1,0 +1,121 @@
+// The calibration of the "effects" filters (furrows, forehead wrinkles, auxiliary deformations):
+// what data/furrows.json, data/wrinkles.json and data/auxiliary.json hold, loaded and validated in
+// one place. Every loader throws sfae::InputError naming the file, the line and the key.
+// VTK-free on purpose: the filters translate area names into ids when they meet a model.
+#pragma once
+
+#include "sfaeFapu.h"
+#include "sfaeMpeg4Tables.h"
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sfae
+{
+namespace fx
+{
+
+/// A length written either in cm (a bare number) or as a multiple of a neutral face distance
+/// ({"value": 0.8, "unit": "MW0"} = 0.8 mouth widths; not the FAPU, which is X0/1024).
+struct Length
+{
+  double value = 0;
+  std::string unit = "cm"; ///< cm, IRISD0, ES0, ENS0, MNS0, MW0
+  double cm(const Fapu& fapu) const;
+};
+
+/// Which part of a FAP value a term uses.
+enum class Part
+{
+  Both,
+  Positive, ///< max(0, v)
+  Negative  ///< min(0, v)
+};
+
+/// sum_i weight_i * part_i(FAP_i), then clamped to its positive or negative part (or not).
+struct FapCombination
+{
+  struct Term
+  {
+    int fap = 0;
+    double weight = 1;
+    Part part = Part::Both;
+  };
+  std::vector<Term> terms;
+  Part clamp = Part::Both;
+  /// `values[n-1]` is FAP n.
+  double evaluate(const double* values) const;
+};
+
+/// One furrow (data/furrows.json "furrows" entry): the line between two areas that creases when
+/// the skin beside it bulges (paper eq. 2).
+struct FurrowSpec
+{
+  std::string name;
+  std::string source;    ///< "FILE:LINE" of the entry, for messages about the model
+  std::string lineField; ///< field array with the line's vertex ids, used when the model has it
+  std::string innerArea; ///< zone A: moves but does not bulge
+  std::string outerArea; ///< the other side of the line (zone B's core)
+  std::map<std::string, double> bulgeAreas; ///< zone B: area name -> weight (0..1)
+  int featurePoint = 0; ///< the FP the driving FAPs move (d is measured from it)
+  Length radius;        ///< d = |x - FP| / radius
+  double K1 = 0;        ///< bulge height per cm of displacement
+  Length K2;            ///< how fast the bulge rises away from the line
+  FapCombination drive; ///< > 0 when the furrow is active
+  double driveFull = 1; ///< drive value at which eq. 2 applies in full
+};
+
+struct FurrowCalibration
+{
+  std::string file;
+  std::vector<FurrowSpec> furrows;
+};
+
+/// data/wrinkles.json: horizontal forehead wrinkles as a periodic tilt of the normals.
+struct WrinkleCalibration
+{
+  std::string file;
+  double periodRows = 3;      ///< rows of the forehead grid per wrinkle
+  double phase = 0;           ///< fraction of a period added to row / period
+  double tiltPerUnit = 0;     ///< radians of tilt per unit of a side's intensity
+  double maxTilt = 0;         ///< radians
+  double fadeRowsBottom = 1;  ///< rows over which the tilt fades in above the brow line
+  double fadeRowsTop = 1;     ///< rows over which it fades out below the top row
+  double fadeSideU = 0.2;     ///< width in ForeheadU over which it fades out at |u| -> 1
+  double midlineBlendU = 0.2; ///< half-width in ForeheadU of the left/right blend at u = 0
+  FapCombination left;        ///< intensity of the face's left side (FAP units)
+  FapCombination right;
+};
+
+/// One data/auxiliary.json "deformations" entry: a displacement whose size is a weighted sum of
+/// FAPs, inside an ellipsoid, on some areas, along a direction.
+struct AuxiliarySpec
+{
+  std::string name;
+  std::string source;                   ///< "FILE:LINE" of the entry, for messages about the model
+  std::vector<int> centreFeaturePoints; ///< the centre is their mean (neutral) position...
+  std::array<double, 3> centrePosition{}; ///< ...or this position when there are none (cm)
+  std::array<double, 3> centreOffset{};   ///< added to the centre (cm)
+  std::array<Length, 3> radii;            ///< ellipsoid semi-axes along x, y, z
+  std::map<std::string, double> areas;    ///< area name -> weight
+  bool alongNormal = false;               ///< direction = the neutral vertex normal
+  std::array<double, 3> direction{};      ///< else this unit vector
+  FapCombination intensity;               ///< in FAP units
+  FapUnit unit = FapUnit::MNS;            ///< the FAPU the intensity is measured in
+  double scale = 1;                       ///< displacement = intensity * unit size * scale
+};
+
+struct AuxiliaryCalibration
+{
+  std::string file;
+  std::vector<AuxiliarySpec> deformations;
+};
+
+FurrowCalibration loadFurrowCalibration(const std::string& path);
+WrinkleCalibration loadWrinkleCalibration(const std::string& path);
+AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path);
+
+} // namespace fx
+} // namespace sfae

@@ -1,0 +1,255 @@
+#include "vtkSFAEAuxiliaryDeformFilter.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeFxCalibration.h"
+#include "sfaeFxModel.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <cmath>
+#include <optional>
+
+vtkStandardNewMacro(vtkSFAEAuxiliaryDeformFilter);
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// One entry applied to one model: the vertices it reaches, each with its static weight
+// (falloff * area weight) and direction.
+struct EntryVertices
+{
+  const sfae::fx::AuxiliarySpec* spec = nullptr;
+  std::vector<vtkIdType> ids;
+  std::vector<float> weight;
+  std::vector<float> direction; // 3 per vertex
+};
+} // namespace
+
+struct vtkSFAEAuxiliaryDeformFilter::Cache
+{
+  std::optional<sfae::fx::AuxiliaryCalibration> calibration;
+  std::string loadedFile;
+  vtkMTimeType calibrationStamp = 0;
+  sfae::fx::ModelKey key;
+  sfae::Fapu fapu;
+  std::vector<EntryVertices> entries;
+};
+
+vtkSFAEAuxiliaryDeformFilter::vtkSFAEAuxiliaryDeformFilter() : State(std::make_unique<Cache>())
+{
+  this->SetCalibrationFile(sfae::dataFile("auxiliary.json").c_str());
+}
+
+vtkSFAEAuxiliaryDeformFilter::~vtkSFAEAuxiliaryDeformFilter()
+{
+  this->SetCalibrationFile(nullptr);
+}
+
+void vtkSFAEAuxiliaryDeformFilter::ReloadCalibration()
+{
+  this->State->calibration.reset();
+  this->Modified();
+}
+
+int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                              vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  std::array<double, sfae::kNumFaps> faps{};
+  if (!sfae::fx::readFapValues(input, faps) || input->GetNumberOfPoints() == 0)
+  {
+    vtkDebugMacro(<< "no FAPValues: input passed through");
+    return 1;
+  }
+
+  Cache& st = *this->State;
+  const std::string file = this->CalibrationFile ? this->CalibrationFile : "";
+  if (!st.calibration || st.loadedFile != file)
+  {
+    try
+    {
+      st.calibration = sfae::fx::loadAuxiliaryCalibration(file);
+      st.loadedFile = file;
+      ++st.calibrationStamp;
+    }
+    catch (const std::exception& e)
+    {
+      st.calibration.reset();
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+  }
+
+  const vtkIdType n = input->GetNumberOfPoints();
+  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
+  if (key != st.key)
+  {
+    st.entries.clear();
+    st.key = sfae::fx::ModelKey();
+    vtkDataArray* areaArray = input->GetPointData()->GetArray("SpecificArea");
+    const auto fapu = sfae::fx::readFapu(input);
+    if (!areaArray || !fapu)
+    {
+      vtkErrorMacro(<< "the input lacks the model arrays the auxiliary deformations need ("
+                    << (!areaArray ? "point array SpecificArea" : "field array FAPU") << ")");
+      return 0;
+    }
+    st.fapu = *fapu;
+    const auto neutral = sfae::fx::neutralPositions(input);
+    const auto normals = sfae::fx::neutralNormals(input, neutral);
+    for (const sfae::fx::AuxiliarySpec& spec : st.calibration->deformations)
+    {
+      std::array<double, 3> centre = spec.centrePosition;
+      if (!spec.centreFeaturePoints.empty())
+      {
+        centre = {0, 0, 0};
+        bool ok = true;
+        for (int code : spec.centreFeaturePoints)
+        {
+          const auto p = sfae::fx::neutralFeaturePoint(input, code, neutral);
+          if (!p)
+          {
+            vtkWarningMacro(<< spec.source << ": deformation '" << spec.name
+                            << "' skipped: the model has no feature point "
+                            << sfae::featurePointName(code));
+            ok = false;
+            break;
+          }
+          for (int k = 0; k < 3; ++k)
+            centre[k] += (*p)[k] / spec.centreFeaturePoints.size();
+        }
+        if (!ok) continue;
+      }
+      for (int k = 0; k < 3; ++k)
+        centre[k] += spec.centreOffset[k];
+      const double radii[3] = {spec.radii[0].cm(*fapu), spec.radii[1].cm(*fapu),
+                               spec.radii[2].cm(*fapu)};
+      std::vector<std::pair<int, double>> areas;
+      for (const auto& [name, weight] : spec.areas)
+        if (auto id = sfae::fx::areaId(input, name))
+          areas.emplace_back(*id, weight);
+        else
+          vtkWarningMacro(<< spec.source << ": deformation '" << spec.name
+                          << "': the model has no area " << name);
+
+      EntryVertices ev;
+      ev.spec = &spec;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        const int a = static_cast<int>(areaArray->GetComponent(i, 0));
+        double w = 0;
+        for (const auto& [id, weight] : areas)
+          if (a == id) w = weight;
+        if (w <= 0) continue;
+        double r2 = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double q = (neutral[i][k] - centre[k]) / radii[k];
+          r2 += q * q;
+        }
+        if (r2 >= 1) continue;
+        const double falloff = 0.5 * (1 + std::cos(kPi * std::sqrt(r2)));
+        ev.ids.push_back(i);
+        ev.weight.push_back(static_cast<float>(w * falloff));
+        for (int k = 0; k < 3; ++k)
+          ev.direction.push_back(
+              static_cast<float>(spec.alongNormal ? normals[i][k] : spec.direction[k]));
+      }
+      st.entries.push_back(std::move(ev));
+    }
+    st.key = key;
+    ++this->PrecomputeCount;
+  }
+
+  // Per frame: the entries' intensities, then their displacements summed per vertex.
+  std::vector<double> delta(3 * n, 0.0);
+  bool any = false;
+  for (const EntryVertices& ev : st.entries)
+  {
+    const double intensity = ev.spec->intensity.evaluate(faps.data()) *
+                             st.fapu.unitSize(ev.spec->unit) * ev.spec->scale * this->Scale;
+    if (intensity == 0 || !std::isfinite(intensity)) continue;
+    any = true;
+    // Within one entry every vertex appears once, so the writes never collide.
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ev.ids.size()),
+                     [&](vtkIdType begin, vtkIdType end)
+                     {
+                       for (vtkIdType k = begin; k < end; ++k)
+                         for (int c = 0; c < 3; ++c)
+                           delta[3 * ev.ids[k] + c] +=
+                               intensity * ev.weight[k] * ev.direction[3 * k + c];
+                     });
+  }
+
+  vtkDataArray* inDisp = sfae::fx::vectorArray(input, "Displacement");
+  if (!any && inDisp) return 1; // nothing to add: the input's points and arrays pass as they are
+
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->DeepCopy(input->GetPoints());
+  vtkSmartPointer<vtkDataArray> disp;
+  if (inDisp)
+  {
+    disp = vtk::TakeSmartPointer(inDisp->NewInstance());
+    disp->DeepCopy(inDisp);
+  }
+  else
+  {
+    auto f = vtkSmartPointer<vtkFloatArray>::New();
+    f->SetName("Displacement");
+    f->SetNumberOfComponents(3);
+    f->SetNumberOfTuples(n);
+    f->Fill(0);
+    disp = f;
+  }
+  if (any)
+  {
+    vtkDataArray* pts = points->GetData();
+    vtkSMPTools::For(0, n,
+                     [&](vtkIdType begin, vtkIdType end)
+                     {
+                       for (vtkIdType i = begin; i < end; ++i)
+                       {
+                         const double* d = &delta[3 * i];
+                         if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+                         for (int c = 0; c < 3; ++c)
+                         {
+                           pts->SetComponent(i, c, pts->GetComponent(i, c) + d[c]);
+                           disp->SetComponent(i, c, disp->GetComponent(i, c) + d[c]);
+                         }
+                       }
+                     });
+  }
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(disp);
+  return 1;
+}
+
+void vtkSFAEAuxiliaryDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(none)")
+     << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
+  if (this->State->calibration)
+    os << indent << "Deformations: " << this->State->calibration->deformations.size() << " loaded, "
+       << this->State->entries.size() << " on the current model\n";
+}

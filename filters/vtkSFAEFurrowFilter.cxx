@@ -1,0 +1,274 @@
+#include "vtkSFAEFurrowFilter.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeFxCalibration.h"
+#include "sfaeFxFurrowLine.h"
+#include "sfaeFxModel.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkSFAEFurrowFilter);
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// One furrow as it applies to one model: the zone-B vertices with their static factor
+// K1 * areaWeight * 0.5 (1 + cos(pi d)) * (1 - exp(-d'/K2)) and their neutral normal.
+struct FurrowVertices
+{
+  const sfae::fx::FurrowSpec* spec = nullptr;
+  std::vector<vtkIdType> ids;
+  std::vector<float> factor;
+  std::vector<float> normal; // 3 per vertex
+};
+} // namespace
+
+struct vtkSFAEFurrowFilter::Cache
+{
+  std::optional<sfae::fx::FurrowCalibration> calibration;
+  std::string loadedFile;
+  vtkMTimeType calibrationStamp = 0; // bumps at every load so the model cache follows
+  sfae::fx::ModelKey key;
+  std::vector<FurrowVertices> furrows;
+};
+
+vtkSFAEFurrowFilter::vtkSFAEFurrowFilter() : State(std::make_unique<Cache>())
+{
+  this->SetCalibrationFile(sfae::dataFile("furrows.json").c_str());
+}
+
+vtkSFAEFurrowFilter::~vtkSFAEFurrowFilter()
+{
+  this->SetCalibrationFile(nullptr);
+}
+
+void vtkSFAEFurrowFilter::ReloadCalibration()
+{
+  this->State->calibration.reset();
+  this->Modified();
+}
+
+namespace
+{
+
+// The line vertices of `fieldName`, when the model has that field array.
+std::vector<vtkIdType> lineFromField(vtkPolyData* model, const std::string& fieldName)
+{
+  std::vector<vtkIdType> ids;
+  if (fieldName.empty()) return ids;
+  vtkDataArray* a = model->GetFieldData()->GetArray(fieldName.c_str());
+  if (!a) return ids;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const auto id = static_cast<vtkIdType>(a->GetComponent(i, 0));
+    if (id >= 0 && id < model->GetNumberOfPoints()) ids.push_back(id);
+  }
+  return ids;
+}
+
+} // namespace
+
+int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                     vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  std::array<double, sfae::kNumFaps> faps{};
+  vtkDataArray* inDisp = sfae::fx::vectorArray(input, "Displacement");
+  if (!sfae::fx::readFapValues(input, faps) || !inDisp || input->GetNumberOfPoints() == 0)
+  {
+    vtkDebugMacro(<< "no FAPValues or Displacement: nothing to bulge, input passed through");
+    return 1;
+  }
+
+  Cache& st = *this->State;
+  const std::string file = this->CalibrationFile ? this->CalibrationFile : "";
+  if (!st.calibration || st.loadedFile != file)
+  {
+    try
+    {
+      st.calibration = sfae::fx::loadFurrowCalibration(file);
+      st.loadedFile = file;
+      ++st.calibrationStamp;
+    }
+    catch (const std::exception& e)
+    {
+      st.calibration.reset();
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
+  }
+
+  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
+  if (key != st.key)
+  {
+    st.furrows.clear();
+    st.key = sfae::fx::ModelKey();
+    vtkDataArray* areaArray = input->GetPointData()->GetArray("SpecificArea");
+    const auto fapu = sfae::fx::readFapu(input);
+    if (!areaArray || !fapu)
+    {
+      vtkErrorMacro(<< "the input lacks the model arrays the furrows need ("
+                    << (!areaArray ? "point array SpecificArea" : "field array FAPU") << ")");
+      return 0;
+    }
+    const vtkIdType n = input->GetNumberOfPoints();
+    std::vector<int> area(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      area[i] = static_cast<int>(areaArray->GetComponent(i, 0));
+    const auto neutral = sfae::fx::neutralPositions(input);
+    const auto normals = sfae::fx::neutralNormals(input, neutral);
+
+    for (const sfae::fx::FurrowSpec& spec : st.calibration->furrows)
+    {
+      const auto inner = sfae::fx::areaId(input, spec.innerArea);
+      const auto outer = sfae::fx::areaId(input, spec.outerArea);
+      const auto fp = sfae::fx::neutralFeaturePoint(input, spec.featurePoint, neutral);
+      if (!inner || !outer || !fp)
+      {
+        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name
+                        << "' skipped: the model has no "
+                        << (!inner ? "area " + spec.innerArea
+                            : !outer
+                                ? "area " + spec.outerArea
+                                : "feature point " + sfae::featurePointName(spec.featurePoint)));
+        continue;
+      }
+      std::vector<sfae::fx::Segment> line;
+      const auto lineIds = lineFromField(input, spec.lineField);
+      if (lineIds.size() >= 2)
+        line = sfae::fx::polylineSegments(lineIds, neutral);
+      else
+        line = sfae::fx::areaBoundarySegments(input->GetPolys(), area, *inner, *outer, neutral);
+      if (line.empty())
+      {
+        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' skipped: areas "
+                        << spec.innerArea << " and " << spec.outerArea << " do not touch");
+        continue;
+      }
+      // Zone-B weight by area id.
+      std::vector<std::pair<int, double>> zone;
+      for (const auto& [name, weight] : spec.bulgeAreas)
+        if (auto id = sfae::fx::areaId(input, name))
+          zone.emplace_back(*id, weight);
+        else
+          vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "': the model has no area "
+                          << name);
+
+      const double radius = spec.radius.cm(*fapu);
+      const double k2 = spec.K2.cm(*fapu);
+      FurrowVertices fv;
+      fv.spec = &spec;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double w = 0;
+        for (const auto& [id, weight] : zone)
+          if (area[i] == id) w = weight;
+        if (w <= 0) continue;
+        const auto& p = neutral[i];
+        const double dist = std::sqrt((p[0] - (*fp)[0]) * (p[0] - (*fp)[0]) +
+                                      (p[1] - (*fp)[1]) * (p[1] - (*fp)[1]) +
+                                      (p[2] - (*fp)[2]) * (p[2] - (*fp)[2]));
+        const double d = dist / radius;
+        if (d >= 1) continue;
+        const double dLine = sfae::fx::distanceToSegments(p, line);
+        const double f = spec.K1 * w * 0.5 * (1 + std::cos(kPi * d)) * (1 - std::exp(-dLine / k2));
+        if (!(f > 0)) continue;
+        fv.ids.push_back(i);
+        fv.factor.push_back(static_cast<float>(f));
+        for (int k = 0; k < 3; ++k)
+          fv.normal.push_back(static_cast<float>(normals[i][k]));
+      }
+      st.furrows.push_back(std::move(fv));
+    }
+    st.key = key;
+    ++this->PrecomputeCount;
+  }
+
+  // Per frame: h = |dx| * factor * gate along the neutral normal.
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->DeepCopy(input->GetPoints());
+  vtkSmartPointer<vtkDataArray> disp = vtk::TakeSmartPointer(inDisp->NewInstance());
+  disp->DeepCopy(inDisp);
+  vtkNew<vtkFloatArray> bulge;
+  bulge->SetName("FurrowBulge");
+  bulge->SetNumberOfTuples(input->GetNumberOfPoints());
+  bulge->Fill(0);
+
+  for (const FurrowVertices& fv : st.furrows)
+  {
+    const double drive = fv.spec->drive.evaluate(faps.data());
+    const double gate = std::min(1.0, std::max(0.0, drive / fv.spec->driveFull));
+    const double scale = gate * this->BulgeScale;
+    if (scale <= 0) continue;
+    // The heights in parallel (the hot part reads the displacement), then one serial pass that
+    // writes them, so no two threads ever touch the same VTK array.
+    std::vector<double> height(fv.ids.size(), 0.0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(fv.ids.size()),
+                     [&](vtkIdType begin, vtkIdType end)
+                     {
+                       for (vtkIdType k = begin; k < end; ++k)
+                       {
+                         double dx[3];
+                         inDisp->GetTuple(fv.ids[k], dx);
+                         const double mag =
+                             std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+                         const double h = mag * fv.factor[k] * scale;
+                         height[k] = std::isfinite(h) ? h : 0.0;
+                       }
+                     });
+    for (size_t k = 0; k < fv.ids.size(); ++k)
+    {
+      const vtkIdType i = fv.ids[k];
+      double p[3], d[3];
+      points->GetPoint(i, p);
+      disp->GetTuple(i, d);
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] += height[k] * fv.normal[3 * k + c];
+        d[c] += height[k] * fv.normal[3 * k + c];
+      }
+      points->SetPoint(i, p);
+      disp->SetTuple(i, d);
+      bulge->SetValue(i, bulge->GetValue(i) + static_cast<float>(height[k]));
+    }
+  }
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(disp);
+  output->GetPointData()->AddArray(bulge);
+  return 1;
+}
+
+void vtkSFAEFurrowFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(none)")
+     << "\n";
+  os << indent << "BulgeScale: " << this->BulgeScale << "\n";
+  os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
+  if (this->State->calibration)
+    os << indent << "Furrows: " << this->State->calibration->furrows.size() << " loaded, "
+       << this->State->furrows.size() << " on the current model\n";
+}

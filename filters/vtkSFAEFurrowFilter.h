@@ -1,0 +1,70 @@
+// Furrows and bulges (paper eq. 2): the skin on the cheek side of a furrow line (zone B) rises
+// along its neutral normal by
+//
+//     h = |dx| * K1 * 0.5 * (1 + cos(pi * d)) * (1 - exp(-d' / K2))      for d < 1, 0 beyond
+//
+// where dx is the vertex's own local displacement (the Displacement array written upstream by
+// vtkSFAEFapDeformFilter and vtkSFAEAuxiliaryDeformFilter), d its neutral distance to the
+// furrow's feature point divided by the furrow's radius (so "cos d" of the paper is read as a
+// raised cosine over the radius: 1 at the FP, 0 at and beyond one radius), and d' its neutral
+// distance to the furrow line. The inner side (zone A) moves but does not rise, so the line shows
+// as a crease. h is further multiplied by the weight of the vertex's area in the furrow's zone B
+// and by a drive gate min(1, drive / full), drive being a weighted sum of the positive parts of
+// the FAPs that deepen the furrow (for the nasolabial furrow: raising and stretching the lip
+// corner), so a lip corner pulled down (sadness) does not build a smile fold.
+//
+// The normal is the input's Normals array: the face source's neutral normals, which pass
+// unchanged down to vtkSFAEPointNormals after this filter (area-weighted neutral normals are
+// computed when there is none). The furrow line is the polyline of the vertex ids in the field
+// array named by the calibration (NasolabialLineL/R) when the model has it, else the boundary
+// between the furrow's inner and outer areas: in every triangle with vertices of both, the
+// segment joining the midpoints of its inner-outer edges. Distances are computed once per model
+// from the neutral positions (points - Displacement).
+//
+// Output: the points moved, the Displacement array with the bulge added (a new array; the input
+// is never modified) and a point array FurrowBulge (float, h in cm; 0 outside zone B).
+// Calibration: data/furrows.json (see its comments and sfaeFxCalibration.h).
+#pragma once
+
+#include "SFAEFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+#include <string>
+
+class SFAEFILTERS_EXPORT vtkSFAEFurrowFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSFAEFurrowFilter* New();
+  vtkTypeMacro(vtkSFAEFurrowFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The calibration (default sfae::dataFile("furrows.json")). Read again when the name changes
+  /// or after ReloadCalibration().
+  vtkSetStringMacro(CalibrationFile);
+  vtkGetStringMacro(CalibrationFile);
+  void ReloadCalibration();
+
+  /// Multiplies every bulge (0 switches the furrows off, 1 is the calibration). Default 1.
+  vtkSetClampMacro(BulgeScale, double, 0.0, 100.0);
+  vtkGetMacro(BulgeScale, double);
+
+  /// How many times the per-model precomputation ran (tests check it runs once per model).
+  vtkGetMacro(PrecomputeCount, int);
+
+protected:
+  vtkSFAEFurrowFilter();
+  ~vtkSFAEFurrowFilter() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* CalibrationFile = nullptr;
+  double BulgeScale = 1.0;
+  int PrecomputeCount = 0;
+
+private:
+  struct Cache;
+  std::unique_ptr<Cache> State;
+
+  vtkSFAEFurrowFilter(const vtkSFAEFurrowFilter&) = delete;
+  void operator=(const vtkSFAEFurrowFilter&) = delete;
+};

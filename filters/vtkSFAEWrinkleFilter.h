@@ -1,0 +1,62 @@
+// Horizontal forehead wrinkles from raised eyebrows, made by tilting the vertex NORMALS only: no
+// point moves, Gouraud shading turns the periodic tilt into dark and light bands.
+//
+// For a forehead vertex (ForeheadRow r >= 0, ForeheadU u in -1..1) the normal n is turned in the
+// plane of n and the local "up" tangent t = normalize(y - (y.n) n) -- a tilt about the local
+// horizontal axis, the x axis for a forehead facing +z -- by the angle
+//
+//     theta = A(u) * fade(r, u) * sin(2 pi (r / period + phase)),    n' = cos(theta) n + sin(theta)
+//     t
+//
+// so the bands follow the grid rows (which move up with the brows). A(u) blends the two sides'
+// amplitudes across the midline with a smoothstep of half-width midline_blend_u:
+// A = s(u) A_left + (1 - s(u)) A_right, s = 1 on the face's left (+x; the filter finds which sign
+// of ForeheadU that is from the geometry). A side's amplitude is min(max_tilt, tilt_per_unit * I),
+// I being a weighted sum of the POSITIVE parts of that side's eyebrow raises (31, 33, 35 left;
+// 32, 34, 36 right): lowered or neutral brows leave the normals untouched, bit for bit. fade is
+// the product of smoothsteps over fade_rows_bottom rows above the brow line, fade_rows_top rows
+// below the top row, and fade_side_u of ForeheadU at |u| -> 1; it is 0 on the border rows.
+// Calibration: data/wrinkles.json. Runs after vtkSFAEPointNormals (it needs fresh normals).
+#pragma once
+
+#include "SFAEFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+
+class SFAEFILTERS_EXPORT vtkSFAEWrinkleFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSFAEWrinkleFilter* New();
+  vtkTypeMacro(vtkSFAEWrinkleFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The calibration (default sfae::dataFile("wrinkles.json")). Read again when the name changes
+  /// or after ReloadCalibration().
+  vtkSetStringMacro(CalibrationFile);
+  vtkGetStringMacro(CalibrationFile);
+  void ReloadCalibration();
+
+  /// Multiplies the tilt (0 switches the wrinkles off). Default 1.
+  vtkSetClampMacro(AmplitudeScale, double, 0.0, 10.0);
+  vtkGetMacro(AmplitudeScale, double);
+
+  /// How many times the per-model precomputation ran.
+  vtkGetMacro(PrecomputeCount, int);
+
+protected:
+  vtkSFAEWrinkleFilter();
+  ~vtkSFAEWrinkleFilter() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* CalibrationFile = nullptr;
+  double AmplitudeScale = 1.0;
+  int PrecomputeCount = 0;
+
+private:
+  struct Cache;
+  std::unique_ptr<Cache> State;
+
+  vtkSFAEWrinkleFilter(const vtkSFAEWrinkleFilter&) = delete;
+  void operator=(const vtkSFAEWrinkleFilter&) = delete;
+};
