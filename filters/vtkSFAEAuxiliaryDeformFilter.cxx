@@ -93,6 +93,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
     {
       st.calibration.reset();
       vtkErrorMacro(<< e.what());
+      output->Initialize(); // never a partial result
       return 0;
     }
   }
@@ -109,6 +110,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
     {
       vtkErrorMacro(<< "the input lacks the model arrays the auxiliary deformations need ("
                     << (!areaArray ? "point array SpecificArea" : "field array FAPU") << ")");
+      output->Initialize(); // never a partial result
       return 0;
     }
     st.fapu = *fapu;

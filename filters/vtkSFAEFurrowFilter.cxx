@@ -116,6 +116,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     {
       st.calibration.reset();
       vtkErrorMacro(<< e.what());
+      output->Initialize(); // never a partial result
       return 0;
     }
   }
@@ -131,6 +132,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     {
       vtkErrorMacro(<< "the input lacks the model arrays the furrows need ("
                     << (!areaArray ? "point array SpecificArea" : "field array FAPU") << ")");
+      output->Initialize(); // never a partial result
       return 0;
     }
     const vtkIdType n = input->GetNumberOfPoints();

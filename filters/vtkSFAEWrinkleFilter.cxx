@@ -86,6 +86,7 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
   {
     vtkErrorMacro(
         << "the input has no point normals named Normals (run vtkSFAEPointNormals first)");
+    output->Initialize(); // never a partial result
     return 0;
   }
 
@@ -103,6 +104,7 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
     {
       st.calibration.reset();
       vtkErrorMacro(<< e.what());
+      output->Initialize(); // never a partial result
       return 0;
     }
   }

@@ -1,0 +1,217 @@
+// vtkSFAEWrinkleFilter on the synthetic face patch: normals tilt in bands over the forehead rows,
+// points never move, nothing happens with neutral or lowered brows, each side follows its brows.
+#include "test_fx_model.h"
+
+#include "vtkSFAEWrinkleFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+using namespace fxtest;
+
+// period 4 rows, 0.001 rad per unit of intensity (the mean of a side's three raises), 0.5 rad max.
+const char* kCalibration = R"({"format": "sfae-wrinkles",
+  "period_rows": 4, "phase": 0, "tilt_per_unit": 0.001, "max_tilt": 0.5,
+  "fade_rows_bottom": 2, "fade_rows_top": 3, "fade_side_u": 0.3, "midline_blend_u": 0.2,
+  "left": {"terms": [{"fap": 31, "weight": 0.3333333333333333}, {"fap": 33, "weight": 0.3333333333333333},
+                     {"fap": 35, "weight": 0.3333333333333333}]},
+  "right": {"terms": [{"fap": 32, "weight": 0.3333333333333333}, {"fap": 34, "weight": 0.3333333333333333},
+                      {"fap": 36, "weight": 0.3333333333333333}]}})";
+
+constexpr int kTopRow = static_cast<int>((kYMax - kForeheadY) / kStep);
+
+vtkIdType foreheadVertex(double u, int row)
+{
+  return vertexNear(u * kXMax, kForeheadY + row * kStep);
+}
+
+void raise(vtkPolyData* pd, bool left, bool right, double value)
+{
+  for (int fap : {31, 33, 35})
+    setFap(pd, fap, left ? value : 0);
+  for (int fap : {32, 34, 36})
+    setFap(pd, fap, right ? value : 0);
+}
+
+struct Wrinkled
+{
+  vtkSmartPointer<vtkPolyData> in, out;
+  std::array<double, 3> normalIn(vtkIdType i) const
+  {
+    std::array<double, 3> n;
+    in->GetPointData()->GetNormals()->GetTuple(i, n.data());
+    return n;
+  }
+  std::array<double, 3> normalOut(vtkIdType i) const
+  {
+    std::array<double, 3> n;
+    out->GetPointData()->GetNormals()->GetTuple(i, n.data());
+    return n;
+  }
+  /// Signed tilt angle toward +y.
+  double tilt(vtkIdType i) const
+  {
+    const auto a = normalIn(i), b = normalOut(i);
+    const double dot = std::clamp(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], -1.0, 1.0);
+    return std::acos(dot) * (b[1] >= a[1] ? 1 : -1);
+  }
+};
+
+Wrinkled run(vtkSFAEWrinkleFilter* filter, vtkPolyData* frame)
+{
+  filter->SetInputData(frame);
+  filter->Update();
+  Wrinkled w;
+  w.in = frame;
+  w.out = vtkSmartPointer<vtkPolyData>::New();
+  w.out->DeepCopy(filter->GetOutput());
+  return w;
+}
+
+vtkSmartPointer<vtkSFAEWrinkleFilter> makeFilter()
+{
+  auto f = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
+  f->SetCalibrationFile(writeTemp("wrinkle_test.json", kCalibration).c_str());
+  return f;
+}
+
+bool sameNormals(const Wrinkled& w)
+{
+  vtkDataArray* a = w.in->GetPointData()->GetNormals();
+  vtkDataArray* b = w.out->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (a->GetComponent(i, c) != b->GetComponent(i, c)) return false;
+  return true;
+}
+
+} // namespace
+
+TEST(Wrinkle, PointsAreUnchangedBitForBit)
+{
+  auto frame = frameOf(makeModel());
+  raise(frame, true, true, 300);
+  auto filter = makeFilter();
+  filter->SetInputData(frame);
+  filter->Update();
+  vtkPoints* in = frame->GetPoints();
+  vtkPoints* out = filter->GetOutput()->GetPoints();
+  ASSERT_EQ(in->GetNumberOfPoints(), out->GetNumberOfPoints());
+  ASSERT_EQ(out->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(std::memcmp(in->GetVoidPointer(0), out->GetVoidPointer(0),
+                        sizeof(float) * 3 * in->GetNumberOfPoints()),
+            0);
+  EXPECT_FALSE(sameNormals(run(filter, frame))) << "raised brows must change the normals";
+}
+
+TEST(Wrinkle, NormalsTiltUpAndDownAlongTheRows)
+{
+  auto frame = frameOf(makeModel());
+  raise(frame, true, true, 300); // amplitude 0.3 rad
+  const Wrinkled w = run(makeFilter(), frame);
+  // Row 5: sin(2 pi 5/4) = 1, every fade is 1 at u = 0.3 -> +0.3 rad; row 7: -0.3 rad.
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 5)), 0.3, 1e-4);
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 7)), -0.3, 1e-4);
+  EXPECT_NEAR(w.tilt(foreheadVertex(-0.3, 9)), 0.3, 1e-4);
+  // Row 6: sin(3 pi) = 0.
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 6)), 0.0, 1e-6);
+  // Unit length kept.
+  const auto n = w.normalOut(foreheadVertex(0.3, 5));
+  EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-5);
+  // The tilt alternates up and down along a column: count the sign changes.
+  int changes = 0;
+  double last = 0;
+  for (int r = 0; r <= kTopRow; ++r)
+  {
+    const double t = w.tilt(foreheadVertex(0.3, r));
+    if (std::abs(t) < 0.01) continue;
+    if (last != 0 && (t > 0) != (last > 0)) ++changes;
+    last = t;
+  }
+  EXPECT_GE(changes, 8); // 24 rows / period 4, less the faded ends
+}
+
+TEST(Wrinkle, BordersAndTheRestOfTheFaceKeepTheirNormals)
+{
+  auto frame = frameOf(makeModel());
+  raise(frame, true, true, 400);
+  const Wrinkled w = run(makeFilter(), frame);
+  for (double u : {-0.5, 0.0, 0.5})
+  {
+    EXPECT_EQ(w.normalIn(foreheadVertex(u, 0)), w.normalOut(foreheadVertex(u, 0))) << "brow line";
+    EXPECT_EQ(w.normalIn(foreheadVertex(u, kTopRow)), w.normalOut(foreheadVertex(u, kTopRow)))
+        << "top row";
+  }
+  EXPECT_EQ(w.normalIn(foreheadVertex(1.0, 5)), w.normalOut(foreheadVertex(1.0, 5))) << "temple";
+  // Fading: one row above the brow line, smoothstep(0, 2, 1) = 0.5 of the middle's 0.4 rad.
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 1)), 0.2, 1e-4);
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 5)), 0.4, 1e-4);
+  for (vtkIdType i = 0; i < frame->GetNumberOfPoints(); ++i)
+  {
+    if (frame->GetPointData()->GetArray("ForeheadRow")->GetComponent(i, 0) < 0)
+    {
+      ASSERT_EQ(w.normalIn(i), w.normalOut(i)) << "vertex " << i << " is not on the forehead";
+    }
+  }
+}
+
+TEST(Wrinkle, NeutralOrLoweredBrowsLeaveTheNormalsUntouched)
+{
+  auto filter = makeFilter();
+  for (double value : {0.0, -300.0, -3000.0})
+  {
+    auto frame = frameOf(makeModel());
+    raise(frame, true, true, value);
+    setFap(frame, 37, 200); // squeezing is no raise either
+    EXPECT_TRUE(sameNormals(run(filter, frame))) << "brows at " << value;
+  }
+}
+
+TEST(Wrinkle, EachSideFollowsItsOwnBrows)
+{
+  auto filter = makeFilter();
+  auto left = frameOf(makeModel());
+  raise(left, true, false, 300);
+  const Wrinkled wl = run(filter, left);
+  // +x is the face's left; u = x / 7 here.
+  EXPECT_NEAR(wl.tilt(foreheadVertex(0.4, 5)), 0.3, 1e-4);
+  EXPECT_EQ(wl.normalIn(foreheadVertex(-0.4, 5)), wl.normalOut(foreheadVertex(-0.4, 5)));
+  // Blended smoothly across the midline: half of the left amplitude at u = 0.
+  EXPECT_NEAR(wl.tilt(foreheadVertex(0.0, 5)), 0.15, 1e-4);
+
+  auto right = frameOf(makeModel());
+  raise(right, false, true, 300);
+  const Wrinkled wr = run(filter, right);
+  EXPECT_NEAR(wr.tilt(foreheadVertex(-0.4, 5)), 0.3, 1e-4);
+  EXPECT_EQ(wr.normalIn(foreheadVertex(0.4, 5)), wr.normalOut(foreheadVertex(0.4, 5)));
+}
+
+TEST(Wrinkle, AmplitudeFollowsTheFapUpToTheMaximumTilt)
+{
+  auto filter = makeFilter();
+  double previous = 0;
+  for (double value : {50.0, 100.0, 200.0, 400.0})
+  {
+    auto frame = frameOf(makeModel());
+    raise(frame, true, true, value);
+    const double t = run(filter, frame).tilt(foreheadVertex(0.3, 5));
+    EXPECT_NEAR(t, 0.001 * value, 1e-4);
+    EXPECT_GT(t, previous);
+    previous = t;
+  }
+  auto extreme = frameOf(makeModel());
+  raise(extreme, true, true, 9000); // 10x the eyebrow range
+  const Wrinkled w = run(filter, extreme);
+  EXPECT_NEAR(w.tilt(foreheadVertex(0.3, 5)), 0.5, 1e-4);
+  for (vtkIdType i = 0; i < extreme->GetNumberOfPoints(); ++i)
+  {
+    const auto n = w.normalOut(i);
+    ASSERT_TRUE(std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]));
+    ASSERT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-4);
+  }
+  EXPECT_EQ(filter->GetPrecomputeCount(), 5); // one per model built here
+}
