@@ -55,7 +55,13 @@ FapCombination readCombination(const JsonNode& node, Part defaultPart)
     term.part = t.has("part") ? readPart(t["part"]) : defaultPart;
     c.terms.push_back(term);
   }
-  c.clamp = node.has("clamp") ? readPart(node["clamp"]) : Part::Both;
+  if (node.has("clamp"))
+  {
+    const std::string clamp = node["clamp"].oneOf({"none", "positive", "negative"});
+    c.clamp = clamp == "positive"   ? Part::Positive
+              : clamp == "negative" ? Part::Negative
+                                    : Part::Both;
+  }
   return c;
 }
 
