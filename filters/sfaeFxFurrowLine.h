@@ -27,9 +27,12 @@ std::vector<Segment> polylineSegments(const std::vector<vtkIdType>& ids,
 
 /// The boundary between the vertices with area `inner` and those with area `outer`: in every
 /// triangle (polygons are fanned) with vertices of both, the segment joining the midpoints of its
-/// inner-outer edges, or that single midpoint when only one edge crosses.
+/// two inner-outer edges (an edge crossed alone leaves its midpoint as a point). The chain of
+/// midpoints is then smoothed by `smoothing` Laplacian steps (x <- x/2 + mean of neighbours/2),
+/// ends fixed, since vertex areas make a staircase.
 std::vector<Segment> areaBoundarySegments(vtkCellArray* polys, const std::vector<int>& area,
-                                          int inner, int outer, const std::vector<Point3>& points);
+                                          int inner, int outer, const std::vector<Point3>& points,
+                                          int smoothing = 8);
 
 /// Euclidean distance from p to the nearest segment (infinity when there is none).
 double distanceToSegments(const Point3& p, const std::vector<Segment>& segments);

@@ -45,6 +45,7 @@ struct vtkSFAEFurrowFilter::Cache
   std::string loadedFile;
   vtkMTimeType calibrationStamp = 0; // bumps at every load so the model cache follows
   sfae::fx::ModelKey key;
+  int smoothing = -1; // LineSmoothingIterations the cache was built with
   std::vector<FurrowVertices> furrows;
 };
 
@@ -122,7 +123,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   }
 
   const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
-  if (key != st.key)
+  if (key != st.key || st.smoothing != this->LineSmoothingIterations)
   {
     st.furrows.clear();
     st.key = sfae::fx::ModelKey();
@@ -162,7 +163,8 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
       if (lineIds.size() >= 2)
         line = sfae::fx::polylineSegments(lineIds, neutral);
       else
-        line = sfae::fx::areaBoundarySegments(input->GetPolys(), area, *inner, *outer, neutral);
+        line = sfae::fx::areaBoundarySegments(input->GetPolys(), area, *inner, *outer, neutral,
+                                              this->LineSmoothingIterations);
       if (line.empty())
       {
         vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' skipped: areas "
@@ -205,6 +207,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
       st.furrows.push_back(std::move(fv));
     }
     st.key = key;
+    st.smoothing = this->LineSmoothingIterations;
     ++this->PrecomputeCount;
   }
 
@@ -269,6 +272,7 @@ void vtkSFAEFurrowFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(none)")
      << "\n";
   os << indent << "BulgeScale: " << this->BulgeScale << "\n";
+  os << indent << "LineSmoothingIterations: " << this->LineSmoothingIterations << "\n";
   os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
   if (this->State->calibration)
     os << indent << "Furrows: " << this->State->calibration->furrows.size() << " loaded, "

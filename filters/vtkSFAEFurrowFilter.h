@@ -49,6 +49,11 @@ public:
   vtkSetClampMacro(BulgeScale, double, 0.0, 100.0);
   vtkGetMacro(BulgeScale, double);
 
+  /// Laplacian smoothing steps applied to a furrow line found from the area boundary (a
+  /// staircase on the mesh; see sfaeFxFurrowLine.h). Default 8; 0 keeps the raw boundary.
+  vtkSetClampMacro(LineSmoothingIterations, int, 0, 1000);
+  vtkGetMacro(LineSmoothingIterations, int);
+
   /// How many times the per-model precomputation ran (tests check it runs once per model).
   vtkGetMacro(PrecomputeCount, int);
 
@@ -59,6 +64,7 @@ protected:
 
   char* CalibrationFile = nullptr;
   double BulgeScale = 1.0;
+  int LineSmoothingIterations = 8;
   int PrecomputeCount = 0;
 
 private:

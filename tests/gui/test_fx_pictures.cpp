@@ -231,3 +231,17 @@ TEST(FxPictures, RaisedBrowsDrawBandsAcrossTheForehead)
   EXPECT_GE(pb.extrema(6), 6) << "raised brows: alternating light and dark bands";
   EXPECT_GT(pb.wiggle(), 10 * pa.wiggle() + 0.5);
 }
+
+TEST(FxPictures, PatchSmileShowsACreaseAtTheNasolabialLine)
+{
+  auto model = makeModel();
+  const View view{{14, -2, 36}, {1.5, -2.5, 8}, 22};
+  auto frame = frameOf(model);
+  applySmile(frame, 0.6, 120);
+  auto with = effectsChain(frame, true);
+  auto without = effectsChain(frame, false);
+  auto a = render(with, view, 500, 500);
+  auto b = render(without, view, 500, 500);
+  savePng(a, std::string(SFAE_BINARY_DIR) + "/fx_patch_furrow.png");
+  savePng(b, std::string(SFAE_BINARY_DIR) + "/fx_patch_nofurrow.png");
+}

@@ -4,6 +4,7 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeFxCalibration.h"
+#include "sfaeFxFurrowLine.h"
 #include "vtkSFAEFurrowFilter.h"
 
 #include "vtkIdTypeArray.h"
@@ -325,4 +326,38 @@ TEST(Furrow, CalibrationErrorsNameFileLineAndKey)
   filter->SetInputData(frame);
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(Furrow, SmoothedAreaBoundaryFollowsTheLineTheAreasStandFor)
+{
+  auto model = makeModel();
+  std::vector<sfae::fx::Point3> pts(model->GetNumberOfPoints());
+  std::vector<int> areas(model->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  {
+    model->GetPoint(i, pts[i].data());
+    areas[i] =
+        static_cast<int>(model->GetPointData()->GetArray("SpecificArea")->GetComponent(i, 0));
+  }
+  auto meanError = [&](int smoothing)
+  {
+    const auto segs =
+        sfae::fx::areaBoundarySegments(model->GetPolys(), areas, area("nasolabial_inner_l"),
+                                       area("nasolabial_outer_l"), pts, smoothing);
+    double sum = 0;
+    int count = 0;
+    for (const auto& s : segs)
+      if (s.a[1] > -4.5 && s.a[1] < -1.5)
+      {
+        // The test model splits the areas at x = lineX(y).
+        sum += std::abs(s.a[0] - lineX(s.a[1]));
+        ++count;
+      }
+    EXPECT_GT(count, 10);
+    return sum / count;
+  };
+  const double raw = meanError(0), smooth = meanError(8);
+  std::cout << "mean distance to the line: raw " << raw << " cm, smoothed " << smooth << " cm\n";
+  EXPECT_LT(smooth, raw);
+  EXPECT_LT(smooth, 0.5 * kStep);
 }
