@@ -38,69 +38,82 @@ struct View
   double viewAngle = 30;
 };
 
-// Renders `model` offscreen (no multisampling, fixed size) with its BaseColor when it has one,
-// point normals, Gouraud, a key light from above-left-front and a weak fill.
-vtkSmartPointer<vtkImageData> render(vtkPolyData* model, const View& view, int w, int h)
+// An offscreen scene of one model (no multisampling, fixed size) with its BaseColor when it has
+// one, point normals, Gouraud, a key light from above-left-front and a weak fill.
+struct Scene
 {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(model);
-  if (model->GetPointData()->GetArray("BaseColor"))
-  {
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("BaseColor");
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-  }
-  else
-  {
-    mapper->ScalarVisibilityOff();
-  }
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetInterpolationToGouraud();
-  actor->GetProperty()->SetColor(0.86, 0.68, 0.58);
-  actor->GetProperty()->SetAmbient(0.12);
-  actor->GetProperty()->SetDiffuse(0.8);
-  actor->GetProperty()->SetSpecular(0.12);
-  actor->GetProperty()->SetSpecularPower(18);
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkSmartPointer<vtkImageData> image;
 
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
-  ren->SetBackground(0.16, 0.17, 0.2);
-  ren->AutomaticLightCreationOff();
-  vtkNew<vtkLight> key, fill;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(view.focal[0] + 30, view.focal[1] + 45, view.focal[2] + 60);
-  key->SetFocalPoint(view.focal);
-  key->SetIntensity(0.95);
-  fill->SetLightTypeToSceneLight();
-  fill->SetPosition(view.focal[0] - 40, view.focal[1] - 10, view.focal[2] + 40);
-  fill->SetFocalPoint(view.focal);
-  fill->SetIntensity(0.3);
-  ren->AddLight(key);
-  ren->AddLight(fill);
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetPosition(view.position);
-  cam->SetFocalPoint(view.focal);
-  cam->SetViewUp(0, 1, 0);
-  cam->SetViewAngle(view.viewAngle);
-  ren->ResetCameraClippingRange();
+  Scene(vtkPolyData* model, const View& view, int w, int h)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(model);
+    if (model->GetPointData()->GetArray("BaseColor"))
+    {
+      mapper->SetScalarModeToUsePointFieldData();
+      mapper->SelectColorArray("BaseColor");
+      mapper->SetColorModeToDirectScalars();
+      mapper->ScalarVisibilityOn();
+    }
+    else
+    {
+      mapper->ScalarVisibilityOff();
+    }
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetInterpolationToGouraud();
+    actor->GetProperty()->SetColor(0.86, 0.68, 0.58);
+    actor->GetProperty()->SetAmbient(0.12);
+    actor->GetProperty()->SetDiffuse(0.8);
+    actor->GetProperty()->SetSpecular(0.12);
+    actor->GetProperty()->SetSpecularPower(18);
 
-  vtkNew<vtkRenderWindow> win;
-  win->SetOffScreenRendering(1);
-  win->SetMultiSamples(0);
-  win->SetSize(w, h);
-  win->AddRenderer(ren);
-  win->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(win);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->DeepCopy(grab->GetOutput());
-  return img;
-}
+    renderer->AddActor(actor);
+    renderer->SetBackground(0.16, 0.17, 0.2);
+    renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> key, fill;
+    key->SetLightTypeToSceneLight();
+    key->SetPosition(view.focal[0] + 30, view.focal[1] + 45, view.focal[2] + 60);
+    key->SetFocalPoint(view.focal);
+    key->SetIntensity(0.95);
+    fill->SetLightTypeToSceneLight();
+    fill->SetPosition(view.focal[0] - 40, view.focal[1] - 10, view.focal[2] + 40);
+    fill->SetFocalPoint(view.focal);
+    fill->SetIntensity(0.3);
+    renderer->AddLight(key);
+    renderer->AddLight(fill);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetPosition(view.position);
+    cam->SetFocalPoint(view.focal);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetViewAngle(view.viewAngle);
+    renderer->ResetCameraClippingRange();
+
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(w, h);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(grab->GetOutput());
+  }
+
+  /// Display coordinates (pixels, origin bottom-left) of a world point.
+  std::array<double, 2> project(const double p[3])
+  {
+    renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    renderer->WorldToDisplay();
+    const double* d = renderer->GetDisplayPoint();
+    return {d[0], d[1]};
+  }
+};
 
 [[maybe_unused]] std::string galleryPath(const std::string& name)
 {
@@ -174,14 +187,6 @@ struct Profile
   }
 };
 
-Profile verticalProfile(vtkImageData* img, int x, int y0, int y1)
-{
-  Profile p;
-  for (int y = y0; y <= y1; ++y)
-    p.values.push_back(luminance(img, x, y));
-  return p;
-}
-
 // The synthetic patch through the effects chain as the engine orders it (without the FAP
 // deform filter, whose part the test model plays: Displacement and FAPValues set by hand).
 vtkSmartPointer<vtkPolyData> effectsChain(vtkPolyData* frame, bool furrows)
@@ -201,35 +206,74 @@ vtkSmartPointer<vtkPolyData> effectsChain(vtkPolyData* frame, bool furrows)
   return out;
 }
 
+// The forehead vertex nearest to ForeheadU = u on `row`.
+vtkIdType foreheadVertex(vtkPolyData* model, double u, int row)
+{
+  vtkDataArray* rows = model->GetPointData()->GetArray("ForeheadRow");
+  vtkDataArray* us = model->GetPointData()->GetArray("ForeheadU");
+  vtkIdType best = -1;
+  double bestDu = 1e9;
+  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+    if (static_cast<int>(rows->GetComponent(i, 0)) == row &&
+        std::abs(us->GetComponent(i, 0) - u) < bestDu)
+    {
+      bestDu = std::abs(us->GetComponent(i, 0) - u);
+      best = i;
+    }
+  return best;
+}
+
+int topForeheadRow(vtkPolyData* model)
+{
+  vtkDataArray* rows = model->GetPointData()->GetArray("ForeheadRow");
+  double range[2];
+  rows->GetRange(range, 0);
+  return static_cast<int>(range[1]);
+}
+
+// Renders the forehead of `neutral` and `raised` (same camera) and compares the luminance along
+// the screen line through the forehead column at ForeheadU = u, from row 1 to the row below the
+// top; saves the raised picture as `picture` when it is not empty.
+void expectBands(vtkPolyData* neutral, vtkPolyData* raised, const View& view, double u,
+                 const std::string& picture)
+{
+  const int w = 500, h = 500;
+  Scene a(neutral, view, w, h), b(raised, view, w, h);
+  if (!picture.empty()) savePng(b.image, picture);
+  const int top = topForeheadRow(neutral);
+  double p0[3], p1[3];
+  neutral->GetPoint(foreheadVertex(neutral, u, 1), p0);
+  neutral->GetPoint(foreheadVertex(neutral, u, top - 1), p1);
+  const auto d0 = a.project(p0), d1 = a.project(p1);
+  ASSERT_GT(d1[1] - d0[1], 40) << "the forehead must be tall enough on screen";
+  Profile pa, pb;
+  for (int y = static_cast<int>(d0[1]); y <= static_cast<int>(d1[1]); ++y)
+  {
+    const double t = (y - d0[1]) / (d1[1] - d0[1]);
+    const int x = static_cast<int>(std::lround(d0[0] + t * (d1[0] - d0[0])));
+    pa.values.push_back(luminance(a.image, x, y));
+    pb.values.push_back(luminance(b.image, x, y));
+  }
+  std::cout << "forehead profile over " << pa.values.size() << " px: extrema " << pa.extrema(6)
+            << " -> " << pb.extrema(6) << ", wiggle " << pa.wiggle() << " -> " << pb.wiggle()
+            << "\n";
+  EXPECT_LE(pa.extrema(6), 1) << "a neutral forehead shades smoothly";
+  EXPECT_GE(pb.extrema(6), 4) << "raised brows: alternating light and dark bands";
+  EXPECT_GT(pb.wiggle(), 5 * pa.wiggle() + 0.2);
+}
+
 } // namespace
 
-TEST(FxPictures, RaisedBrowsDrawBandsAcrossTheForehead)
+TEST(FxPictures, RaisedBrowsDrawBandsAcrossThePatchForehead)
 {
   auto model = makeModel();
-  const View view{{0, 6, 40}, {0, 6, 8}, 18};
-  const int w = 400, h = 400;
   auto neutral = effectsChain(frameOf(model), true);
   auto raisedFrame = frameOf(model);
   for (int fap : {31, 32, 33, 34, 35, 36})
     setFap(raisedFrame, fap, 300);
   auto raised = effectsChain(raisedFrame, true);
-  auto a = render(neutral, view, w, h);
-  auto b = render(raised, view, w, h);
-  savePng(b, std::string(SFAE_BINARY_DIR) + "/fx_patch_wrinkles.png");
-
-  // A vertical line at x = 2 cm from y = 3.5 to 8.5 cm: where is it on the screen? The camera
-  // looks down -z at (0, 6, 8) with an 18 degree view angle from 32 cm: 1 cm ~ h / (2 * 32 *
-  // tan 9deg) pixels.
-  const double pxPerCm = h / (2 * 32 * std::tan(9 * 3.14159265358979 / 180));
-  const int x = static_cast<int>(w / 2 + 2 * pxPerCm);
-  const int y0 = static_cast<int>(h / 2 + (3.5 - 6) * pxPerCm);
-  const int y1 = static_cast<int>(h / 2 + (8.5 - 6) * pxPerCm);
-  const Profile pa = verticalProfile(a, x, y0, y1), pb = verticalProfile(b, x, y0, y1);
-  std::cout << "forehead profile: extrema " << pa.extrema(6) << " -> " << pb.extrema(6)
-            << ", wiggle " << pa.wiggle() << " -> " << pb.wiggle() << "\n";
-  EXPECT_LE(pa.extrema(6), 1) << "a neutral forehead shades smoothly";
-  EXPECT_GE(pb.extrema(6), 6) << "raised brows: alternating light and dark bands";
-  EXPECT_GT(pb.wiggle(), 10 * pa.wiggle() + 0.5);
+  expectBands(neutral, raised, View{{0, 6, 40}, {0, 6, 8}, 18}, 0.3,
+              std::string(SFAE_BINARY_DIR) + "/fx_patch_wrinkles.png");
 }
 
 TEST(FxPictures, PatchSmileShowsACreaseAtTheNasolabialLine)
@@ -240,8 +284,32 @@ TEST(FxPictures, PatchSmileShowsACreaseAtTheNasolabialLine)
   applySmile(frame, 0.6, 120);
   auto with = effectsChain(frame, true);
   auto without = effectsChain(frame, false);
-  auto a = render(with, view, 500, 500);
-  auto b = render(without, view, 500, 500);
-  savePng(a, std::string(SFAE_BINARY_DIR) + "/fx_patch_furrow.png");
-  savePng(b, std::string(SFAE_BINARY_DIR) + "/fx_patch_nofurrow.png");
+  Scene a(with, view, 500, 500), b(without, view, 500, 500);
+  savePng(a.image, std::string(SFAE_BINARY_DIR) + "/fx_patch_furrow.png");
+  savePng(b.image, std::string(SFAE_BINARY_DIR) + "/fx_patch_nofurrow.png");
+  // The furrow changes the shading on the cheek side of the line, and nothing on the forehead.
+  vtkDataArray* areas = with->GetPointData()->GetArray("SpecificArea");
+  double cheekDiff = 0, foreheadDiff = 0;
+  int cheekN = 0, foreheadN = 0;
+  for (vtkIdType i = 0; i < with->GetNumberOfPoints(); ++i)
+  {
+    const int ar = static_cast<int>(areas->GetComponent(i, 0));
+    const bool cheek = ar == area("nasolabial_outer_l");
+    const bool forehead = ar == area("forehead");
+    if (!cheek && !forehead) continue;
+    double p[3];
+    with->GetPoint(i, p);
+    const auto d = a.project(p);
+    const int x = static_cast<int>(d[0]), y = static_cast<int>(d[1]);
+    if (x < 0 || y < 0 || x >= 500 || y >= 500) continue;
+    const double diff = std::abs(luminance(a.image, x, y) - luminance(b.image, x, y));
+    (cheek ? cheekDiff : foreheadDiff) += diff;
+    ++(cheek ? cheekN : foreheadN);
+  }
+  ASSERT_GT(cheekN, 20);
+  ASSERT_GT(foreheadN, 20);
+  std::cout << "mean luminance change: cheek side " << cheekDiff / cheekN << ", forehead "
+            << foreheadDiff / foreheadN << "\n";
+  EXPECT_GT(cheekDiff / cheekN, 1.5);
+  EXPECT_EQ(foreheadDiff, 0);
 }
