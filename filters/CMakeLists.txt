@@ -11,7 +11,7 @@ file(GLOB sfae_filter_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   SOURCES ${sfae_filter_private}
-  HEADERS ${sfae_filter_private_headers})
+  PRIVATE_HEADERS ${sfae_filter_private_headers})
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
 # The face source reads its parameters with nlohmann-json and uses GLM vectors internally.
 vtk_module_link(SFAE::Filters PRIVATE nlohmann_json::nlohmann_json glm::glm)

@@ -28,9 +28,12 @@ if(sfae_gui_sources)
     SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS sfae_gui_tests MODULES ${VTK_LIBRARIES})
   add_dependencies(sfae_gui_tests sfae)
-  add_test(NAME gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
-    $<TARGET_FILE:sfae_gui_tests>)
-  set_tests_properties(gui PROPERTIES TIMEOUT 900 LABELS gui)
+  # One process (and one Xvfb server) per test: VTK 9.1's X interactor keeps global state, so
+  # a window's event loop after another window was destroyed is not safe in one process.
+  set_target_properties(sfae_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR
+    "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
+  gtest_discover_tests(sfae_gui_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300 LABELS gui)
 endif()
 if(TARGET sfae_gui_tests)
   target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets)

@@ -10,4 +10,4 @@ file(GLOB sfae_widget_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT
 vtk_module_add_module(SFAE::Widgets
   CLASSES ${sfae_widget_classes}
   SOURCES ${sfae_widget_sources}
-  HEADERS ${sfae_widget_private_headers})
+  PRIVATE_HEADERS ${sfae_widget_private_headers})

@@ -126,7 +126,8 @@ struct vtkSFAEFapSliderPanel::Internals
     char buf[96];
     if (b.fap > 2)
     {
-      std::snprintf(buf, sizeof buf, "%d %s", b.fap, std::string(sfae::fap(b.fap).name).c_str());
+      std::snprintf(buf, sizeof buf, "%d %s = %.0f", b.fap,
+                    std::string(sfae::fap(b.fap).name).c_str(), Frame[b.fap]);
       return buf;
     }
     const int v = record(b.field);
@@ -196,7 +197,6 @@ struct vtkSFAEFapSliderPanel::Internals
       r->GetTitleProperty()->SetColor(1.0, 0.35, 0.3);
     else
       r->GetTitleProperty()->SetColor(0.92, 0.92, 0.92);
-    r->SetLabelFormat(b.fap <= 2 ? "%.0f" : (b.max >= 10000 ? "%.0f" : "%.0f"));
   }
 
   void layout()
@@ -241,6 +241,7 @@ struct vtkSFAEFapSliderPanel::Internals
       else
       {
         self->Frame.set(b.fap, std::round(v));
+        self->rep(row)->SetTitleText(self->title(b).c_str());
         self->rep(row)->GetTitleProperty()->SetColor(0.92, 0.92, 0.92);
       }
       int fapNumber = b.fap;
@@ -275,7 +276,7 @@ vtkSFAEFapSliderPanel::vtkSFAEFapSliderPanel() : Impl(std::make_unique<Internals
     r->GetTubeProperty()->SetColor(0.6, 0.6, 0.65);
     r->GetCapProperty()->SetColor(0.6, 0.6, 0.65);
     r->GetSelectedProperty()->SetColor(1.0, 0.85, 0.4);
-    r->SetShowSliderLabel(1);
+    r->SetShowSliderLabel(0); // the value is in the title
     vtkNew<vtkSliderWidget> w;
     w->SetRepresentation(r);
     w->SetAnimationModeToJump(); // a click on the tube jumps there, as users expect

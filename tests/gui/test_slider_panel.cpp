@@ -51,7 +51,7 @@ TEST(SliderPanel, PagesFollowFapGroups)
   }
   panel->SetPage(2);
   auto* rep = vtkSliderRepresentation2D::SafeDownCast(panel->GetSlider(0)->GetRepresentation());
-  EXPECT_STREQ(rep->GetTitleText(), "3 open_jaw");
+  EXPECT_STREQ(rep->GetTitleText(), "3 open_jaw = 0");
   EXPECT_EQ(rep->GetMinimumValue(), 0);
   EXPECT_EQ(rep->GetMaximumValue(), 1080);
   panel->NextPage();

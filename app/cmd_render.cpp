@@ -1,0 +1,187 @@
+// sfae render: headless pictures of the face, one per frame of a FAP file, or one posed frame.
+#include "sfaeCommand.h"
+#include "sfaeFacePipeline.h"
+#include "sfaeFaceScene.h"
+#include "sfaeFrameOptions.h"
+#include "sfaeImageOutput.h"
+#include "sfaeInterrupt.h"
+#include "sfaeModelOption.h"
+#include "sfaeOverlays.h"
+#include "sfaeProgress.h"
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace sfae::app
+{
+namespace
+{
+struct RenderOptions
+{
+  FrameOptions frame;
+  ModelOption model;
+  std::string out;
+  std::string size = "1280x720";
+  std::string camera = "front";
+  std::string format = "png";
+  std::vector<std::string> overlays;
+  int selectFap = 3;
+  bool noFurrows = false, noWrinkles = false, noAuxiliary = false;
+};
+
+void parseSize(const std::string& s, int& w, int& h)
+{
+  unsigned a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%u%c%u%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X') ||
+      a < 16 || b < 16 || a > 8192 || b > 8192)
+    throw std::runtime_error("--size " + s +
+                             ": expected WIDTHxHEIGHT between 16 and 8192, e.g. 1280x720");
+  w = int(a);
+  h = int(b);
+}
+
+int run(const RenderOptions& o)
+{
+  int w = 0, h = 0;
+  parseSize(o.size, w, h);
+  const auto preset = parseCameraPreset(o.camera);
+  if (!preset)
+    throw std::runtime_error("--camera " + o.camera +
+                             ": expected front, side, three-quarter or closeup");
+  bool overlay[4] = {false, false, false, false};
+  for (const auto& name : o.overlays)
+  {
+    const char* names[4] = {"ellipsoids", "weights", "areas", "fps"};
+    bool found = false;
+    for (int i = 0; i < 4; ++i)
+      if (name == names[i]) overlay[i] = found = true;
+    if (!found)
+      throw std::runtime_error("--overlay " + name +
+                               ": expected ellipsoids, weights, areas or fps");
+  }
+  if (o.format != "png" && o.format != "exr" && o.format != "tif")
+    throw std::runtime_error("--format " + o.format + ": expected png, exr or tif");
+  if (o.out.empty()) throw std::runtime_error("--out is required");
+
+  std::vector<Warning> warnings;
+  const FapSequence seq = o.frame.resolve(&warnings);
+  for (const auto& wr : warnings)
+    std::cerr << wr.text() << "\n";
+
+  // Where the pictures go: a directory for a file's frames, a file for one posed frame.
+  const bool many = !o.frame.fapFile.empty();
+  std::vector<std::string> paths;
+  if (many)
+  {
+    const fs::path dir(o.out);
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+    {
+      const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+      if (!fs::is_directory(parent, ec))
+        throw std::runtime_error(o.out + ": cannot create the output directory: '" +
+                                 parent.string() + "' does not exist");
+      if (!fs::create_directory(dir, ec) && !fs::is_directory(dir))
+        throw std::runtime_error(o.out + ": cannot create the output directory: " + ec.message());
+    }
+    for (const auto& f : seq.frames)
+    {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05d.%s", f.frameNumber, o.format.c_str());
+      paths.push_back((dir / name).string());
+    }
+  }
+  else
+  {
+    const std::string ext = fs::path(o.out).extension().string();
+    if (!isSupportedImageExtension(ext))
+      throw std::runtime_error(o.out +
+                               ": expected an image file name ending in .png, .tif or .exr");
+    paths.push_back(o.out);
+  }
+
+  // Debian's VTK renders through X only; say how to get a display instead of aborting in GLX.
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    std::cerr << "sfae: error: no X display (DISPLAY is not set). SFAE renders through X; "
+                 "without a screen run it under a virtual one:\n  xvfb-run -a -s \"-screen 0 "
+                 "1920x1080x24\" sfae render ...\n";
+    return 2;
+  }
+
+  std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
+  pipeline->setFurrowsEnabled(!o.noFurrows);
+  pipeline->setWrinklesEnabled(!o.noWrinkles);
+  pipeline->setAuxiliaryEnabled(!o.noAuxiliary);
+  FaceScene scene;
+  scene.setInputConnection(pipeline->outputPort());
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(w, h);
+  scene.renderer()->UseFXAAOn();
+  scene.attach(window);
+  Overlays overlays(*pipeline, scene);
+  if (!seq.frames.empty()) pipeline->setFrame(seq.frames.front());
+  // One camera for the whole run, placed on the first frame, so the head moves in the picture.
+  scene.setCamera(*preset);
+
+  installInterruptHandlers();
+  ProgressBar bar("render", long(paths.size()));
+  std::size_t done = 0;
+  for (std::size_t i = 0; i < seq.frames.size(); ++i)
+  {
+    if (interrupted()) break;
+    pipeline->setFrame(seq.frames[i]);
+    overlays.update(overlay, o.selectFap, false);
+    window->Render();
+    writeScreenshot(window, paths[i]);
+    ++done;
+    bar.update(long(done));
+  }
+  bar.finish();
+  if (interrupted())
+  {
+    std::cerr << "sfae: interrupted (signal " << interruptSignal() << ") after " << done << " of "
+              << paths.size() << " frames; every written file is complete\n";
+    return 130;
+  }
+  std::cout << "wrote " << done << (done == 1 ? " image" : " images") << " (" << w << "x" << h
+            << ") to " << (many ? o.out : paths.front()) << "\n";
+  return 0;
+}
+
+CommandRegistrar reg(
+    [](CLI::App& app)
+    {
+      auto opts = std::make_shared<RenderOptions>();
+      CLI::App* cmd =
+          app.add_subcommand("render", "render the face to images (headless, needs X or Xvfb)");
+      opts->frame.addTo(cmd, true);
+      opts->model.addTo(cmd);
+      cmd->add_option("--out", opts->out, "output directory (with --fap) or image file")
+          ->required();
+      cmd->add_option("--size", opts->size, "image size WIDTHxHEIGHT (default 1280x720)");
+      cmd->add_option("--camera", opts->camera, "front, side, three-quarter or closeup");
+      cmd->add_option("--format", opts->format, "png (default), exr or tif, for --fap runs");
+      cmd->add_option("--overlay", opts->overlays, "ellipsoids, weights, areas, fps (repeatable)")
+          ->delimiter(',');
+      cmd->add_option("--select-fap", opts->selectFap, "FAP whose ellipsoid/weights are shown")
+          ->check(CLI::Range(3, 68));
+      cmd->add_flag("--no-furrows", opts->noFurrows, "switch the furrow filter off");
+      cmd->add_flag("--no-wrinkles", opts->noWrinkles, "switch the wrinkle filter off");
+      cmd->add_flag("--no-auxiliary", opts->noAuxiliary, "switch the auxiliary deformations off");
+      cmd->callback([opts]() { exitStatus() = run(*opts); });
+    });
+} // namespace
+} // namespace sfae::app

@@ -1,0 +1,129 @@
+// sfae view: the interactive viewer (falls back to a rendered picture when there is no display).
+#include "sfaeCommand.h"
+#include "sfaeFacePipeline.h"
+#include "sfaeFaceViewer.h"
+#include "sfaeFrameOptions.h"
+#include "sfaeImageOutput.h"
+#include "sfaeModelOption.h"
+#include "vtkSFAEFapSliderPanel.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace sfae::app
+{
+namespace
+{
+struct ViewOptions
+{
+  FrameOptions frame;
+  ModelOption model;
+  std::string size = "1280x720";
+  std::string camera = "front";
+  bool noLoop = false;
+  std::string exportPrefix = "sfae_export";
+  std::string screenshot;
+  std::vector<std::string> overlays;
+  int selectFap = 0;
+  int page = 0;
+  bool help = false;
+};
+
+int run(const ViewOptions& o)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    std::cerr << "sfae: error: no X display (DISPLAY is not set); the viewer needs one.\n"
+                 "  For pictures without a screen use: xvfb-run -a sfae render --out face.png\n";
+    return 2;
+  }
+  int w = 1280, h = 720;
+  char x = 0;
+  if (std::sscanf(o.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || w < 320 || h < 240)
+    throw std::runtime_error("--size " + o.size + ": expected WIDTHxHEIGHT, at least 320x240");
+  const auto preset = parseCameraPreset(o.camera);
+  if (!preset)
+    throw std::runtime_error("--camera " + o.camera +
+                             ": expected front, side, three-quarter or closeup");
+  std::vector<Warning> warnings;
+  FapSequence seq;
+  if (o.frame.posed()) seq = o.frame.resolve(&warnings);
+  for (const auto& wr : warnings)
+    std::cerr << wr.text() << "\n";
+
+  std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
+  ViewerOptions vo;
+  vo.width = w;
+  vo.height = h;
+  vo.camera = *preset;
+  vo.loop = !o.noLoop;
+  vo.modelName = o.model.displayName();
+  vo.exportPrefix = o.exportPrefix;
+  FaceViewer viewer(*pipeline, vo);
+  if (!o.frame.fapFile.empty())
+    viewer.setSequence(seq, std::filesystem::path(o.frame.fapFile).filename().string());
+  else if (!seq.empty())
+    viewer.setPose(seq.frames.front()); // posed from --set / --viseme / --expression
+  if (o.selectFap) viewer.selectFap(o.selectFap);
+  if (o.page) viewer.panel()->SetPage(o.page);
+  for (const auto& name : o.overlays)
+  {
+    const char* names[4] = {"ellipsoids", "weights", "areas", "fps"};
+    bool found = false;
+    for (int i = 0; i < 4; ++i)
+      if (name == names[i])
+      {
+        viewer.toggleOverlay(Overlay(i));
+        found = true;
+      }
+    if (name == "group")
+    {
+      viewer.setGroupEllipsoids(true);
+      found = true;
+    }
+    if (!found)
+      throw std::runtime_error("--overlay " + name +
+                               ": expected ellipsoids, group, weights, areas or fps");
+  }
+  if (o.help) viewer.toggleHelp();
+  if (!o.screenshot.empty())
+  {
+    // Scripted use and documentation: one picture of the window as it opens, then exit.
+    viewer.render();
+    writeScreenshot(viewer.window(), o.screenshot);
+    std::cout << "wrote " << o.screenshot << "\n";
+    return 0;
+  }
+  std::cout << "sfae view: press h in the window for the keys\n";
+  viewer.run();
+  return 0;
+}
+
+CommandRegistrar reg(
+    [](CLI::App& app)
+    {
+      auto opts = std::make_shared<ViewOptions>();
+      CLI::App* cmd =
+          app.add_subcommand("view", "interactive viewer with FAP sliders, overlays and playback");
+      opts->frame.addTo(cmd, true);
+      opts->model.addTo(cmd);
+      cmd->add_option("--size", opts->size, "window size WIDTHxHEIGHT (default 1280x720)");
+      cmd->add_option("--camera", opts->camera, "front, side, three-quarter or closeup");
+      cmd->add_flag("--no-loop", opts->noLoop, "stop at the end of the FAP file");
+      cmd->add_option("--export-prefix", opts->exportPrefix, "file prefix of the export key (x)");
+      cmd->add_option("--screenshot", opts->screenshot,
+                      "save the opening window as an image and exit");
+      cmd->add_option("--overlay", opts->overlays,
+                      "overlays on at start: ellipsoids, group, weights, areas, fps")
+          ->delimiter(',');
+      cmd->add_option("--select-fap", opts->selectFap, "FAP selected at start")
+          ->check(CLI::Range(3, 68));
+      cmd->add_option("--page", opts->page, "slider page (FAP group) at start")
+          ->check(CLI::Range(1, 10));
+      cmd->add_flag("--help-overlay", opts->help, "show the key help at start");
+      cmd->callback([opts]() { exitStatus() = run(*opts); });
+    });
+} // namespace
+} // namespace sfae::app

@@ -1,0 +1,25 @@
+// --model: which face the command works on (the generated one unless a file is given).
+#pragma once
+
+#include "sfaeFacePipeline.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+
+namespace sfae::app
+{
+
+struct ModelOption
+{
+  std::string path;       ///< empty: the built-in face
+  std::string parameters; ///< face parameter file for the built-in face (default data/face.json)
+
+  void addTo(CLI::App* cmd);
+  /// The pipeline on the chosen model. Throws InputError for a missing or unreadable model.
+  std::unique_ptr<FacePipeline> makePipeline() const;
+  std::string displayName() const;
+};
+
+} // namespace sfae::app

@@ -1,0 +1,273 @@
+// The viewer under Xvfb: sliders drive the mesh and the picture, overlays change the pixels they
+// should, playback keeps the file's rate, export reads back equal, the neutral frame matches its
+// baseline.
+#include "sfaeFacePipeline.h"
+#include "sfaeFaceViewer.h"
+#include "sfaeFapFile.h"
+#include "sfaeMeshIO.h"
+#include "vtkSFAEFapSliderPanel.h"
+
+#include <gtest/gtest.h>
+#include <vtkCallbackCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkInteractorEventRecorder.h>
+#include <vtkNew.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkTesting.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace sfae;
+
+namespace
+{
+struct Shot
+{
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;
+  // Mean absolute difference over a rectangle of normalized coordinates.
+  double diff(const Shot& o, double x0 = 0, double y0 = 0, double x1 = 1, double y1 = 1) const
+  {
+    double s = 0;
+    long n = 0;
+    for (int y = int(y0 * h); y < int(y1 * h); ++y)
+      for (int x = int(x0 * w); x < int(x1 * w); ++x)
+        for (int c = 0; c < 3; ++c, ++n)
+          s += std::abs(int(rgb[3 * (y * w + x) + c]) - int(o.rgb[3 * (y * w + x) + c]));
+    return n ? s / n : 0;
+  }
+};
+
+Shot grab(vtkRenderWindow* win)
+{
+  win->Render();
+  vtkNew<vtkWindowToImageFilter> f;
+  f->SetInput(win);
+  f->SetInputBufferTypeToRGB();
+  f->ReadFrontBufferOff();
+  f->Update();
+  Shot s;
+  int* d = f->GetOutput()->GetDimensions();
+  s.w = d[0];
+  s.h = d[1];
+  auto* p = static_cast<unsigned char*>(f->GetOutput()->GetScalarPointer());
+  s.rgb.assign(p, p + size_t(s.w) * s.h * 3);
+  return s;
+}
+
+ViewerOptions testOptions()
+{
+  ViewerOptions o;
+  o.width = 960;
+  o.height = 540;
+  o.offscreen = true;
+  o.exportPrefix = (fs::path(SFAE_BINARY_DIR) / "Testing" / "viewer_export").string();
+  fs::create_directories(fs::path(SFAE_BINARY_DIR) / "Testing");
+  return o;
+}
+} // namespace
+
+TEST(Viewer, RecordedSliderDragChangesMeshAndPicture)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  viewer.panel()->SetPage(2);
+  const Shot before = grab(viewer.window());
+  vtkNew<vtkPoints> neutral;
+  neutral->DeepCopy(pipeline.update()->GetPoints());
+
+  int from[2], to[2];
+  viewer.panel()->GetKnobDisplayPosition(0, 0.0, from); // open_jaw
+  viewer.panel()->GetKnobDisplayPosition(0, 0.6, to);
+  std::ostringstream log;
+  log << "# StreamVersion 1.1\n";
+  log << "MouseMoveEvent " << from[0] << " " << from[1] << " 0 0 0 0 0\n";
+  log << "LeftButtonPressEvent " << from[0] << " " << from[1] << " 0 0 0 0 0\n";
+  for (int x = from[0]; x <= to[0]; x += 5)
+    log << "MouseMoveEvent " << x << " " << from[1] << " 0 0 0 0 0\n";
+  log << "LeftButtonReleaseEvent " << to[0] << " " << to[1] << " 0 0 0 0 0\n";
+  vtkNew<vtkInteractorEventRecorder> rec;
+  rec->SetInteractor(viewer.interactor());
+  rec->ReadFromInputStringOn();
+  rec->SetInputString(log.str().c_str());
+  rec->Play();
+  rec->Off();
+
+  EXPECT_NEAR(viewer.panel()->GetFrame()[3], 0.6 * 1080, 30);
+  vtkPolyData* out = pipeline.update();
+  double maxMove = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    out->GetPoint(i, a);
+    neutral->GetPoint(i, b);
+    maxMove = std::max(maxMove, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+  }
+  EXPECT_GT(maxMove, 0.5); // the jaw opened by centimetres
+  const Shot after = grab(viewer.window());
+  EXPECT_GT(after.diff(before, 0.35, 0.1, 0.95, 0.6), 1.0); // the lower face changed
+}
+
+TEST(Viewer, EachOverlayTogglesAndChangesPixels)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  viewer.selectFap(53); // stretch_l_cornerlip_o: an ellipsoid and a weight field
+  const Shot base = grab(viewer.window());
+  for (Overlay o : {Overlay::Ellipsoids, Overlay::Weights, Overlay::Areas, Overlay::FeaturePoints})
+  {
+    SCOPED_TRACE(overlayName(o));
+    viewer.toggleOverlay(o);
+    EXPECT_TRUE(viewer.overlayOn(o));
+    const Shot on = grab(viewer.window());
+    // Where: the face occupies the middle of the window, right of the slider panel.
+    EXPECT_GT(on.diff(base, 0.35, 0.05, 0.95, 0.95), 0.5);
+    viewer.toggleOverlay(o);
+    EXPECT_FALSE(viewer.overlayOn(o));
+    const Shot off = grab(viewer.window());
+    EXPECT_LT(off.diff(base), 0.05);
+  }
+}
+
+TEST(Viewer, PlaybackAdvancesAtTheFileRate)
+{
+  FapSequence seq;
+  seq.fps = 10;
+  for (int i = 0; i < 30; ++i)
+  {
+    FapFrame f;
+    f.frameNumber = i;
+    f.set(3, 20.0 * i);
+    seq.frames.push_back(f);
+  }
+  FacePipeline pipeline;
+  ViewerOptions o = testOptions();
+  o.loop = false;
+  FaceViewer viewer(pipeline, o);
+  viewer.setSequence(seq, "ramp");
+  EXPECT_TRUE(viewer.playing());
+  EXPECT_EQ(viewer.frameIndex(), 0u);
+  viewer.advance(0.55); // 5.5 frames at 10 fps
+  EXPECT_EQ(viewer.frameIndex(), 5u);
+  EXPECT_DOUBLE_EQ(viewer.panel()->GetFrame()[3], 100.0); // sliders show the frame's values
+  viewer.advance(1.0);
+  EXPECT_EQ(viewer.frameIndex(), 15u);
+  viewer.advance(10.0);
+  EXPECT_EQ(viewer.frameIndex(), 29u);
+  EXPECT_FALSE(viewer.playing()); // no loop: stops at the end
+  viewer.step(-3);
+  EXPECT_EQ(viewer.frameIndex(), 26u);
+  EXPECT_NE(viewer.statusText().find("frame 27/30"), std::string::npos);
+
+  // Wall-clock playback through the event loop: about one second at 10 fps.
+  viewer.setFrameIndex(0);
+  viewer.play();
+  viewer.interactor()->CreateRepeatingTimer(10);
+  struct StopAfter
+  {
+    std::chrono::steady_clock::time_point start;
+  } stopAfter{std::chrono::steady_clock::now()};
+  const auto start = stopAfter.start;
+  vtkNew<vtkCallbackCommand> stop;
+  stop->SetClientData(&stopAfter);
+  stop->SetCallback(
+      [](vtkObject* caller, unsigned long, void* cd, void*)
+      {
+        auto* s = static_cast<StopAfter*>(cd);
+        if (std::chrono::steady_clock::now() - s->start > std::chrono::milliseconds(1000))
+          static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
+      });
+  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop);
+  viewer.run();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double expected = elapsed * 10;
+  EXPECT_NEAR(double(viewer.frameIndex()), expected, 2.5);
+}
+
+TEST(Viewer, ExportedFilesReadBackEqual)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  viewer.panel()->SetFapValue(53, 200);
+  pipeline.setFap(53, 200);
+  const std::string vtp = viewer.exportCurrentMesh();
+  vtkPolyData* mesh = pipeline.update();
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(vtp.c_str());
+  r->Update();
+  vtkPolyData* back = r->GetOutput();
+  ASSERT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  ASSERT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); i += 7)
+  {
+    double a[3], b[3];
+    mesh->GetPoint(i, a);
+    back->GetPoint(i, b);
+    ASSERT_EQ(a[0], b[0]);
+    ASSERT_EQ(a[1], b[1]);
+    ASSERT_EQ(a[2], b[2]);
+  }
+  for (const char* name :
+       {"FeaturePoint", "SpecificArea", "Part", "BaseColor", "Normals", "Displacement"})
+  {
+    SCOPED_TRACE(name);
+    vtkDataArray* a = mesh->GetPointData()->GetArray(name);
+    vtkDataArray* b = back->GetPointData()->GetArray(name);
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(b, nullptr);
+    ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); i += 11)
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        ASSERT_EQ(a->GetComponent(i, c), b->GetComponent(i, c));
+  }
+  EXPECT_NE(back->GetFieldData()->GetAbstractArray("SpecificAreaNames"), nullptr);
+  const std::string base = vtp.substr(0, vtp.size() - 4);
+  vtkNew<vtkPolyDataReader> lr;
+  lr->SetFileName((base + ".vtk").c_str());
+  lr->Update();
+  EXPECT_EQ(lr->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  EXPECT_NE(lr->GetOutput()->GetPointData()->GetArray("FeaturePoint"), nullptr);
+  vtkNew<vtkPLYReader> pr;
+  pr->SetFileName((base + ".ply").c_str());
+  pr->Update();
+  EXPECT_EQ(pr->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  EXPECT_EQ(pr->GetOutput()->GetNumberOfPolys(), mesh->GetNumberOfPolys());
+}
+
+TEST(Viewer, NeutralFrameMatchesBaseline)
+{
+  FacePipeline pipeline;
+  ViewerOptions o = testOptions();
+  o.width = 640;
+  o.height = 480;
+  FaceViewer viewer(pipeline, o);
+  viewer.panel()->SetEnabled(false);
+  viewer.render();
+  vtkNew<vtkTesting> t;
+  const std::string baseline = std::string(SFAE_TEST_DATA) + "/baseline/viewer_neutral.png";
+  const std::string tmp = (fs::path(SFAE_BINARY_DIR) / "Testing").string();
+  t->AddArgument("-V");
+  t->AddArgument(baseline.c_str());
+  t->AddArgument("-T");
+  t->AddArgument(tmp.c_str());
+  t->SetRenderWindow(viewer.window());
+  EXPECT_EQ(t->RegressionTest(0.15), vtkTesting::PASSED)
+      << "rendered image in " << tmp << "/viewer_neutral.png";
+}

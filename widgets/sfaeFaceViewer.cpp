@@ -1,0 +1,547 @@
+#include "sfaeFaceViewer.h"
+
+#include "sfaeFacePipeline.h"
+#include "sfaeFapFile.h"
+#include "sfaeOverlays.h"
+#include "vtkSFAEFapDeformFilter.h"
+#include "vtkSFAEFapSliderPanel.h"
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellPicker.h>
+#include <vtkCoordinate.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSliderRepresentation2D.h>
+#include <vtkSliderWidget.h>
+#include <vtkStringArray.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "sfaeMeshIO.h"
+
+namespace sfae
+{
+
+const char* overlayName(Overlay o)
+{
+  switch (o)
+  {
+  case Overlay::Ellipsoids:
+    return "influence ellipsoids";
+  case Overlay::Weights:
+    return "weight heatmap";
+  case Overlay::Areas:
+    return "specific areas";
+  case Overlay::FeaturePoints:
+    return "feature points";
+  case Overlay::Count:
+    break;
+  }
+  return "";
+}
+
+namespace
+{
+const char* kHelp = "Keys\n"
+                    "  PgUp/PgDn   previous/next FAP group page\n"
+                    "  e           influence ellipsoid of the selected FAP\n"
+                    "  g           ellipsoids of the whole group (with e)\n"
+                    "  w           weight heatmap W*W'k of the selected FAP\n"
+                    "  a           specific areas (legend)\n"
+                    "  f           feature points with codes\n"
+                    "  click       pick: area and influencing FAPs; on a FP selects its FAP\n"
+                    "  space       play / pause       Left/Right  step a frame\n"
+                    "  l           loop on/off        Home  first frame\n"
+                    "  1 2 3 4     camera front / side / three-quarter / close-up\n"
+                    "  r           reset camera       0  reset FAPs to neutral\n"
+                    "  x           export mesh (.vtp .vtk .ply)   s  save values as .fap\n"
+                    "  h           this help          q  quit";
+} // namespace
+
+struct FaceViewer::Internals
+{
+  FaceViewer* Self = nullptr;
+  FacePipeline& Pipeline;
+  ViewerOptions Options;
+  FaceScene Scene;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<vtkSFAEFapSliderPanel> Panel;
+  vtkNew<vtkTextActor> Status;
+  vtkNew<vtkTextActor> Help;
+  vtkNew<vtkTextActor> PickInfo;
+  vtkNew<vtkSliderWidget> Timeline;
+  vtkNew<vtkCallbackCommand> KeyCallback, TimerCallback, PanelCallback, TimelineCallback,
+      ClickCallback;
+  std::unique_ptr<Overlays> Overlay;
+  FapSequence Sequence;
+  std::string SequenceName;
+  bool HasSequence = false;
+  bool Playing = false;
+  double PlayTime = 0; // seconds into the sequence
+  std::size_t Frame = 0;
+  int SelectedFap = 3;
+  bool GroupEllipsoids = false;
+  bool OverlayState[int(Overlay::Count)] = {};
+  int ExportCount = 0;
+  int PressPos[2] = {-1, -1};
+  std::chrono::steady_clock::time_point LastTick;
+  bool UpdatingTimeline = false;
+  double MeasuredFps = 0;
+
+  Internals(FacePipeline& p, const ViewerOptions& o) : Pipeline(p), Options(o) {}
+
+  void applyFrame(const FapFrame& f)
+  {
+    Pipeline.setFrame(f);
+    Panel->SetFrame(f);
+  }
+
+  void showFrame(std::size_t index)
+  {
+    if (!HasSequence || Sequence.empty()) return;
+    Frame = std::min(index, Sequence.size() - 1);
+    applyFrame(Sequence.frames[Frame]);
+    UpdatingTimeline = true;
+    vtkSliderRepresentation2D::SafeDownCast(Timeline->GetRepresentation())->SetValue(double(Frame));
+    UpdatingTimeline = false;
+  }
+
+  std::string status() const
+  {
+    char buf[256];
+    if (HasSequence)
+      std::snprintf(buf, sizeof buf, "%s | %s | frame %zu/%zu (#%d) | %.3g fps%s%s",
+                    Options.modelName.c_str(), SequenceName.c_str(), Frame + 1, Sequence.size(),
+                    Sequence.empty() ? 0 : Sequence.frames[Frame].frameNumber, Sequence.fps,
+                    Playing ? " | playing" : " | paused", Options.loop ? " | loop" : "");
+    else
+      std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | h: help", Options.modelName.c_str(),
+                    SelectedFap, std::string(fap(SelectedFap).name).c_str());
+    return buf;
+  }
+
+  void refresh()
+  {
+    const std::string s = status();
+    Status->SetInput(s.c_str());
+    Window->SetWindowName(("SFAE - " + s).c_str());
+    Overlay->update(OverlayState, SelectedFap, GroupEllipsoids);
+    Window->Render();
+  }
+
+  static void onKey(vtkObject*, unsigned long, void* cd, void*)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    FaceViewer& v = *self->Self;
+    const std::string key = self->Interactor->GetKeySym() ? self->Interactor->GetKeySym() : "";
+    if (key == "Next" || key == "Page_Down")
+      self->Panel->NextPage();
+    else if (key == "Prior" || key == "Page_Up")
+      self->Panel->PreviousPage();
+    else if (key == "e")
+      v.toggleOverlay(Overlay::Ellipsoids);
+    else if (key == "g")
+      v.setGroupEllipsoids(!self->GroupEllipsoids);
+    else if (key == "w")
+      v.toggleOverlay(Overlay::Weights);
+    else if (key == "a")
+      v.toggleOverlay(Overlay::Areas);
+    else if (key == "f")
+      v.toggleOverlay(Overlay::FeaturePoints);
+    else if (key == "space")
+      self->Playing ? v.pause() : v.play();
+    else if (key == "Right")
+      v.step(1);
+    else if (key == "Left")
+      v.step(-1);
+    else if (key == "Home")
+      v.setFrameIndex(0);
+    else if (key == "l")
+      self->Options.loop = !self->Options.loop;
+    else if (key == "1")
+      v.setCamera(CameraPreset::Front);
+    else if (key == "2")
+      v.setCamera(CameraPreset::Side);
+    else if (key == "3")
+      v.setCamera(CameraPreset::ThreeQuarter);
+    else if (key == "4")
+      v.setCamera(CameraPreset::Closeup);
+    else if (key == "0")
+      v.resetToNeutral();
+    else if (key == "x")
+    {
+      const std::string path = v.exportCurrentMesh();
+      self->PickInfo->SetInput(("exported " + path + " (.vtk, .ply)").c_str());
+    }
+    else if (key == "s")
+    {
+      char name[64];
+      std::snprintf(name, sizeof name, "%s_pose_%d.fap", self->Options.exportPrefix.c_str(),
+                    ++self->ExportCount);
+      v.saveFap(name);
+      self->PickInfo->SetInput((std::string("saved ") + name).c_str());
+    }
+    else if (key == "h")
+      v.toggleHelp();
+    else
+      return;
+    self->refresh();
+  }
+
+  static void onTimer(vtkObject*, unsigned long, void* cd, void*)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - self->LastTick).count();
+    self->LastTick = now;
+    if (self->Playing) self->Self->advance(dt);
+  }
+
+  static void onPanel(vtkObject*, unsigned long, void* cd, void* call)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    const int n = *static_cast<int*>(call);
+    self->Playing = false;
+    if (n > 2) self->SelectedFap = n;
+    self->Pipeline.setFrame(self->Panel->GetFrame());
+    self->refresh();
+  }
+
+  static void onTimeline(vtkObject*, unsigned long, void* cd, void*)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    if (self->UpdatingTimeline) return;
+    auto* rep = vtkSliderRepresentation2D::SafeDownCast(self->Timeline->GetRepresentation());
+    self->Playing = false;
+    self->showFrame(std::size_t(std::lround(rep->GetValue())));
+    self->PlayTime = self->Sequence.timeOf(self->Frame);
+    self->refresh();
+  }
+
+  // A click is a press and release at the same spot; anything else is a camera drag.
+  static void onClick(vtkObject*, unsigned long event, void* cd, void*)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    int* pos = self->Interactor->GetEventPosition();
+    if (event == vtkCommand::LeftButtonPressEvent)
+    {
+      self->PressPos[0] = pos[0];
+      self->PressPos[1] = pos[1];
+      return;
+    }
+    if (std::abs(pos[0] - self->PressPos[0]) <= 2 && std::abs(pos[1] - self->PressPos[1]) <= 2)
+    {
+      const std::string text = self->Self->pickAt(pos[0], pos[1]);
+      if (!text.empty()) self->refresh();
+    }
+  }
+};
+
+FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
+    : Impl(std::make_unique<Internals>(pipeline, options))
+{
+  Internals& d = *Impl;
+  d.Self = this;
+  d.Window->SetSize(options.width, options.height);
+  d.Window->SetMultiSamples(0); // llvmpipe: MSAA costs 3-6x; FXAA smooths edges cheaply
+  d.Scene.renderer()->UseFXAAOn();
+  d.Window->SetOffScreenRendering(options.offscreen ? 1 : 0);
+  d.Scene.setInputConnection(pipeline.outputPort());
+  d.Scene.attach(d.Window);
+  d.Interactor->SetRenderWindow(d.Window);
+  d.Interactor->SetInteractorStyle(d.Style);
+  d.Overlay = std::make_unique<Overlays>(pipeline, d.Scene);
+
+  // The face sits right of the panel.
+  d.Scene.renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
+
+  auto text = [&](vtkTextActor* a, int size, double x, double y)
+  {
+    a->GetTextProperty()->SetFontSize(size);
+    a->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+    a->GetTextProperty()->SetFontFamilyToCourier();
+    a->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    a->SetPosition(x, y);
+    d.Scene.renderer()->AddActor2D(a);
+  };
+  text(d.Status, 14, 0.29, 0.015);
+  text(d.PickInfo, 14, 0.29, 0.955);
+  text(d.Help, 13, 0.30, 0.30);
+  d.Help->SetInput(kHelp);
+  d.Help->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+  d.Help->GetTextProperty()->SetBackgroundOpacity(0.6);
+  d.Help->SetVisibility(0);
+
+  d.KeyCallback->SetClientData(&d);
+  d.KeyCallback->SetCallback(&Internals::onKey);
+  d.Style->AddObserver(vtkCommand::CharEvent, d.KeyCallback); // replaces the style's own keys
+  d.Interactor->RemoveObservers(vtkCommand::CharEvent);
+  d.Interactor->AddObserver(vtkCommand::KeyPressEvent, d.KeyCallback);
+  d.Style->SetKeyPressActivation(0);
+  d.TimerCallback->SetClientData(&d);
+  d.TimerCallback->SetCallback(&Internals::onTimer);
+  d.Interactor->AddObserver(vtkCommand::TimerEvent, d.TimerCallback);
+  d.PanelCallback->SetClientData(&d);
+  d.PanelCallback->SetCallback(&Internals::onPanel);
+  d.Panel->AddObserver(vtkSFAEFapSliderPanel::FapChangedEvent, d.PanelCallback);
+  d.ClickCallback->SetClientData(&d);
+  d.ClickCallback->SetCallback(&Internals::onClick);
+  d.Interactor->AddObserver(vtkCommand::LeftButtonPressEvent, d.ClickCallback, 1.0);
+  d.Interactor->AddObserver(vtkCommand::LeftButtonReleaseEvent, d.ClickCallback, 1.0);
+
+  d.Interactor->Initialize();
+  d.Scene.setCamera(options.camera);
+  d.Panel->SetInteractor(d.Interactor);
+  d.refresh();
+}
+
+FaceViewer::~FaceViewer() = default;
+
+void FaceViewer::setSequence(const FapSequence& sequence, const std::string& name)
+{
+  Internals& d = *Impl;
+  d.Sequence = sequence;
+  d.SequenceName = name;
+  d.HasSequence = !sequence.empty();
+  if (!d.HasSequence) return;
+  vtkNew<vtkSliderRepresentation2D> rep;
+  rep->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  rep->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  rep->GetPoint1Coordinate()->SetValue(0.32, 0.085);
+  rep->GetPoint2Coordinate()->SetValue(0.97, 0.085);
+  rep->SetMinimumValue(0);
+  rep->SetMaximumValue(std::max<double>(1, double(sequence.size() - 1)));
+  rep->SetLabelFormat("%.0f");
+  rep->SetSliderLength(0.01);
+  rep->SetSliderWidth(0.025);
+  rep->SetTubeWidth(0.005);
+  rep->SetEndCapLength(0.004);
+  rep->SetTitleHeight(0.02);
+  rep->SetLabelHeight(0.018);
+  rep->GetSliderProperty()->SetColor(0.4, 0.75, 1.0);
+  d.Timeline->SetInteractor(d.Interactor);
+  d.Timeline->SetRepresentation(rep);
+  d.Timeline->SetAnimationModeToJump();
+  d.TimelineCallback->SetClientData(&d);
+  d.TimelineCallback->SetCallback(&Internals::onTimeline);
+  d.Timeline->AddObserver(vtkCommand::InteractionEvent, d.TimelineCallback);
+  d.Timeline->EnabledOn();
+  d.PlayTime = 0;
+  d.showFrame(0);
+  d.Playing = true;
+  d.refresh();
+}
+
+void FaceViewer::setPose(const FapFrame& frame)
+{
+  Impl->Playing = false;
+  Impl->applyFrame(frame);
+  Impl->refresh();
+}
+
+void FaceViewer::run()
+{
+  Internals& d = *Impl;
+  d.LastTick = std::chrono::steady_clock::now();
+  // 100 Hz tick: playback picks the frame from elapsed time, so it keeps the file's rate.
+  d.Interactor->CreateRepeatingTimer(10);
+  d.Interactor->Start();
+}
+
+void FaceViewer::toggleOverlay(Overlay o)
+{
+  Impl->OverlayState[int(o)] = !Impl->OverlayState[int(o)];
+  Impl->refresh();
+}
+
+bool FaceViewer::overlayOn(Overlay o) const
+{
+  return Impl->OverlayState[int(o)];
+}
+
+void FaceViewer::selectFap(int fapNumber)
+{
+  if (fapNumber < 3 || fapNumber > kNumFaps) return;
+  Impl->SelectedFap = fapNumber;
+  Impl->Panel->SetPage(fap(fapNumber).group);
+  Impl->refresh();
+}
+
+int FaceViewer::selectedFap() const
+{
+  return Impl->SelectedFap;
+}
+
+void FaceViewer::setGroupEllipsoids(bool wholeGroup)
+{
+  Impl->GroupEllipsoids = wholeGroup;
+  Impl->refresh();
+}
+
+void FaceViewer::play()
+{
+  if (!Impl->HasSequence) return;
+  Impl->Playing = true;
+  Impl->LastTick = std::chrono::steady_clock::now();
+}
+
+void FaceViewer::pause()
+{
+  Impl->Playing = false;
+}
+bool FaceViewer::playing() const
+{
+  return Impl->Playing;
+}
+
+void FaceViewer::step(int frames)
+{
+  Internals& d = *Impl;
+  if (!d.HasSequence) return;
+  d.Playing = false;
+  const long n = long(d.Sequence.size());
+  long f = long(d.Frame) + frames;
+  f = d.Options.loop ? ((f % n) + n) % n : std::clamp(f, 0L, n - 1);
+  d.showFrame(std::size_t(f));
+  d.PlayTime = d.Sequence.timeOf(d.Frame);
+  d.refresh();
+}
+
+void FaceViewer::setFrameIndex(std::size_t index)
+{
+  Internals& d = *Impl;
+  if (!d.HasSequence) return;
+  d.showFrame(index);
+  d.PlayTime = d.Sequence.timeOf(d.Frame);
+  d.refresh();
+}
+
+std::size_t FaceViewer::frameIndex() const
+{
+  return Impl->Frame;
+}
+
+void FaceViewer::advance(double seconds)
+{
+  Internals& d = *Impl;
+  if (!d.HasSequence || !d.Playing) return;
+  d.PlayTime += seconds;
+  const double total = d.Sequence.duration();
+  if (d.PlayTime >= total)
+  {
+    if (d.Options.loop && total > 0)
+      d.PlayTime = std::fmod(d.PlayTime, total);
+    else
+    {
+      d.PlayTime = total;
+      d.Playing = false;
+    }
+  }
+  const std::size_t f = d.Sequence.frameAtTime(d.PlayTime);
+  if (f != d.Frame || !d.Playing)
+  {
+    d.showFrame(f);
+    d.refresh();
+  }
+}
+
+void FaceViewer::resetToNeutral()
+{
+  Impl->Playing = false;
+  Impl->applyFrame(FapFrame{});
+  Impl->refresh();
+}
+
+void FaceViewer::setCamera(CameraPreset preset)
+{
+  Impl->Scene.setCamera(preset);
+  Impl->Window->Render();
+}
+
+std::string FaceViewer::exportCurrentMesh()
+{
+  Internals& d = *Impl;
+  char base[256];
+  std::snprintf(base, sizeof base, "%s_%d", d.Options.exportPrefix.c_str(), ++d.ExportCount);
+  vtkPolyData* mesh = d.Pipeline.update();
+  for (const char* ext : {".vtp", ".vtk", ".ply"})
+    writeMesh(mesh, std::string(base) + ext);
+  return std::string(base) + ".vtp";
+}
+
+void FaceViewer::saveFap(const std::string& path)
+{
+  FapSequence seq;
+  seq.name = "sfae-view";
+  seq.fps = Impl->HasSequence ? Impl->Sequence.fps : 25.0;
+  FapFrame f = Impl->Panel->GetFrame();
+  f.frameNumber = 0;
+  seq.frames.push_back(f);
+  writeFapFile(path, seq);
+}
+
+std::string FaceViewer::pickAt(int x, int y)
+{
+  Internals& d = *Impl;
+  const Overlays::PickResult r = d.Overlay->pick(x, y);
+  if (r.vertex < 0) return {};
+  if (r.featurePointFap > 0) selectFap(r.featurePointFap);
+  d.PickInfo->SetInput(r.description.c_str());
+  return r.description;
+}
+
+std::string FaceViewer::statusText() const
+{
+  return Impl->status();
+}
+
+void FaceViewer::toggleHelp()
+{
+  Impl->Help->SetVisibility(!Impl->Help->GetVisibility());
+  Impl->Window->Render();
+}
+
+void FaceViewer::render()
+{
+  Impl->refresh();
+}
+
+vtkRenderWindow* FaceViewer::window() const
+{
+  return Impl->Window;
+}
+vtkRenderWindowInteractor* FaceViewer::interactor() const
+{
+  return Impl->Interactor;
+}
+vtkSFAEFapSliderPanel* FaceViewer::panel() const
+{
+  return Impl->Panel;
+}
+FaceScene& FaceViewer::scene()
+{
+  return Impl->Scene;
+}
+
+} // namespace sfae
