@@ -105,7 +105,7 @@ void Builder::buildTeeth()
 {
   // Two arches swept along parabolas; each tooth shows as a waist in the sweep.
   const double widths[] = {0.85, 0.68, 0.78, 0.7, 0.68, 1.0, 0.95};
-  const int nAlong = 56, nSec = 12;
+  const int nAlong = 40, nSec = 10;
   const double yOcc = P.mouthY - 0.15;
   for (int jaw = 0; jaw < 2; ++jaw)
   {

@@ -338,7 +338,7 @@ void Builder::buildSkin()
     auto spread = [](double c) { return 2.0 / M_PI * std::asin(std::clamp(c, -1.0, 1.0)); };
     auto ellipse = [&](double mu, double c, double sn, double height, double& u, double& w)
     {
-      const double push = 0.7 * height * std::pow(1 - std::abs(sn), 2);
+      const double push = 0.7 * height * std::exp(-height / 0.6) * std::pow(1 - std::abs(sn), 2);
       u = f.a * std::cosh(mu) * spread(c) + (c > 0 ? push : c < 0 ? -push : 0.0);
       w = f.a * std::sinh(mu) * sn * (sn >= 0 ? f.kPos : f.kNeg);
     };
@@ -455,21 +455,23 @@ void Builder::buildSkin()
         glm::dvec3 x = S.surface(t.s, t.y);
         if (region == RegionEye)
         {
-          const glm::dvec3 q = S.section(t.s, t.y);
+          // Lids: pulled onto a sphere just outside the eyeball (fully at the margin, less on
+          // each further ring), keeping the chart's x, y where the sphere is seen face on; every
+          // eye-block vertex stays outside that sphere, so the lids never cut the eyeball.
+          const double thick = P.lidThickness[std::min<size_t>(r, P.lidThickness.size() - 1)];
+          const double Rr = Rl + thick;
           if (r < P.lidRings)
           {
-            // lids lie on a sphere just outside the eyeball; keep the chart's x, y where the
-            // sphere is seen face on, go radial towards its silhouette
-            const double thick = P.lidThickness[std::min<size_t>(r, P.lidThickness.size() - 1)];
-            const double Rr = Rl + thick;
+            const glm::dvec3 q = S.section(t.s, t.y);
             const double dx = q.x - C.x, dy = q.y - C.y, d = std::hypot(dx, dy);
             const glm::dvec3 radialPt = C + Rr * glm::normalize(x - C);
-            glm::dvec3 front = radialPt;
-            if (d < Rr) front = {q.x, q.y, C.z + std::sqrt(Rr * Rr - d * d)};
-            const double wr = smoothstep(0.85 * Rr, 0.98 * Rr, d);
-            x = front + wr * (radialPt - front);
+            glm::dvec3 onSphere = radialPt;
+            if (d < Rr) onSphere = {q.x, q.y, C.z + std::sqrt(Rr * Rr - d * d)};
+            onSphere += smoothstep(0.85 * Rr, 0.98 * Rr, d) * (radialPt - onSphere);
+            const double pull = 1.0 - double(r) / P.lidRings;
+            x += pull * (onSphere - x);
           }
-          const double minR = Rl + P.lidThickness.back();
+          const double minR = Rl + (r < P.lidRings ? thick : P.lidThickness.back());
           if (glm::distance(x, C) < minR) x = C + minR * glm::normalize(x - C);
         }
         else if (region == RegionEar)
