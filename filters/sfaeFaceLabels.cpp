@@ -299,7 +299,8 @@ void Builder::label()
     // the nose tip is the most forward skin point
     int tip = -1;
     for (size_t v = 0; v < n; ++v)
-      if (M.part[v] == PartSkin && (tip < 0 || M.points[v].z > M.points[tip].z)) tip = int(v);
+      if (M.part[v] == PartSkin && tags[v].s == 0 && (tip < 0 || M.points[v].z > M.points[tip].z))
+        tip = int(v);
     fpVertex[903] = tip;
   }
 
@@ -387,13 +388,20 @@ void Builder::label()
   }
 
   // ---- nasolabial lines: the ring vertices inside the furrow's extent
+  // (ordered from the nose wing down, i.e. by decreasing angle from the mouth corner)
   const int nl = P.nasolabialRing;
-  for (size_t k = 0; k < mouth.cn.size(); ++k)
+  for (int side = 0; side < 2; ++side)
   {
-    const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / M_PI;
-    if (nu < P.nasolabialBottom || nu > P.nasolabialTop) continue;
-    const int v = mouth.ring[nl][k];
-    M.nasolabial[mouth.cn[k] > 0 ? 0 : 1].push_back(v);
+    std::vector<std::pair<double, int>> line;
+    for (size_t k = 0; k < mouth.cn.size(); ++k)
+    {
+      if ((side == 0) != (mouth.cn[k] > 0) || mouth.cn[k] == 0) continue;
+      const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / M_PI;
+      if (nu >= P.nasolabialBottom && nu <= P.nasolabialTop) line.push_back({-nu, mouth.ring[nl][k]});
+    }
+    std::sort(line.begin(), line.end());
+    for (const auto& [key, v] : line)
+      M.nasolabial[side].push_back(v);
   }
 
   // ---- texture chart

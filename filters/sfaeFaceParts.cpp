@@ -105,7 +105,7 @@ void Builder::buildTeeth()
 {
   // Two arches swept along parabolas; each tooth shows as a waist in the sweep.
   const double widths[] = {0.85, 0.68, 0.78, 0.7, 0.68, 1.0, 0.95};
-  const int nAlong = 40, nSec = 10;
+  const int nAlong = 36, nSec = 10;
   const double yOcc = P.mouthY - 0.15;
   for (int jaw = 0; jaw < 2; ++jaw)
   {
@@ -184,8 +184,8 @@ void Builder::buildTeeth()
     }
     for (int k = 0; k < nSec; ++k)
     {
-      triangle(poles[0], rings.front()[(k + 1) % nSec], rings.front()[k]);
-      triangle(poles[1], rings.back()[k], rings.back()[(k + 1) % nSec]);
+      triangle(poles[0], rings.front()[k], rings.front()[(k + 1) % nSec]);
+      triangle(poles[1], rings.back()[(k + 1) % nSec], rings.back()[k]);
     }
     bands(rings, [&](int a, int b, int c, int d) { quad(a, b, c, d); });
     orient(M, first, true);
@@ -225,20 +225,37 @@ void Builder::buildTongue()
     const double wx = W * (0.75 + 0.25 * (1 - std::cos(th)) / 2);
     return glm::dvec3(wx * st * std::cos(ph), yc + hy * st * up, zc + 0.5 * L * std::cos(th));
   };
-  // angles around the long axis at equal steps along the flat cross-section
-  std::vector<double> phis;
+  // angles around the long axis at equal steps along the flat cross-section, symmetric about
+  // the midline (so 6.2 lies on it and 6.3 / 6.4 mirror each other)
+  std::vector<double> phis(nPhi);
   {
-    const int fine = 720;
-    std::vector<double> arc(fine + 1, 0.0);
-    auto cs = [&](double ph) { return glm::dvec2(at(0.5 * M_PI, ph).x, at(0.5 * M_PI, ph).y); };
-    for (int k = 1; k <= fine; ++k)
-      arc[k] = arc[k - 1] + glm::distance(cs(2 * M_PI * (k - 1) / fine), cs(2 * M_PI * k / fine));
-    for (int k = 0; k < nPhi; ++k)
+    const int q = nPhi / 4, fine = 400;
+    auto quarter = [&](double sign)
     {
-      const double target = arc[fine] * k / nPhi;
-      const size_t q = std::lower_bound(arc.begin(), arc.end(), target) - arc.begin();
-      phis.push_back(2 * M_PI * std::min<size_t>(q, fine) / fine);
+      std::vector<double> arc(fine + 1, 0.0);
+      auto cs = [&](double ph)
+      { return glm::dvec2(at(0.5 * M_PI, sign * ph).x, at(0.5 * M_PI, sign * ph).y); };
+      for (int k = 1; k <= fine; ++k)
+        arc[k] = arc[k - 1] +
+                 glm::distance(cs(0.5 * M_PI * (k - 1) / fine), cs(0.5 * M_PI * k / fine));
+      std::vector<double> a(q);
+      for (int k = 0; k < q; ++k)
+      {
+        const size_t i = std::lower_bound(arc.begin(), arc.end(), arc[fine] * k / q) - arc.begin();
+        a[k] = 0.5 * M_PI * std::min<size_t>(i, fine) / fine;
+      }
+      return a;
+    };
+    const std::vector<double> up = quarter(1), down = quarter(-1);
+    for (int k = 0; k < q; ++k)
+    {
+      phis[k] = up[k];
+      phis[2 * q - k] = M_PI - up[k];
+      phis[2 * q + k] = M_PI + down[k];
+      phis[(4 * q - k) % nPhi] = k == 0 ? 0.0 : 2 * M_PI - down[k];
     }
+    phis[q] = 0.5 * M_PI;
+    phis[3 * q] = 1.5 * M_PI;
   }
   const int tip = vertex(at(0, 0), PartTongue, tag);
   M.area[tip] = Tongue;
@@ -264,10 +281,7 @@ void Builder::buildTongue()
   bands(rings, [&](int a, int b, int c, int d) { quad(a, b, c, d); });
   orient(M, first, true);
   fpVertex[601] = tip;
-  int topMid = rings[nTheta / 2 - 1][0];
-  for (int v : rings[nTheta / 2 - 1])
-    if (M.points[v].y > M.points[topMid].y) topMid = v;
-  fpVertex[602] = topMid;
+  fpVertex[602] = rings[nTheta / 2 - 1][nPhi / 4];
   fpVertex[603] = rings[nTheta / 3 - 1][0];
   fpVertex[604] = rings[nTheta / 3 - 1][nPhi / 2];
 }

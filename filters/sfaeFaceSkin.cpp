@@ -158,7 +158,9 @@ void Builder::buildSkin()
     for (int k = 1; k < n2; ++k)
       domePhi.push_back(phiAt(lenHair + (arc[n] - lenHair) * k / n2));
   }
-  const double phiHair = domePhi.empty() ? 0 : domePhi[0];
+  double phiHair = 0.5 * M_PI;
+  for (double ph : domePhi)
+    if (S.dome(0, ph).y <= P.hairlineY + 1e-9) phiHair = ph;
   const int J = Js + static_cast<int>(domePhi.size());
 
   // Column strides near the crown: halve the column count where the rows get short.
@@ -171,7 +173,8 @@ void Builder::buildSkin()
       stride[j] = stride[j - 1];
       const double circ = 2 * M_PI * r0 * std::pow(std::cos(domePhi[j - Js]), P.domeExponent);
       const double spacing = circ / (Nc / stride[j]);
-      if (spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 && Nc / stride[j] / 2 >= 8)
+      if (domePhi[j - Js] > phiHair && spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 &&
+          Nc / stride[j] / 2 >= 8)
         stride[j] *= 2;
     }
   }
@@ -382,6 +385,8 @@ void Builder::buildSkin()
         else
         {
           ellipse(mu, cnk, snk, heights[r], u, w);
+          // keep every ring outside the open seam, also where the lips taper into the corner
+          if (kind == Slit && snk != 0) w += snk > 0 ? 0.5 * P.seamGap : -0.5 * P.seamGap;
           if (region == RegionMouth && w > 0)
           {
             // the upper rings follow the Cupid's bow up to the vermilion border, then relax
@@ -478,7 +483,7 @@ void Builder::buildSkin()
         {
           // the ear: a leaf pulled out of the head and leaning back; ring 0 is its rim
           const double fall = std::pow(1.0 - double(r) / T, 1.3);
-          const double rim = std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          const double rim = 0.3 + 0.7 * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
           const double a = S.azimuth(t.s);
           const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
           const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};

@@ -337,7 +337,12 @@ TEST_F(FaceModel, NoSelfIntersectionsOfTheSkin)
         double surf[2];
         if (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection(
                 p[0], p[1], p[2], q[0], q[1], q[2], coplanar, x1, x2, surf, 1e-9))
+        {
+          if (hits < 5)
+            ADD_FAILURE() << "skin triangles " << ta << " and " << tb << " intersect near ("
+                          << x1[0] << ", " << x1[1] << ", " << x1[2] << ")";
           ++hits;
+        }
       }
   EXPECT_EQ(hits, 0) << "skin triangle pairs that intersect";
   EXPECT_GT(tested.size(), skin.size()); // the sampling did compare neighbours
@@ -443,9 +448,9 @@ TEST_F(FaceModel, FeaturePointsWhereTheStandardPutsThem)
     // mirror symmetry
     const int m = sfae::mirrorFeaturePoint(f.code);
     const V3 q = fp(m);
-    EXPECT_NEAR(p.x, -q.x, kSymmetryTolerance) << sfae::featurePointName(f.code);
-    EXPECT_NEAR(p.y, q.y, kSymmetryTolerance) << sfae::featurePointName(f.code);
-    EXPECT_NEAR(p.z, q.z, kSymmetryTolerance) << sfae::featurePointName(f.code);
+    EXPECT_NEAR(p.x, -q.x, kSymmetryTolerance) << sfae::featurePointName(f.code) << " vs " << sfae::featurePointName(m);
+    EXPECT_NEAR(p.y, q.y, kSymmetryTolerance) << sfae::featurePointName(f.code) << " vs " << sfae::featurePointName(m);
+    EXPECT_NEAR(p.z, q.z, kSymmetryTolerance) << sfae::featurePointName(f.code) << " vs " << sfae::featurePointName(m);
     if (f.side == 'L')
     {
       EXPECT_GT(p.x, 0) << sfae::featurePointName(f.code);
