@@ -190,9 +190,9 @@ void Builder::label()
                              (1 - smoothstep(P.browOuterS - 0.3, P.browOuterS + 0.3, as));
         c = mix(c, P.brow, along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
       }
-      const double hair = smoothstep(P.hairlineY - 0.2, P.hairlineY + 0.4,
+      const double hair = smoothstep(P.hairlineY - 0.5, P.hairlineY + 0.8,
                                      M.points[v].y + 1.2 * std::pow(as / P.foreheadHalfWidth, 2));
-      const double back = smoothstep(80, 110, std::abs(S.azimuth(t.s)) * 180.0 / M_PI) *
+      const double back = smoothstep(75, 120, std::abs(S.azimuth(t.s)) * 180.0 / M_PI) *
                           smoothstep(P.jawLine(180) + 1.0, P.jawLine(180) + 2.0, M.points[v].y);
       c = mix(c, P.scalp, std::max(hair, back) * (t.region == RegionEar ? 0.0 : 1.0));
     }
@@ -397,7 +397,8 @@ void Builder::label()
     {
       if ((side == 0) != (mouth.cn[k] > 0) || mouth.cn[k] == 0) continue;
       const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / M_PI;
-      if (nu >= P.nasolabialBottom && nu <= P.nasolabialTop) line.push_back({-nu, mouth.ring[nl][k]});
+      if (nu >= P.nasolabialBottom && nu <= P.nasolabialTop)
+        line.push_back({-nu, mouth.ring[nl][k]});
     }
     std::sort(line.begin(), line.end());
     for (const auto& [key, v] : line)

@@ -236,8 +236,8 @@ void Builder::buildTongue()
       auto cs = [&](double ph)
       { return glm::dvec2(at(0.5 * M_PI, sign * ph).x, at(0.5 * M_PI, sign * ph).y); };
       for (int k = 1; k <= fine; ++k)
-        arc[k] = arc[k - 1] +
-                 glm::distance(cs(0.5 * M_PI * (k - 1) / fine), cs(0.5 * M_PI * k / fine));
+        arc[k] =
+            arc[k - 1] + glm::distance(cs(0.5 * M_PI * (k - 1) / fine), cs(0.5 * M_PI * k / fine));
       std::vector<double> a(q);
       for (int k = 0; k < q; ++k)
       {

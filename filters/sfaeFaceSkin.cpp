@@ -256,7 +256,7 @@ void Builder::buildSkin()
   foreheadFirstRow = ej1;
   foreheadLastRow = ej1;
   for (int j = ej1; j < J; ++j)
-    if (M.points[grid[j][half]].y <= P.hairlineY + 1e-9) foreheadLastRow = j;
+    if (M.points[grid[j][0]].y <= P.hairlineY + 1e-9) foreheadLastRow = j;
 
   // Grid cells.
   for (int j = 0; j + 1 < J; ++j)
