@@ -468,11 +468,16 @@ void Builder::buildSkin()
           if (r < P.lidRings)
           {
             const glm::dvec3 q = S.section(t.s, t.y);
-            const double dx = q.x - C.x, dy = q.y - C.y, d = std::hypot(dx, dy);
-            const glm::dvec3 radialPt = C + Rr * glm::normalize(x - C);
-            glm::dvec3 onSphere = radialPt;
-            if (d < Rr) onSphere = {q.x, q.y, C.z + std::sqrt(Rr * Rr - d * d)};
-            onSphere += smoothstep(0.85 * Rr, 0.98 * Rr, d) * (radialPt - onSphere);
+            double dx = q.x - C.x, dy = q.y - C.y;
+            const double d = std::hypot(dx, dy), dmax = 0.97 * Rr;
+            if (d > dmax)
+            {
+              // beyond the sphere's outline (eye corners, outer lid rings): stay on the outline
+              dx *= dmax / d;
+              dy *= dmax / d;
+            }
+            const glm::dvec3 onSphere{C.x + dx, C.y + dy,
+                                      C.z + std::sqrt(Rr * Rr - dx * dx - dy * dy)};
             const double pull = 1.0 - double(r) / P.lidRings;
             x += pull * (onSphere - x);
           }
