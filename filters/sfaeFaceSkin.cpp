@@ -158,7 +158,9 @@ void Builder::buildSkin()
     for (int k = 1; k < n2; ++k)
       domePhi.push_back(phiAt(lenHair + (arc[n] - lenHair) * k / n2));
   }
-  const double phiHair = domePhi.empty() ? 0 : domePhi[0];
+  double phiHair = 0.5 * M_PI;
+  for (double ph : domePhi)
+    if (S.dome(0, ph).y <= P.hairlineY + 1e-9) phiHair = ph;
   const int J = Js + static_cast<int>(domePhi.size());
 
   // Column strides near the crown: halve the column count where the rows get short.
@@ -171,7 +173,8 @@ void Builder::buildSkin()
       stride[j] = stride[j - 1];
       const double circ = 2 * M_PI * r0 * std::pow(std::cos(domePhi[j - Js]), P.domeExponent);
       const double spacing = circ / (Nc / stride[j]);
-      if (spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 && Nc / stride[j] / 2 >= 8)
+      if (domePhi[j - Js] > phiHair && spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 &&
+          Nc / stride[j] / 2 >= 8)
         stride[j] *= 2;
     }
   }
@@ -253,7 +256,7 @@ void Builder::buildSkin()
   foreheadFirstRow = ej1;
   foreheadLastRow = ej1;
   for (int j = ej1; j < J; ++j)
-    if (M.points[grid[j][half]].y <= P.hairlineY + 1e-9) foreheadLastRow = j;
+    if (M.points[grid[j][0]].y <= P.hairlineY + 1e-9) foreheadLastRow = j;
 
   // Grid cells.
   for (int j = 0; j + 1 < J; ++j)
@@ -338,7 +341,7 @@ void Builder::buildSkin()
     auto spread = [](double c) { return 2.0 / M_PI * std::asin(std::clamp(c, -1.0, 1.0)); };
     auto ellipse = [&](double mu, double c, double sn, double height, double& u, double& w)
     {
-      const double push = 0.7 * height * std::pow(1 - std::abs(sn), 2);
+      const double push = 0.7 * height * std::exp(-height / 0.6) * std::pow(1 - std::abs(sn), 2);
       u = f.a * std::cosh(mu) * spread(c) + (c > 0 ? push : c < 0 ? -push : 0.0);
       w = f.a * std::sinh(mu) * sn * (sn >= 0 ? f.kPos : f.kNeg);
     };
@@ -382,6 +385,8 @@ void Builder::buildSkin()
         else
         {
           ellipse(mu, cnk, snk, heights[r], u, w);
+          // keep every ring outside the open seam, also where the lips taper into the corner
+          if (kind == Slit && snk != 0) w += snk > 0 ? 0.5 * P.seamGap : -0.5 * P.seamGap;
           if (region == RegionMouth && w > 0)
           {
             // the upper rings follow the Cupid's bow up to the vermilion border, then relax
@@ -455,28 +460,35 @@ void Builder::buildSkin()
         glm::dvec3 x = S.surface(t.s, t.y);
         if (region == RegionEye)
         {
-          const glm::dvec3 q = S.section(t.s, t.y);
+          // Lids: pulled onto a sphere just outside the eyeball (fully at the margin, less on
+          // each further ring), keeping the chart's x, y where the sphere is seen face on; every
+          // eye-block vertex stays outside that sphere, so the lids never cut the eyeball.
+          const double thick = P.lidThickness[std::min<size_t>(r, P.lidThickness.size() - 1)];
+          const double Rr = Rl + thick;
           if (r < P.lidRings)
           {
-            // lids lie on a sphere just outside the eyeball; keep the chart's x, y where the
-            // sphere is seen face on, go radial towards its silhouette
-            const double thick = P.lidThickness[std::min<size_t>(r, P.lidThickness.size() - 1)];
-            const double Rr = Rl + thick;
-            const double dx = q.x - C.x, dy = q.y - C.y, d = std::hypot(dx, dy);
-            const glm::dvec3 radialPt = C + Rr * glm::normalize(x - C);
-            glm::dvec3 front = radialPt;
-            if (d < Rr) front = {q.x, q.y, C.z + std::sqrt(Rr * Rr - d * d)};
-            const double wr = smoothstep(0.85 * Rr, 0.98 * Rr, d);
-            x = front + wr * (radialPt - front);
+            const glm::dvec3 q = S.section(t.s, t.y);
+            double dx = q.x - C.x, dy = q.y - C.y;
+            const double d = std::hypot(dx, dy), dmax = 0.97 * Rr;
+            if (d > dmax)
+            {
+              // beyond the sphere's outline (eye corners, outer lid rings): stay on the outline
+              dx *= dmax / d;
+              dy *= dmax / d;
+            }
+            const glm::dvec3 onSphere{C.x + dx, C.y + dy,
+                                      C.z + std::sqrt(Rr * Rr - dx * dx - dy * dy)};
+            const double pull = 1.0 - double(r) / P.lidRings;
+            x += pull * (onSphere - x);
           }
-          const double minR = Rl + P.lidThickness.back();
+          const double minR = Rl + (r < P.lidRings ? thick : P.lidThickness.back());
           if (glm::distance(x, C) < minR) x = C + minR * glm::normalize(x - C);
         }
         else if (region == RegionEar)
         {
           // the ear: a leaf pulled out of the head and leaning back; ring 0 is its rim
           const double fall = std::pow(1.0 - double(r) / T, 1.3);
-          const double rim = std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          const double rim = 0.3 + 0.7 * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
           const double a = S.azimuth(t.s);
           const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
           const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};
