@@ -54,14 +54,14 @@ bool isEyelid(int n)
          sfae::fap(n).kind == sfae::FapKind::Translation;
 }
 
-void expectConformance(int n, double v)
+void expectConformance(int n, double v, vtkPolyData* model = face())
 {
   const sfae::FapInfo& info = sfae::fap(n);
   vtkNew<vtkSFAEFapDeformFilter> filter;
-  auto out = deform(filter, face(), {{n, v}});
-  const P3 before = featurePointPosition(face(), info.featurePoint);
+  auto out = deform(filter, model, {{n, v}});
+  const P3 before = featurePointPosition(model, info.featurePoint);
   const P3 after = featurePointPosition(out, info.featurePoint);
-  const double amount = v * unitOf(face(), info.unit);
+  const double amount = v * unitOf(model, info.unit);
   const P3 d{after[0] - before[0], after[1] - before[1], after[2] - before[2]};
   if (isJawOpen(n))
   {
@@ -93,6 +93,16 @@ TEST(FapDeform, EveryTranslationalFapMovesItsFeaturePointExactly)
     ++tested;
   }
   EXPECT_EQ(tested, 56);
+}
+
+// The filter depends on the contract's arrays only: the same holds on the synthetic test face,
+// whose tongue feature points are positions only (no vertex).
+TEST(FapDeform, ConformanceOnTheSyntheticFace)
+{
+  auto synthetic = makeSyntheticFace();
+  for (const sfae::FapInfo& f : sfae::fapTable())
+    if (f.kind == sfae::FapKind::Translation)
+      expectConformance(f.number, 0.25 * f.maxValue, synthetic);
 }
 
 TEST(FapDeform, JawOpensSoThatChinMovesDownByValueTimesMns)
