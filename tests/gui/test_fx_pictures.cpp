@@ -5,7 +5,10 @@
 
 #include "sfaeDiagnostics.h"
 #include "vtkSFAEAuxiliaryDeformFilter.h"
+#include "vtkSFAEFaceSource.h"
+#include "vtkSFAEFapDeformFilter.h"
 #include "vtkSFAEFurrowFilter.h"
+#include "vtkSFAEHeadPoseFilter.h"
 #include "vtkSFAEPointNormals.h"
 #include "vtkSFAEWrinkleFilter.h"
 
@@ -20,9 +23,11 @@
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -115,7 +120,7 @@ struct Scene
   }
 };
 
-[[maybe_unused]] std::string galleryPath(const std::string& name)
+std::string galleryPath(const std::string& name)
 {
   // SFAE_SOURCE_DATA_DIR is <source>/data; the gallery is <source>/examples/gallery.
   return std::string(SFAE_SOURCE_DATA_DIR) + "/../examples/gallery/" + name;
@@ -312,4 +317,164 @@ TEST(FxPictures, PatchSmileShowsACreaseAtTheNasolabialLine)
             << foreheadDiff / foreheadN << "\n";
   EXPECT_GT(cheekDiff / cheekN, 1.5);
   EXPECT_EQ(foreheadDiff, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The built-in face through the whole chain.
+
+namespace
+{
+
+struct FaceChain
+{
+  vtkNew<vtkSFAEFaceSource> face;
+  vtkNew<vtkSFAEFapDeformFilter> deform;
+  vtkNew<vtkSFAEAuxiliaryDeformFilter> aux;
+  vtkNew<vtkSFAEFurrowFilter> furrow;
+  vtkNew<vtkSFAEPointNormals> normals;
+  vtkNew<vtkSFAEWrinkleFilter> wrinkle;
+  vtkNew<vtkSFAEHeadPoseFilter> pose;
+
+  FaceChain()
+  {
+    deform->SetInputConnection(face->GetOutputPort());
+    aux->SetInputConnection(deform->GetOutputPort());
+    furrow->SetInputConnection(aux->GetOutputPort());
+    normals->SetInputConnection(furrow->GetOutputPort());
+    wrinkle->SetInputConnection(normals->GetOutputPort());
+    pose->SetInputConnection(wrinkle->GetOutputPort());
+  }
+  vtkSmartPointer<vtkPolyData> run(const std::vector<std::pair<int, double>>& faps)
+  {
+    deform->ResetFaps();
+    for (const auto& [n, v] : faps)
+      deform->SetFap(n, v);
+    pose->Update();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->DeepCopy(pose->GetOutput());
+    return out;
+  }
+};
+
+// Joy's mouth and cheeks (data/expressions.json "joy" without the jaw and brows).
+const std::vector<std::pair<int, double>> kSmile = {{12, 180}, {13, 180}, {59, 200}, {60, 200},
+                                                    {6, 90},   {7, 90},   {53, 110}, {54, 110},
+                                                    {41, 110}, {42, 110}, {21, 120}, {22, 120}};
+const std::vector<std::pair<int, double>> kRaisedBrows = {{31, 260}, {32, 260}, {33, 240},
+                                                          {34, 240}, {35, 200}, {36, 200}};
+const std::vector<std::pair<int, double>> kFrown = {{37, 160},  {38, 160},  {31, -170}, {32, -170},
+                                                    {33, -110}, {34, -110}, {35, -40},  {36, -40}};
+
+std::array<double, 3> fpPosition(vtkPolyData* model, int code)
+{
+  vtkDataArray* codes = model->GetFieldData()->GetArray("FeaturePointCodes");
+  vtkDataArray* pos = model->GetFieldData()->GetArray("FeaturePointPositions");
+  for (vtkIdType i = 0; i < codes->GetNumberOfTuples(); ++i)
+    if (static_cast<int>(codes->GetComponent(i, 0)) == code)
+    {
+      std::array<double, 3> p;
+      pos->GetTuple(i, p.data());
+      return p;
+    }
+  return {0, 0, 0};
+}
+
+// Mean |luminance difference| at the projected vertices of the named areas.
+double meanChange(Scene& a, Scene& b, vtkPolyData* model, const std::vector<std::string>& names,
+                  int w, int h)
+{
+  vtkDataArray* areas = model->GetPointData()->GetArray("SpecificArea");
+  auto* areaNames =
+      vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("SpecificAreaNames"));
+  std::vector<int> ids;
+  for (vtkIdType i = 0; i < areaNames->GetNumberOfValues(); ++i)
+    for (const auto& n : names)
+      if (areaNames->GetValue(i) == n) ids.push_back(static_cast<int>(i));
+  double sum = 0;
+  int count = 0;
+  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  {
+    const int ar = static_cast<int>(areas->GetComponent(i, 0));
+    if (std::find(ids.begin(), ids.end(), ar) == ids.end()) continue;
+    double p[3], n[3];
+    model->GetPoint(i, p);
+    model->GetPointData()->GetNormals()->GetTuple(i, n);
+    // Vertices facing away may project onto other geometry (the scalp onto the cheek).
+    const double* eye = a.renderer->GetActiveCamera()->GetPosition();
+    if ((eye[0] - p[0]) * n[0] + (eye[1] - p[1]) * n[1] + (eye[2] - p[2]) * n[2] <= 0) continue;
+    const auto d = a.project(p);
+    const int x = static_cast<int>(d[0]), y = static_cast<int>(d[1]);
+    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+    sum += std::abs(luminance(a.image, x, y) - luminance(b.image, x, y));
+    ++count;
+  }
+  return count ? sum / count : 0.0;
+}
+
+} // namespace
+
+TEST(FxPictures, SmileShowsTheNasolabialFurrowAndTheCheekBulge)
+{
+  FaceChain chain;
+  auto with = chain.run(kSmile);
+  chain.furrow->SetBulgeScale(0);
+  auto without = chain.run(kSmile);
+  const auto mouth = fpPosition(with, 803);
+  const View view{{14, mouth[1] + 6, mouth[2] + 34}, {0.5, mouth[1] + 1.5, mouth[2] - 2}, 22};
+  const int w = 600, h = 600;
+  Scene a(with, view, w, h), b(without, view, w, h);
+  savePng(a.image, galleryPath("fx_smile_furrow.png"));
+  {
+    vtkNew<vtkXMLPolyDataWriter> wr;
+    wr->SetFileName((std::string(SFAE_BINARY_DIR) + "/fx_smile.vtp").c_str());
+    wr->SetInputData(with);
+    wr->Write();
+  }
+  savePng(b.image, galleryPath("fx_smile_nofurrow.png"));
+  const double cheek = meanChange(a, b, with, {"nasolabial_outer_l", "cheek_l"}, w, h);
+  const double forehead = meanChange(a, b, with, {"forehead"}, w, h);
+  std::cout << "furrow on/off, mean luminance change: cheek " << cheek << ", forehead " << forehead
+            << "\n";
+  EXPECT_GT(cheek, 2.0);
+  EXPECT_EQ(forehead, 0.0);
+  // The bulge is real geometry: zone B rises, zone A not.
+  vtkDataArray* bulge = with->GetPointData()->GetArray("FurrowBulge");
+  ASSERT_NE(bulge, nullptr);
+  double range[2];
+  bulge->GetRange(range, 0);
+  std::cout << "largest bulge " << range[1] << " cm\n";
+  EXPECT_GT(range[1], 0.08);
+}
+
+TEST(FxPictures, RaisedBrowsDrawWrinklesOnTheFace)
+{
+  FaceChain chain;
+  auto neutral = chain.run({});
+  auto raised = chain.run(kRaisedBrows);
+  chain.wrinkle->SetAmplitudeScale(0);
+  auto flat = chain.run(kRaisedBrows);
+  const auto brow = fpPosition(neutral, 403);
+  const View view{{8, brow[1] + 5, brow[2] + 40}, {0, brow[1] + 3, brow[2] - 2}, 26};
+  // Raised brows with and without wrinkles: bands only with them.
+  expectBands(flat, raised, view, 0.3, galleryPath("fx_wrinkles.png"));
+  Scene off(flat, view, 500, 500);
+  savePng(off.image, galleryPath("fx_nowrinkles.png"));
+  EXPECT_EQ(raised->GetNumberOfPoints(), flat->GetNumberOfPoints());
+}
+
+TEST(FxPictures, FrownBunchesTheSkinBetweenTheBrows)
+{
+  FaceChain chain;
+  auto with = chain.run(kFrown);
+  chain.aux->SetScale(0);
+  auto without = chain.run(kFrown);
+  const auto brow = fpPosition(with, 401);
+  const View view{{10, brow[1] + 3, brow[2] + 36}, {0, brow[1], brow[2] - 2}, 24};
+  const int w = 600, h = 600;
+  Scene a(with, view, w, h), b(without, view, w, h);
+  savePng(a.image, galleryPath("fx_frown.png"));
+  savePng(b.image, std::string(SFAE_BINARY_DIR) + "/fx_frown_noaux.png");
+  const double between = meanChange(a, b, with, {"forehead", "nose"}, w, h);
+  std::cout << "auxiliary on/off, mean luminance change on forehead+nose " << between << "\n";
+  EXPECT_GT(between, 0.5);
 }
