@@ -41,6 +41,19 @@ struct Shot
 {
   int w = 0, h = 0;
   std::vector<unsigned char> rgb;
+  // Pixels whose colour differs by more than `threshold` in some channel.
+  long changed(const Shot& o, int threshold = 12) const
+  {
+    long n = 0;
+    for (size_t i = 0; i + 2 < rgb.size(); i += 3)
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(rgb[i + c]) - int(o.rgb[i + c])) > threshold)
+        {
+          ++n;
+          break;
+        }
+    return n;
+  }
   // Mean absolute difference over a rectangle of normalized coordinates.
   double diff(const Shot& o, double x0 = 0, double y0 = 0, double x1 = 1, double y1 = 1) const
   {
@@ -136,8 +149,10 @@ TEST(Viewer, EachOverlayTogglesAndChangesPixels)
     viewer.toggleOverlay(o);
     EXPECT_TRUE(viewer.overlayOn(o));
     const Shot on = grab(viewer.window());
-    // Where: the face occupies the middle of the window, right of the slider panel.
-    EXPECT_GT(on.diff(base, 0.35, 0.05, 0.95, 0.95), 0.5);
+    // Where: the face occupies the middle of the window, right of the slider panel; every
+    // overlay changes at least a thousand of its pixels (the ellipsoid of a lip corner is small).
+    EXPECT_GT(on.diff(base, 0.35, 0.05, 0.95, 0.95), 0.1);
+    EXPECT_GT(on.changed(base), 1000);
     viewer.toggleOverlay(o);
     EXPECT_FALSE(viewer.overlayOn(o));
     const Shot off = grab(viewer.window());
