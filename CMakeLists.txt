@@ -17,11 +17,24 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 option(SFAE_BUILD_TESTS "Build the test suite" ON)
 option(SFAE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SFAE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SFAE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SFAE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: an undefined-behaviour report ends the process, so a test that hits one
+  # fails instead of printing a line nobody reads.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+if(SFAE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SFAE_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Coverage instrumentation for everything the fuzz targets reach; the targets themselves link
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt). Other binaries of this build run normally.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -64,4 +77,7 @@ add_subdirectory(app)
 if(SFAE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SFAE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

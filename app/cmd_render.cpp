@@ -109,6 +109,13 @@ int run(const RenderOptions& o)
     paths.push_back(o.out);
   }
 
+  // The model and the calibration are checked before the display: bad input gets its own
+  // message even where there is no X.
+  std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
+  pipeline->setFurrowsEnabled(!o.noFurrows);
+  pipeline->setWrinklesEnabled(!o.noWrinkles);
+  pipeline->setAuxiliaryEnabled(!o.noAuxiliary);
+
   // Debian's VTK renders through X only; say how to get a display instead of aborting in GLX.
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
@@ -119,10 +126,6 @@ int run(const RenderOptions& o)
     return 2;
   }
 
-  std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
-  pipeline->setFurrowsEnabled(!o.noFurrows);
-  pipeline->setWrinklesEnabled(!o.noWrinkles);
-  pipeline->setAuxiliaryEnabled(!o.noAuxiliary);
   FaceScene scene;
   scene.setInputConnection(pipeline->outputPort());
   vtkNew<vtkRenderWindow> window;

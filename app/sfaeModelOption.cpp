@@ -9,6 +9,7 @@
 #include <vtkTrivialProducer.h>
 
 #include <filesystem>
+#include <iostream>
 
 namespace sfae::app
 {
@@ -23,21 +24,38 @@ void ModelOption::addTo(CLI::App* cmd)
 
 std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
 {
+  std::unique_ptr<FacePipeline> p;
   if (path.empty())
   {
-    auto p = std::make_unique<FacePipeline>();
+    p = std::make_unique<FacePipeline>();
     if (!parameters.empty())
     {
-      if (!std::filesystem::is_regular_file(parameters))
-        throw InputError(parameters, 0, "face parameter file not found");
+      checkReadableFile(parameters, "a face parameter file (JSON)");
       p->faceSource()->SetParameterFile(parameters.c_str());
     }
-    return p;
   }
-  vtkSmartPointer<vtkPolyData> mesh = readModelMesh(path);
-  vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(mesh);
-  return std::make_unique<FacePipeline>(producer->GetOutputPort());
+  else
+  {
+    std::vector<Warning> warnings;
+    vtkSmartPointer<vtkPolyData> mesh = readModelMesh(path, &warnings);
+    for (const Warning& w : warnings)
+      std::cerr << w.text() << "\n";
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(mesh);
+    p = std::make_unique<FacePipeline>(producer->GetOutputPort());
+  }
+  // One neutral update now, so a calibration file or a model the filters cannot use stops the
+  // command with its message before a window opens or a file is written.
+  try
+  {
+    p->updateChecked();
+  }
+  catch (const std::runtime_error& e)
+  {
+    if (path.empty()) throw; // the message names the data file already
+    throw InputError(path, 0, std::string("cannot be used as a face model: ") + e.what());
+  }
+  return p;
 }
 
 std::string ModelOption::displayName() const

@@ -1,6 +1,7 @@
 #include "sfaeFaceParams.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeJsonLimits.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <nlohmann/json.hpp>
@@ -183,12 +184,9 @@ int lineOfByte(const std::string& text, size_t byte)
 
 Params loadParams(const std::string& file)
 {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, "cannot open the face parameter file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = readWholeFile(file, "a face parameter file (JSON)");
   json root;
+  checkJsonDepth(text, file);
   try
   {
     root = json::parse(text);

@@ -1,5 +1,7 @@
 #include "sfaeFacePipeline.h"
 
+#include "sfaeVtkMessages.h"
+
 #include "vtkSFAEAuxiliaryDeformFilter.h"
 #include "vtkSFAEFaceSource.h"
 #include "vtkSFAEFapDeformFilter.h"
@@ -10,6 +12,8 @@
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkPolyData.h>
+
+#include <stdexcept>
 
 namespace sfae
 {
@@ -115,6 +119,17 @@ vtkPolyData* FacePipeline::update()
 {
   this->HeadPose->Update();
   return this->HeadPose->GetOutput();
+}
+
+vtkPolyData* FacePipeline::updateChecked()
+{
+  VtkErrorCapture capture;
+  vtkPolyData* out = this->update();
+  const std::string error = capture.firstError();
+  if (!error.empty()) throw std::runtime_error(error);
+  if (!out || out->GetNumberOfPoints() == 0)
+    throw std::runtime_error("the face pipeline produced no mesh");
+  return out;
 }
 
 vtkPolyData* FacePipeline::neutral()

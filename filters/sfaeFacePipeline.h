@@ -57,6 +57,11 @@ public:
   vtkAlgorithmOutput* outputPort();
   /// Updates and returns the deformed face.
   vtkPolyData* update();
+  /// update(), but a stage's error (a bad calibration file, a model the filters cannot use) is
+  /// thrown as std::runtime_error with that stage's message instead of being printed, and an
+  /// empty result is an error too. For the first frame of a command, so bad input stops it with
+  /// one message before anything is written.
+  vtkPolyData* updateChecked();
   /// The neutral model (the pipeline's input), updated.
   vtkPolyData* neutral();
 

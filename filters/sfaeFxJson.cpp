@@ -1,6 +1,7 @@
 #include "sfaeFxJson.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeJsonLimits.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <algorithm>
@@ -142,17 +143,14 @@ std::string describe(const nlohmann::json& v)
 
 std::shared_ptr<const JsonFile> JsonFile::load(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(readWholeFile(path, "a JSON calibration file"), path);
 }
 
 std::shared_ptr<const JsonFile> JsonFile::parse(const std::string& text, const std::string& path)
 {
   auto file = std::make_shared<JsonFile>();
   file->Path = path;
+  checkJsonDepth(text, path);
   try
   {
     file->Value = nlohmann::json::parse(text);

@@ -1,6 +1,8 @@
 #include "sfaeMeshIO.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeModelCheck.h"
+#include "sfaeVtkMessages.h"
 
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -80,39 +82,51 @@ void writeMesh(vtkPolyData* mesh, const std::string& path)
       });
 }
 
-vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path)
+namespace
 {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, 0, "model file not found");
-  if (fs::is_directory(path, ec))
-    throw InputError(path, 0, "is a directory, expected a model file (.vtp or .vtk)");
-  if (!std::ifstream(path).good()) throw InputError(path, 0, "cannot be read (permissions?)");
+template <class Reader>
+vtkSmartPointer<vtkPolyData> runReader(Reader* r, const std::string& path, const char* what)
+{
+  VtkErrorCapture capture;
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkPolyData* out = r->GetOutput();
+  const std::string reason = capture.firstError();
+  if (r->GetErrorCode() != 0 || !out || !reason.empty())
+    throw InputError(path, 0,
+                     std::string("could not be parsed as ") + what +
+                         (reason.empty() ? std::string() : " (VTK: " + reason + ")"));
+  return out;
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path, std::vector<Warning>* warnings)
+{
+  checkReadableFile(path, "a model file (.vtp or .vtk)");
   const std::string ext = meshExtension(path);
   vtkSmartPointer<vtkPolyData> mesh;
   if (ext == ".vtp")
   {
     vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a VTK XML PolyData file");
-    r->Update();
-    if (r->GetErrorCode() != 0 || !r->GetOutput())
-      throw InputError(path, 0, "could not be parsed as VTK XML PolyData");
-    mesh = r->GetOutput();
+    {
+      VtkErrorCapture capture;
+      if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a VTK XML PolyData file");
+    }
+    mesh = runReader(r.Get(), path, "VTK XML PolyData");
   }
   else if (ext == ".vtk")
   {
     vtkNew<vtkPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    if (!r->IsFilePolyData()) throw InputError(path, 0, "not a legacy VTK polydata file");
-    r->Update();
-    if (r->GetErrorCode() != 0 || !r->GetOutput())
-      throw InputError(path, 0, "could not be parsed as legacy VTK polydata");
-    mesh = r->GetOutput();
+    {
+      VtkErrorCapture capture;
+      r->SetFileName(path.c_str());
+      if (!r->IsFilePolyData()) throw InputError(path, 0, "not a legacy VTK polydata file");
+    }
+    mesh = runReader(r.Get(), path, "legacy VTK polydata");
   }
   else
     throw InputError(path, 0, "unknown model format '" + ext + "' (expected .vtp or .vtk)");
-  if (mesh->GetNumberOfPolys() == 0) throw InputError(path, 0, "the mesh has no triangles");
+  checkFaceModel(mesh, path, warnings);
   return mesh;
 }
 

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "SFAEFiltersModule.h"
+#include "sfaeDiagnostics.h"
 
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -24,8 +26,11 @@ SFAEFILTERS_EXPORT bool isWritableMeshExtension(const std::string& ext);
 /// as a full disk); an existing file at `path` is left as it was on failure.
 SFAEFILTERS_EXPORT void writeMesh(vtkPolyData* mesh, const std::string& path);
 
-/// Reads a .vtp or .vtk face model. Throws sfae::InputError naming the file when it is missing,
-/// a directory, unreadable, not polydata, or has no triangles.
-SFAEFILTERS_EXPORT vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path);
+/// Reads a .vtp or .vtk face model and checks it (sfaeModelCheck.h). Throws sfae::InputError
+/// naming the file when it is missing, a directory, unreadable, not polydata, malformed (with
+/// VTK's own first complaint in the message; nothing is printed), or fails the model check.
+/// Warnings of the check go to `warnings` when given.
+SFAEFILTERS_EXPORT vtkSmartPointer<vtkPolyData>
+readModelMesh(const std::string& path, std::vector<Warning>* warnings = nullptr);
 
 } // namespace sfae

@@ -2,6 +2,9 @@
 
 #include "sfaeMpeg4Tables.h"
 
+#include "sfaeDiagnostics.h"
+#include "sfaeJsonLimits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -14,11 +17,8 @@ namespace rigjson
 
 nlohmann::json loadFile(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string textContent = buffer.str();
+  const std::string textContent = readWholeFile(path, "a JSON calibration file");
+  checkJsonDepth(textContent, path);
   try
   {
     return nlohmann::json::parse(textContent);

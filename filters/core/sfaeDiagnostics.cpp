@@ -28,6 +28,36 @@ std::string Warning::text() const
   return location(file, line) + ": warning: " + message;
 }
 
+void checkReadableFile(const std::string& path, const std::string& expected)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw InputError(path, 0, "no such file (expected " + expected + ")");
+  if (fs::is_directory(st)) throw InputError(path, 0, "is a directory, expected " + expected);
+  // access() answers for the real user, which is what open() will check; root passes anyway.
+  if (::access(path.c_str(), R_OK) != 0)
+    throw InputError(path, 0, std::string("cannot be opened for reading: ") + std::strerror(errno));
+}
+
+std::string readWholeFile(const std::string& path, const std::string& expected)
+{
+  checkReadableFile(path, expected);
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f)
+    throw InputError(path, 0, std::string("cannot be opened for reading: ") + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0)
+    text.append(buffer, got);
+  const bool failed = std::ferror(f) != 0;
+  const int error = errno;
+  std::fclose(f);
+  if (failed) throw InputError(path, 0, std::string("read error: ") + std::strerror(error));
+  return text;
+}
+
 void writeFileAtomically(const std::string& path,
                          const std::function<void(const std::string& tmpPath)>& writer)
 {

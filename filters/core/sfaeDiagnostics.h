@@ -34,6 +34,14 @@ struct Warning
   std::string text() const; ///< "FILE:LINE: warning: MESSAGE"
 };
 
+/// Throws InputError(path, 0, ...) unless `path` is an existing file this process can open for
+/// reading: "no such file (expected WHAT)", "is a directory, expected WHAT", "cannot be opened
+/// for reading: REASON". `expected` reads like "a .fap file".
+void checkReadableFile(const std::string& path, const std::string& expected);
+
+/// checkReadableFile, then the whole content (bytes as they are). A read error names the file.
+std::string readWholeFile(const std::string& path, const std::string& expected);
+
 /// Writes `path` through `writer`, which receives a temporary name beside it; the temporary is
 /// renamed over `path` only when `writer` returns without throwing, so an existing file is never
 /// left half-overwritten. The temporary is removed on failure. Throws std::runtime_error with the

@@ -400,13 +400,9 @@ FapReadResult readFap(std::istream& in, const std::string& fileName, const FapRe
 
 FapReadResult readFapFile(const std::string& path, const FapReadOptions& options)
 {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) throw InputError(path, 0, "no such file (expected a .fap file)");
-  if (fs::is_directory(st)) throw InputError(path, 0, "is a directory, expected a .fap file");
+  checkReadableFile(path, "a .fap file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open for reading");
+  if (!in) throw InputError(path, 0, "cannot be opened for reading");
   return readFap(in, path, options);
 }
 

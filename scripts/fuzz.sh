@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets of tests/fuzz (built by scripts/sanitize.sh in build-asan, with
+# AddressSanitizer, UndefinedBehaviorSanitizer and leak detection).
+#
+#   scripts/fuzz.sh --ci              every target for SFAE_FUZZ_SECONDS (default 60) seconds,
+#                                     as many at once as there are cores; fails on any crash,
+#                                     leak, hang (an input taking over 10 s) or sanitizer report
+#   scripts/fuzz.sh --long [RUNS]     every target until RUNS executions (default 10,000,000) or
+#                                     SFAE_FUZZ_SECONDS (default 3600), whichever comes first
+#   scripts/fuzz.sh TARGET [ARGS...]  one target (e.g. fuzz_fap_reader) with libFuzzer ARGS
+#
+# Seeds come from tests/fuzz/corpus/<target> (committed, never written to); what the fuzzer finds
+# goes to build-asan/fuzz/corpus/<target>, crashing inputs to build-asan/fuzz/artifacts/. Each run
+# ends with a line per target: executions, seconds, result. A crash found becomes a regression
+# test: copy the artifact into tests/data/fuzz/<target>/ (tests/unit/test_fuzz_regressions.cpp
+# replays every file there).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${SFAE_ASAN_BUILD_DIR:-build-asan}
+targets=(fuzz_fap_reader
+  fuzz_face_json fuzz_influence_json fuzz_rigid_json fuzz_visemes_json fuzz_expressions_json
+  fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
+  fuzz_model_vtp fuzz_model_vtk)
+
+mode=one
+case "${1:-}" in
+  --ci) mode=ci; seconds=${SFAE_FUZZ_SECONDS:-60}; runs=0 ;;
+  --long) mode=long; seconds=${SFAE_FUZZ_SECONDS:-3600}; runs=${2:-10000000} ;;
+  ""|-h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+esac
+
+[ -x "$build/bin/fuzz_fap_reader" ] || scripts/sanitize.sh --build
+
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/tests/reliability/lsan.supp:print_suppressions=0"
+export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
+export SFAE_DATA_DIR="$root/data"
+work="$root/$build/fuzz"
+mkdir -p "$work/artifacts" "$work/logs"
+
+# Inputs are cut at max_len: text formats stay small, models need room for a few hundred vertices.
+max_len_of() {
+  case "$1" in
+    fuzz_model_*) echo 65536 ;;
+    fuzz_fap_reader) echo 16384 ;;
+    *) echo 16384 ;;
+  esac
+}
+dict_of() {
+  case "$1" in
+    fuzz_fap_reader) echo "$root/tests/fuzz/dict/fap.dict" ;;
+    fuzz_model_vtp) echo "$root/tests/fuzz/dict/vtp.dict" ;;
+    fuzz_model_vtk) echo "$root/tests/fuzz/dict/vtk.dict" ;;
+    *) echo "$root/tests/fuzz/dict/json.dict" ;;
+  esac
+}
+
+# run_target NAME SECONDS RUNS [extra libFuzzer args]: prints "NAME RUNS SECONDS ok|FAILED".
+run_target() {
+  local t=$1 secs=$2 n=$3
+  shift 3
+  local corpus="$work/corpus/$t" log="$work/logs/$t.log"
+  mkdir -p "$corpus"
+  local start=$SECONDS status=0
+  "$root/$build/bin/$t" "$corpus" "$root/tests/fuzz/corpus/$t" \
+    -max_total_time="$secs" -runs="${n:--1}" -timeout=10 -rss_limit_mb=2048 \
+    -max_len="$(max_len_of "$t")" -dict="$(dict_of "$t")" -print_final_stats=1 \
+    -artifact_prefix="$work/artifacts/$t-" "$@" >"$log" 2>&1 || status=$?
+  local done_runs
+  done_runs=$(grep -o 'Done [0-9]* runs' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
+  if [ "$status" -eq 0 ]; then
+    echo "$t: $done_runs executions in $((SECONDS - start)) s: ok"
+  else
+    echo "$t: FAILED after $((SECONDS - start)) s (exit $status); log $log:"
+    grep -E 'ERROR|SUMMARY|Test unit written|==[0-9]+==' "$log" | head -20 | sed 's/^/    /'
+    return 1
+  fi
+}
+export -f run_target max_len_of dict_of
+export root build work
+
+if [ "$mode" = one ]; then
+  t=$1
+  shift
+  run_target "$t" "${SFAE_FUZZ_SECONDS:-60}" -1 "$@"
+  exit
+fi
+
+[ "$runs" -gt 0 ] || runs=-1
+printf '%s\n' "${targets[@]}" |
+  xargs -P "$(nproc)" -I{} bash -c "run_target {} $seconds $runs" | tee "$work/summary-$mode.txt"
+! grep -q FAILED "$work/summary-$mode.txt"

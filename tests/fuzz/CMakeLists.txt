@@ -1,0 +1,23 @@
+# libFuzzer targets (configure with -DSFAE_BUILD_FUZZERS=ON and clang; scripts/fuzz.sh runs them).
+# Seed corpora live in corpus/<target>/ (made from the test fixtures and data/ files), libFuzzer
+# dictionaries in dict/.
+function(sfae_add_fuzzer name source)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE sfae_core ${ARGN})
+endfunction()
+
+sfae_add_fuzzer(fuzz_fap_reader fuzz_fap_reader.cpp)
+
+foreach(format face influence rigid visemes expressions furrows wrinkles auxiliary)
+  sfae_add_fuzzer(fuzz_${format}_json fuzz_data_file.cpp SFAE::Filters nlohmann_json::nlohmann_json)
+  target_compile_definitions(fuzz_${format}_json PRIVATE SFAE_FUZZ_FORMAT="${format}")
+endforeach()
+
+foreach(ext vtp vtk)
+  sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})
+  target_compile_definitions(fuzz_model_${ext} PRIVATE SFAE_FUZZ_EXTENSION=".${ext}")
+  vtk_module_autoinit(TARGETS fuzz_model_${ext} MODULES ${VTK_LIBRARIES})
+endforeach()

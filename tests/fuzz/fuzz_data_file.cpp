@@ -1,0 +1,146 @@
+// libFuzzer targets for the data files of data/ (one target per format). CMake compiles this
+// source once per format with SFAE_FUZZ_FORMAT set to the format's name ("influence", ...).
+//
+// Each input is written to a scratch file and handed to the loader the pipeline uses. A loader
+// may refuse the input only with sfae::InputError (any other exception reaches main as a message
+// naming no file, so the run aborts and the fuzzer reports it); what it accepts must hold only
+// finite numbers where the filters compute with them.
+#include "fuzz_support.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeDiagnostics.h"
+#include "sfaeFaceParams.h"
+#include "sfaeFxCalibration.h"
+#include "sfaeHighLevelFaps.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeRigConfig.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+
+#ifndef SFAE_FUZZ_FORMAT
+#error "compile with -DSFAE_FUZZ_FORMAT=\"<format>\""
+#endif
+
+namespace
+{
+
+void expectFinite(double v, const char* what)
+{
+  if (!std::isfinite(v))
+  {
+    std::fprintf(stderr, "fuzz_%s: accepted a non-finite %s\n", SFAE_FUZZ_FORMAT, what);
+    std::abort();
+  }
+}
+
+void loadFace(const std::string& path)
+{
+  const sfae::face::Params p = sfae::face::loadParams(path);
+  for (double v :
+       {p.colFace, p.colSide, p.colBack, p.rowFace, p.rowNeck, p.rowForehead, p.rowScalp})
+  {
+    expectFinite(v, "mesh spacing");
+    if (!(v > 0)) std::abort();
+  }
+}
+
+void loadInfluence(const std::string& path)
+{
+  // The rigid FAPs come from the project's own rigid.json, as in the deformation filter.
+  static const std::array<bool, 68> rigid =
+      sfae::loadRigConfig(sfae::dataFile("rigid.json")).rigidFaps;
+  const sfae::InfluenceConfig cfg = sfae::loadInfluenceConfig(path, rigid);
+  for (const auto& [fap, spec] : cfg.faps)
+    for (double r : spec.radii)
+      expectFinite(r, "ellipsoid radius");
+}
+
+void loadRigid(const std::string& path)
+{
+  const sfae::RigConfig cfg = sfae::loadRigConfig(path);
+  for (double v : cfg.jaw.axis)
+    expectFinite(v, "jaw axis");
+}
+
+void loadHighLevel(const std::string& path, bool visemes)
+{
+  sfae::HighLevelLibrary lib;
+  if (visemes)
+    sfae::loadVisemes(path, lib);
+  else
+    sfae::loadExpressions(path, lib);
+  for (const sfae::FapVector& vector : lib.visemes)
+    for (double v : vector)
+      expectFinite(v, "viseme FAP value");
+  for (const sfae::FapVector& vector : lib.expressions)
+    for (double v : vector)
+      expectFinite(v, "expression FAP value");
+}
+
+void loadFurrows(const std::string& path)
+{
+  for (const auto& f : sfae::fx::loadFurrowCalibration(path).furrows)
+  {
+    expectFinite(f.K1, "K1");
+    expectFinite(f.radius.value, "radius");
+  }
+}
+
+void loadWrinkles(const std::string& path)
+{
+  const sfae::fx::WrinkleCalibration w = sfae::fx::loadWrinkleCalibration(path);
+  expectFinite(w.periodRows, "period");
+  expectFinite(w.maxTilt, "maximum tilt");
+}
+
+void loadAuxiliary(const std::string& path)
+{
+  for (const auto& d : sfae::fx::loadAuxiliaryCalibration(path).deformations)
+    for (double v : d.direction)
+      expectFinite(v, "direction");
+}
+
+struct Format
+{
+  const char* name;
+  std::function<void(const std::string&)> load;
+};
+
+const Format& format()
+{
+  static const Format formats[] = {
+      {"face", loadFace},
+      {"influence", loadInfluence},
+      {"rigid", loadRigid},
+      {"visemes", [](const std::string& p) { loadHighLevel(p, true); }},
+      {"expressions", [](const std::string& p) { loadHighLevel(p, false); }},
+      {"furrows", loadFurrows},
+      {"wrinkles", loadWrinkles},
+      {"auxiliary", loadAuxiliary},
+  };
+  for (const Format& f : formats)
+    if (std::strcmp(f.name, SFAE_FUZZ_FORMAT) == 0) return f;
+  std::fprintf(stderr, "fuzz: unknown format %s\n", SFAE_FUZZ_FORMAT);
+  std::abort();
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  static const Format& f = format();
+  static const std::string path = sfae::fuzz::scratchFile(".json");
+  sfae::fuzz::writeInput(path, data, size);
+  try
+  {
+    f.load(path);
+  }
+  catch (const sfae::InputError&)
+  {
+  }
+  return 0;
+}
