@@ -32,7 +32,9 @@ int main(int argc, char** argv)
   }
   catch (const CLI::ParseError& e)
   {
-    return app.exit(e);
+    // CLI11 prints the message; its own codes (105, 106, 109...) are replaced by the usual
+    // "wrong command line" status 2, so scripts can tell a usage error (2) from bad input (1).
+    return app.exit(e) == 0 ? 0 : 2;
   }
   catch (const std::exception& e)
   {

@@ -1,6 +1,7 @@
 #include "model_build.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeVtkMessages.h"
 #include "vtkSFAEFaceSource.h"
 
 #include "vtkCallbackCommand.h"
@@ -62,6 +63,8 @@ void writeModel(vtkPolyData* model, const std::string& path)
   writeFileAtomically(path,
                       [&](const std::string& tmp)
                       {
+                        // VTK says why a write failed (out of disk space...) only by printing.
+                        VtkErrorCapture capture;
                         int ok = 0;
                         if (ext == "vtp")
                         {
@@ -91,7 +94,10 @@ void writeModel(vtkPolyData* model, const std::string& path)
                           w->SetFileTypeToBinary();
                           ok = w->Write();
                         }
-                        if (!ok) throw std::runtime_error("cannot write '" + path + "'");
+                        const std::string why = capture.firstError();
+                        if (!ok || !why.empty())
+                          throw std::runtime_error("cannot write '" + path + "'" +
+                                                   (why.empty() ? "" : ": " + why));
                       });
 }
 

@@ -1,5 +1,7 @@
 #include "sfaeFrameOptions.h"
 
+#include "sfaeFapRecords.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -73,7 +75,11 @@ void applyOverrides(const FrameOptions& o, FapFrame& f)
     if (n < 3)
       throw std::runtime_error("--set " + s +
                                ": FAPs 1 and 2 are set with --viseme and --expression");
-    f.set(n, parseNumber(s.substr(eq + 1), "--set " + s + ": value"));
+    const double v = parseNumber(s.substr(eq + 1), "--set " + s + ": value");
+    // The .fap reader's limit: no FAP comes near it, and beyond it products overflow floats.
+    if (std::fabs(v) > detail::kMaxAbsFapValue)
+      throw std::runtime_error("--set " + s + ": value is out of range (expected |value| <= 1e9)");
+    f.set(n, v);
   }
   if (!o.viseme.empty())
   {

@@ -1,7 +1,7 @@
 #include "sfaeFaceParams.h"
 
 #include "sfaeDiagnostics.h"
-#include "sfaeJsonLimits.h"
+#include "sfaeJsonParse.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <nlohmann/json.hpp>
@@ -115,10 +115,19 @@ public:
   {
     const json& v = at(path);
     if (!v.is_number_integer()) fail(path, "expected an integer");
-    const int i = v.get<int>();
-    if (i < lo || i > hi)
+    // Compared as a double: get<int>() of 4294967308 would wrap into the range.
+    const double d = v.get<double>();
+    if (d < lo || d > hi)
       fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-    return i;
+    return static_cast<int>(d);
+  }
+  /// Grid spacing in cm. Bounded below so that a typo (0.0001) cannot ask for billions of
+  /// vertices: at 0.1 cm the head is still under a million.
+  double spacing(const std::string& path) const
+  {
+    const double d = num(path);
+    if (d < 0.1 || d > 10) fail(path, "expected a grid spacing in 0.1..10 cm");
+    return d;
   }
   std::vector<double> list(const std::string& path, size_t minSize, bool ascending = false) const
   {
@@ -175,40 +184,26 @@ private:
   std::string File;
 };
 
-int lineOfByte(const std::string& text, size_t byte)
-{
-  byte = std::min(byte, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + byte, '\n'));
-}
 } // namespace
 
 Params loadParams(const std::string& file)
 {
   const std::string text = readWholeFile(file, "a face parameter file (JSON)");
-  json root;
-  checkJsonDepth(text, file);
-  try
-  {
-    root = json::parse(text);
-  }
-  catch (const json::parse_error& e)
-  {
-    throw InputError(file, lineOfByte(text, e.byte), std::string("invalid JSON: ") + e.what());
-  }
+  const json root = parseJsonText(text, file);
   if (!root.is_object()) throw InputError(file, 1, "expected a JSON object");
   const Reader r(root, file);
 
   Params p;
   p.file = file;
-  p.colFace = r.positive("mesh.column_spacing.face");
-  p.colSide = r.positive("mesh.column_spacing.side");
-  p.colBack = r.positive("mesh.column_spacing.back");
+  p.colFace = r.spacing("mesh.column_spacing.face");
+  p.colSide = r.spacing("mesh.column_spacing.side");
+  p.colBack = r.spacing("mesh.column_spacing.back");
   p.faceLimitS = r.positive("mesh.column_spacing.face_until_s");
   p.sideLimitS = r.positive("mesh.column_spacing.side_until_s");
-  p.rowFace = r.positive("mesh.row_spacing.face");
-  p.rowNeck = r.positive("mesh.row_spacing.neck");
-  p.rowForehead = r.positive("mesh.row_spacing.forehead");
-  p.rowScalp = r.positive("mesh.row_spacing.scalp");
+  p.rowFace = r.spacing("mesh.row_spacing.face");
+  p.rowNeck = r.spacing("mesh.row_spacing.neck");
+  p.rowForehead = r.spacing("mesh.row_spacing.forehead");
+  p.rowScalp = r.spacing("mesh.row_spacing.scalp");
   p.faceBottomY = r.num("mesh.row_spacing.face_from_y");
 
   p.scaleS = r.positive("head.chart_scale");

@@ -1,7 +1,7 @@
 #include "sfaeFxJson.h"
 
 #include "sfaeDiagnostics.h"
-#include "sfaeJsonLimits.h"
+#include "sfaeJsonParse.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <algorithm>
@@ -150,18 +150,7 @@ std::shared_ptr<const JsonFile> JsonFile::parse(const std::string& text, const s
 {
   auto file = std::make_shared<JsonFile>();
   file->Path = path;
-  checkJsonDepth(text, path);
-  try
-  {
-    file->Value = nlohmann::json::parse(text);
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    int line = 1;
-    for (size_t i = 0; i < e.byte && i < text.size(); ++i)
-      if (text[i] == '\n') ++line;
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
+  file->Value = parseJsonText(text, path);
   LineMapper(text, file->Lines).run();
   return file;
 }

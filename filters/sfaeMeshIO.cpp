@@ -44,6 +44,7 @@ void writeMesh(vtkPolyData* mesh, const std::string& path)
       path,
       [&](const std::string& tmp)
       {
+        VtkErrorCapture capture; // VTK tells why a write failed only by printing it
         int ok = 0;
         if (ext == ".vtp")
         {
@@ -78,7 +79,11 @@ void writeMesh(vtkPolyData* mesh, const std::string& path)
           ok = w->Write();
         }
         // VTK writers report failure (a full disk among them) through their return value.
-        if (!ok) throw std::runtime_error(path + ": write failed (disk full or not writable?)");
+        const std::string why = capture.firstError();
+        if (!ok || !why.empty())
+          throw std::runtime_error(path + ": write failed" +
+                                   (why.empty() ? std::string(" (disk full or not writable?)")
+                                                : ": " + why));
       });
 }
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace sfae
@@ -28,13 +29,21 @@ constexpr double kMaxCoordinate = 1e6;
   throw InputError(file, 0, message);
 }
 
-std::string count(long long n, const char* what)
+/// 0.5, 1e+30, nan: as short as the value allows (std::to_string prints 0.500000).
+std::string number(double v)
 {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
-/// Every value of a one-component array as an integer in [lo, hi]; -1 stands for "none" where
-/// `noneAllowed`. NaN, fractions and out-of-range values are refused before any cast to int.
+std::string count(long long n, const char* one, const char* many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+/// Every value of a one-component array as an integer in [lo, hi]. NaN, fractions and
+/// out-of-range values are refused before any cast to int.
 std::vector<int> integers(vtkDataArray* a, const std::string& file, const std::string& what,
                           double lo, double hi)
 {
@@ -43,7 +52,7 @@ std::vector<int> integers(vtkDataArray* a, const std::string& file, const std::s
   {
     const double v = a->GetComponent(i, 0);
     if (!(v >= lo && v <= hi) || v != std::floor(v))
-      fail(file, what + " entry " + std::to_string(i) + " is " + std::to_string(v) +
+      fail(file, what + " entry " + std::to_string(i) + " is " + number(v) +
                      ", expected an integer in " + std::to_string(static_cast<long long>(lo)) +
                      ".." + std::to_string(static_cast<long long>(hi)));
     out[static_cast<size_t>(i)] = static_cast<int>(v);
@@ -64,9 +73,9 @@ vtkDataArray* pointArray(vtkPolyData* mesh, const char* name, const std::string&
   }
   if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != mesh->GetNumberOfPoints())
     fail(file, std::string("point array ") + name + " has " +
-                   count(a->GetNumberOfTuples(), "tuple") + " of " +
-                   count(a->GetNumberOfComponents(), "component") + ", expected " +
-                   count(mesh->GetNumberOfPoints(), "tuple") + " (one per vertex) of 1");
+                   count(a->GetNumberOfTuples(), "tuple", "tuples") + " of " +
+                   count(a->GetNumberOfComponents(), "component", "components") + ", expected " +
+                   count(mesh->GetNumberOfPoints(), "tuple", "tuples") + " (one per vertex) of 1");
   return a;
 }
 
@@ -88,7 +97,7 @@ void checkPoints(vtkPolyData* mesh, const std::string& file)
     mesh->GetPoint(i, p);
     for (double c : p)
       if (!(std::fabs(c) <= kMaxCoordinate))
-        fail(file, "vertex " + std::to_string(i) + " has the coordinate " + std::to_string(c) +
+        fail(file, "vertex " + std::to_string(i) + " has the coordinate " + number(c) +
                        ", expected a finite number within +-1e6 cm");
   }
 }
@@ -107,12 +116,12 @@ long long checkTriangles(vtkPolyData* mesh, const std::string& file, vtkIdType& 
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
   {
     if (npts < 3)
-      fail(file, "polygon " + std::to_string(cell) + " has " + count(npts, "vertex") +
+      fail(file, "polygon " + std::to_string(cell) + " has " + count(npts, "vertex", "vertices") +
                      ", expected at least 3");
     for (vtkIdType k = 0; k < npts; ++k)
       if (ids[k] < 0 || ids[k] >= n)
         fail(file, "polygon " + std::to_string(cell) + " names vertex " + std::to_string(ids[k]) +
-                       ", but the mesh has " + count(n, "vertex") + " (0.." +
+                       ", but the mesh has " + count(n, "vertex", "vertices") + " (0.." +
                        std::to_string(n - 1) + ")");
     for (vtkIdType k = 0; k < npts; ++k)
     {
@@ -145,8 +154,9 @@ void checkFeaturePoints(vtkPolyData* mesh, const std::string& file)
                "MPEG-4 feature points)");
   if (positions->GetNumberOfComponents() != 3 ||
       positions->GetNumberOfTuples() != codes->GetNumberOfTuples())
-    fail(file, "FeaturePointPositions has " + count(positions->GetNumberOfTuples(), "tuple") +
-                   " of " + count(positions->GetNumberOfComponents(), "component") +
+    fail(file, "FeaturePointPositions has " +
+                   count(positions->GetNumberOfTuples(), "tuple", "tuples") + " of " +
+                   count(positions->GetNumberOfComponents(), "component", "components") +
                    ", expected one 3-component position per FeaturePointCodes entry (" +
                    std::to_string(codes->GetNumberOfTuples()) + ")");
   const std::vector<int> list = integers(codes, file, "FeaturePointCodes", 0, 1e6);
@@ -200,7 +210,7 @@ void checkFapu(vtkPolyData* mesh, const std::string& file)
     const double v = fapu->GetComponent(i / fapu->GetNumberOfComponents(),
                                         int(i % fapu->GetNumberOfComponents()));
     if (!(v > 0 && v <= kMaxCoordinate))
-      fail(file, "FAPU value " + std::to_string(i + 1) + " is " + std::to_string(v) +
+      fail(file, "FAPU value " + std::to_string(i + 1) + " is " + number(v) +
                      ", expected a finite length > 0");
   }
 }
@@ -233,13 +243,20 @@ void checkFaceModel(vtkPolyData* mesh, const std::string& file, std::vector<Warn
            double(areas - 1));
   if (vtkDataArray* part = pointArray(mesh, "Part", file, false))
     integers(part, file, "point array Part", -1, double(nameCount(mesh, "PartNames", file) - 1));
+  // The forehead grid of the wrinkle filter, when the model has one (rows are cast to int).
+  if (vtkDataArray* rows = pointArray(mesh, "ForeheadRow", file, false))
+    integers(rows, file, "point array ForeheadRow", -1, 1e6);
+  if (vtkDataArray* u = pointArray(mesh, "ForeheadU", file, false))
+    for (vtkIdType i = 0; i < u->GetNumberOfTuples(); ++i)
+      if (!std::isfinite(u->GetComponent(i, 0)))
+        fail(file, "point array ForeheadU entry " + std::to_string(i) + " is not finite");
   checkFeaturePoints(mesh, file);
   checkFapu(mesh, file);
   checkEyes(mesh, file);
 
   if (nonManifold > 0 && warnings)
     warnings->push_back({file, 0,
-                         count(nonManifold, "non-manifold edge") +
+                         count(nonManifold, "non-manifold edge", "non-manifold edges") +
                              " (edges of more than two triangles, e.g. between vertices " +
                              std::to_string(a) + " and " + std::to_string(b) +
                              "): the shading may crease there"});

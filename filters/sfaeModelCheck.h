@@ -20,7 +20,8 @@ namespace sfae
 /// coordinates not finite, a triangle naming a vertex that does not exist, a missing or
 /// mis-sized model array (SpecificArea + SpecificAreaNames, FeaturePointCodes +
 /// FeaturePointPositions, FAPU), ids outside their name lists, feature point codes that are
-/// not MPEG-4 codes or that are given twice, FAPU not finite and > 0. Appends a warning for
+/// not MPEG-4 codes or that are given twice, FAPU not finite and > 0, a forehead grid
+/// (ForeheadRow, ForeheadU) with values that are not integers / finite. Appends a warning for
 /// non-manifold edges (edges of more than two triangles: normals crease there).
 SFAEFILTERS_EXPORT void checkFaceModel(vtkPolyData* mesh, const std::string& file,
                                        std::vector<Warning>* warnings = nullptr);

@@ -3,7 +3,7 @@
 #include "sfaeMpeg4Tables.h"
 
 #include "sfaeDiagnostics.h"
-#include "sfaeJsonLimits.h"
+#include "sfaeJsonParse.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,20 +17,7 @@ namespace rigjson
 
 nlohmann::json loadFile(const std::string& path)
 {
-  const std::string textContent = readWholeFile(path, "a JSON calibration file");
-  checkJsonDepth(textContent, path);
-  try
-  {
-    return nlohmann::json::parse(textContent);
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    // nlohmann reports a byte offset; editors want a line.
-    const size_t upto = std::min<size_t>(e.byte, textContent.size());
-    const int line =
-        1 + static_cast<int>(std::count(textContent.begin(), textContent.begin() + upto, '\n'));
-    throw InputError(path, line, std::string("invalid JSON: ") + e.what());
-  }
+  return parseJsonText(readWholeFile(path, "a JSON calibration file"), path);
 }
 
 void fail(const std::string& file, const std::string& key, const std::string& message)

@@ -1,5 +1,6 @@
 #include "sfaeVtkMessages.h"
 
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 
@@ -14,11 +15,16 @@ class CapturingOutputWindow : public vtkOutputWindow
 public:
   static CapturingOutputWindow* New();
   vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
+  // Every entry point is overridden: the base class forwards errors and warnings to vtkLogger,
+  // which prints them itself.
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override
   {
-    if (FirstError.empty() && text && this->GetCurrentMessageType() == MESSAGE_TYPE_ERROR)
-      FirstError = text;
+    if (FirstError.empty() && text) FirstError = text;
   }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
   std::string FirstError;
 };
 vtkStandardNewMacro(CapturingOutputWindow);
@@ -29,11 +35,15 @@ VtkErrorCapture::VtkErrorCapture()
       Window(vtkSmartPointer<CapturingOutputWindow>::New())
 {
   vtkOutputWindow::SetInstance(Window);
+  // VTK 9 also sends every error to vtkLogger, which writes to stderr on its own.
+  PreviousVerbosity = static_cast<int>(vtkLogger::GetCurrentVerbosityCutoff());
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 }
 
 VtkErrorCapture::~VtkErrorCapture()
 {
   vtkOutputWindow::SetInstance(Previous);
+  vtkLogger::SetStderrVerbosity(static_cast<vtkLogger::Verbosity>(PreviousVerbosity));
 }
 
 std::string VtkErrorCapture::firstError() const

@@ -32,6 +32,7 @@ public:
 private:
   vtkSmartPointer<vtkOutputWindow> Previous;
   vtkSmartPointer<vtkOutputWindow> Window;
+  int PreviousVerbosity = 0;
 };
 
 } // namespace sfae

@@ -77,8 +77,11 @@ std::vector<vtkIdType> lineFromField(vtkPolyData* model, const std::string& fiel
   if (!a) return ids;
   for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
   {
-    const auto id = static_cast<vtkIdType>(a->GetComponent(i, 0));
-    if (id >= 0 && id < model->GetNumberOfPoints()) ids.push_back(id);
+    // Compared before the cast: a NaN or huge value from a model file is not a vertex id (and
+    // casting it would be undefined behaviour).
+    const double id = a->GetComponent(i, 0);
+    if (id >= 0 && id < double(model->GetNumberOfPoints()))
+      ids.push_back(static_cast<vtkIdType>(id));
   }
   return ids;
 }

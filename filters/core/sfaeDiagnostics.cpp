@@ -67,6 +67,8 @@ void writeFileAtomically(const std::string& path,
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw std::runtime_error(path + ": output directory '" + dir.string() + "' does not exist");
+  if (fs::is_directory(target, ec))
+    throw std::runtime_error(path + ": is a directory, expected the name of a file to write");
   if (::access(dir.c_str(), W_OK) != 0)
     throw std::runtime_error(path + ": output directory '" + dir.string() +
                              "' is not writable: " + std::strerror(errno));

@@ -214,12 +214,14 @@ private:
     const Token& fpsTok = t[t.size() - 2];
     const Token& countTok = t.back();
     const std::size_t nameBegin = t[0].begin + t[0].text.size();
-    std::string_view name = std::string_view(line).substr(nameBegin, fpsTok.begin - nameBegin);
-    while (!name.empty() && (name.front() == ' ' || name.front() == '\t'))
-      name.remove_prefix(1);
-    while (!name.empty() && (name.back() == ' ' || name.back() == '\t'))
-      name.remove_suffix(1);
-    seq.name = std::string(name);
+    std::string name(std::string_view(line).substr(nameBegin, fpsTok.begin - nameBegin));
+    // \v, \f and a stray \r separate tokens like blanks; in the name they become spaces, so
+    // the name is one printable line that the writer can write back (found by fuzzing).
+    for (char& c : name)
+      if (c == '\v' || c == '\f' || c == '\r') c = ' ';
+    const std::size_t b = name.find_first_not_of(" \t");
+    seq.name = b == std::string::npos ? std::string()
+                                      : name.substr(b, name.find_last_not_of(" \t") - b + 1);
 
     const NumberStatus fs = parseReal(fpsTok.text, seq.fps);
     if (fs != NumberStatus::Ok || !(seq.fps > 0.0))

@@ -177,7 +177,7 @@ TEST(FapInfoCli, UnmaskedPolicyChangesWhatPlayersSee)
   EXPECT_EQ(fap4(h)["min"], 50.0);
   EXPECT_EQ(fap4(h)["max"], 60.0);
   EXPECT_EQ(fap4(z)["frames_sent"], fap4(h)["frames_sent"]);
-  EXPECT_EQ(runSfae("info --unmasked sometimes --fap " + file).status, 105); // CLI11 validation
+  EXPECT_EQ(runSfae("info --unmasked sometimes --fap " + file).status, 2); // usage error
 }
 
 TEST(FapInfoCli, MissingFileDirectoryAndNoInput)

@@ -1,0 +1,598 @@
+// The cases of the README's "Bad input" table (tests/unit/test_bad_input.cpp runs them): for each
+// malformed input class, how to make it in a scratch directory, the sfae command that meets it,
+// the words the user must see on stderr and the exit status.
+#pragma once
+
+#include "cli_runner.h"
+#include "sfaeDataPath.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace sfae::test
+{
+
+namespace fs = std::filesystem;
+
+struct BadInputCommand
+{
+  std::string args;             ///< after "sfae", shell-quoted where needed
+  std::vector<std::string> env; ///< extra NAME=VALUE
+  bool unprivileged = false;    ///< run as "nobody" when the tests run as root
+  bool display = false;         ///< run under xvfb-run (else DISPLAY is unset)
+  int fileSizeLimitKb = 0;      ///< ulimit -f: writes beyond it fail like a full disk
+  bool reportOnStdout = false;  ///< the words are part of the command's report (info)
+  std::function<void(const fs::path& dir, const CliRun& r)> check; ///< extra assertions
+};
+
+struct BadInputCase
+{
+  std::string id; ///< the README row
+  std::function<BadInputCommand(const fs::path& dir)> setup;
+  std::string message; ///< must appear on stderr (and in the README row)
+  int status;
+};
+
+/// How gtest names a case in its messages.
+inline void PrintTo(const BadInputCase& c, std::ostream* os)
+{
+  *os << c.id;
+}
+
+inline bool runningAsRoot()
+{
+  return ::geteuid() == 0;
+}
+
+inline bool canDropPrivileges()
+{
+  return !runningAsRoot() || std::system("command -v setpriv >/dev/null 2>&1") == 0;
+}
+
+/// Runs the command in `dir` (its working directory), stdout/stderr captured.
+inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
+{
+  const fs::path out = dir / ".stdout", err = dir / ".stderr";
+  std::string cmd = "cd " + shellQuote(dir.string()) + " && ";
+  if (c.fileSizeLimitKb > 0)
+    // SIGXFSZ ignored (dispositions survive exec): the write fails with EFBIG instead.
+    cmd += "trap '' XFSZ; ulimit -f " + std::to_string(c.fileSizeLimitKb * 2) + "; ";
+  cmd += "exec env";
+  if (!c.display) cmd += " -u DISPLAY";
+  for (const auto& e : c.env)
+    cmd += " " + shellQuote(e);
+  if (c.unprivileged && runningAsRoot())
+    cmd += " setpriv --reuid=65534 --regid=65534 --clear-groups";
+  if (c.display) cmd += " xvfb-run -a -s '-screen 0 640x480x24'";
+  cmd += " " + shellQuote(SFAE_EXE) + " " + c.args + " >" + shellQuote(out.string()) + " 2>" +
+         shellQuote(err.string()) + " </dev/null";
+  const int raw = std::system(cmd.c_str());
+  CliRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurpFile(out);
+  r.err = slurpFile(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+inline std::string fixture(const std::string& name)
+{
+  return shellQuote((fs::path(SFAE_TEST_DATA) / name).string());
+}
+
+inline void writeText(const fs::path& p, const std::string& text)
+{
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+/// `text` with the first `from` replaced by `to`; fails the test when `from` is not there.
+inline std::string edited(std::string text, const std::string& from, const std::string& to)
+{
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not found";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+/// A copy of data/ in dir/data with `name` replaced by `text` (or removed when `text` is null).
+inline std::string dataDirWith(const fs::path& dir, const std::string& name,
+                               const std::string* text)
+{
+  const fs::path data = dir / "data";
+  fs::create_directories(data);
+  for (const auto& e : fs::directory_iterator(sfae::dataDirectory()))
+    fs::copy_file(e.path(), data / e.path().filename(), fs::copy_options::overwrite_existing);
+  fs::remove(data / name);
+  if (text) writeText(data / name, *text);
+  return "SFAE_DATA_DIR=" + data.string();
+}
+
+inline std::string dataText(const std::string& name)
+{
+  return slurpFile(sfae::dataFile(name));
+}
+
+/// The small face model of tests/data/models (62 vertices, every model array), as text.
+inline std::string tinyModel()
+{
+  return slurpFile(fs::path(SFAE_TEST_DATA) / "models" / "tiny.vtk");
+}
+
+/// A render of one posed frame that meets the data files and the model, before any display.
+inline BadInputCommand renderWith(const std::string& env, const std::string& model = "")
+{
+  BadInputCommand c;
+  c.args = "render --set 3=100 --out face.png" + (model.empty() ? "" : " --model " + model);
+  if (!env.empty()) c.env.push_back(env);
+  return c;
+}
+
+inline BadInputCommand renderModel(const fs::path& dir, const std::string& text,
+                                   const std::string& name = "model.vtk")
+{
+  writeText(dir / name, text);
+  return renderWith("", name);
+}
+
+inline BadInputCommand simple(const std::string& args)
+{
+  BadInputCommand c;
+  c.args = args;
+  return c;
+}
+
+inline const std::vector<BadInputCase>& badInputCases()
+{
+  static const std::vector<BadInputCase> cases = []
+  {
+    std::vector<BadInputCase> v;
+    auto add = [&](std::string id, std::function<BadInputCommand(const fs::path&)> setup,
+                   std::string message, int status) {
+      v.push_back({std::move(id), std::move(setup), std::move(message), status});
+    };
+
+    // ---- FAP files (sfae info --fap; render and view read them the same way) ----
+    add(
+        "fap-missing", [](const fs::path&) { return simple("info --fap none.fap"); },
+        "sfae: error: none.fap: no such file (expected a .fap file)", 1);
+    add(
+        "fap-directory",
+        [](const fs::path& d)
+        {
+          fs::create_directory(d / "clip.fap");
+          return simple("info --fap clip.fap");
+        },
+        "sfae: error: clip.fap: is a directory, expected a .fap file", 1);
+    add(
+        "fap-unreadable",
+        [](const fs::path& d)
+        {
+          fs::copy_file(fs::path(SFAE_TEST_DATA) / "gaps.fap", d / "locked.fap");
+          fs::permissions(d / "locked.fap", fs::perms::none);
+          auto c = simple("info --fap locked.fap");
+          c.unprivileged = true;
+          return c;
+        },
+        "sfae: error: locked.fap: cannot be opened for reading: Permission denied", 1);
+    add(
+        "fap-empty",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_empty.fap")); },
+        "bad_empty.fap: empty file: expected a header line '<version> <name> <fps> <nframes>'", 1);
+    add(
+        "fap-truncated",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_cut_after_mask.fap")); },
+        "bad_cut_after_mask.fap:4: mask line without its value line: the file ends in the middle "
+        "of a frame",
+        1);
+    add(
+        "fap-binary",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_binary.fap")); },
+        "bad_binary.fap:1: binary data (byte '\\x00') where text was expected: not an ASCII "
+        "MPEG-4 FAP file",
+        1);
+    add(
+        "fap-wrong-type",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_value_text.fap")); },
+        "bad_value_text.fap:3: FAP 3 (open_jaw): expected a number, found '12a'", 1);
+    add(
+        "fap-out-of-range",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_viseme_range.fap")); },
+        "bad_viseme_range.fap:3: FAP 1 viseme_select1: expected an integer 0..14, found '15'", 1);
+    add(
+        "fap-nan",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_value_nan.fap")); },
+        "bad_value_nan.fap:5: FAP 3 (open_jaw): expected a finite number, found 'nan'", 1);
+    add(
+        "fap-inf",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_value_inf.fap")); },
+        "bad_value_inf.fap:3: FAP 48 (head_pitch): expected a finite number, found '-inf'", 1);
+    add(
+        "fap-huge-value",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_value_huge.fap")); },
+        "bad_value_huge.fap:3: FAP 3 (open_jaw): value '1e12' is out of range (expected |value| "
+        "<= 1e9)",
+        1);
+    add(
+        "fap-huge-count",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_nframes_overflow.fap")); },
+        "bad_nframes_overflow.fap:1: frame count '99999999999999999999999' is too large", 1);
+    add(
+        "fap-count-mismatch",
+        [](const fs::path&)
+        {
+          auto c = simple("info --fap " + fixture("huge_declared_count.fap"));
+          c.reportOnStdout = true;
+          return c;
+        },
+        "huge_declared_count.fap:1: warning: header declares 2000000000 frame(s), the file holds "
+        "2; using the frames read",
+        0);
+    add(
+        "fap-frame-order",
+        [](const fs::path&) { return simple("info --fap " + fixture("bad_frame_backwards.fap")); },
+        "bad_frame_backwards.fap:7: frame number 3 goes backwards (previous frame is 5)", 1);
+    add(
+        "fap-no-frames",
+        [](const fs::path&)
+        { return simple("render --fap " + fixture("header_only.fap") + " --out frames"); },
+        "header_only.fap: the file holds no frames", 1);
+
+    // ---- data files (data/*.json, or SFAE_DATA_DIR) ----
+    add(
+        "data-missing",
+        [](const fs::path& d) { return renderWith(dataDirWith(d, "influence.json", nullptr)); },
+        "influence.json: no such file (expected a JSON calibration file)", 1);
+    add(
+        "data-directory",
+        [](const fs::path& d)
+        {
+          auto c = renderWith(dataDirWith(d, "rigid.json", nullptr));
+          fs::create_directory(d / "data" / "rigid.json");
+          return c;
+        },
+        "rigid.json: is a directory, expected a JSON calibration file", 1);
+    add(
+        "data-unreadable",
+        [](const fs::path& d)
+        {
+          auto c = renderWith(dataDirWith(d, "visemes.json", nullptr));
+          fs::copy_file(sfae::dataFile("visemes.json"), d / "data" / "visemes.json");
+          fs::permissions(d / "data" / "visemes.json", fs::perms::none);
+          c.unprivileged = true;
+          return c;
+        },
+        "visemes.json: cannot be opened for reading: Permission denied", 1);
+    add(
+        "data-empty",
+        [](const fs::path& d)
+        {
+          const std::string empty;
+          return renderWith(dataDirWith(d, "expressions.json", &empty));
+        },
+        "expressions.json: empty file: expected a JSON object", 1);
+    add(
+        "data-truncated",
+        [](const fs::path& d)
+        {
+          const std::string text = dataText("furrows.json");
+          const std::string cut = text.substr(0, text.size() / 2);
+          return renderWith(dataDirWith(d, "furrows.json", &cut));
+        },
+        "furrows.json:", 1);
+    add(
+        "data-wrong-type",
+        [](const fs::path& d)
+        {
+          const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
+                                          "\"eyeball_segments\": \"24\"");
+          auto c = simple("export --out face.vtp");
+          c.env.push_back(dataDirWith(d, "face.json", &text));
+          return c;
+        },
+        "face.json: key 'eyes.eyeball_segments': expected an integer", 1);
+    add(
+        "data-out-of-range",
+        [](const fs::path& d)
+        {
+          const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
+                                          "\"eyeball_segments\": 500");
+          auto c = simple("export --out face.vtp");
+          c.env.push_back(dataDirWith(d, "face.json", &text));
+          return c;
+        },
+        "face.json: key 'eyes.eyeball_segments': expected an integer in 12..96", 1);
+    add(
+        "data-inf",
+        [](const fs::path& d)
+        {
+          const std::string text = edited(dataText("wrinkles.json"), "{", "{\"_huge\": 1e999,");
+          return renderWith(dataDirWith(d, "wrinkles.json", &text));
+        },
+        "wrinkles.json:1: invalid JSON: a number too large for a double (1e999)", 1);
+    add(
+        "data-huge-count",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("face.json"), "\"column_spacing\": {\"face\": 0.3",
+                     "\"column_spacing\": {\"face\": 0.00001");
+          auto c = simple("export --out face.vtp");
+          c.env.push_back(dataDirWith(d, "face.json", &text));
+          return c;
+        },
+        "face.json: key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm", 1);
+    add(
+        "data-deep-nesting",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              "{\"x\":\n" + std::string(100000, '[') + std::string(100000, ']') + "}";
+          return renderWith(dataDirWith(d, "auxiliary.json", &text));
+        },
+        "auxiliary.json:2: invalid JSON: nested deeper than 64 levels (the data files need a few)",
+        1);
+
+    // ---- face models (--model FILE.vtp / FILE.vtk) ----
+    add(
+        "model-missing", [](const fs::path&) { return renderWith("", "none.vtp"); },
+        "sfae: error: none.vtp: no such file (expected a model file (.vtp or .vtk))", 1);
+    add(
+        "model-directory",
+        [](const fs::path& d)
+        {
+          fs::create_directory(d / "head.vtp");
+          return renderWith("", "head.vtp");
+        },
+        "sfae: error: head.vtp: is a directory, expected a model file (.vtp or .vtk)", 1);
+    add(
+        "model-unreadable",
+        [](const fs::path& d)
+        {
+          auto c = renderModel(d, tinyModel());
+          fs::permissions(d / "model.vtk", fs::perms::none);
+          c.unprivileged = true;
+          return c;
+        },
+        "sfae: error: model.vtk: cannot be opened for reading: Permission denied", 1);
+    add(
+        "model-unknown-format",
+        [](const fs::path& d) { return renderModel(d, "v 0 0 0\n", "head.obj"); },
+        "sfae: error: head.obj: unknown model format '.obj' (expected .vtp or .vtk)", 1);
+    add(
+        "model-empty", [](const fs::path& d) { return renderModel(d, ""); },
+        "sfae: error: model.vtk: not a legacy VTK polydata file", 1);
+    add(
+        "model-empty-vtp", [](const fs::path& d) { return renderModel(d, "", "model.vtp"); },
+        "sfae: error: model.vtp: not a VTK XML PolyData file", 1);
+    add(
+        "model-truncated",
+        [](const fs::path& d)
+        {
+          const std::string text = slurpFile(fs::path(SFAE_TEST_DATA) / "models" / "tiny.vtp");
+          return renderModel(d, text.substr(0, text.size() / 2), "model.vtp");
+        },
+        "sfae: error: model.vtp: could not be parsed as VTK XML PolyData (VTK: Error parsing XML",
+        1);
+    add(
+        "model-no-arrays",
+        [](const fs::path& d)
+        {
+          return renderModel(d, "# vtk DataFile Version 4.2\nplain\nASCII\nDATASET POLYDATA\n"
+                                "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n");
+        },
+        "sfae: error: model.vtk: the model has no field array SpecificAreaNames (a list of names)",
+        1);
+    add(
+        "model-wrong-type",
+        [](const fs::path& d)
+        {
+          // SpecificArea (area ids) written as floats, the first one a fraction.
+          std::string t = tinyModel();
+          const std::string tag = "SpecificArea 1 62 int\n";
+          const auto at = t.find(tag);
+          EXPECT_NE(at, std::string::npos);
+          if (at != std::string::npos)
+          {
+            const auto first = at + tag.size();
+            t.replace(first, t.find(' ', first) - first, "0.5");
+            t.replace(at, tag.size(), "SpecificArea 1 62 float\n");
+          }
+          return renderModel(d, t);
+        },
+        "sfae: error: model.vtk: point array SpecificArea entry 0 is 0.5, expected an integer in "
+        "-1..35",
+        1);
+    add(
+        "model-out-of-range",
+        [](const fs::path& d)
+        {
+          return renderModel(
+              d, edited(tinyModel(), "POLYGONS 120 480\n3 2 8 0", "POLYGONS 120 480\n3 2 8 999"));
+        },
+        "sfae: error: model.vtk: polygon 0 names vertex 999, but the mesh has 62 vertices (0..61)",
+        1);
+    add(
+        "model-nan",
+        [](const fs::path& d)
+        {
+          // Binary legacy file: the first coordinate's 4 big-endian bytes become a NaN.
+          std::string t = slurpFile(fs::path(SFAE_TEST_DATA) / "models" / "tiny_binary.vtk");
+          const std::string tag = "POINTS 62 float\n";
+          const auto at = t.find(tag);
+          EXPECT_NE(at, std::string::npos);
+          if (at != std::string::npos)
+            t.replace(at + tag.size(), 4, std::string("\x7f\xc0\0\0", 4));
+          return renderModel(d, t);
+        },
+        "sfae: error: model.vtk: vertex 0 has the coordinate nan, expected a finite number within "
+        "+-1e6 cm",
+        1);
+    add(
+        "model-huge-count",
+        [](const fs::path& d) {
+          return renderModel(d,
+                             edited(tinyModel(), "POINTS 62 float", "POINTS 4000000000000 float"));
+        },
+        "sfae: error: model.vtk: could not be parsed as legacy VTK polydata", 1);
+    add(
+        "model-duplicated-feature-point",
+        [](const fs::path& d)
+        {
+          return renderModel(d, edited(tinyModel(), "FeaturePointCodes 1 84 int\n201 202",
+                                       "FeaturePointCodes 1 84 int\n201 201"));
+        },
+        "sfae: error: model.vtk: feature point 2.1 is given twice (FeaturePointCodes entries 0 and "
+        "1)",
+        1);
+    add(
+        "model-missing-feature-point",
+        [](const fs::path& d)
+        {
+          // 2.1 (the first code) and its position (the first three numbers) taken out.
+          std::string t = edited(tinyModel(), "FeaturePointCodes 1 84 int\n201 ",
+                                 "FeaturePointCodes 1 83 int\n");
+          const std::string tag = "FeaturePointPositions 3 84 float\n";
+          const auto at = t.find(tag);
+          EXPECT_NE(at, std::string::npos);
+          if (at != std::string::npos)
+          {
+            size_t end = at + tag.size();
+            for (int k = 0; k < 3; ++k)
+              end = t.find(' ', end) + 1;
+            t.replace(at, end - at, "FeaturePointPositions 3 83 float\n");
+          }
+          return renderModel(d, t);
+        },
+        "sfae: error: model.vtk: cannot be used as a face model: the model has no feature point "
+        "2.1",
+        1);
+    add(
+        "model-no-triangles",
+        [](const fs::path& d)
+        {
+          std::string t = tinyModel();
+          const auto a = t.find("POLYGONS 120 480"), b = t.find("POINT_DATA");
+          return renderModel(d, t.erase(a, b - a));
+        },
+        "sfae: error: model.vtk: the mesh has no triangles", 1);
+    add(
+        "model-non-manifold",
+        [](const fs::path& d)
+        {
+          // A third triangle on the edge 2-8 (vertices 2, 8 and 20).
+          auto c = renderModel(d, edited(tinyModel(), "POLYGONS 120 480\n3 2 8 0",
+                                         "POLYGONS 121 484\n3 2 8 20\n3 2 8 0"));
+          c.display = true;
+          c.check = [](const fs::path& dir, const CliRun&)
+          { EXPECT_TRUE(fs::exists(dir / "face.png")) << "the picture is still made"; };
+          return c;
+        },
+        "model.vtk: warning: 1 non-manifold edge (edges of more than two triangles, e.g. between "
+        "vertices 2 and 8): the shading may crease there",
+        0);
+
+    // ---- command-line arguments (status 2: the command line itself is wrong) ----
+    add(
+        "cli-unknown-option", [](const fs::path&) { return simple("info --bogus"); },
+        "The following argument was not expected: --bogus", 2);
+    add(
+        "cli-missing-option", [](const fs::path&) { return simple("render --set 3=100"); },
+        "--out is required", 2);
+    add(
+        "cli-no-command", [](const fs::path&) { return simple(""); }, "A subcommand is required",
+        2);
+    add(
+        "cli-out-of-range-option",
+        [](const fs::path&) { return simple("render --select-fap 99 --out x.png"); },
+        "--select-fap: Value 99 not in range 3 to 68", 2);
+    add(
+        "cli-wrong-type", [](const fs::path&) { return simple("render --set 3=wide --out x.png"); },
+        "sfae: error: --set 3=wide: value: 'wide' is not a finite number", 1);
+    add(
+        "cli-nan", [](const fs::path&) { return simple("render --set 3=nan --out x.png"); },
+        "sfae: error: --set 3=nan: value: 'nan' is not a finite number", 1);
+    add(
+        "cli-unknown-fap", [](const fs::path&) { return simple("render --set 99=1 --out x.png"); },
+        "sfae: error: --set 99=1: FAP number: '99' is not an integer in 3..68", 1);
+    add(
+        "cli-huge-value",
+        [](const fs::path&) { return simple("render --set 3=1e300 --out x.png"); },
+        "sfae: error: --set 3=1e300: value is out of range (expected |value| <= 1e9)", 1);
+    add(
+        "cli-bad-size", [](const fs::path&) { return simple("render --size 10x10 --out x.png"); },
+        "sfae: error: --size 10x10: expected WIDTHxHEIGHT between 16 and 8192, e.g. 1280x720", 1);
+    add(
+        "cli-frame-range",
+        [](const fs::path&)
+        { return simple("render --fap " + fixture("gaps.fap") + " --frames 5:2 --out frames"); },
+        "sfae: error: --frames 5:2: expected a range within 0:", 1);
+
+    // ---- output (export writes a model, render writes pictures) ----
+    add(
+        "out-dir-missing", [](const fs::path&) { return simple("export --out nowhere/face.vtp"); },
+        "sfae: error: nowhere/face.vtp: output directory 'nowhere' does not exist", 1);
+    add(
+        "out-dir-missing-render",
+        [](const fs::path&)
+        { return simple("render --fap " + fixture("gaps.fap") + " --out nowhere/frames"); },
+        "sfae: error: nowhere/frames: cannot create the output directory: 'nowhere' does not exist",
+        1);
+    add(
+        "out-dir-not-writable",
+        [](const fs::path& d)
+        {
+          fs::create_directory(d / "locked");
+          fs::permissions(d / "locked", fs::perms::owner_read | fs::perms::owner_exec |
+                                            fs::perms::group_read | fs::perms::group_exec |
+                                            fs::perms::others_read | fs::perms::others_exec);
+          auto c = simple("export --out locked/face.vtp");
+          c.unprivileged = true;
+          return c;
+        },
+        "sfae: error: locked/face.vtp: output directory 'locked' is not writable: Permission "
+        "denied",
+        1);
+    add(
+        "out-is-directory",
+        [](const fs::path& d)
+        {
+          fs::create_directory(d / "face.vtp");
+          return simple("export --out face.vtp");
+        },
+        "sfae: error: face.vtp: is a directory, expected the name of a file to write", 1);
+    add(
+        "out-unknown-format", [](const fs::path&) { return simple("export --out face.obj"); },
+        "sfae: error: cannot write 'face.obj': unknown extension 'obj' (expected .vtp, .vtk or "
+        ".ply)",
+        1);
+    add(
+        "out-disk-full",
+        [](const fs::path& d)
+        {
+          writeText(d / "face.vtp", "the previous export\n");
+          auto c = simple("export --out face.vtp");
+          c.fileSizeLimitKb = 64; // the face is ~300 kB
+          c.check = [](const fs::path& dir, const CliRun&)
+          {
+            EXPECT_EQ(slurpFile(dir / "face.vtp"), "the previous export\n")
+                << "the existing file must be left as it was";
+            for (const auto& e : fs::directory_iterator(dir))
+              EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+                  << "temporary left behind: " << e.path();
+          };
+          return c;
+        },
+        "sfae: error: cannot write 'face.vtp'", 1);
+    return v;
+  }();
+  return cases;
+}
+
+} // namespace sfae::test

@@ -1,0 +1,131 @@
+// Inputs the fuzzers of tests/fuzz found to crash (or to break a promise the fuzz target checks),
+// each kept as a test of the behaviour that was fixed. The crashing inputs themselves are also in
+// the seed corpora (tests/fuzz/corpus/<target>/regression_*), so every fuzz run replays them.
+#include "sfaeDataPath.h"
+#include "sfaeFaceParams.h"
+#include "sfaeFapFile.h"
+#include "sfaeFxCalibration.h"
+#include "sfaeHighLevelFaps.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeRigConfig.h"
+
+#include "cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace
+{
+
+sfae::FapReadResult readText(const std::string& text)
+{
+  std::istringstream in(text);
+  return sfae::readFap(in, "fuzz.fap");
+}
+
+/// `name` from data/ with `from` replaced by `to` (once), written to a scratch file.
+std::string editedDataFile(const std::string& name, const std::string& from, const std::string& to)
+{
+  std::string text = sfae::test::slurpFile(sfae::dataFile(name));
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " not in " << name;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const auto path = sfae::test::scratchDir("fuzzreg") / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+/// The error `load` throws for `file`: must be an InputError (the test fails otherwise).
+std::string inputError(const std::function<void()>& load)
+{
+  try
+  {
+    load();
+  }
+  catch (const sfae::InputError& e)
+  {
+    return e.what();
+  }
+  catch (const std::exception& e)
+  {
+    ADD_FAILURE() << "not an InputError: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "no error";
+  return {};
+}
+
+int lineOf(const std::string& path, const std::string& needle)
+{
+  const std::string text = sfae::test::slurpFile(path);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(needle), '\n'));
+}
+
+} // namespace
+
+// fuzz_fap_reader: a form feed in the header's name was kept in the name, which the writer then
+// refused ("the name contains a control character"): read-then-write failed on a file the reader
+// had accepted. \v, \f and \r in the name now become spaces.
+TEST(FuzzRegression, FapHeaderNameWithFormFeedCanBeWrittenBack)
+{
+  // The fuzzer's input: version "0" (a warning), name "0<FF>hn ng0 25 0g0", 20 fps, 1 frame
+  // declared, none present (a warning).
+  const std::string input("0  0\x0chn ng0 25 0g0 20\x09"
+                          "1\x09");
+  const sfae::FapReadResult fuzzed = readText(input);
+  EXPECT_EQ(fuzzed.sequence.name, "0 hn ng0 25 0g0");
+  std::ostringstream written;
+  EXPECT_NO_THROW(sfae::writeFap(written, fuzzed.sequence));
+
+  const sfae::FapReadResult r = readText("2.1 my\x0cname\x0bhere\r 25 0\n");
+  EXPECT_EQ(r.sequence.name, "my name here");
+  std::ostringstream out;
+  EXPECT_NO_THROW(sfae::writeFap(out, r.sequence));
+  EXPECT_EQ(readText(out.str()).sequence.name, "my name here");
+}
+
+// fuzz_face_json, fuzz_influence_json, fuzz_furrows_json, fuzz_visemes_json: a number too large
+// for a double (1e400) made nlohmann throw out_of_range, which no loader caught (they caught
+// parse_error only): the user saw "[json.exception.out_of_range.406] number overflow" without a
+// file name. Every parser now reports it as FILE:LINE.
+TEST(FuzzRegression, JsonNumberOverflowIsAnInputErrorWithItsLine)
+{
+  const auto face =
+      editedDataFile("face.json", "\"eyeball_segments\": 24", "\"eyeball_segments\": 1e400");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(face); }),
+            face + ":" + std::to_string(lineOf(face, "1e400")) +
+                ": invalid JSON: a number too large for a double (1e400)");
+
+  const auto rigid = editedDataFile("rigid.json", "\"jaw\"", "\"x\": -1e3081, \"jaw\"");
+  EXPECT_EQ(inputError([&] { sfae::loadRigConfig(rigid); }),
+            rigid + ":" + std::to_string(lineOf(rigid, "-1e3081")) +
+                ": invalid JSON: a number too large for a double (-1e3081)");
+
+  const auto furrows = editedDataFile("furrows.json", "{", "{\"_x\": 1e400,");
+  EXPECT_EQ(inputError([&] { sfae::fx::loadFurrowCalibration(furrows); }),
+            furrows + ":1: invalid JSON: a number too large for a double (1e400)");
+
+  const auto visemes = editedDataFile("visemes.json", "{", "{\"_x\": -151e400,");
+  sfae::HighLevelLibrary lib;
+  EXPECT_EQ(inputError([&] { sfae::loadVisemes(visemes, lib); }),
+            visemes + ":1: invalid JSON: a number too large for a double (-151e400)");
+}
+
+// Found while writing the fuzz targets: the line mapper of the effects' JSON (and nlohmann's
+// recursive copy and dump) recurse once per nesting level, so deep nesting overflowed the stack.
+TEST(FuzzRegression, DeeplyNestedJsonIsRefusedBeforeParsing)
+{
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const auto path = sfae::test::scratchDir("fuzzreg") / "deep.json";
+  std::ofstream(path, std::ios::binary) << "{\"furrows\":\n" << deep << "}";
+  EXPECT_EQ(inputError([&] { sfae::fx::loadFurrowCalibration(path.string()); }),
+            path.string() +
+                ":2: invalid JSON: nested deeper than 64 levels (the data files need a few)");
+  EXPECT_EQ(inputError([&] { sfae::loadRigConfig(path.string()); }),
+            path.string() +
+                ":2: invalid JSON: nested deeper than 64 levels (the data files need a few)");
+}
