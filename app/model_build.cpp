@@ -1,6 +1,7 @@
 #include "model_build.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeMeshIO.h"
 #include "sfaeVtkMessages.h"
 #include "vtkSFAEFaceSource.h"
 
@@ -92,12 +93,18 @@ void writeModel(vtkPolyData* model, const std::string& path)
                           w->SetArrayName("BaseColor");
                           w->SetColorModeToDefault();
                           w->SetFileTypeToBinary();
-                          ok = w->Write();
+                          // VTK 9.1's PLY writer does not check its writes: a full disk leaves a
+                          // short file and a success code, so the length is checked before the
+                          // rename.
+                          ok = w->Write() && sfae::plyFileIsComplete(tmp, model);
                         }
-                        const std::string why = capture.firstError();
+                        std::string why = capture.firstError();
                         if (!ok || !why.empty())
-                          throw std::runtime_error("cannot write '" + path + "'" +
-                                                   (why.empty() ? "" : ": " + why));
+                        {
+                          if (why.empty() || why.find("returned failure") != std::string::npos)
+                            why = "the file could not be written completely (disk full?)";
+                          throw std::runtime_error("cannot write '" + path + "': " + why);
+                        }
                       });
 }
 

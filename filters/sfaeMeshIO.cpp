@@ -4,6 +4,7 @@
 #include "sfaeModelCheck.h"
 #include "sfaeVtkMessages.h"
 
+#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPLYWriter.h>
@@ -15,9 +16,15 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace sfae
 {
@@ -34,57 +41,132 @@ bool isWritableMeshExtension(const std::string& ext)
   return ext == ".vtp" || ext == ".vtk" || ext == ".ply";
 }
 
+namespace
+{
+int plyTypeSize(const std::string& type)
+{
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+} // namespace
+
+bool plyFileIsComplete(const std::string& path, vtkPolyData* mesh)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line, element;
+  std::uintmax_t headerBytes = 0, expected = 0, stride = 0;
+  long long count = 0;
+  bool binary = false, ended = false;
+  while (!ended && std::getline(in, line))
+  {
+    headerBytes += line.size() + 1;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+    {
+      std::string f;
+      words >> f;
+      binary = f == "binary_little_endian" || f == "binary_big_endian";
+    }
+    else if (key == "element" || key == "end_header")
+    {
+      expected += stride * std::uintmax_t(count); // the element before
+      stride = 0;
+      count = 0;
+      if (key == "element") words >> element >> count;
+      ended = key == "end_header";
+    }
+    else if (key == "property")
+    {
+      std::string type;
+      words >> type;
+      if (type == "list")
+      {
+        // Lists are per cell: their lengths are the polygon sizes of the mesh written.
+        std::string countType, itemType;
+        words >> countType >> itemType;
+        if (element != "face" || !plyTypeSize(countType) || !plyTypeSize(itemType)) return false;
+        vtkIdType npts = 0;
+        const vtkIdType* ids = nullptr;
+        vtkCellArray* polys = mesh->GetPolys();
+        for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+          expected += plyTypeSize(countType) + std::uintmax_t(npts) * plyTypeSize(itemType);
+      }
+      else if (!plyTypeSize(type))
+        return false;
+      else
+        stride += plyTypeSize(type);
+    }
+  }
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ended || ec) return false;
+  return binary ? size == headerBytes + expected : size > headerBytes;
+}
+
 void writeMesh(vtkPolyData* mesh, const std::string& path)
 {
   const std::string ext = meshExtension(path);
   if (!isWritableMeshExtension(ext))
     throw std::runtime_error(path + ": unknown mesh format '" + ext +
                              "' (expected .vtp, .vtk or .ply)");
-  writeFileAtomically(
-      path,
-      [&](const std::string& tmp)
-      {
-        VtkErrorCapture capture; // VTK tells why a write failed only by printing it
-        int ok = 0;
-        if (ext == ".vtp")
-        {
-          vtkNew<vtkXMLPolyDataWriter> w;
-          w->SetFileName(tmp.c_str());
-          w->SetInputData(mesh);
-          w->SetDataModeToAppended();
-          w->SetCompressorTypeToZLib();
-          w->EncodeAppendedDataOff();
-          ok = w->Write();
-        }
-        else if (ext == ".vtk")
-        {
-          vtkNew<vtkPolyDataWriter> w;
-          w->SetFileName(tmp.c_str());
-          w->SetInputData(mesh);
-          w->SetFileVersion(42); // 4.2: what pre-9.0 readers and most tools understand
-          w->SetFileTypeToBinary();
-          ok = w->Write();
-        }
-        else
-        {
-          vtkNew<vtkPLYWriter> w;
-          w->SetFileName(tmp.c_str());
-          w->SetInputData(mesh);
-          w->SetFileTypeToBinary();
-          if (mesh->GetPointData()->GetArray("BaseColor"))
-          {
-            w->SetArrayName("BaseColor");
-            w->SetColorModeToDefault();
-          }
-          ok = w->Write();
-        }
-        // VTK writers report failure (a full disk among them) through their return value.
-        const std::string why = capture.firstError();
-        if (!ok || !why.empty())
-          throw std::runtime_error(path + ": write failed" +
-                                   (why.empty() ? std::string(" (disk full or not writable?)")
-                                                : ": " + why));
-      });
+  writeFileAtomically(path,
+                      [&](const std::string& tmp)
+                      {
+                        VtkErrorCapture capture; // VTK tells why a write failed only by printing it
+                        int ok = 0;
+                        if (ext == ".vtp")
+                        {
+                          vtkNew<vtkXMLPolyDataWriter> w;
+                          w->SetFileName(tmp.c_str());
+                          w->SetInputData(mesh);
+                          w->SetDataModeToAppended();
+                          w->SetCompressorTypeToZLib();
+                          w->EncodeAppendedDataOff();
+                          ok = w->Write();
+                        }
+                        else if (ext == ".vtk")
+                        {
+                          vtkNew<vtkPolyDataWriter> w;
+                          w->SetFileName(tmp.c_str());
+                          w->SetInputData(mesh);
+                          w->SetFileVersion(
+                              42); // 4.2: what pre-9.0 readers and most tools understand
+                          w->SetFileTypeToBinary();
+                          ok = w->Write();
+                        }
+                        else
+                        {
+                          vtkNew<vtkPLYWriter> w;
+                          w->SetFileName(tmp.c_str());
+                          w->SetInputData(mesh);
+                          w->SetFileTypeToBinary();
+                          if (mesh->GetPointData()->GetArray("BaseColor"))
+                          {
+                            w->SetArrayName("BaseColor");
+                            w->SetColorModeToDefault();
+                          }
+                          // VTK 9.1's PLY writer does not check its writes: a full disk leaves a
+                          // short file and a success code, so the length is checked before the
+                          // rename.
+                          ok = w->Write() && plyFileIsComplete(tmp, mesh);
+                        }
+                        // VTK writers report failure (a full disk among them) through their return
+                        // value.
+                        std::string why = capture.firstError();
+                        if (!ok || !why.empty())
+                        {
+                          if (why.empty() || why.find("returned failure") != std::string::npos)
+                            why = "the file could not be written completely (disk full?)";
+                          throw std::runtime_error(path + ": write failed: " + why);
+                        }
+                      });
 }
 
 namespace
@@ -105,11 +187,11 @@ vtkSmartPointer<vtkPolyData> runReader(Reader* r, const std::string& path, const
 }
 } // namespace
 
-vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path, std::vector<Warning>* warnings)
+namespace
 {
-  checkReadableFile(path, "a model file (.vtp or .vtk)");
-  const std::string ext = meshExtension(path);
-  vtkSmartPointer<vtkPolyData> mesh;
+/// The VTK reader itself (no checks beyond VTK's own).
+vtkSmartPointer<vtkPolyData> readDirect(const std::string& path, const std::string& ext)
+{
   if (ext == ".vtp")
   {
     vtkNew<vtkXMLPolyDataReader> r;
@@ -117,20 +199,118 @@ vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path, std::vector<
       VtkErrorCapture capture;
       if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a VTK XML PolyData file");
     }
-    mesh = runReader(r.Get(), path, "VTK XML PolyData");
+    return runReader(r.Get(), path, "VTK XML PolyData");
   }
-  else if (ext == ".vtk")
+  vtkNew<vtkPolyDataReader> r;
   {
-    vtkNew<vtkPolyDataReader> r;
-    {
-      VtkErrorCapture capture;
-      r->SetFileName(path.c_str());
-      if (!r->IsFilePolyData()) throw InputError(path, 0, "not a legacy VTK polydata file");
-    }
-    mesh = runReader(r.Get(), path, "legacy VTK polydata");
+    VtkErrorCapture capture;
+    r->SetFileName(path.c_str());
+    if (!r->IsFilePolyData()) throw InputError(path, 0, "not a legacy VTK polydata file");
   }
-  else
+  return runReader(r.Get(), path, "legacy VTK polydata");
+}
+
+int readTimeoutSeconds()
+{
+  const char* env = std::getenv("SFAE_MODEL_READ_TIMEOUT");
+  const int s = env ? std::atoi(env) : 0;
+  return s > 0 ? s : 60;
+}
+
+/// VTK 9.1's readers crash or hang on some malformed files (found by fuzzing: a legacy file
+/// that ends after "FIELD" makes vtkDataReader::ReadString dereference null; a compressed VTP
+/// block claiming 2^32 blocks spins for minutes). So the reader runs in a child process, which
+/// sends the mesh back as VTK XML written by VTK itself (read back safely here) or the error's
+/// text; a crash or a time-out of the child becomes an InputError naming the file.
+vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const std::string& ext)
+{
+  int fds[2];
+  if (::pipe(fds) != 0) return readDirect(path, ext); // no pipe: read here, unprotected
+  const int timeout = readTimeoutSeconds();
+  const pid_t pid = ::fork();
+  if (pid < 0)
+  {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return readDirect(path, ext);
+  }
+  if (pid == 0)
+  {
+    ::close(fds[0]);
+    std::signal(SIGALRM, SIG_DFL);
+    ::alarm(static_cast<unsigned>(timeout));
+    std::string reply;
+    try
+    {
+      vtkSmartPointer<vtkPolyData> mesh = readDirect(path, ext);
+      vtkNew<vtkXMLPolyDataWriter> w;
+      w->SetInputData(mesh);
+      w->WriteToOutputStringOn();
+      w->SetDataModeToAppended();
+      w->EncodeAppendedDataOff();
+      w->SetCompressorTypeToNone();
+      reply = w->Write() ? "M" + w->GetOutputString() : "Ecould not pass the mesh on";
+    }
+    catch (const InputError& e)
+    {
+      reply = "E" + e.message();
+    }
+    catch (const std::exception& e)
+    {
+      reply = std::string("E") + e.what();
+    }
+    for (std::size_t sent = 0; sent < reply.size();)
+    {
+      const ssize_t n = ::write(fds[1], reply.data() + sent, reply.size() - sent);
+      if (n <= 0) ::_exit(3);
+      sent += static_cast<std::size_t>(n);
+    }
+    ::_exit(0); // no atexit handlers, no leak check of the parent's copy
+  }
+  ::close(fds[1]);
+  std::string reply;
+  char buffer[65536];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;)
+  {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    throw InputError(path, 0,
+                     "reading did not finish within " + std::to_string(timeout) +
+                         " s (a damaged file? SFAE_MODEL_READ_TIMEOUT sets the limit)");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.empty())
+    throw InputError(path, 0,
+                     "could not be read: VTK's reader failed on it (" +
+                         (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                              : "exit " + std::to_string(WEXITSTATUS(status))) +
+                         "): the file is damaged or not a VTK file");
+  if (reply[0] == 'E') throw InputError(path, 0, reply.substr(1));
+  vtkNew<vtkXMLPolyDataReader> back;
+  back->ReadFromInputStringOn();
+  back->SetInputString(reply.substr(1));
+  VtkErrorCapture capture;
+  back->Update();
+  if (!capture.firstError().empty() || !back->GetOutput())
+    throw InputError(path, 0, "could not be read back (" + capture.firstError() + ")");
+  vtkSmartPointer<vtkPolyData> mesh = back->GetOutput();
+  return mesh;
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path, std::vector<Warning>* warnings)
+{
+  checkReadableFile(path, "a model file (.vtp or .vtk)");
+  const std::string ext = meshExtension(path);
+  if (ext != ".vtp" && ext != ".vtk")
     throw InputError(path, 0, "unknown model format '" + ext + "' (expected .vtp or .vtk)");
+  vtkSmartPointer<vtkPolyData> mesh = readInChildProcess(path, ext);
   checkFaceModel(mesh, path, warnings);
   return mesh;
 }

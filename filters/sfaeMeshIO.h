@@ -26,6 +26,12 @@ SFAEFILTERS_EXPORT bool isWritableMeshExtension(const std::string& ext);
 /// as a full disk); an existing file at `path` is left as it was on failure.
 SFAEFILTERS_EXPORT void writeMesh(vtkPolyData* mesh, const std::string& path);
 
+/// Whether the binary PLY file at `path` is as long as its header says it must be for `mesh`
+/// (the one it was written from). VTK 9.1's PLY writer does not check its writes, so a full disk
+/// leaves a short file and a success code; the writers check before the temporary replaces the
+/// old file.
+SFAEFILTERS_EXPORT bool plyFileIsComplete(const std::string& path, vtkPolyData* mesh);
+
 /// Reads a .vtp or .vtk face model and checks it (sfaeModelCheck.h). Throws sfae::InputError
 /// naming the file when it is missing, a directory, unreadable, not polydata, malformed (with
 /// VTK's own first complaint in the message; nothing is printed), or fails the model check.

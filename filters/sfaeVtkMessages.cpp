@@ -5,6 +5,7 @@
 #include <vtkOutputWindow.h>
 
 #include <cctype>
+#include <cstring>
 
 namespace sfae
 {
@@ -20,12 +21,19 @@ public:
   void DisplayText(const char*) override {}
   void DisplayErrorText(const char* text) override
   {
-    if (FirstError.empty() && text) FirstError = text;
+    if (!text) return;
+    // The executive's "Algorithm X returned failure for request: <information dump>" follows
+    // the algorithm's own message, or stands alone when the algorithm said nothing: it is kept
+    // only as the last resort.
+    const bool generic = std::strstr(text, "returned failure for request") != nullptr;
+    std::string& slot = generic ? Generic : FirstError;
+    if (slot.empty())
+      slot = generic ? std::string(text).substr(0, std::string(text).find(" for request")) : text;
   }
   void DisplayWarningText(const char*) override {}
   void DisplayGenericWarningText(const char*) override {}
   void DisplayDebugText(const char*) override {}
-  std::string FirstError;
+  std::string FirstError, Generic;
 };
 vtkStandardNewMacro(CapturingOutputWindow);
 } // namespace
@@ -48,7 +56,8 @@ VtkErrorCapture::~VtkErrorCapture()
 
 std::string VtkErrorCapture::firstError() const
 {
-  std::string m = static_cast<CapturingOutputWindow*>(Window.Get())->FirstError;
+  const auto* w = static_cast<CapturingOutputWindow*>(Window.Get());
+  std::string m = w->FirstError.empty() ? w->Generic : w->FirstError;
   if (const auto p = m.find("): "); p != std::string::npos) m = m.substr(p + 3);
   while (!m.empty() && std::isspace(static_cast<unsigned char>(m.back())))
     m.pop_back();

@@ -32,7 +32,10 @@ esac
 
 [ -x "$build/bin/fuzz_fap_reader" ] || scripts/sanitize.sh --build
 
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=0"
+# A reader may ask for a huge buffer when a file claims 10^12 points: like malloc without ASan,
+# the allocation fails and VTK reports it (allocator_may_return_null, and libFuzzer's malloc
+# limit set out of the way); memory really used is still capped by -rss_limit_mb.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/reliability/lsan.supp:print_suppressions=0"
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
@@ -63,9 +66,14 @@ run_target() {
   shift 3
   local corpus="$work/corpus/$t" log="$work/logs/$t.log"
   mkdir -p "$corpus"
+  # The current data file is a seed too (the committed copy may be older).
+  case "$t" in
+    fuzz_*_json) cp "$root/data/$(echo "$t" | sed 's/^fuzz_//; s/_json$//').json" "$corpus/current.json" ;;
+  esac
   local start=$SECONDS status=0
   "$root/$build/bin/$t" "$corpus" "$root/tests/fuzz/corpus/$t" \
     -max_total_time="$secs" -runs="${n:--1}" -timeout=10 -rss_limit_mb=2048 \
+    -malloc_limit_mb=1048576 \
     -max_len="$(max_len_of "$t")" -dict="$(dict_of "$t")" -print_final_stats=1 \
     -artifact_prefix="$work/artifacts/$t-" "$@" >"$log" 2>&1 || status=$?
   local done_runs

@@ -26,10 +26,14 @@ cmake --build "$build" -j "$(nproc)"
 [ "${1:-}" = "--build" ] && exit 0
 
 # The options travel to every process the tests start (sfae, xvfb-run's clients).
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1"
+# allocator_may_return_null: a huge allocation fails as it does without ASan (VTK's readers
+# report "Unable to allocate" for a file claiming 10^12 points), instead of ASan aborting.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leaks inside the system's GL, X and font libraries are not ours; the file says which and why.
 export LSAN_OPTIONS="suppressions=$root/tests/reliability/lsan.supp:print_suppressions=0"
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
+# Each soak frame costs several times as much under ASan: 10,000 frames still show a leak.
+export SFAE_SOAK_FRAMES=${SFAE_SOAK_FRAMES:-10000}
 cd "$build"
 ctest --output-on-failure -j "$(nproc)" "$@"

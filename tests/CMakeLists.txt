@@ -15,6 +15,9 @@ vtk_module_autoinit(TARGETS sfae_unit_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(sfae_unit_tests sfae)
 gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# Soak and extreme-value tests (tests/reliability), with a longer time limit.
+add_subdirectory(reliability)
+
 # Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(sfae_gui_sources)

@@ -33,7 +33,8 @@ struct BadInputCommand
 
 struct BadInputCase
 {
-  std::string id; ///< the README row
+  std::string id;    ///< the README row
+  std::string input; ///< the README's description of the input class
   std::function<BadInputCommand(const fs::path& dir)> setup;
   std::string message; ///< must appear on stderr (and in the README row)
   int status;
@@ -153,17 +154,19 @@ inline const std::vector<BadInputCase>& badInputCases()
   static const std::vector<BadInputCase> cases = []
   {
     std::vector<BadInputCase> v;
-    auto add = [&](std::string id, std::function<BadInputCommand(const fs::path&)> setup,
-                   std::string message, int status) {
-      v.push_back({std::move(id), std::move(setup), std::move(message), status});
+    auto add = [&](std::string id, std::string input,
+                   std::function<BadInputCommand(const fs::path&)> setup, std::string message,
+                   int status) {
+      v.push_back({std::move(id), std::move(input), std::move(setup), std::move(message), status});
     };
 
     // ---- FAP files (sfae info --fap; render and view read them the same way) ----
     add(
-        "fap-missing", [](const fs::path&) { return simple("info --fap none.fap"); },
+        "fap-missing", "FAP file: missing",
+        [](const fs::path&) { return simple("info --fap none.fap"); },
         "sfae: error: none.fap: no such file (expected a .fap file)", 1);
     add(
-        "fap-directory",
+        "fap-directory", "FAP file: a directory instead of a file",
         [](const fs::path& d)
         {
           fs::create_directory(d / "clip.fap");
@@ -171,7 +174,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: clip.fap: is a directory, expected a .fap file", 1);
     add(
-        "fap-unreadable",
+        "fap-unreadable", "FAP file: no read permission",
         [](const fs::path& d)
         {
           fs::copy_file(fs::path(SFAE_TEST_DATA) / "gaps.fap", d / "locked.fap");
@@ -182,49 +185,49 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: locked.fap: cannot be opened for reading: Permission denied", 1);
     add(
-        "fap-empty",
+        "fap-empty", "FAP file: empty",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_empty.fap")); },
         "bad_empty.fap: empty file: expected a header line '<version> <name> <fps> <nframes>'", 1);
     add(
-        "fap-truncated",
+        "fap-truncated", "FAP file: truncated in the middle of a frame",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_cut_after_mask.fap")); },
         "bad_cut_after_mask.fap:4: mask line without its value line: the file ends in the middle "
         "of a frame",
         1);
     add(
-        "fap-binary",
+        "fap-binary", "FAP file: binary data (e.g. a Flipper Zero .fap)",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_binary.fap")); },
         "bad_binary.fap:1: binary data (byte '\\x00') where text was expected: not an ASCII "
         "MPEG-4 FAP file",
         1);
     add(
-        "fap-wrong-type",
+        "fap-wrong-type", "FAP file: a value that is not a number",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_value_text.fap")); },
         "bad_value_text.fap:3: FAP 3 (open_jaw): expected a number, found '12a'", 1);
     add(
-        "fap-out-of-range",
+        "fap-out-of-range", "FAP file: viseme/expression field out of range",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_viseme_range.fap")); },
         "bad_viseme_range.fap:3: FAP 1 viseme_select1: expected an integer 0..14, found '15'", 1);
     add(
-        "fap-nan",
+        "fap-nan", "FAP file: NaN value",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_value_nan.fap")); },
         "bad_value_nan.fap:5: FAP 3 (open_jaw): expected a finite number, found 'nan'", 1);
     add(
-        "fap-inf",
+        "fap-inf", "FAP file: infinite value",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_value_inf.fap")); },
         "bad_value_inf.fap:3: FAP 48 (head_pitch): expected a finite number, found '-inf'", 1);
     add(
-        "fap-huge-value",
+        "fap-huge-value", "FAP file: value beyond 1e9",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_value_huge.fap")); },
         "bad_value_huge.fap:3: FAP 3 (open_jaw): value '1e12' is out of range (expected |value| "
         "<= 1e9)",
         1);
     add(
-        "fap-huge-count",
+        "fap-huge-count", "FAP file: frame count that overflows",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_nframes_overflow.fap")); },
         "bad_nframes_overflow.fap:1: frame count '99999999999999999999999' is too large", 1);
     add(
-        "fap-count-mismatch",
+        "fap-count-mismatch", "FAP file: header frame count disagrees with the body (not an error)",
         [](const fs::path&)
         {
           auto c = simple("info --fap " + fixture("huge_declared_count.fap"));
@@ -235,22 +238,22 @@ inline const std::vector<BadInputCase>& badInputCases()
         "2; using the frames read",
         0);
     add(
-        "fap-frame-order",
+        "fap-frame-order", "FAP file: frame numbers going backwards",
         [](const fs::path&) { return simple("info --fap " + fixture("bad_frame_backwards.fap")); },
         "bad_frame_backwards.fap:7: frame number 3 goes backwards (previous frame is 5)", 1);
     add(
-        "fap-no-frames",
+        "fap-no-frames", "FAP file: header only, nothing to render",
         [](const fs::path&)
         { return simple("render --fap " + fixture("header_only.fap") + " --out frames"); },
         "header_only.fap: the file holds no frames", 1);
 
     // ---- data files (data/*.json, or SFAE_DATA_DIR) ----
     add(
-        "data-missing",
+        "data-missing", "data file: missing",
         [](const fs::path& d) { return renderWith(dataDirWith(d, "influence.json", nullptr)); },
         "influence.json: no such file (expected a JSON calibration file)", 1);
     add(
-        "data-directory",
+        "data-directory", "data file: a directory instead of a file",
         [](const fs::path& d)
         {
           auto c = renderWith(dataDirWith(d, "rigid.json", nullptr));
@@ -259,7 +262,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "rigid.json: is a directory, expected a JSON calibration file", 1);
     add(
-        "data-unreadable",
+        "data-unreadable", "data file: no read permission",
         [](const fs::path& d)
         {
           auto c = renderWith(dataDirWith(d, "visemes.json", nullptr));
@@ -270,7 +273,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "visemes.json: cannot be opened for reading: Permission denied", 1);
     add(
-        "data-empty",
+        "data-empty", "data file: empty",
         [](const fs::path& d)
         {
           const std::string empty;
@@ -278,16 +281,18 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "expressions.json: empty file: expected a JSON object", 1);
     add(
-        "data-truncated",
+        "data-truncated", "data file: truncated JSON",
         [](const fs::path& d)
         {
-          const std::string text = dataText("furrows.json");
-          const std::string cut = text.substr(0, text.size() / 2);
-          return renderWith(dataDirWith(d, "furrows.json", &cut));
+          const std::string cut =
+              "{\n  \"expressions\": {\n    \"joy\": {\"raise_l_cornerlip\": 100";
+          return renderWith(dataDirWith(d, "expressions.json", &cut));
         },
-        "furrows.json:", 1);
+        "expressions.json:3: invalid JSON: [json.exception.parse_error.101] parse error at line 3, "
+        "column 37: syntax error while parsing object - unexpected end of input; expected '}'",
+        1);
     add(
-        "data-wrong-type",
+        "data-wrong-type", "data file: a string where a number is expected",
         [](const fs::path& d)
         {
           const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
@@ -298,7 +303,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "face.json: key 'eyes.eyeball_segments': expected an integer", 1);
     add(
-        "data-out-of-range",
+        "data-out-of-range", "data file: value out of its range",
         [](const fs::path& d)
         {
           const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
@@ -309,7 +314,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "face.json: key 'eyes.eyeball_segments': expected an integer in 12..96", 1);
     add(
-        "data-inf",
+        "data-inf", "data file: number too large for a double (Inf)",
         [](const fs::path& d)
         {
           const std::string text = edited(dataText("wrinkles.json"), "{", "{\"_huge\": 1e999,");
@@ -317,7 +322,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "wrinkles.json:1: invalid JSON: a number too large for a double (1e999)", 1);
     add(
-        "data-huge-count",
+        "data-huge-count", "data file: mesh spacing asking for billions of vertices",
         [](const fs::path& d)
         {
           const std::string text =
@@ -329,7 +334,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "face.json: key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm", 1);
     add(
-        "data-deep-nesting",
+        "data-deep-nesting", "data file: JSON nested 100,000 deep",
         [](const fs::path& d)
         {
           const std::string text =
@@ -341,10 +346,11 @@ inline const std::vector<BadInputCase>& badInputCases()
 
     // ---- face models (--model FILE.vtp / FILE.vtk) ----
     add(
-        "model-missing", [](const fs::path&) { return renderWith("", "none.vtp"); },
+        "model-missing", "model: missing",
+        [](const fs::path&) { return renderWith("", "none.vtp"); },
         "sfae: error: none.vtp: no such file (expected a model file (.vtp or .vtk))", 1);
     add(
-        "model-directory",
+        "model-directory", "model: a directory instead of a file",
         [](const fs::path& d)
         {
           fs::create_directory(d / "head.vtp");
@@ -352,7 +358,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: head.vtp: is a directory, expected a model file (.vtp or .vtk)", 1);
     add(
-        "model-unreadable",
+        "model-unreadable", "model: no read permission",
         [](const fs::path& d)
         {
           auto c = renderModel(d, tinyModel());
@@ -362,17 +368,18 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: model.vtk: cannot be opened for reading: Permission denied", 1);
     add(
-        "model-unknown-format",
+        "model-unknown-format", "model: a format SFAE does not read",
         [](const fs::path& d) { return renderModel(d, "v 0 0 0\n", "head.obj"); },
         "sfae: error: head.obj: unknown model format '.obj' (expected .vtp or .vtk)", 1);
     add(
-        "model-empty", [](const fs::path& d) { return renderModel(d, ""); },
+        "model-empty", "model: empty .vtk", [](const fs::path& d) { return renderModel(d, ""); },
         "sfae: error: model.vtk: not a legacy VTK polydata file", 1);
     add(
-        "model-empty-vtp", [](const fs::path& d) { return renderModel(d, "", "model.vtp"); },
+        "model-empty-vtp", "model: empty .vtp",
+        [](const fs::path& d) { return renderModel(d, "", "model.vtp"); },
         "sfae: error: model.vtp: not a VTK XML PolyData file", 1);
     add(
-        "model-truncated",
+        "model-truncated", "model: truncated .vtp",
         [](const fs::path& d)
         {
           const std::string text = slurpFile(fs::path(SFAE_TEST_DATA) / "models" / "tiny.vtp");
@@ -381,7 +388,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "sfae: error: model.vtp: could not be parsed as VTK XML PolyData (VTK: Error parsing XML",
         1);
     add(
-        "model-no-arrays",
+        "model-no-arrays", "model: a mesh without the SFAE arrays",
         [](const fs::path& d)
         {
           return renderModel(d, "# vtk DataFile Version 4.2\nplain\nASCII\nDATASET POLYDATA\n"
@@ -390,7 +397,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "sfae: error: model.vtk: the model has no field array SpecificAreaNames (a list of names)",
         1);
     add(
-        "model-wrong-type",
+        "model-wrong-type", "model: area ids that are not integers",
         [](const fs::path& d)
         {
           // SpecificArea (area ids) written as floats, the first one a fraction.
@@ -410,7 +417,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "-1..35",
         1);
     add(
-        "model-out-of-range",
+        "model-out-of-range", "model: a triangle naming a vertex that does not exist",
         [](const fs::path& d)
         {
           return renderModel(
@@ -419,7 +426,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "sfae: error: model.vtk: polygon 0 names vertex 999, but the mesh has 62 vertices (0..61)",
         1);
     add(
-        "model-nan",
+        "model-nan", "model: NaN coordinate",
         [](const fs::path& d)
         {
           // Binary legacy file: the first coordinate's 4 big-endian bytes become a NaN.
@@ -435,14 +442,16 @@ inline const std::vector<BadInputCase>& badInputCases()
         "+-1e6 cm",
         1);
     add(
-        "model-huge-count",
+        "model-huge-count", "model: point count larger than the file",
         [](const fs::path& d) {
           return renderModel(d,
                              edited(tinyModel(), "POINTS 62 float", "POINTS 4000000000000 float"));
         },
-        "sfae: error: model.vtk: could not be parsed as legacy VTK polydata", 1);
+        "sfae: error: model.vtk: could not be parsed as legacy VTK polydata (VTK: Unable to "
+        "allocate 12000000000003 elements of size 4 bytes.)",
+        1);
     add(
-        "model-duplicated-feature-point",
+        "model-duplicated-feature-point", "model: a feature point given twice",
         [](const fs::path& d)
         {
           return renderModel(d, edited(tinyModel(), "FeaturePointCodes 1 84 int\n201 202",
@@ -452,7 +461,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "1)",
         1);
     add(
-        "model-missing-feature-point",
+        "model-missing-feature-point", "model: a feature point the calibration needs is missing",
         [](const fs::path& d)
         {
           // 2.1 (the first code) and its position (the first three numbers) taken out.
@@ -474,7 +483,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "2.1",
         1);
     add(
-        "model-no-triangles",
+        "model-no-triangles", "model: no triangles",
         [](const fs::path& d)
         {
           std::string t = tinyModel();
@@ -483,7 +492,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: model.vtk: the mesh has no triangles", 1);
     add(
-        "model-non-manifold",
+        "model-non-manifold", "model: non-manifold edges (a warning; the run goes on)",
         [](const fs::path& d)
         {
           // A third triangle on the edge 2-8 (vertices 2, 8 and 20).
@@ -500,52 +509,58 @@ inline const std::vector<BadInputCase>& badInputCases()
 
     // ---- command-line arguments (status 2: the command line itself is wrong) ----
     add(
-        "cli-unknown-option", [](const fs::path&) { return simple("info --bogus"); },
+        "cli-unknown-option", "command line: unknown option",
+        [](const fs::path&) { return simple("info --bogus"); },
         "The following argument was not expected: --bogus", 2);
     add(
-        "cli-missing-option", [](const fs::path&) { return simple("render --set 3=100"); },
-        "--out is required", 2);
+        "cli-missing-option", "command line: a required option missing",
+        [](const fs::path&) { return simple("render --set 3=100"); }, "--out is required", 2);
     add(
-        "cli-no-command", [](const fs::path&) { return simple(""); }, "A subcommand is required",
-        2);
+        "cli-no-command", "command line: no subcommand", [](const fs::path&) { return simple(""); },
+        "A subcommand is required", 2);
     add(
-        "cli-out-of-range-option",
+        "cli-out-of-range-option", "command line: option value out of range",
         [](const fs::path&) { return simple("render --select-fap 99 --out x.png"); },
         "--select-fap: Value 99 not in range 3 to 68", 2);
     add(
-        "cli-wrong-type", [](const fs::path&) { return simple("render --set 3=wide --out x.png"); },
+        "cli-wrong-type", "command line: --set value that is not a number",
+        [](const fs::path&) { return simple("render --set 3=wide --out x.png"); },
         "sfae: error: --set 3=wide: value: 'wide' is not a finite number", 1);
     add(
-        "cli-nan", [](const fs::path&) { return simple("render --set 3=nan --out x.png"); },
+        "cli-nan", "command line: --set NaN",
+        [](const fs::path&) { return simple("render --set 3=nan --out x.png"); },
         "sfae: error: --set 3=nan: value: 'nan' is not a finite number", 1);
     add(
-        "cli-unknown-fap", [](const fs::path&) { return simple("render --set 99=1 --out x.png"); },
+        "cli-unknown-fap", "command line: --set of a FAP that does not exist",
+        [](const fs::path&) { return simple("render --set 99=1 --out x.png"); },
         "sfae: error: --set 99=1: FAP number: '99' is not an integer in 3..68", 1);
     add(
-        "cli-huge-value",
+        "cli-huge-value", "command line: --set value beyond 1e9",
         [](const fs::path&) { return simple("render --set 3=1e300 --out x.png"); },
         "sfae: error: --set 3=1e300: value is out of range (expected |value| <= 1e9)", 1);
     add(
-        "cli-bad-size", [](const fs::path&) { return simple("render --size 10x10 --out x.png"); },
+        "cli-bad-size", "command line: image size out of range",
+        [](const fs::path&) { return simple("render --size 10x10 --out x.png"); },
         "sfae: error: --size 10x10: expected WIDTHxHEIGHT between 16 and 8192, e.g. 1280x720", 1);
     add(
-        "cli-frame-range",
+        "cli-frame-range", "command line: --frames outside the file",
         [](const fs::path&)
         { return simple("render --fap " + fixture("gaps.fap") + " --frames 5:2 --out frames"); },
         "sfae: error: --frames 5:2: expected a range within 0:", 1);
 
     // ---- output (export writes a model, render writes pictures) ----
     add(
-        "out-dir-missing", [](const fs::path&) { return simple("export --out nowhere/face.vtp"); },
+        "out-dir-missing", "output: directory does not exist (export)",
+        [](const fs::path&) { return simple("export --out nowhere/face.vtp"); },
         "sfae: error: nowhere/face.vtp: output directory 'nowhere' does not exist", 1);
     add(
-        "out-dir-missing-render",
+        "out-dir-missing-render", "output: parent directory does not exist (render)",
         [](const fs::path&)
         { return simple("render --fap " + fixture("gaps.fap") + " --out nowhere/frames"); },
         "sfae: error: nowhere/frames: cannot create the output directory: 'nowhere' does not exist",
         1);
     add(
-        "out-dir-not-writable",
+        "out-dir-not-writable", "output: directory not writable",
         [](const fs::path& d)
         {
           fs::create_directory(d / "locked");
@@ -560,7 +575,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         "denied",
         1);
     add(
-        "out-is-directory",
+        "out-is-directory", "output: the output name is a directory",
         [](const fs::path& d)
         {
           fs::create_directory(d / "face.vtp");
@@ -568,28 +583,36 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: face.vtp: is a directory, expected the name of a file to write", 1);
     add(
-        "out-unknown-format", [](const fs::path&) { return simple("export --out face.obj"); },
+        "out-unknown-format", "output: a format SFAE does not write",
+        [](const fs::path&) { return simple("export --out face.obj"); },
         "sfae: error: cannot write 'face.obj': unknown extension 'obj' (expected .vtp, .vtk or "
         ".ply)",
         1);
-    add(
-        "out-disk-full",
-        [](const fs::path& d)
-        {
-          writeText(d / "face.vtp", "the previous export\n");
-          auto c = simple("export --out face.vtp");
-          c.fileSizeLimitKb = 64; // the face is ~300 kB
-          c.check = [](const fs::path& dir, const CliRun&)
+    for (const char* ext : {"vtp", "vtk", "ply"})
+      add(
+          std::string("out-disk-full-") + ext,
+          std::string("output: disk full writing .") + ext +
+              " (the existing file is kept, no temporary left)",
+          [ext](const fs::path& d)
           {
-            EXPECT_EQ(slurpFile(dir / "face.vtp"), "the previous export\n")
-                << "the existing file must be left as it was";
-            for (const auto& e : fs::directory_iterator(dir))
-              EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
-                  << "temporary left behind: " << e.path();
-          };
-          return c;
-        },
-        "sfae: error: cannot write 'face.vtp'", 1);
+            const std::string name = std::string("face.") + ext;
+            writeText(d / name, "the previous export\n");
+            auto c = simple("export --out " + name);
+            c.fileSizeLimitKb = 64; // the face takes 300 kB and more
+            c.check = [name](const fs::path& dir, const CliRun&)
+            {
+              EXPECT_EQ(slurpFile(dir / name), "the previous export\n")
+                  << "the existing file must be left as it was";
+              for (const auto& e : fs::directory_iterator(dir))
+                EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+                    << "temporary left behind: " << e.path();
+            };
+            return c;
+          },
+          std::string("sfae: error: cannot write 'face.") + ext + "': " +
+              (std::string(ext) == "vtk" ? "Ran out of disk space"
+                                         : "the file could not be written completely (disk full?)"),
+          1);
     return v;
   }();
   return cases;

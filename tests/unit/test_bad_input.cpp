@@ -12,7 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -70,13 +73,33 @@ std::map<std::string, std::pair<std::string, int>> readmeRows()
   {
     if (line.rfind("## ", 0) == 0) inSection = line == "## Bad input";
     std::smatch m;
-    if (inSection && std::regex_match(line, m, row)) rows[m[1]] = {m[2], std::stoi(m[3])};
+    if (inSection && std::regex_match(line, m, row))
+    {
+      std::string cell = m[2];
+      for (std::size_t at; (at = cell.find("\\|")) != std::string::npos;)
+        cell.replace(at, 2, "|");
+      rows[m[1]] = {cell, std::stoi(m[3])};
+    }
   }
   return rows;
 }
 
+/// A message as a Markdown table cell shows it: in backticks, '|' escaped.
+std::string markdownCell(const std::string& message)
+{
+  std::string out = "`";
+  for (char ch : message)
+    out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out + "`";
+}
+
 TEST(BadInputTable, ReadmeListsEveryCaseWithItsMessageAndStatus)
 {
+  // SFAE_PRINT_BAD_INPUT_TABLE=1 prints the rows to paste into the README after a change.
+  if (std::getenv("SFAE_PRINT_BAD_INPUT_TABLE"))
+    for (const BadInputCase& c : sfae::test::badInputCases())
+      std::cout << "| `" << c.id << "` | " << c.input << " | " << markdownCell(c.message) << " | "
+                << c.status << " |\n";
   const auto rows = readmeRows();
   ASSERT_FALSE(rows.empty()) << "no rows found in the README's '## Bad input' section";
   std::set<std::string> ids;

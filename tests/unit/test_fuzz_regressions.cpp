@@ -7,6 +7,7 @@
 #include "sfaeFxCalibration.h"
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
+#include "sfaeMeshIO.h"
 #include "sfaeRigConfig.h"
 
 #include "cli_runner.h"
@@ -14,6 +15,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -128,4 +131,30 @@ TEST(FuzzRegression, DeeplyNestedJsonIsRefusedBeforeParsing)
   EXPECT_EQ(inputError([&] { sfae::loadRigConfig(path.string()); }),
             path.string() +
                 ":2: invalid JSON: nested deeper than 64 levels (the data files need a few)");
+}
+
+// fuzz_model_vtk: VTK 9.1's legacy reader dereferences null on a file that ends right after
+// "FIELD" (vtkDataReader::ReadString). VTK's readers now run in a child process; its crash is
+// the file's error.
+TEST(FuzzRegression, LegacyVtkFileThatCrashesVtkIsAnInputError)
+{
+  const std::string path =
+      std::string(SFAE_TEST_DATA) + "/../fuzz/corpus/fuzz_model_vtk/regression_field_at_eof.vtk";
+  const std::string error = inputError([&] { sfae::readModelMesh(path); });
+  EXPECT_NE(error.find("could not be read: VTK's reader failed on it"), std::string::npos) << error;
+}
+
+// fuzz_model_vtp: a compressed block header claiming billions of blocks keeps VTK's XML reader
+// filling a vector for minutes. The child process reading the model has a time limit.
+TEST(FuzzRegression, VtpFileThatHangsVtkTimesOut)
+{
+  const std::string path = std::string(SFAE_TEST_DATA) +
+                           "/../fuzz/corpus/fuzz_model_vtp/regression_compressed_block_count.vtp";
+  ::setenv("SFAE_MODEL_READ_TIMEOUT", "2", 1);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string error = inputError([&] { sfae::readModelMesh(path); });
+  ::unsetenv("SFAE_MODEL_READ_TIMEOUT");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  // Either VTK gives up by itself or the time limit stops it; both name the file.
+  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
 }
