@@ -1,34 +1,137 @@
-// sfae export: writes the built-in neutral face with its arrays (.vtp, .vtk or .ply).
-#include "model_build.h"
+// sfae export: the face as a mesh file with its arrays: the neutral model, one posed frame
+// (--set, --viseme, --expression, or --fap FILE --frame K), or every frame of a FAP file into a
+// directory (--fap FILE --frames all|A:B --out DIR).
 #include "sfaeCommand.h"
+#include "sfaeFacePipeline.h"
+#include "sfaeFrameOptions.h"
+#include "sfaeInterrupt.h"
+#include "sfaeMeshIO.h"
+#include "sfaeModelOption.h"
+#include "sfaeProgress.h"
 
+#include <vtkPolyData.h>
+
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+namespace fs = std::filesystem;
+
+namespace sfae::app
+{
 namespace
 {
 struct ExportOptions
 {
+  FrameOptions frame;
+  ModelOption model;
   std::string out;
-  sfae::app::ModelOptions model;
+  int frameIndex = -1;
+  std::string format = "vtp";
 };
 
-static sfae::app::CommandRegistrar reg(
+// A directory for the frames of a run: created when its parent exists.
+void prepareDirectory(const std::string& out)
+{
+  const fs::path dir(out);
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return;
+  if (fs::exists(dir, ec))
+    throw std::runtime_error(
+        out +
+        ": exists and is not a directory (--frames writes one file per frame into a directory)");
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw std::runtime_error(out + ": cannot create the output directory: '" + parent.string() +
+                             "' does not exist");
+  if (!fs::create_directory(dir, ec) && !fs::is_directory(dir))
+    throw std::runtime_error(out + ": cannot create the output directory: " + ec.message());
+}
+
+int run(ExportOptions o)
+{
+  if (o.out.empty()) throw std::runtime_error("--out is required");
+  if (o.frameIndex >= 0)
+  {
+    if (o.frame.fapFile.empty()) throw std::runtime_error("--frame needs --fap FILE");
+    o.frame.frames = std::to_string(o.frameIndex);
+  }
+  const bool many = !o.frame.fapFile.empty() && o.frameIndex < 0;
+  const std::string ext = "." + o.format;
+  if (many)
+  {
+    if (!isWritableMeshExtension(ext))
+      throw std::runtime_error("--format " + o.format + ": expected vtp, vtk or ply");
+  }
+  else if (!isWritableMeshExtension(meshExtension(o.out)))
+    throw std::runtime_error(o.out + ": unknown mesh format '" + meshExtension(o.out) +
+                             "' (expected .vtp, .vtk or .ply)");
+
+  std::vector<Warning> warnings;
+  std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
+  if (!o.frame.posed())
+  {
+    // The neutral model as the engine owns it: no deformation stage has touched it.
+    vtkPolyData* model = pipeline->neutral();
+    writeMesh(model, o.out);
+    std::cout << "wrote " << o.out << " (" << model->GetNumberOfPoints() << " vertices, "
+              << model->GetNumberOfPolys() << " triangles)\n";
+    return 0;
+  }
+  const FapSequence seq = o.frame.resolve(&warnings);
+  for (const auto& w : warnings)
+    std::cerr << w.text() << "\n";
+  if (!many)
+  {
+    pipeline->setFrame(seq.frames.front());
+    vtkPolyData* mesh = pipeline->update();
+    writeMesh(mesh, o.out);
+    std::cout << "wrote " << o.out << " (" << mesh->GetNumberOfPoints() << " vertices, "
+              << mesh->GetNumberOfPolys() << " triangles)\n";
+    return 0;
+  }
+  prepareDirectory(o.out);
+  installInterruptHandlers();
+  ProgressBar bar("export", long(seq.size()));
+  std::size_t done = 0;
+  for (const FapFrame& f : seq.frames)
+  {
+    if (interrupted()) break;
+    pipeline->setFrame(f);
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%05d%s", f.frameNumber, ext.c_str());
+    writeMesh(pipeline->update(), (fs::path(o.out) / name).string());
+    bar.update(long(++done));
+  }
+  bar.finish();
+  if (interrupted())
+  {
+    std::cerr << "sfae: interrupted (signal " << interruptSignal() << ") after " << done << " of "
+              << seq.size() << " frames; every written file is complete\n";
+    return 130;
+  }
+  std::cout << "wrote " << done << " meshes to " << o.out << "\n";
+  return 0;
+}
+
+CommandRegistrar reg(
     [](CLI::App& app)
     {
       auto opts = std::make_shared<ExportOptions>();
-      CLI::App* cmd = app.add_subcommand("export", "Write the built-in neutral face model");
-      cmd->add_option("--out,-o", opts->out, "Output file: .vtp, .vtk (legacy 4.2) or .ply")
+      CLI::App* cmd = app.add_subcommand(
+          "export",
+          "write the face as .vtp/.vtk/.ply: neutral, posed, or every frame of a FAP file");
+      opts->frame.addTo(cmd, true);
+      opts->model.addTo(cmd);
+      cmd->add_option(
+             "--out,-o", opts->out,
+             "output file (.vtp, .vtk legacy 4.2, .ply), or a directory with --fap --frames")
           ->required();
-      cmd->add_option("--params", opts->model.parameterFile,
-                      "Face parameter file (default: data/face.json)");
-      cmd->callback(
-          [opts]
-          {
-            // build first, then write: later options (FAPs, overrides) change the first step only
-            auto model = sfae::app::buildModel(opts->model);
-            sfae::app::writeModel(model, opts->out);
-            std::cout << "wrote " << opts->out << " (" << model->GetNumberOfPoints()
-                      << " vertices, " << model->GetNumberOfPolys() << " triangles)\n";
-          });
+      cmd->add_option("--frame", opts->frameIndex, "one frame (0-based index) of the --fap file")
+          ->check(CLI::NonNegativeNumber);
+      cmd->add_option("--format", opts->format,
+                      "file type of --frames runs: vtp (default), vtk, ply");
+      cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace
+} // namespace sfae::app

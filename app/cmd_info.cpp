@@ -1,6 +1,7 @@
 // `sfae info --fap FILE [--json]`: what a .fap file holds, as a player would decode it. The text
 // and JSON forms are printed from one report, so they always say the same; the JSON shape is
 // documented in the README (section "sfae info --fap").
+#include "info_model.h"
 #include "sfaeCommand.h"
 #include "sfaeFapFile.h"
 #include "sfaeMpeg4Tables.h"
@@ -27,6 +28,7 @@ struct InfoOptions
   std::string unmasked = "zero";
   bool interpolateLeftRight = false;
   bool interpolateLips = false;
+  bool model = false;
 };
 
 /// How many frames select each viseme / expression code (select1 or select2).
@@ -168,7 +170,15 @@ void printText(std::ostream& os, const Json& j)
 
 void runInfo(const InfoOptions& opt)
 {
-  if (opt.fapPath.empty()) throw std::runtime_error("info: nothing to report on; give --fap FILE");
+  if (opt.model)
+  {
+    if (!opt.fapPath.empty())
+      throw std::runtime_error("info: give either --model or --fap FILE, not both");
+    sfae::app::exitStatus() = printModelInfo(std::cout, opt.json);
+    return;
+  }
+  if (opt.fapPath.empty())
+    throw std::runtime_error("info: nothing to report on; give --fap FILE or --model");
   sfae::FapReadOptions read;
   read.unmasked = opt.unmasked == "hold" ? sfae::UnmaskedPolicy::Hold : sfae::UnmaskedPolicy::Zero;
   read.interpolateLeftRight = opt.interpolateLeftRight;
@@ -185,8 +195,11 @@ sfae::app::CommandRegistrar reg(
     [](CLI::App& app)
     {
       auto opt = std::make_shared<InfoOptions>();
-      CLI::App* cmd = app.add_subcommand("info", "Describe an input file (a .fap FAP stream)");
+      CLI::App* cmd =
+          app.add_subcommand("info", "Describe a .fap FAP stream or the built-in face model");
       cmd->add_option("--fap", opt->fapPath, "MPEG-4 FAP text file (.fap) to describe");
+      cmd->add_flag("--model", opt->model,
+                    "Describe the built-in face: vertices, triangles, parts, areas, FPs, FAPU");
       cmd->add_flag("--json", opt->json, "Print the report as JSON (shape: see README)");
       cmd->add_option("--unmasked", opt->unmasked,
                       "Value of FAPs a frame does not send: zero (text players) or hold "

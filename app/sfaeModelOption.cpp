@@ -17,7 +17,7 @@ void ModelOption::addTo(CLI::App* cmd)
 {
   cmd->add_option("--model", path,
                   "face model file (.vtp/.vtk with the SFAE arrays); default: built-in face");
-  cmd->add_option("--face-parameters", parameters,
+  cmd->add_option("--params", parameters,
                   "parameter file of the built-in face (default data/face.json)");
 }
 

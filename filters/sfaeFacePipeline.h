@@ -19,8 +19,13 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <memory>
+#include <string>
+#include <vector>
+
 class vtkAlgorithm;
 class vtkAlgorithmOutput;
+class vtkObject;
 class vtkPolyData;
 class vtkSFAEAuxiliaryDeformFilter;
 class vtkSFAEFaceSource;
@@ -55,9 +60,10 @@ public:
   void setAuxiliaryEnabled(bool on);
 
   vtkAlgorithmOutput* outputPort();
-  /// Updates and returns the deformed face.
+  /// Updates and returns the deformed face. Throws std::runtime_error with the first stage's
+  /// error message (a bad calibration file, say) instead of handing back an empty mesh.
   vtkPolyData* update();
-  /// The neutral model (the pipeline's input), updated.
+  /// The neutral model (the pipeline's input), updated; throws like update().
   vtkPolyData* neutral();
 
   vtkSFAEFaceSource* faceSource() const; ///< null for a loaded model
@@ -71,6 +77,11 @@ public:
 private:
   void connect(vtkAlgorithmOutput* model);
   void rewire();
+  void watch(vtkAlgorithm* algorithm);
+  void throwIfFailed();
+
+  struct ErrorLog;
+  std::shared_ptr<ErrorLog> Errors;
 
   vtkSmartPointer<vtkSFAEFaceSource> Source;
   vtkSmartPointer<vtkAlgorithm> ModelProducer;

@@ -66,6 +66,14 @@ std::vector<std::array<double, 3>> neutralPositions(vtkPolyData* model)
 {
   const vtkIdType n = model->GetNumberOfPoints();
   std::vector<std::array<double, 3>> out(n);
+  // Exact when the deformation filter published the model's points; otherwise undo the eq.-3
+  // displacement (which leaves the jaw, eye and tongue motion in).
+  if (vtkDataArray* neutral = vectorArray(model, "NeutralPoints"))
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+      neutral->GetTuple(i, out[i].data());
+    return out;
+  }
   vtkDataArray* disp = vectorArray(model, "Displacement");
   for (vtkIdType i = 0; i < n; ++i)
   {

@@ -12,6 +12,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkSmartPointer.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -49,6 +50,9 @@ struct vtkSFAEFapDeformFilter::Internals
 
   sfae::FapVector Effective{};
   std::vector<float> Points, Displacement, FpPositions;
+  // The model's own points, published as "NeutralPoints" so later stages never have to undo
+  // the deformation to find them (points - Displacement misses the jaw, eye and tongue motion).
+  vtkSmartPointer<vtkFloatArray> Neutral;
 };
 
 namespace
@@ -333,6 +337,12 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
       vtkErrorMacro(<< e.what());
       return 0;
     }
+    I.Neutral = vtkSmartPointer<vtkFloatArray>::New();
+    I.Neutral->SetName("NeutralPoints");
+    I.Neutral->SetNumberOfComponents(3);
+    I.Neutral->SetNumberOfTuples(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+      I.Neutral->SetTuple(i, input->GetPoint(i));
     I.ModelPointer = input;
     I.ModelTime = input->GetMTime();
     I.ModelGeneration = I.ConfigGeneration;
@@ -361,6 +371,7 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   displacement->SetNumberOfTuples(n);
   std::copy(I.Displacement.begin(), I.Displacement.end(), displacement->GetPointer(0));
   output->GetPointData()->AddArray(displacement);
+  output->GetPointData()->AddArray(I.Neutral);
 
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   vtkNew<vtkDoubleArray> values;

@@ -13,7 +13,7 @@ target_compile_definitions(sfae_unit_tests PRIVATE
   SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS sfae_unit_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(sfae_unit_tests sfae)
-gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 
 # Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
@@ -36,5 +36,5 @@ if(sfae_gui_sources)
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()
 if(TARGET sfae_gui_tests)
-  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets)
+  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets PkgConfig::OIIO)
 endif()

@@ -196,8 +196,8 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
   viewer.interactor()->CreateRepeatingTimer(10);
   struct StopAfter
   {
-    std::chrono::steady_clock::time_point start;
-  } stopAfter{std::chrono::steady_clock::now()};
+    std::chrono::steady_clock::time_point start, last;
+  } stopAfter{std::chrono::steady_clock::now(), {}};
   const auto start = stopAfter.start;
   vtkNew<vtkCallbackCommand> stop;
   stop->SetClientData(&stopAfter);

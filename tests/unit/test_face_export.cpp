@@ -138,7 +138,7 @@ TEST(FaceExport, UnknownExtensionAndBadParametersFailCleanly)
   fs::remove(out);
   const auto [rc, text] = run(std::string("'") + SFAE_EXE + "' export --out '" + out + "'");
   EXPECT_EQ(rc, 1);
-  EXPECT_NE(text.find("unknown extension"), std::string::npos) << text;
+  EXPECT_NE(text.find("unknown mesh format"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out));
 
   const std::string bad = (scratch() / "bad.json").string();

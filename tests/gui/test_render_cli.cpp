@@ -1,0 +1,100 @@
+// `sfae render` as a user runs it under Xvfb: one readable image per frame, the right size, a
+// posed frame differs from the neutral one, and a clear error without a display.
+#include "../unit/cli_runner.h"
+#include "sfaeFapFile.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using sfae::test::runSfae;
+using sfae::test::shellQuote;
+
+namespace
+{
+struct Image
+{
+  int w = 0, h = 0, channels = 0;
+  std::vector<unsigned char> pixels;
+};
+
+Image readImage(const fs::path& p)
+{
+  Image img;
+  auto in = OIIO::ImageInput::open(p.string());
+  if (!in) return img;
+  const OIIO::ImageSpec& spec = in->spec();
+  img.w = spec.width;
+  img.h = spec.height;
+  img.channels = spec.nchannels;
+  img.pixels.resize(size_t(img.w) * img.h * img.channels);
+  in->read_image(OIIO::TypeDesc::UINT8, img.pixels.data());
+  in->close();
+  return img;
+}
+} // namespace
+
+TEST(RenderCli, OneImagePerFrameOfAFapFile)
+{
+  const fs::path dir = sfae::test::scratchDir("render_fap") / "frames";
+  const std::string fap = std::string(SFAE_TEST_DATA) + "/../../examples/fap/smile.fap";
+  const auto r = runSfae("render --fap " + shellQuote(fap) +
+                         " --frames 0:11 --size 320x240 --out " + shellQuote(dir.string()));
+  ASSERT_EQ(r.status, 0) << r.err;
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+  {
+    ASSERT_EQ(e.path().extension(), ".png") << e.path(); // no temporary left behind
+    const Image img = readImage(e.path());
+    EXPECT_EQ(img.w, 320);
+    EXPECT_EQ(img.h, 240);
+    EXPECT_EQ(img.channels, 3);
+    ++count;
+  }
+  EXPECT_EQ(count, 12);
+  // The smile builds up: the last frame differs from the first.
+  const Image a = readImage(dir / "frame_00000.png"), b = readImage(dir / "frame_00011.png");
+  long diff = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    diff += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+  EXPECT_GT(diff, 1000);
+}
+
+TEST(RenderCli, PosedFrameAndFormats)
+{
+  const fs::path dir = sfae::test::scratchDir("render_set");
+  ASSERT_EQ(
+      runSfae("render --out " + shellQuote((dir / "n.png").string()) + " --size 200x200").status,
+      0);
+  const auto r = runSfae("render --set 3=600 --out " + shellQuote((dir / "jaw.tif").string()) +
+                         " --size 200x200 --camera side");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(readImage(dir / "jaw.tif").w, 200);
+  ASSERT_EQ(runSfae("render --expression joy --out " + shellQuote((dir / "joy.exr").string()) +
+                    " --size 200x160")
+                .status,
+            0);
+  EXPECT_EQ(readImage(dir / "joy.exr").h, 160);
+  auto bad = runSfae("render --out " + shellQuote((dir / "x.png").string()) + " --camera top");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("expected front, side, three-quarter or closeup"), std::string::npos);
+  bad = runSfae("render --out " + shellQuote((dir / "x.png").string()) + " --size 12x12");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("WIDTHxHEIGHT"), std::string::npos);
+}
+
+TEST(RenderCli, NoDisplayIsAClearError)
+{
+  const fs::path dir = sfae::test::scratchDir("render_nodisplay");
+  const std::string cmd = "env -u DISPLAY " + shellQuote(SFAE_EXE) + " render --out " +
+                          shellQuote((dir / "x.png").string()) + " 2>" +
+                          shellQuote((dir / "err.txt").string());
+  const int raw = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  const std::string err = sfae::test::slurpFile(dir / "err.txt");
+  EXPECT_NE(err.find("no X display"), std::string::npos) << err;
+  EXPECT_NE(err.find("xvfb-run"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
