@@ -7,14 +7,17 @@
 #include "vtkSFAEFapSliderPanel.h"
 
 #include <vtkActor.h>
+#include <vtkButtonWidget.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellPicker.h>
 #include <vtkCoordinate.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -28,6 +31,7 @@
 #include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexturedButtonRepresentation2D.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -77,6 +81,33 @@ const char* kHelp = "Keys\n"
                     "  h           this help          q  quit";
 } // namespace
 
+// Trackball camera without the style's own character keys: VTK's 'w', 'e', 'f', '3' (wireframe,
+// exit, fly-to, stereo) would collide with the viewer's keys, which the viewer handles itself.
+class ViewerStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static ViewerStyle* New();
+  vtkTypeMacro(ViewerStyle, vtkInteractorStyleTrackballCamera);
+  void OnChar() override {}
+};
+vtkStandardNewMacro(ViewerStyle);
+
+// A small rounded-looking swatch for the on-screen toggles: dim when off, warm when on.
+vtkSmartPointer<vtkImageData> swatch(unsigned char r, unsigned char g, unsigned char b)
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(8, 8, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* p = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int i = 0; i < 64; ++i, p += 3)
+  {
+    p[0] = r;
+    p[1] = g;
+    p[2] = b;
+  }
+  return img;
+}
+
 struct FaceViewer::Internals
 {
   FaceViewer* Self = nullptr;
@@ -85,7 +116,7 @@ struct FaceViewer::Internals
   FaceScene Scene;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<ViewerStyle> Style;
   vtkNew<vtkSFAEFapSliderPanel> Panel;
   vtkNew<vtkTextActor> Status;
   vtkNew<vtkTextActor> Help;
@@ -94,6 +125,10 @@ struct FaceViewer::Internals
   vtkNew<vtkCallbackCommand> KeyCallback, TimerCallback, PanelCallback, TimelineCallback,
       ClickCallback;
   std::unique_ptr<Overlays> Overlay;
+  // On-screen toggles, one per overlay (same order as sfae::Overlay), with their labels.
+  vtkSmartPointer<vtkButtonWidget> Buttons[int(Overlay::Count)];
+  vtkSmartPointer<vtkTextActor> ButtonLabels[int(Overlay::Count)];
+  vtkNew<vtkCallbackCommand> ButtonCallback;
   FapSequence Sequence;
   std::string SequenceName;
   bool HasSequence = false;
@@ -141,8 +176,60 @@ struct FaceViewer::Internals
     return buf;
   }
 
+  void syncButtons()
+  {
+    for (int i = 0; i < int(Overlay::Count); ++i)
+      if (Buttons[i])
+        vtkTexturedButtonRepresentation2D::SafeDownCast(Buttons[i]->GetRepresentation())
+            ->SetState(OverlayState[i] ? 1 : 0);
+  }
+
+  void buildButtons()
+  {
+    const char* labels[int(Overlay::Count)] = {"e ellipsoids", "w weights", "a areas",
+                                               "f feature points"};
+    const int* size = Window->GetSize();
+    for (int i = 0; i < int(Overlay::Count); ++i)
+    {
+      vtkNew<vtkTexturedButtonRepresentation2D> rep;
+      rep->SetNumberOfStates(2);
+      rep->SetButtonTexture(0, swatch(105, 108, 120));
+      rep->SetButtonTexture(1, swatch(245, 165, 70));
+      // Top right, a column of toggles; display coordinates, origin bottom left.
+      const double x0 = size[0] - 190, y0 = size[1] - 34 - 26 * i;
+      double bounds[6] = {x0, x0 + 18, y0, y0 + 18, 0, 0};
+      rep->PlaceWidget(bounds);
+      Buttons[i] = vtkSmartPointer<vtkButtonWidget>::New();
+      Buttons[i]->SetInteractor(Interactor);
+      Buttons[i]->SetRepresentation(rep);
+      Buttons[i]->AddObserver(vtkCommand::StateChangedEvent, ButtonCallback);
+      Buttons[i]->On();
+      ButtonLabels[i] = vtkSmartPointer<vtkTextActor>::New();
+      ButtonLabels[i]->SetInput(labels[i]);
+      ButtonLabels[i]->GetTextProperty()->SetFontSize(14);
+      ButtonLabels[i]->GetTextProperty()->SetColor(0.92, 0.92, 0.92);
+      ButtonLabels[i]->SetDisplayPosition(int(x0 + 26), int(y0 + 1));
+      Scene.renderer()->AddActor2D(ButtonLabels[i]);
+    }
+  }
+
+  static void onButton(vtkObject* caller, unsigned long, void* cd, void*)
+  {
+    auto* self = static_cast<Internals*>(cd);
+    for (int i = 0; i < int(Overlay::Count); ++i)
+      if (self->Buttons[i] == caller)
+      {
+        const int state =
+            vtkTexturedButtonRepresentation2D::SafeDownCast(self->Buttons[i]->GetRepresentation())
+                ->GetState();
+        self->OverlayState[i] = state == 1;
+        self->refresh();
+      }
+  }
+
   void refresh()
   {
+    syncButtons();
     const std::string s = status();
     Status->SetInput(s.c_str());
     Window->SetWindowName(("SFAE - " + s).c_str());
@@ -187,8 +274,15 @@ struct FaceViewer::Internals
       v.setCamera(CameraPreset::ThreeQuarter);
     else if (key == "4")
       v.setCamera(CameraPreset::Closeup);
+    else if (key == "r")
+      v.setCamera(self->Scene.camera());
     else if (key == "0")
       v.resetToNeutral();
+    else if (key == "q" || key == "Escape")
+    {
+      self->Interactor->TerminateApp();
+      return;
+    }
     else if (key == "x")
     {
       const std::string path = v.exportCurrentMesh();
@@ -295,10 +389,7 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
 
   d.KeyCallback->SetClientData(&d);
   d.KeyCallback->SetCallback(&Internals::onKey);
-  d.Style->AddObserver(vtkCommand::CharEvent, d.KeyCallback); // replaces the style's own keys
-  d.Interactor->RemoveObservers(vtkCommand::CharEvent);
   d.Interactor->AddObserver(vtkCommand::KeyPressEvent, d.KeyCallback);
-  d.Style->SetKeyPressActivation(0);
   d.TimerCallback->SetClientData(&d);
   d.TimerCallback->SetCallback(&Internals::onTimer);
   d.Interactor->AddObserver(vtkCommand::TimerEvent, d.TimerCallback);
@@ -310,7 +401,11 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.Interactor->AddObserver(vtkCommand::LeftButtonPressEvent, d.ClickCallback, 1.0);
   d.Interactor->AddObserver(vtkCommand::LeftButtonReleaseEvent, d.ClickCallback, 1.0);
 
+  d.ButtonCallback->SetClientData(&d);
+  d.ButtonCallback->SetCallback(&Internals::onButton);
+
   d.Interactor->Initialize();
+  d.buildButtons();
   d.Scene.setCamera(options.camera);
   d.Panel->SetInteractor(d.Interactor);
   d.refresh();

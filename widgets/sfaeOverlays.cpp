@@ -7,6 +7,7 @@
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
+#include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
@@ -79,6 +80,7 @@ struct Overlays::Internals
   vtkNew<vtkLookupTable> AreaLut;
   vtkNew<vtkScalarBarActor> WeightBar;
   vtkNew<vtkLegendBoxActor> AreaLegend;
+  vtkNew<vtkPolyData> Swatch;
   // Feature points.
   vtkNew<vtkPolyData> FpPoints;
   vtkNew<vtkGlyph3D> FpGlyphs;
@@ -126,11 +128,27 @@ struct Overlays::Internals
     WeightBar->VisibilityOff();
     Scene.renderer()->AddActor2D(WeightBar);
 
-    AreaLegend->SetPosition(0.83, 0.08);
-    AreaLegend->SetPosition2(0.165, 0.86);
+    AreaLegend->SetPosition(0.855, 0.06);
+    AreaLegend->SetPosition2(0.14, 0.72);
     AreaLegend->BorderOff();
     AreaLegend->SetPadding(1);
     AreaLegend->GetEntryTextProperty()->SetFontSize(11);
+    AreaLegend->GetEntryTextProperty()->SetColor(0.95, 0.95, 0.95);
+    AreaLegend->ScalarVisibilityOff();
+    AreaLegend->UseBackgroundOn();
+    AreaLegend->SetBackgroundColor(0.08, 0.08, 0.1);
+    AreaLegend->SetBackgroundOpacity(0.7);
+    // A filled square as every entry's swatch.
+    vtkNew<vtkPoints> sq;
+    sq->InsertNextPoint(0, 0, 0);
+    sq->InsertNextPoint(1, 0, 0);
+    sq->InsertNextPoint(1, 1, 0);
+    sq->InsertNextPoint(0, 1, 0);
+    vtkNew<vtkCellArray> cell;
+    const vtkIdType ids[4] = {0, 1, 2, 3};
+    cell->InsertNextCell(4, ids);
+    Swatch->SetPoints(sq);
+    Swatch->SetPolys(cell);
     AreaLegend->VisibilityOff();
     Scene.renderer()->AddActor2D(AreaLegend);
 
@@ -260,7 +278,7 @@ struct Overlays::Internals
           AreaLut->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
           const std::string name = names ? names->GetValue(i) : "area";
           AreaLut->SetAnnotation(vtkVariant(i), name);
-          AreaLegend->SetEntry(i, static_cast<vtkPolyData*>(nullptr), name.c_str(), rgb);
+          AreaLegend->SetEntry(i, Swatch.Get(), name.c_str(), rgb);
         }
       }
       ColoredMapper->SetLookupTable(AreaLut);

@@ -286,3 +286,101 @@ TEST(Viewer, NeutralFrameMatchesBaseline)
   EXPECT_EQ(t->RegressionTest(0.15), vtkTesting::PASSED)
       << "rendered image in " << tmp << "/viewer_neutral.png";
 }
+
+TEST(Viewer, KeysDriveOverlaysPagesAndCamera)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  auto press = [&](const char* keysym, int code)
+  {
+    std::ostringstream log;
+    log << "# StreamVersion 1.1\n";
+    log << "KeyPressEvent 500 300 0 " << code << " 1 " << keysym << "\n";
+    log << "CharEvent 500 300 0 " << code << " 1 " << keysym << "\n";
+    log << "KeyReleaseEvent 500 300 0 " << code << " 1 " << keysym << "\n";
+    vtkNew<vtkInteractorEventRecorder> rec;
+    rec->SetInteractor(viewer.interactor());
+    rec->ReadFromInputStringOn();
+    rec->SetInputString(log.str().c_str());
+    rec->Play();
+    rec->Off();
+  };
+  press("w", 'w');
+  EXPECT_TRUE(viewer.overlayOn(Overlay::Weights));
+  press("a", 'a');
+  EXPECT_TRUE(viewer.overlayOn(Overlay::Areas));
+  press("e", 'e'); // VTK's own style would exit here
+  EXPECT_TRUE(viewer.overlayOn(Overlay::Ellipsoids));
+  press("f", 'f');
+  EXPECT_TRUE(viewer.overlayOn(Overlay::FeaturePoints));
+  press("w", 'w');
+  EXPECT_FALSE(viewer.overlayOn(Overlay::Weights));
+  const int page = viewer.panel()->GetPage();
+  press("Next", 0);
+  EXPECT_EQ(viewer.panel()->GetPage(), page % 10 + 1);
+  press("Prior", 0);
+  EXPECT_EQ(viewer.panel()->GetPage(), page);
+  press("2", '2');
+  EXPECT_EQ(viewer.scene().camera(), CameraPreset::Side);
+  press("3", '3');
+  EXPECT_EQ(viewer.scene().camera(), CameraPreset::ThreeQuarter);
+}
+
+TEST(Viewer, PickingShowsAreaAndSelectsTheFapOfAFeaturePoint)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  viewer.render();
+  vtkPolyData* face = pipeline.update();
+  auto* fp = face->GetPointData()->GetArray("FeaturePoint");
+  vtkIdType corner = -1;
+  for (vtkIdType i = 0; i < fp->GetNumberOfTuples(); ++i)
+    if (fp->GetComponent(i, 0) == 803) corner = i;
+  ASSERT_GE(corner, 0);
+  double p[3];
+  face->GetPoint(corner, p);
+  vtkRenderer* ren = viewer.scene().renderer();
+  ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  ren->WorldToDisplay();
+  double* d = ren->GetDisplayPoint();
+  const std::string text = viewer.pickAt(int(std::lround(d[0])), int(std::lround(d[1])));
+  EXPECT_NE(text.find("FP 8.3"), std::string::npos) << text;
+  EXPECT_NE(text.find("stretch_l_cornerlip_o"), std::string::npos) << text;
+  EXPECT_EQ(viewer.selectedFap(), 53);
+  EXPECT_EQ(viewer.panel()->GetPage(), 8);
+  // The forehead: an area name, FAPs of the brows among its influences.
+  const std::string miss = viewer.pickAt(2, 2); // background
+  EXPECT_TRUE(miss.empty());
+}
+
+TEST(Viewer, OnScreenTogglesSwitchOverlays)
+{
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  viewer.render();
+  const int* size = viewer.window()->GetSize();
+  auto click = [&](int x, int y)
+  {
+    std::ostringstream log;
+    log << "# StreamVersion 1.1\n";
+    log << "MouseMoveEvent " << x << " " << y << " 0 0 0 0 0\n";
+    log << "LeftButtonPressEvent " << x << " " << y << " 0 0 0 0 0\n";
+    log << "LeftButtonReleaseEvent " << x << " " << y << " 0 0 0 0 0\n";
+    vtkNew<vtkInteractorEventRecorder> rec;
+    rec->SetInteractor(viewer.interactor());
+    rec->ReadFromInputStringOn();
+    rec->SetInputString(log.str().c_str());
+    rec->Play();
+    rec->Off();
+  };
+  // The toggles stand in a column at the top right, 26 px apart (areas is the third).
+  const int x = size[0] - 190 + 9, yAreas = size[1] - 34 - 26 * 2 + 9;
+  click(x, yAreas);
+  EXPECT_TRUE(viewer.overlayOn(Overlay::Areas));
+  EXPECT_FALSE(viewer.overlayOn(Overlay::Weights));
+  click(x, yAreas);
+  EXPECT_FALSE(viewer.overlayOn(Overlay::Areas));
+  viewer.toggleOverlay(Overlay::Weights); // a key press shows on the toggle too
+  click(x, size[1] - 34 - 26 + 9);
+  EXPECT_FALSE(viewer.overlayOn(Overlay::Weights));
+}
