@@ -65,3 +65,20 @@ if(SFAE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ---- begin: Python bindings and glTF export (issue 9) ----
+# tinygltf (Debian's libtinygltf-dev ships it as a shared library) writes and reads the .glb files
+# of sfae export-gltf (filters/sfaeGltf*.cpp); the unit tests read them back with its loader.
+find_package(TinyGLTF REQUIRED)
+vtk_module_link(SFAE::Filters PRIVATE TinyGLTF)
+if(TARGET sfae_unit_tests)
+  target_link_libraries(sfae_unit_tests PRIVATE TinyGLTF)
+endif()
+option(SFAE_WRAP_PYTHON "Wrap the VTK modules for Python (the sfae package)" ON)
+if(SFAE_WRAP_PYTHON)
+  add_subdirectory(python)
+  if(SFAE_BUILD_TESTS)
+    add_subdirectory(tests/python)
+  endif()
+endif()
+# ---- end: Python bindings and glTF export ----

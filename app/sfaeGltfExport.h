@@ -1,0 +1,19 @@
+// glTF 2.0 export of the rigged face (sfae export-gltf, and sfae export --gltf): the face with one
+// morph target per FAP that displaces it, a neck/head/jaw skeleton, eyeball nodes and, when the
+// frame options pose the face, an animation. The rig is described in filters/sfaeGltfRig.h.
+#pragma once
+
+#include "sfaeFrameOptions.h"
+#include "sfaeModelOption.h"
+
+#include <string>
+
+namespace sfae::app
+{
+
+/// Writes `out` (.glb or .gltf) for the chosen model; with a FAP file (or --set / --viseme /
+/// --expression) the frames become the animation. Prints a one-line summary to stdout and the
+/// reader's warnings to stderr. Throws InputError / std::runtime_error (no file is left behind).
+void exportGltf(const std::string& out, const ModelOption& model, const FrameOptions& frames);
+
+} // namespace sfae::app

@@ -1,0 +1,496 @@
+#include "sfaeGltfRig.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeFacePipeline.h"
+#include "sfaeMpeg4Tables.h"
+#include "sfaeRigConfig.h"
+
+#include "vtkSFAEFapDeformFilter.h"
+#include "vtkSFAEHeadPoseFilter.h"
+#include "vtkSFAEPointNormals.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkLandmarkTransform.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace sfae::gltf
+{
+namespace
+{
+
+using Vec = std::array<double, 3>;
+
+// Displacements below these are numerical noise of the engine, not part of a FAP's area.
+constexpr double kPositionEpsilon = 1e-6; // cm
+constexpr double kNormalEpsilon = 1e-5;
+// A vertex follows the jaw rigidly when its jaw weight is (up to rounding) 1.
+constexpr float kRigidJawWeight = 0.999f;
+// The test rotation that measures the neck blend: big enough for an exact angle, any size works.
+constexpr double kProbeAngle = 0.3; // rad
+// Fitting a rigid motion needs no more points than this (spread over the body).
+constexpr size_t kMaxFitPoints = 400;
+
+std::vector<float> pointsOf(vtkPolyData* pd)
+{
+  const vtkIdType n = pd->GetNumberOfPoints();
+  std::vector<float> out(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    for (int c = 0; c < 3; ++c)
+      out[3 * i + c] = static_cast<float>(p[c]);
+  }
+  return out;
+}
+
+std::vector<float> unitNormalsOf(vtkPolyData* pd)
+{
+  vtkDataArray* nrm = pd->GetPointData()->GetNormals();
+  if (!nrm) throw std::runtime_error("glTF export: the point normals filter produced no normals");
+  const vtkIdType n = pd->GetNumberOfPoints();
+  std::vector<float> out(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double v[3];
+    nrm->GetTuple(i, v);
+    const double len = vtkMath::Norm(v);
+    if (len < 1e-12) v[0] = 0, v[1] = 1, v[2] = 0; // an isolated vertex: any unit vector
+    else
+      for (double& c : v)
+        c /= len;
+    for (int c = 0; c < 3; ++c)
+      out[3 * i + c] = static_cast<float>(v[c]);
+  }
+  return out;
+}
+
+void toQuaternion(const double r[3][3], std::array<double, 4>& q)
+{
+  double wxyz[4];
+  double m[3][3];
+  std::copy(&r[0][0], &r[0][0] + 9, &m[0][0]);
+  vtkMath::Matrix3x3ToQuaternion(m, wxyz);
+  const double len = std::sqrt(wxyz[0] * wxyz[0] + wxyz[1] * wxyz[1] + wxyz[2] * wxyz[2] +
+                               wxyz[3] * wxyz[3]);
+  const double s = (wxyz[0] < 0 ? -1.0 : 1.0) / len; // w >= 0: one sign for sampled tracks
+  q = {wxyz[1] * s, wxyz[2] * s, wxyz[3] * s, wxyz[0] * s};
+}
+
+// The rigid motion x -> R x + t that best maps the bodies' points from `from` to `to`.
+void fitRigid(const std::vector<float>& from, const std::vector<float>& to,
+              const std::vector<int64_t>& ids, double R[3][3], double t[3])
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    t[i] = 0;
+    for (int j = 0; j < 3; ++j)
+      R[i][j] = i == j;
+  }
+  if (ids.size() < 3) return;
+  vtkNew<vtkPoints> src, dst;
+  bool moved = false;
+  for (int64_t id : ids)
+  {
+    src->InsertNextPoint(from[3 * id], from[3 * id + 1], from[3 * id + 2]);
+    dst->InsertNextPoint(to[3 * id], to[3 * id + 1], to[3 * id + 2]);
+    for (int c = 0; c < 3; ++c)
+      moved = moved || from[3 * id + c] != to[3 * id + c];
+  }
+  if (!moved) return; // exactly at rest: keep the exact identity
+  vtkNew<vtkLandmarkTransform> fit;
+  fit->SetSourceLandmarks(src);
+  fit->SetTargetLandmarks(dst);
+  fit->SetModeToRigidBody();
+  fit->Update();
+  vtkMatrix4x4* m = fit->GetMatrix();
+  for (int i = 0; i < 3; ++i)
+  {
+    t[i] = m->GetElement(i, 3);
+    for (int j = 0; j < 3; ++j)
+      R[i][j] = m->GetElement(i, j);
+  }
+}
+
+Pose poseOf(const double R[3][3], const double t[3])
+{
+  Pose p;
+  toQuaternion(R, p.rotation);
+  p.translation = {t[0], t[1], t[2]};
+  return p;
+}
+
+// At most kMaxFitPoints of `ids`, evenly spread.
+std::vector<int64_t> thinned(const std::vector<int64_t>& ids)
+{
+  if (ids.size() <= kMaxFitPoints) return ids;
+  std::vector<int64_t> out;
+  const double step = double(ids.size()) / kMaxFitPoints;
+  for (size_t k = 0; k < kMaxFitPoints; ++k)
+    out.push_back(ids[static_cast<size_t>(k * step)]);
+  return out;
+}
+
+int partIndex(vtkPolyData* model, const std::string& name)
+{
+  auto* names = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("PartNames"));
+  if (!names) return -1;
+  for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k)
+    if (names->GetValue(k) == name) return static_cast<int>(k);
+  return -1;
+}
+
+Vec featurePointPosition(vtkPolyData* model, int code)
+{
+  vtkFieldData* fd = model->GetFieldData();
+  vtkDataArray* codes = fd->GetArray("FeaturePointCodes");
+  vtkDataArray* positions = fd->GetArray("FeaturePointPositions");
+  if (codes && positions && positions->GetNumberOfComponents() == 3)
+    for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+      if (static_cast<int>(codes->GetComponent(k, 0)) == code)
+      {
+        Vec p;
+        positions->GetTuple(k, p.data());
+        return p;
+      }
+  throw std::runtime_error("glTF export: the model has no feature point " +
+                           featurePointName(code) +
+                           " (FeaturePointCodes/FeaturePointPositions), the head's pivot");
+}
+
+// Per vertex, the fraction of the head rotation the head-pose filter gives it (its neck blend):
+// rotate a copy of the model by a known angle and read each vertex's angle back.
+std::vector<float> measureHeadWeights(FacePipeline& pipeline, vtkPolyData* rest, const Vec& pivot,
+                                      const Rig& rig)
+{
+  const vtkIdType n = rest->GetNumberOfPoints();
+  auto turned = [&](int fap)
+  {
+    vtkNew<vtkDoubleArray> faps;
+    faps->SetName("FAPValues");
+    faps->SetNumberOfValues(kNumFaps);
+    faps->Fill(0);
+    faps->SetValue(fap - 1, kProbeAngle / kAngleUnit);
+    vtkNew<vtkPolyData> probe;
+    probe->ShallowCopy(rest);
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(rest->GetFieldData());
+    fd->AddArray(faps);
+    probe->SetFieldData(fd);
+    vtkNew<vtkSFAEHeadPoseFilter> head;
+    head->SetNeckFadeLength(pipeline.headPoseFilter()->GetNeckFadeLength());
+    head->SetInputData(probe);
+    head->Update();
+    return pointsOf(head->GetOutput());
+  };
+  const std::vector<float> base = pointsOf(rest);
+  const std::vector<float> pitched = turned(rig.headFaps[0]);
+  const std::vector<float> yawed = turned(rig.headFaps[1]);
+  std::vector<float> w(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double r[3], a[3], b[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      r[c] = base[3 * i + c] - pivot[c];
+      a[c] = pitched[3 * i + c] - pivot[c];
+      b[c] = yawed[3 * i + c] - pivot[c];
+    }
+    // pitch turns about x (the y-z plane), yaw about y (the z-x plane): use the plane in which
+    // the vertex is farther from the axis
+    const double rx = r[1] * r[1] + r[2] * r[2], ry = r[2] * r[2] + r[0] * r[0];
+    double angle;
+    if (rx >= ry)
+      angle = std::atan2(r[1] * a[2] - r[2] * a[1], r[1] * a[1] + r[2] * a[2]);
+    else
+      angle = std::atan2(r[2] * b[0] - r[0] * b[2], r[2] * b[2] + r[0] * b[0]);
+    if (std::max(rx, ry) < 1e-12) angle = kProbeAngle; // at the pivot: nothing to blend
+    w[i] = static_cast<float>(std::clamp(angle / kProbeAngle, 0.0, 1.0));
+  }
+  return w;
+}
+
+} // namespace
+
+Rig buildRig(FacePipeline& pipeline)
+{
+  vtkSFAEFapDeformFilter* deform = pipeline.deformFilter();
+  vtkNew<vtkSFAEPointNormals> normals;
+  normals->SetInputConnection(deform->GetOutputPort());
+
+  deform->ResetFaps();
+  normals->Update();
+  vtkNew<vtkPolyData> rest;
+  rest->DeepCopy(deform->GetOutput());
+  const vtkIdType n = rest->GetNumberOfPoints();
+  if (n == 0) throw std::runtime_error("glTF export: the model has no points");
+  const std::vector<float> restPoints = pointsOf(rest);
+  const std::vector<float> restNormals = unitNormalsOf(normals->GetOutput());
+  const std::vector<float> jawWeights = deform->GetJawWeights();
+
+  Rig rig;
+  for (int k = 0; k < 3; ++k)
+  {
+    static const char* names[3] = {"head_pitch", "head_yaw", "head_roll"};
+    rig.headFaps[k] = *fapByName(names[k]);
+  }
+  rig.headPivot = featurePointPosition(rest, fap(rig.headFaps[0]).featurePoint);
+
+  const char* rigidFile = deform->GetRigidFile();
+  const RigConfig config =
+      loadRigConfig(rigidFile && *rigidFile ? std::string(rigidFile) : dataFile("rigid.json"));
+  for (int f = 1; f <= kNumFaps; ++f)
+    if (config.rigidFaps[f - 1] && fap(f).kind != FapKind::Dilation) rig.rigidFaps.push_back(f);
+
+  // which mesh each point goes to: 0 = face, 1 + e = eyeball e
+  vtkDataArray* part = rest->GetPointData()->GetArray("Part");
+  if (!part) throw std::runtime_error("glTF export: the model has no Part point array");
+  std::vector<int> meshOf(n, 0);
+  rig.meshes.resize(1);
+  rig.meshes[0].name = "face";
+  rig.meshes[0].skinned = true;
+  vtkDataArray* centres = rest->GetFieldData()->GetArray("EyeballCenters");
+  for (const RigEye& eye : config.eyes)
+  {
+    const int id = partIndex(rest, eye.part);
+    if (id < 0) continue; // a model without this eyeball
+    RigidBody body;
+    body.name = eye.part;
+    Vec centroid{0, 0, 0};
+    for (vtkIdType i = 0; i < n; ++i)
+      if (static_cast<int>(part->GetComponent(i, 0)) == id)
+      {
+        meshOf[i] = static_cast<int>(rig.meshes.size());
+        body.fitPoints.push_back(i);
+        for (int c = 0; c < 3; ++c)
+          centroid[c] += restPoints[3 * i + c];
+      }
+    if (body.fitPoints.empty()) continue;
+    for (double& c : centroid)
+      c /= double(body.fitPoints.size());
+    body.pivot = centroid;
+    if (centres && centres->GetNumberOfComponents() == 3 &&
+        eye.centreIndex < centres->GetNumberOfTuples())
+      centres->GetTuple(eye.centreIndex, body.pivot.data());
+    body.fitPoints = thinned(body.fitPoints);
+    Mesh mesh;
+    mesh.name = eye.part;
+    mesh.eye = static_cast<int>(rig.eyes.size());
+    rig.eyes.push_back(body);
+    rig.meshes.push_back(mesh);
+  }
+
+  // vertices: model points in increasing id per mesh
+  std::vector<uint32_t> vertexOf(n);
+  vtkDataArray* colour = rest->GetPointData()->GetArray("BaseColor");
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    Mesh& m = rig.meshes[meshOf[i]];
+    const Vec pivot = m.eye >= 0 ? rig.eyes[m.eye].pivot : Vec{0, 0, 0};
+    vertexOf[i] = static_cast<uint32_t>(m.modelPoint.size());
+    m.modelPoint.push_back(i);
+    for (int c = 0; c < 3; ++c)
+    {
+      m.positions.push_back(static_cast<float>(restPoints[3 * i + c] - pivot[c]));
+      m.normals.push_back(restNormals[3 * i + c]);
+      const double v = colour ? colour->GetComponent(i, c) : 204.0;
+      m.colors.push_back(static_cast<float>(std::clamp(v / 255.0, 0.0, 1.0)));
+    }
+  }
+  vtkCellArray* polys = rest->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+  {
+    if (ids->GetNumberOfIds() != 3) continue; // the face source makes triangles only
+    const int m = meshOf[ids->GetId(0)];
+    if (meshOf[ids->GetId(1)] != m || meshOf[ids->GetId(2)] != m)
+      throw std::runtime_error("glTF export: a triangle joins an eyeball to another part; the "
+                               "eyeballs must be separate parts to turn as rigid nodes");
+    for (int k = 0; k < 3; ++k)
+      rig.meshes[m].triangles.push_back(vertexOf[ids->GetId(k)]);
+  }
+
+  // the jaw: its rigidly moving points, and its hinge found from the engine's open_jaw motion
+  rig.jaw.name = "jaw";
+  rig.jaw.pivot = rig.headPivot;
+  if (!jawWeights.empty())
+  {
+    std::vector<int64_t> rigidJaw;
+    for (vtkIdType i = 0; i < n; ++i)
+      if (meshOf[i] == 0 && jawWeights[i] >= kRigidJawWeight) rigidJaw.push_back(i);
+    rig.jaw.fitPoints = thinned(rigidJaw);
+  }
+  if (rig.jaw.fitPoints.size() >= 3)
+  {
+    const int open = config.jaw.openFap;
+    deform->SetFap(open, fap(open).maxValue);
+    deform->Update();
+    double R[3][3], t[3];
+    fitRigid(restPoints, pointsOf(deform->GetOutput()), rig.jaw.fitPoints, R, t);
+    deform->ResetFaps();
+    // hinge c: the fixed point of the rotation, (I - R) c = t; (I - R) is singular along the
+    // axis, so the least-squares solution is pulled (weakly) to the jaw's centroid there
+    Vec centroid{0, 0, 0};
+    for (int64_t id : rig.jaw.fitPoints)
+      for (int c = 0; c < 3; ++c)
+        centroid[c] += restPoints[3 * id + c] / double(rig.jaw.fitPoints.size());
+    const double eps = 1e-6;
+    double A[3][3], M[3][3], b[3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        A[i][j] = (i == j) - R[i][j];
+    for (int i = 0; i < 3; ++i)
+    {
+      b[i] = eps * centroid[i];
+      for (int j = 0; j < 3; ++j)
+      {
+        M[i][j] = eps * (i == j);
+        for (int k = 0; k < 3; ++k)
+          M[i][j] += A[k][i] * A[k][j];
+      }
+      for (int k = 0; k < 3; ++k)
+        b[i] += A[k][i] * t[k];
+    }
+    int index[3];
+    vtkMath::LUFactor3x3(M, index);
+    vtkMath::LUSolve3x3(M, index, b);
+    rig.jaw.pivot = {b[0], b[1], b[2]};
+  }
+
+  // skin weights of the face mesh: neck (still), head, jaw
+  const std::vector<float> head = measureHeadWeights(pipeline, rest, rig.headPivot, rig);
+  Mesh& face = rig.meshes[0];
+  for (int64_t id : face.modelPoint)
+  {
+    const float h = head[id];
+    const float w = jawWeights.empty() || rig.jaw.fitPoints.size() < 3
+        ? 0.0f
+        : std::clamp(jawWeights[id], 0.0f, 1.0f);
+    const float jaw = h * w, neck = 1.0f - h;
+    face.skinWeights.push_back({neck, 1.0f - neck - jaw, jaw});
+  }
+
+  // morph targets: every other low-level FAP, measured at its reference value
+  std::vector<bool> rigid(kNumFaps + 1, false);
+  for (int f : rig.rigidFaps)
+    rigid[f] = true;
+  for (int f : rig.headFaps)
+    rigid[f] = true;
+  for (int f = 1; f <= kNumFaps; ++f)
+  {
+    const FapInfo& info = fap(f);
+    if (info.kind == FapKind::HighLevel || rigid[f] || !(info.maxValue > 0)) continue;
+    deform->ResetFaps();
+    deform->SetFap(f, info.maxValue);
+    normals->Update();
+    const std::vector<float> moved = pointsOf(deform->GetOutput());
+    const std::vector<float> movedNormals = unitNormalsOf(normals->GetOutput());
+    for (Mesh& m : rig.meshes)
+    {
+      MorphTarget target;
+      target.fap = f;
+      target.name = std::string(info.name);
+      target.reference = info.maxValue;
+      for (size_t v = 0; v < m.modelPoint.size(); ++v)
+      {
+        const int64_t id = m.modelPoint[v];
+        float dp[3], dn[3];
+        double lp = 0, ln = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          dp[c] = moved[3 * id + c] - restPoints[3 * id + c];
+          dn[c] = movedNormals[3 * id + c] - restNormals[3 * id + c];
+          lp += double(dp[c]) * dp[c];
+          ln += double(dn[c]) * dn[c];
+        }
+        if (lp <= kPositionEpsilon * kPositionEpsilon && ln <= kNormalEpsilon * kNormalEpsilon)
+          continue;
+        target.vertices.push_back(static_cast<uint32_t>(v));
+        target.dPosition.insert(target.dPosition.end(), dp, dp + 3);
+        target.dNormal.insert(target.dNormal.end(), dn, dn + 3);
+      }
+      const bool movesPoints =
+          std::any_of(target.dPosition.begin(), target.dPosition.end(),
+                      [](float d) { return std::abs(d) > kPositionEpsilon; });
+      if (movesPoints) m.targets.push_back(std::move(target));
+    }
+  }
+  deform->ResetFaps();
+  deform->Update();
+  return rig;
+}
+
+Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig, const FapSequence& sequence,
+                          const std::string& name)
+{
+  vtkSFAEFapDeformFilter* deform = pipeline.deformFilter();
+  deform->ResetFaps();
+  deform->Update();
+  const std::vector<float> restPoints = pointsOf(deform->GetOutput());
+
+  Animation anim;
+  anim.name = name;
+  anim.duration = sequence.duration();
+  for (size_t i = 0; i < sequence.frames.size(); ++i)
+  {
+    deform->SetFrame(sequence.frames[i]);
+    deform->Update();
+    std::array<double, kNumFaps + 1> value{};
+    for (int f = 1; f <= kNumFaps; ++f)
+    {
+      const double v = f <= 2 ? 0.0 : deform->GetEffectiveFap(f);
+      value[f] = std::isfinite(v) ? v : 0.0;
+    }
+
+    FrameSample s;
+    s.time = sequence.timeOf(i);
+    for (const Mesh& m : rig.meshes)
+    {
+      std::vector<float> w;
+      for (const MorphTarget& t : m.targets)
+        w.push_back(static_cast<float>(value[t.fap] / t.reference));
+      s.weights.push_back(std::move(w));
+    }
+    double H[3][3];
+    vtkSFAEHeadPoseFilter::RotationMatrix(value[rig.headFaps[0]] * kAngleUnit,
+                                          value[rig.headFaps[1]] * kAngleUnit,
+                                          value[rig.headFaps[2]] * kAngleUnit, H);
+    toQuaternion(H, s.head);
+
+    // the jaw and eyes alone, so the fit sees only their rigid motion
+    deform->ResetFaps();
+    for (int f : rig.rigidFaps)
+      if (value[f] != 0) deform->SetFap(f, value[f]);
+    deform->Update();
+    const std::vector<float> moved = pointsOf(deform->GetOutput());
+    double R[3][3], t[3];
+    fitRigid(restPoints, moved, rig.jaw.fitPoints, R, t);
+    s.jaw = poseOf(R, t);
+    for (const RigidBody& eye : rig.eyes)
+    {
+      fitRigid(restPoints, moved, eye.fitPoints, R, t);
+      s.eyes.push_back(poseOf(R, t));
+    }
+    anim.frames.push_back(std::move(s));
+  }
+  deform->ResetFaps();
+  deform->Update();
+  return anim;
+}
+
+} // namespace sfae::gltf
