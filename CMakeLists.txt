@@ -67,15 +67,18 @@ if(SFAE_BUILD_TESTS)
 endif()
 
 # ---- begin: Python bindings and glTF export (issue 9) ----
-# tinygltf (Debian's libtinygltf-dev ships it as a shared library) writes and reads the .glb files
-# of sfae export-gltf (filters/sfaeGltf*.cpp); the unit tests read them back with its loader.
+# tinygltf (Debian's libtinygltf-dev, a shared library) writes the .glb files of sfae export-gltf
+# (filters/sfaeGltf*.cpp link it); the unit tests read them back with its loader.
 find_package(TinyGLTF REQUIRED)
-vtk_module_link(SFAE::Filters PRIVATE TinyGLTF)
-if(TARGET sfae_unit_tests)
-  target_link_libraries(sfae_unit_tests PRIVATE TinyGLTF)
+if(SFAE_BUILD_TESTS)
+  target_link_libraries(sfae_unit_tests PRIVATE TinyGLTF::TinyGLTF)
+  add_subdirectory(tests/gltf)
 endif()
 option(SFAE_WRAP_PYTHON "Wrap the VTK modules for Python (the sfae package)" ON)
 if(SFAE_WRAP_PYTHON)
+  # here, not in python/: the Python3::Module target VTK::Python links must be visible where
+  # VTK's imported targets live
+  find_package(VTK REQUIRED COMPONENTS Python WrappingPythonCore)
   add_subdirectory(python)
   if(SFAE_BUILD_TESTS)
     add_subdirectory(tests/python)

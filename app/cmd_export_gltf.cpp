@@ -15,6 +15,7 @@ namespace sfae::app
 
 void exportGltf(const std::string& out, const ModelOption& model, const FrameOptions& frames)
 {
+  gltf::checkGltfPath(out);
   std::vector<Warning> warnings;
   FapSequence sequence;
   if (frames.posed()) sequence = frames.resolve(&warnings);
@@ -28,8 +29,8 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
   if (animated)
   {
     const std::string name = !frames.fapFile.empty()
-        ? std::filesystem::path(frames.fapFile).stem().string()
-        : std::string("pose");
+                                 ? std::filesystem::path(frames.fapFile).stem().string()
+                                 : std::string("pose");
     animation = gltf::sampleAnimation(*pipeline, rig, sequence, name);
   }
   gltf::writeGltf(out, rig, animated ? &animation : nullptr);
@@ -38,7 +39,7 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
   for (const gltf::Mesh& m : rig.meshes)
     targets += m.targets.size();
   std::cout << "wrote " << out << " (" << rig.meshes.size() << " meshes, " << targets
-            << " morph targets, joints neck/head/jaw";
+            << " morph targets, joints neck/head/jaw/jaw_neck";
   if (animated)
     std::cout << ", animation of " << animation.frames.size() << " frames at " << sequence.fps
               << " fps";

@@ -15,3 +15,6 @@ vtk_module_add_module(SFAE::Filters
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
 # The face source reads its parameters with nlohmann-json and uses GLM vectors internally.
 vtk_module_link(SFAE::Filters PRIVATE nlohmann_json::nlohmann_json glm::glm)
+# The glTF export (sfaeGltf*.cpp) writes through Debian's tinygltf library (libtinygltf-dev).
+find_package(TinyGLTF REQUIRED)
+vtk_module_link(SFAE::Filters PRIVATE TinyGLTF::TinyGLTF)

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
@@ -70,7 +71,8 @@ std::vector<float> unitNormalsOf(vtkPolyData* pd)
     double v[3];
     nrm->GetTuple(i, v);
     const double len = vtkMath::Norm(v);
-    if (len < 1e-12) v[0] = 0, v[1] = 1, v[2] = 0; // an isolated vertex: any unit vector
+    if (len < 1e-12)
+      v[0] = 0, v[1] = 1, v[2] = 0; // an isolated vertex: any unit vector
     else
       for (double& c : v)
         c /= len;
@@ -86,8 +88,8 @@ void toQuaternion(const double r[3][3], std::array<double, 4>& q)
   double m[3][3];
   std::copy(&r[0][0], &r[0][0] + 9, &m[0][0]);
   vtkMath::Matrix3x3ToQuaternion(m, wxyz);
-  const double len = std::sqrt(wxyz[0] * wxyz[0] + wxyz[1] * wxyz[1] + wxyz[2] * wxyz[2] +
-                               wxyz[3] * wxyz[3]);
+  const double len =
+      std::sqrt(wxyz[0] * wxyz[0] + wxyz[1] * wxyz[1] + wxyz[2] * wxyz[2] + wxyz[3] * wxyz[3]);
   const double s = (wxyz[0] < 0 ? -1.0 : 1.0) / len; // w >= 0: one sign for sampled tracks
   q = {wxyz[1] * s, wxyz[2] * s, wxyz[3] * s, wxyz[0] * s};
 }
@@ -168,8 +170,7 @@ Vec featurePointPosition(vtkPolyData* model, int code)
         positions->GetTuple(k, p.data());
         return p;
       }
-  throw std::runtime_error("glTF export: the model has no feature point " +
-                           featurePointName(code) +
+  throw std::runtime_error("glTF export: the model has no feature point " + featurePointName(code) +
                            " (FeaturePointCodes/FeaturePointPositions), the head's pivot");
 }
 
@@ -225,6 +226,18 @@ std::vector<float> measureHeadWeights(FacePipeline& pipeline, vtkPolyData* rest,
   return w;
 }
 
+// The FAP value a target is sampled at: the top of the typical range for distances, but for
+// angles (AU) the ranges are the quantiser's limits (up to 5.5 rad for tongue_roll), far beyond
+// any pose; there a target is sampled at kAngleReference, where the linear approximation of a
+// rotation is still close.
+constexpr double kAngleReference = 0.2; // rad
+double referenceValue(int f)
+{
+  const FapInfo& info = fap(f);
+  if (info.unit == FapUnit::AU) return std::min(info.maxValue, kAngleReference / kAngleUnit);
+  return info.maxValue;
+}
+
 } // namespace
 
 Rig buildRig(FacePipeline& pipeline)
@@ -255,7 +268,11 @@ Rig buildRig(FacePipeline& pipeline)
   const RigConfig config =
       loadRigConfig(rigidFile && *rigidFile ? std::string(rigidFile) : dataFile("rigid.json"));
   for (int f = 1; f <= kNumFaps; ++f)
-    if (config.rigidFaps[f - 1] && fap(f).kind != FapKind::Dilation) rig.rigidFaps.push_back(f);
+    // rigid.json also owns the pupil dilations and the tongue roll, which deform their part:
+    // those become morph targets
+    if (config.rigidFaps[f - 1] && fap(f).kind != FapKind::Dilation &&
+        fap(f).kind != FapKind::TongueRoll)
+      rig.rigidFaps.push_back(f);
 
   // which mesh each point goes to: 0 = face, 1 + e = eyeball e
   vtkDataArray* part = rest->GetPointData()->GetArray("Part");
@@ -338,7 +355,7 @@ Rig buildRig(FacePipeline& pipeline)
   if (rig.jaw.fitPoints.size() >= 3)
   {
     const int open = config.jaw.openFap;
-    deform->SetFap(open, fap(open).maxValue);
+    deform->SetFap(open, referenceValue(open));
     deform->Update();
     double R[3][3], t[3];
     fitRigid(restPoints, pointsOf(deform->GetOutput()), rig.jaw.fitPoints, R, t);
@@ -372,17 +389,26 @@ Rig buildRig(FacePipeline& pipeline)
     rig.jaw.pivot = {b[0], b[1], b[2]};
   }
 
-  // skin weights of the face mesh: neck (still), head, jaw
+  // skin weights of the face mesh
   const std::vector<float> head = measureHeadWeights(pipeline, rest, rig.headPivot, rig);
   Mesh& face = rig.meshes[0];
   for (int64_t id : face.modelPoint)
   {
-    const float h = head[id];
+    const float h = std::clamp(head[id], 0.0f, 1.0f);
     const float w = jawWeights.empty() || rig.jaw.fitPoints.size() < 3
-        ? 0.0f
-        : std::clamp(jawWeights[id], 0.0f, 1.0f);
-    const float jaw = h * w, neck = 1.0f - h;
-    face.skinWeights.push_back({neck, 1.0f - neck - jaw, jaw});
+                        ? 0.0f
+                        : std::clamp(jawWeights[id], 0.0f, 1.0f);
+    // SFAE moves a point by the jaw with weight w, then by the head with weight h; the bilinear
+    // blend of the four joints still / head / jaw under the head / jaw under the neck is that,
+    // up to blending matrices instead of angles. The largest weight takes the rounding so the
+    // sum is exactly 1 and no weight is negative (glTF requires both).
+    std::array<float, 4> s = {(1 - h) * (1 - w), h * (1 - w), h * w, (1 - h) * w};
+    const size_t big = std::max_element(s.begin(), s.end()) - s.begin();
+    float rest = 0;
+    for (size_t k = 0; k < 4; ++k)
+      if (k != big) rest += s[k];
+    s[big] = 1.0f - rest;
+    face.skinWeights.push_back(s);
   }
 
   // morph targets: every other low-level FAP, measured at its reference value
@@ -391,21 +417,30 @@ Rig buildRig(FacePipeline& pipeline)
     rigid[f] = true;
   for (int f : rig.headFaps)
     rigid[f] = true;
+  // The eyeballs turn as nodes, but the engine also pushes the lids to stay outside them: that
+  // part of an eye FAP is a morph target of the face mesh.
+  std::vector<bool> eyeFap(kNumFaps + 1, false);
+  for (const RigEye& eye : config.eyes)
+    for (int f : {eye.yawFap, eye.pitchFap, eye.thrustFap})
+      if (f >= 1 && f <= kNumFaps) eyeFap[f] = true;
   for (int f = 1; f <= kNumFaps; ++f)
   {
     const FapInfo& info = fap(f);
-    if (info.kind == FapKind::HighLevel || rigid[f] || !(info.maxValue > 0)) continue;
+    if (info.kind == FapKind::HighLevel || (rigid[f] && !eyeFap[f]) || !(info.maxValue > 0))
+      continue;
+    const double reference = referenceValue(f);
     deform->ResetFaps();
-    deform->SetFap(f, info.maxValue);
+    deform->SetFap(f, reference);
     normals->Update();
     const std::vector<float> moved = pointsOf(deform->GetOutput());
     const std::vector<float> movedNormals = unitNormalsOf(normals->GetOutput());
     for (Mesh& m : rig.meshes)
     {
+      if (eyeFap[f] && m.eye >= 0) continue; // the eyeball itself moves as a node
       MorphTarget target;
       target.fap = f;
       target.name = std::string(info.name);
-      target.reference = info.maxValue;
+      target.reference = reference;
       for (size_t v = 0; v < m.modelPoint.size(); ++v)
       {
         const int64_t id = m.modelPoint[v];
@@ -424,9 +459,8 @@ Rig buildRig(FacePipeline& pipeline)
         target.dPosition.insert(target.dPosition.end(), dp, dp + 3);
         target.dNormal.insert(target.dNormal.end(), dn, dn + 3);
       }
-      const bool movesPoints =
-          std::any_of(target.dPosition.begin(), target.dPosition.end(),
-                      [](float d) { return std::abs(d) > kPositionEpsilon; });
+      const bool movesPoints = std::any_of(target.dPosition.begin(), target.dPosition.end(),
+                                           [](float d) { return std::abs(d) > kPositionEpsilon; });
       if (movesPoints) m.targets.push_back(std::move(target));
     }
   }

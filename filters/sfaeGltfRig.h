@@ -5,20 +5,24 @@
 //  - Morph targets, one per low-level FAP that moves the mesh by displacement: the translational
 //    FAPs of eq. 3 (data/influence.json), the tongue roll and the pupil dilations. A target is
 //    the engine's displacement (and the change of the area-weighted normals) at the FAP's
-//    reference value, the top of its typical range (sfae::FapInfo::maxValue), so the glTF weight
-//    of FAP n is value / reference and a weight of 1 is the slider's end. Eq. 3 is linear in the
-//    value, so these targets are exact; the tongue roll (a rotation) and the collision rules of
-//    data/rigid.json (lips kept in front of the teeth, lids outside the eyeballs) are sampled at
-//    the reference value and are a linear approximation elsewhere.
+//    reference value, the top of its typical range (sfae::FapInfo::maxValue) for distances and
+//    0.2 rad for angles (whose table ranges are quantiser limits, up to 5.5 rad), so the glTF
+//    weight of FAP n is value / reference (written in mesh.extras.sfaeReferenceValues). Eq. 3 is
+//    linear in the value, so these targets are exact; the tongue roll (a rotation) and the
+//    collision rules of data/rigid.json (lips kept in front of the teeth, lids outside the
+//    eyeballs) are sampled at the reference value and are a linear approximation elsewhere.
 //  - Skeleton of the face mesh: joint "neck" (still), "head" (at FP 7.1, turned by head_pitch /
 //    yaw / roll, 48-50), "jaw" (child of the head, at the jaw hinge; open_jaw, thrust_jaw,
-//    shift_jaw). Skin weights: jaw = the engine's jaw weights (GetJawWeights), head = the
-//    head-pose filter's neck blend measured per vertex, so the neck twists as in SFAE. glTF skins
-//    blend matrices linearly, SFAE blends angles: the same at weights 0 and 1 (the chin, teeth,
-//    tongue, head), a small difference in the blend zones.
+//    shift_jaw) and "jaw_neck" (the same jaw motion under the still neck, for the chin and throat
+//    the head does not turn). With w the engine's jaw weight (GetJawWeights) and h the head-pose
+//    filter's neck blend (measured per vertex) the skin weights are the bilinear blend
+//    still (1-h)(1-w), head h(1-w), jaw hw, jaw_neck (1-h)w: SFAE's order, jaw then head. glTF
+//    skins blend matrices linearly where SFAE blends angles: the same at weights 0 and 1 (the
+//    chin, teeth, tongue, the head above 7.1), a small difference in the blend zones.
 //  - The eyeballs (data/rigid.json "eyes" parts) are separate meshes on nodes under the head
 //    joint, pivoting about EyeballCenters; their rotation and thrust are fitted to the engine's
-//    motion of the eyeball vertices each frame.
+//    motion of the eyeball vertices each frame. What an eye FAP does to the face mesh (the lids
+//    pushed out of the turned or thrust eyeball) is a morph target of the face named after it.
 // glTF applies morph targets before the skin and a node's mesh before its node transform, which
 // is the engine's order (eq. 3, then the jaw and eyes, then the head).
 //
@@ -49,8 +53,8 @@ namespace sfae::gltf
 struct MorphTarget
 {
   int fap = 0;
-  std::string name;               ///< the FAP's name
-  double reference = 1;           ///< FAP value whose displacement this is (weight = value / reference)
+  std::string name;     ///< the FAP's name
+  double reference = 1; ///< FAP value whose displacement this is (weight = value / reference)
   std::vector<uint32_t> vertices; ///< mesh vertex indices, increasing
   std::vector<float> dPosition;   ///< 3 per listed vertex
   std::vector<float> dNormal;     ///< 3 per listed vertex
@@ -66,8 +70,9 @@ struct Mesh
   std::vector<uint32_t> triangles;
   std::vector<MorphTarget> targets;
   bool skinned = false;
-  std::vector<std::array<float, 3>> skinWeights; ///< neck, head, jaw (sum 1), when skinned
-  int eye = -1;                                  ///< index into Rig::eyes for an eyeball mesh
+  /// neck, head, jaw, jaw_neck (sum 1), when skinned
+  std::vector<std::array<float, 4>> skinWeights;
+  int eye = -1; ///< index into Rig::eyes for an eyeball mesh
 };
 
 /// A rigid (or jointed) body: where it pivots and which model points follow it rigidly.
@@ -83,7 +88,7 @@ struct Rig
   std::array<double, 3> headPivot{}; ///< FP 7.1, cm
   RigidBody jaw;                     ///< pivot = the hinge found from the engine's jaw motion
   std::vector<RigidBody> eyes;
-  std::vector<Mesh> meshes; ///< meshes[0] = "face" (skinned), then the eyeballs
+  std::vector<Mesh> meshes;      ///< meshes[0] = "face" (skinned), then the eyeballs
   std::array<int, 3> headFaps{}; ///< head_pitch, head_yaw, head_roll
   std::vector<int> rigidFaps;    ///< FAPs that move the jaw and eyeballs as bodies
 };

@@ -5,6 +5,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -22,11 +23,7 @@ constexpr int kElementArrayBuffer = 34963;
 class Builder
 {
 public:
-  explicit Builder(tinygltf::Model& model)
-    : M(model)
-  {
-    M.buffers.emplace_back();
-  }
+  explicit Builder(tinygltf::Model& model) : M(model) { M.buffers.emplace_back(); }
 
   int view(const void* data, size_t bytes, int target)
   {
@@ -106,10 +103,14 @@ private:
   {
     switch (components)
     {
-      case 1: return TINYGLTF_TYPE_SCALAR;
-      case 3: return TINYGLTF_TYPE_VEC3;
-      case 4: return TINYGLTF_TYPE_VEC4;
-      case 16: return TINYGLTF_TYPE_MAT4;
+    case 1:
+      return TINYGLTF_TYPE_SCALAR;
+    case 3:
+      return TINYGLTF_TYPE_VEC3;
+    case 4:
+      return TINYGLTF_TYPE_VEC4;
+    case 16:
+      return TINYGLTF_TYPE_MAT4;
     }
     throw std::logic_error("glTF writer: unsupported element size");
   }
@@ -149,7 +150,8 @@ std::vector<double> metres(const std::array<double, 3>& p)
 // Column-major 4x4 translation (glTF's matrix layout).
 void pushTranslation(std::vector<float>& out, const std::array<double, 3>& t)
 {
-  const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(t[0]), float(t[1]), float(t[2]), 1};
+  const float m[16] = {1, 0, 0, 0, 0,           1,           0,           0,
+                       0, 0, 1, 0, float(t[0]), float(t[1]), float(t[2]), 1};
   out.insert(out.end(), m, m + 16);
 }
 
@@ -185,10 +187,8 @@ void addMeshData(Builder& b, tinygltf::Model& model, const Mesh& m, int material
     std::vector<float> weights;
     for (const auto& w : m.skinWeights)
     {
-      // joints with a zero weight are listed as 0 so no nonzero joint is duplicated
-      const uint8_t j[4] = {0, uint8_t(w[1] > 0 ? 1 : 0), uint8_t(w[2] > 0 ? 2 : 0), 0};
-      joints.insert(joints.end(), j, j + 4);
-      weights.insert(weights.end(), {w[0], w[1], w[2], 0.0f});
+      joints.insert(joints.end(), {0, 1, 2, 3});
+      weights.insert(weights.end(), w.begin(), w.end());
     }
     prim.attributes["JOINTS_0"] = b.joints(joints);
     prim.attributes["WEIGHTS_0"] = b.floats(weights, 4, kArrayBuffer, false);
@@ -222,14 +222,29 @@ void addMeshData(Builder& b, tinygltf::Model& model, const Mesh& m, int material
 
 } // namespace
 
-void writeGltf(const std::string& path, const Rig& rig, const Animation* animation)
+namespace
+{
+std::string extensionOf(const std::string& path)
 {
   const auto dot = path.rfind('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+} // namespace
+
+void checkGltfPath(const std::string& path)
+{
+  const std::string ext = extensionOf(path);
   if (ext != ".glb" && ext != ".gltf")
     throw std::runtime_error(path + ": the glTF file must end in .glb (binary) or .gltf (JSON)");
-  const bool binary = ext == ".glb";
+}
+
+void writeGltf(const std::string& path, const Rig& rig, const Animation* animation)
+{
+  checkGltfPath(path);
+  const bool binary = extensionOf(path) == ".glb";
   if (rig.meshes.empty() || !rig.meshes[0].skinned)
     throw std::logic_error("glTF writer: the rig has no face mesh");
 
@@ -249,14 +264,14 @@ void writeGltf(const std::string& path, const Rig& rig, const Animation* animati
   for (const Mesh& m : rig.meshes)
     addMeshData(b, model, m, 0);
 
-  // nodes: 0 face, 1 neck, 2 head, 3 jaw, 4.. eyeballs
-  const int faceNode = 0, neckNode = 1, headNode = 2, jawNode = 3;
-  model.nodes.resize(4);
+  // nodes: 0 face, 1 neck, 2 head, 3 jaw, 4 jaw_neck, 5.. eyeballs
+  const int faceNode = 0, neckNode = 1, headNode = 2, jawNode = 3, jawNeckNode = 4;
+  model.nodes.resize(5);
   model.nodes[faceNode].name = "face";
   model.nodes[faceNode].mesh = 0;
   model.nodes[faceNode].skin = 0;
   model.nodes[neckNode].name = "neck";
-  model.nodes[neckNode].children = {headNode};
+  model.nodes[neckNode].children = {headNode, jawNeckNode};
   model.nodes[headNode].name = "head";
   model.nodes[headNode].translation = metres(rig.headPivot);
   model.nodes[headNode].children = {jawNode};
@@ -264,6 +279,8 @@ void writeGltf(const std::string& path, const Rig& rig, const Animation* animati
   model.nodes[jawNode].translation =
       metres({rig.jaw.pivot[0] - rig.headPivot[0], rig.jaw.pivot[1] - rig.headPivot[1],
               rig.jaw.pivot[2] - rig.headPivot[2]});
+  model.nodes[jawNeckNode].name = "jaw_neck";
+  model.nodes[jawNeckNode].translation = metres(rig.jaw.pivot);
   std::vector<int> meshNode(rig.meshes.size(), faceNode);
   for (size_t k = 1; k < rig.meshes.size(); ++k)
   {
@@ -281,12 +298,14 @@ void writeGltf(const std::string& path, const Rig& rig, const Animation* animati
 
   tinygltf::Skin skeleton;
   skeleton.name = "sfae_face";
-  skeleton.joints = {neckNode, headNode, jawNode};
+  skeleton.joints = {neckNode, headNode, jawNode, jawNeckNode};
   skeleton.skeleton = neckNode;
   std::vector<float> ibm;
   pushTranslation(ibm, {0, 0, 0});
   pushTranslation(ibm, {-rig.headPivot[0] * kMetresPerUnit, -rig.headPivot[1] * kMetresPerUnit,
                         -rig.headPivot[2] * kMetresPerUnit});
+  pushTranslation(ibm, {-rig.jaw.pivot[0] * kMetresPerUnit, -rig.jaw.pivot[1] * kMetresPerUnit,
+                        -rig.jaw.pivot[2] * kMetresPerUnit});
   pushTranslation(ibm, {-rig.jaw.pivot[0] * kMetresPerUnit, -rig.jaw.pivot[1] * kMetresPerUnit,
                         -rig.jaw.pivot[2] * kMetresPerUnit});
   skeleton.inverseBindMatrices = b.floats(ibm, 16, 0, false);
@@ -328,17 +347,21 @@ void writeGltf(const std::string& path, const Rig& rig, const Animation* animati
         w.insert(w.end(), s.weights[k].begin(), s.weights[k].end());
       channel(meshNode[k], "weights", w, 1);
     }
-    std::vector<float> head, jawR, jawT;
+    std::vector<float> head, jawR, jawT, jawNeckT;
     for (const FrameSample& s : frames)
     {
       head.insert(head.end(), s.head.begin(), s.head.end());
       jawR.insert(jawR.end(), s.jaw.rotation.begin(), s.jaw.rotation.end());
       for (double v : localTranslation(s.jaw, rig.jaw.pivot, rig.headPivot))
         jawT.push_back(static_cast<float>(v * kMetresPerUnit));
+      for (double v : localTranslation(s.jaw, rig.jaw.pivot, {0, 0, 0}))
+        jawNeckT.push_back(static_cast<float>(v * kMetresPerUnit));
     }
     channel(headNode, "rotation", head, 4);
     channel(jawNode, "rotation", jawR, 4);
     channel(jawNode, "translation", jawT, 3);
+    channel(jawNeckNode, "rotation", jawR, 4);
+    channel(jawNeckNode, "translation", jawNeckT, 3);
     for (size_t k = 1; k < rig.meshes.size(); ++k)
     {
       const int e = rig.meshes[k].eye;

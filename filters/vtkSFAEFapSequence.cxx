@@ -20,8 +20,7 @@ struct vtkSFAEFapSequence::WarningList
 };
 
 vtkSFAEFapSequence::vtkSFAEFapSequence()
-  : Sequence(std::make_unique<sfae::FapSequence>())
-  , Warnings(std::make_unique<WarningList>())
+    : Sequence(std::make_unique<sfae::FapSequence>()), Warnings(std::make_unique<WarningList>())
 {
 }
 
@@ -52,8 +51,8 @@ int vtkSFAEFapSequence::ReadFile(const char* path)
     return 0;
   }
   sfae::FapReadOptions options;
-  options.unmasked =
-      this->UnmaskedPolicy == UnmaskedHold ? sfae::UnmaskedPolicy::Hold : sfae::UnmaskedPolicy::Zero;
+  options.unmasked = this->UnmaskedPolicy == UnmaskedHold ? sfae::UnmaskedPolicy::Hold
+                                                          : sfae::UnmaskedPolicy::Zero;
   options.interpolateLeftRight = this->InterpolateLeftRight;
   options.interpolateInnerOuterLip = this->InterpolateInnerOuterLip;
   try
@@ -315,26 +314,6 @@ void vtkSFAEFapSequence::SetSequence(const sfae::FapSequence& sequence)
   *this->Sequence = sequence;
   this->Warnings->texts.clear();
   this->Modified();
-}
-
-const char* vtkSFAEFapSequence::GetFapName(int fap)
-{
-  // the table's names are string_views; keep NUL-terminated copies for the C interface
-  static const std::vector<std::string> names = []
-  {
-    std::vector<std::string> v;
-    for (const sfae::FapInfo& f : sfae::fapTable())
-      v.emplace_back(f.name);
-    return v;
-  }();
-  if (fap < 1 || fap > sfae::kNumFaps) return "";
-  return names[fap - 1].c_str();
-}
-
-int vtkSFAEFapSequence::GetFapNumber(const char* name)
-{
-  if (!name) return 0;
-  return sfae::fapByName(name).value_or(0);
 }
 
 void vtkSFAEFapSequence::PrintSelf(ostream& os, vtkIndent indent)

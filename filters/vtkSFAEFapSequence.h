@@ -98,11 +98,6 @@ public:
   /// index or a null filter.
   bool ApplyFrame(vtkIdType index, vtkSFAEFapDeformFilter* filter) const;
 
-  /// MPEG-4 FAP names from sfae's tables: "open_jaw" for 3 ("" outside 1..68), and back (0 for
-  /// an unknown name).
-  static const char* GetFapName(int fap);
-  static int GetFapNumber(const char* name);
-
 #ifndef __VTK_WRAP__
   /// The sequence itself, for C++ callers.
   const sfae::FapSequence& GetSequence() const;

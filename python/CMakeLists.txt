@@ -3,8 +3,7 @@
 # modules sfae.SFAEFilters and sfae.SFAEWidgets, plus __init__.py (copied from python/sfae/)
 # that imports their classes so `from sfae import vtkSFAEFaceSource` works next to `import vtk`
 # from Debian's /usr/bin/python3.
-find_package(VTK REQUIRED COMPONENTS Python WrappingPythonCore)
-
+# (find_package(VTK COMPONENTS Python WrappingPythonCore) is done by the top-level file.)
 set(SFAE_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/site-packages")
 set(SFAE_PYTHON_SITE_DIR "${CMAKE_BINARY_DIR}/${SFAE_PYTHON_SITE}" PARENT_SCOPE)
 vtk_module_wrap_python(

@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  libtinygltf-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -22,6 +23,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The glTF validator (Khronos, from the npm registry) for the export tests, in a project-local
+# folder. Optional: without npm (or offline) the validation test is skipped, the rest still runs.
+validator_dir=.tools/gltf-validator
+validator_version=2.0.0-dev.3.10
+if [ ! -f "$validator_dir/node_modules/gltf-validator/package.json" ] && command -v npm >/dev/null; then
+  echo "setup: installing gltf-validator $validator_version into $validator_dir"
+  mkdir -p "$validator_dir"
+  npm install --no-audit --no-fund --silent --prefix "$validator_dir" \
+    "gltf-validator@$validator_version" || echo "setup: gltf-validator not installed (the validation test will be skipped)"
 fi
 
 build=${SFAE_BUILD_DIR:-build}

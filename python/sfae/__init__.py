@@ -22,6 +22,7 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 
 from .SFAEFilters import *  # noqa: F401,F403
 from .SFAEFilters import vtkSFAEFapSequence as _vtkSFAEFapSequence
+from .SFAEFilters import vtkSFAEFapTable
 
 try:  # the widgets need VTK's rendering modules, which a headless script may not want
     from .SFAEWidgets import *  # noqa: F401,F403
@@ -31,7 +32,7 @@ except ImportError:  # pragma: no cover - only without the rendering modules
 
 def fap_name(number):
     """The MPEG-4 name of FAP `number` (1..68), from SFAE's tables."""
-    name = _vtkSFAEFapSequence.GetFapName(int(number))
+    name = vtkSFAEFapTable.GetFapName(int(number))
     if not name:
         raise ValueError("FAP %r is not one of 1..68" % (number,))
     return name
@@ -39,7 +40,7 @@ def fap_name(number):
 
 def fap_number(name):
     """The number of the FAP called `name` ("open_jaw" -> 3), from SFAE's tables."""
-    number = _vtkSFAEFapSequence.GetFapNumber(str(name))
+    number = vtkSFAEFapTable.GetFapNumber(str(name))
     if number == 0:
         raise ValueError("no FAP is called %r" % (name,))
     return number
