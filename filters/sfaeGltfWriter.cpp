@@ -187,8 +187,21 @@ void addMeshData(Builder& b, tinygltf::Model& model, const Mesh& m, int material
     std::vector<float> weights;
     for (const auto& w : m.skinWeights)
     {
-      joints.insert(joints.end(), {0, 1, 2, 3});
-      weights.insert(weights.end(), w.begin(), w.end());
+      // the joints with a weight first, then unused slots as joint 0 with weight 0 (glTF wants
+      // an unused slot to name joint 0)
+      int used = 0;
+      for (int j = 0; j < 4; ++j)
+        if (w[j] > 0)
+        {
+          joints.push_back(static_cast<uint8_t>(j));
+          weights.push_back(w[j]);
+          ++used;
+        }
+      for (; used < 4; ++used)
+      {
+        joints.push_back(0);
+        weights.push_back(0.0f);
+      }
     }
     prim.attributes["JOINTS_0"] = b.joints(joints);
     prim.attributes["WEIGHTS_0"] = b.floats(weights, 4, kArrayBuffer, false);
