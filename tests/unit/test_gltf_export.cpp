@@ -481,11 +481,6 @@ TEST_F(GltfExport, AnimationReplaysTheEngineFrames)
           const int64_t id = points[mesh][i];
           const double e = glm::distance(verts[i], glm::make_vec3(&engine[3 * id]));
           all.add(e);
-          if (std::getenv("SFAE_GLTF_DEBUG") && e > frame.max && e > 0.05)
-            std::cout << "    worst so far: mesh " << mesh << " vertex " << i << " point " << id
-                      << " e " << e << " engine " << engine[3 * id] << "," << engine[3 * id + 1]
-                      << "," << engine[3 * id + 2] << " file " << verts[i].x << "," << verts[i].y
-                      << "," << verts[i].z << "\n";
           frame.add(e);
           // where skinning and SFAE's angle blend agree: rigid parts and weights 0 or 1
           const bool blended = mesh == 0 && ((jaw[id] > 1e-6 && jaw[id] < 0.999) ||
@@ -494,27 +489,6 @@ TEST_F(GltfExport, AnimationReplaysTheEngineFrames)
             lids.add(e);
           else if (!blended)
             rigid.add(e);
-        }
-      }
-      if (std::getenv("SFAE_GLTF_DEBUG") && k == 0)
-      {
-        const auto& s = anim.frames[k];
-        std::cout << "jaw q " << s.jaw.rotation[0] << " " << s.jaw.rotation[1] << " "
-                  << s.jaw.rotation[2] << " " << s.jaw.rotation[3] << " t " << s.jaw.translation[0]
-                  << " " << s.jaw.translation[1] << " " << s.jaw.translation[2] << " pivot "
-                  << Rig->jaw.pivot[0] << " " << Rig->jaw.pivot[1] << " " << Rig->jaw.pivot[2]
-                  << " fit " << Rig->jaw.fitPoints.size() << "\n";
-        const int node = nodeNamed(m, "face");
-        const auto verts =
-            eval.vertices(node, eval.weights(node, Rig->meshes[0].targets.size(), 0), 0);
-        for (size_t i = 0; i < verts.size(); i += 997)
-        {
-          const int64_t id = points[0][i];
-          std::cout << "  v" << i << " w " << Rig->meshes[0].skinWeights[i][0] << ","
-                    << Rig->meshes[0].skinWeights[i][1] << "," << Rig->meshes[0].skinWeights[i][2]
-                    << " rest " << Rig->meshes[0].positions[3 * i + 1] << " engine "
-                    << engine[3 * id] << "," << engine[3 * id + 1] << "," << engine[3 * id + 2]
-                    << " file " << verts[i].x << "," << verts[i].y << "," << verts[i].z << "\n";
         }
       }
       if (std::getenv("SFAE_GLTF_DEBUG"))
