@@ -67,7 +67,7 @@ if(SFAE_BUILD_TESTS)
 endif()
 
 # ---- begin: Python bindings and glTF export (issue 9) ----
-# tinygltf (Debian's libtinygltf-dev, a shared library) writes the .glb files of sfae export-gltf
+# tinygltf (Debian's libtinygltf-dev, a shared library) writes the .glb files of sfae export --gltf
 # (filters/sfaeGltf*.cpp link it); the unit tests read them back with its loader.
 find_package(TinyGLTF REQUIRED)
 if(SFAE_BUILD_TESTS)

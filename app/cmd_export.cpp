@@ -4,6 +4,7 @@
 #include "sfaeCommand.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFrameOptions.h"
+#include "sfaeGltfExport.h"
 #include "sfaeInterrupt.h"
 #include "sfaeMeshIO.h"
 #include "sfaeModelOption.h"
@@ -28,6 +29,7 @@ struct ExportOptions
   std::string out;
   int frameIndex = -1;
   std::string format = "vtp";
+  std::string gltf;
 };
 
 // A directory for the frames of a run: created when its parent exists.
@@ -50,6 +52,13 @@ void prepareDirectory(const std::string& out)
 
 int run(ExportOptions o)
 {
+  if (!o.gltf.empty())
+  {
+    if (!o.out.empty())
+      throw std::runtime_error("give either --out (a mesh) or --gltf (the rigged face), not both");
+    exportGltf(o.gltf, o.model, o.frame);
+    return 0;
+  }
   if (o.out.empty()) throw std::runtime_error("--out is required");
   if (o.frameIndex >= 0)
   {
@@ -120,13 +129,15 @@ CommandRegistrar reg(
       auto opts = std::make_shared<ExportOptions>();
       CLI::App* cmd = app.add_subcommand(
           "export",
-          "write the face as .vtp/.vtk/.ply: neutral, posed, or every frame of a FAP file");
+          "write the face as .vtp/.vtk/.ply (neutral, posed, every frame of a FAP file) or glTF");
       opts->frame.addTo(cmd, true);
       opts->model.addTo(cmd);
       cmd->add_option(
-             "--out,-o", opts->out,
-             "output file (.vtp, .vtk legacy 4.2, .ply), or a directory with --fap --frames")
-          ->required();
+          "--out,-o", opts->out,
+          "output file (.vtp, .vtk legacy 4.2, .ply), or a directory with --fap --frames");
+      cmd->add_option("--gltf", opts->gltf,
+                      "write the rigged face as glTF 2.0 (.glb/.gltf) instead: a morph target per "
+                      "FAP, head/jaw skeleton, eyeball nodes; with --fap or --set an animation");
       cmd->add_option("--frame", opts->frameIndex, "one frame (0-based index) of the --fap file")
           ->check(CLI::NonNegativeNumber);
       cmd->add_option("--format", opts->format,

@@ -263,7 +263,7 @@ void writeGltf(const std::string& path, const Rig& rig, const Animation* animati
 
   tinygltf::Model model;
   model.asset.version = "2.0";
-  model.asset.generator = "SFAE (Simple Facial Animation Engine) sfae export-gltf";
+  model.asset.generator = "SFAE (Simple Facial Animation Engine) sfae export --gltf";
   Builder b(model);
 
   tinygltf::Material skin;

@@ -2,12 +2,12 @@
 # tests/unit/test_gltf_export.cpp check the content numerically).
 set(gltf_dir ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME gltf.export_static
-  COMMAND $<TARGET_FILE:sfae> export-gltf --out ${gltf_dir}/face.glb)
+  COMMAND $<TARGET_FILE:sfae> export --gltf ${gltf_dir}/face.glb)
 add_test(NAME gltf.export_talk
-  COMMAND $<TARGET_FILE:sfae> export-gltf --out ${gltf_dir}/talk.gltf
+  COMMAND $<TARGET_FILE:sfae> export --gltf ${gltf_dir}/talk.gltf
     --fap ${CMAKE_SOURCE_DIR}/examples/fap/talk.fap)
 add_test(NAME gltf.export_look_around
-  COMMAND $<TARGET_FILE:sfae> export-gltf --out ${gltf_dir}/look_around.glb
+  COMMAND $<TARGET_FILE:sfae> export --gltf ${gltf_dir}/look_around.glb
     --fap ${CMAKE_SOURCE_DIR}/examples/fap/look_around.fap)
 set_tests_properties(gltf.export_static gltf.export_talk gltf.export_look_around PROPERTIES
   FIXTURES_SETUP sfae_gltf_files LABELS gltf TIMEOUT 300)

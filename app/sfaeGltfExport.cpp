@@ -1,5 +1,4 @@
-// sfae export-gltf: the rigged face as glTF 2.0 (morph targets per FAP, skeleton, animation).
-#include "sfaeCommand.h"
+// sfae export --gltf: the rigged face as glTF 2.0 (morph targets per FAP, skeleton, animation).
 #include "sfaeGltfExport.h"
 
 #include "sfaeFacePipeline.h"
@@ -45,29 +44,5 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
               << " fps";
   std::cout << ")\n";
 }
-
-namespace
-{
-struct GltfOptions
-{
-  std::string out;
-  ModelOption model;
-  FrameOptions frames;
-};
-
-CommandRegistrar reg(
-    [](CLI::App& app)
-    {
-      auto opts = std::make_shared<GltfOptions>();
-      CLI::App* cmd = app.add_subcommand(
-          "export-gltf", "write the rigged face as glTF 2.0 (.glb/.gltf): morph targets per FAP, "
-                         "head/jaw skeleton, eyeball nodes, and with --fap an animation");
-      cmd->add_option("--out,-o", opts->out, "output file: .glb (binary) or .gltf (JSON)")
-          ->required();
-      opts->frames.addTo(cmd, true);
-      opts->model.addTo(cmd);
-      cmd->callback([opts] { exportGltf(opts->out, opts->model, opts->frames); });
-    });
-} // namespace
 
 } // namespace sfae::app
