@@ -184,17 +184,24 @@ void Builder::label()
       const double as = std::abs(t.s);
       if (!t.dome && as > P.browInnerS - 0.4 && as < P.browOuterS + 0.3)
       {
-        const double taper = 1 - 0.6 * smoothstep(P.browInnerS, P.browOuterS, as);
-        const double d = std::abs(t.y - browLine(t.s)) / (P.browHalfHeight * taper);
-        const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.3, as) *
-                             (1 - smoothstep(P.browOuterS - 0.3, P.browOuterS + 0.3, as));
-        c = mix(c, P.brow, along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
+        // a stroke that rises to its arch two thirds of the way out and thins to the tail
+        const double u = std::clamp((as - P.browInnerS) / (P.browOuterS - P.browInnerS), 0.0, 1.0);
+        const double k = std::log(0.5) / std::log(P.browPeakAt);
+        const double yc = P.browY + P.browStrokeArch * std::sin(M_PI * std::pow(u, k));
+        const double hh = P.browHead + (P.browTail - P.browHead) * std::pow(u, 0.8);
+        const double d = std::abs(t.y - yc) / hh;
+        const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.4, as) *
+                             (1 - smoothstep(P.browOuterS - 0.4, P.browOuterS + 0.2, as));
+        // the head of the brow is lighter (sparse hairs), the body full
+        const double density = 0.55 + 0.45 * smoothstep(0.0, 0.3, u);
+        c = mix(c, P.brow, density * along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
       }
-      const double hair = smoothstep(P.hairlineY - 0.5, P.hairlineY + 0.8,
-                                     M.points[v].y + 1.2 * std::pow(as / P.foreheadHalfWidth, 2));
-      const double back = smoothstep(75, 120, std::abs(S.azimuth(t.s)) * 180.0 / M_PI) *
-                          smoothstep(P.jawLine(180) + 1.0, P.jawLine(180) + 2.0, M.points[v].y);
-      c = mix(c, P.scalp, std::max(hair, back) * (t.region == RegionEar ? 0.0 : 1.0));
+      // hair: above the hairline, which runs by azimuth from the forehead over the temples,
+      // in front of and behind the ear down to the nape (a curve, so the edge crosses the coarse
+      // back columns without steps)
+      const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
+      const double hair = smoothstep(-P.hairBlend, P.hairBlend, M.points[v].y - P.hairline(az));
+      c = mix(c, P.scalp, hair * (t.region == RegionEar ? 0.0 : 1.0));
     }
     }
     M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};

@@ -376,6 +376,13 @@ Params loadParams(const std::string& file)
   p.scalp = r.colour("palette.scalp");
   p.lipBlend = r.positive("palette.lip_blend");
   p.browBlend = r.positive("palette.brow_blend");
+  p.browPeakAt = r.positive("palette.brow_stroke.peak_at");
+  if (p.browPeakAt >= 1) r.fail("palette.brow_stroke.peak_at", "expected a fraction below 1");
+  p.browStrokeArch = r.num("palette.brow_stroke.arch");
+  p.browHead = r.positive("palette.brow_stroke.head_half_height");
+  p.browTail = r.positive("palette.brow_stroke.tail_half_height");
+  p.hairline = r.curve("palette.hairline_by_azimuth");
+  p.hairBlend = r.positive("palette.hair_blend");
   return p;
 }
 

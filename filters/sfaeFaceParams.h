@@ -111,6 +111,12 @@ struct Params
   // palette
   Rgb skin, lips, brow, sclera, iris, pupil, teeth, tongue, cavity, scalp;
   double lipBlend = 0.08, browBlend = 0.15;
+  /// Painted brow (albedo only; the brow areas use areas.brow): a stroke from inner_s to outer_s
+  /// whose arch peaks at `browPeakAt` of its length, `browStrokeArch` above areas.brow.y, and
+  /// thins from the head to the tail.
+  double browPeakAt = 0.62, browStrokeArch = 0.35, browHead = 0.2, browTail = 0.07;
+  Curve hairline;         ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
+  double hairBlend = 0.4; ///< half width of the skin-to-hair colour blend (cm)
 };
 
 /// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key
