@@ -126,6 +126,10 @@ void Builder::label()
         a = left ? LipCornerL : LipCornerR;
       else if (nose && y > P.mouthY + 1.2)
         a = Nose;
+      else if (as < P.eyeBlock[0] + 0.3 && y > P.eyeY)
+        // between the eyes: the root of the nose, and above it the glabella, which the brow
+        // FAPs carry with the forehead (a cheek label would pin it and fold the skin there)
+        a = y > P.eyeY + 1.0 ? Forehead : Nose;
       else if (nu > P.nasolabialBottom - 10 && nu < P.nasolabialTop &&
                std::abs(dNL) < P.nasolabialZone && y < P.eyeY - 1.2)
         a = dNL <= 0 ? (left ? NasolabialInnerL : NasolabialInnerR)

@@ -35,7 +35,7 @@
 namespace
 {
 // Stated quality: no triangle of the model has an angle below this.
-constexpr double kMinAngleDegrees = 3.5; // achieved: 3.77 (ear ends); see data/face.md
+constexpr double kMinAngleDegrees = 3.9; // achieved: 3.93 (ear ends); see data/face.md
 // Left/right feature points mirror each other within this (cm).
 constexpr double kSymmetryTolerance = 1e-3;
 
