@@ -8,6 +8,8 @@
 #include "vtkSFAEHeadPoseFilter.h"
 #include "vtkSFAEPointNormals.h"
 
+#include "gallery_path.h"
+
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
@@ -31,13 +33,7 @@ namespace
 using Setup = std::function<void(vtkSFAEFapDeformFilter*)>;
 constexpr int kWidth = 600, kHeight = 700;
 
-std::string galleryPath(const std::string& name)
-{
-  // tests/data may not exist yet, so resolve the path lexically.
-  const std::filesystem::path root =
-      std::filesystem::path(SFAE_TEST_DATA).parent_path().parent_path();
-  return (root / "examples" / "gallery" / name).lexically_normal().string();
-}
+using sfae::test::galleryPath;
 
 vtkPolyData* face()
 {

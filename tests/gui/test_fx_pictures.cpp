@@ -25,6 +25,8 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "gallery_path.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,11 +122,7 @@ struct Scene
   }
 };
 
-std::string galleryPath(const std::string& name)
-{
-  // SFAE_SOURCE_DATA_DIR is <source>/data; the gallery is <source>/examples/gallery.
-  return std::string(SFAE_SOURCE_DATA_DIR) + "/../examples/gallery/" + name;
-}
+using sfae::test::galleryPath;
 
 void savePng(vtkImageData* img, const std::string& path)
 {
