@@ -187,7 +187,7 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
     s.name = d["name"].string();
     s.source = sourceOf(*file, d);
     const JsonNode region = d["region"];
-    region.allowOnly({"centre", "offset", "radii", "areas"});
+    region.allowOnly({"centre", "offset", "radii", "areas", "side", "midline_fade"});
     const JsonNode centre = region["centre"];
     if (centre.isString())
     {
@@ -212,6 +212,17 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
     for (size_t k = 0; k < 3; ++k)
       s.radii[k] = readLength(radii[k]);
     s.areas = readAreaWeights(region["areas"]);
+    if (region.has("side"))
+    {
+      const std::string side = region["side"].oneOf({"left", "right", "both"});
+      s.side = side == "left" ? 1 : side == "right" ? -1 : 0;
+    }
+    if (region.has("midline_fade"))
+    {
+      if (s.side == 0)
+        region["midline_fade"].fail("no midline_fade without \"side\": \"left\" or \"right\"");
+      s.midlineFade = readLength(region["midline_fade"]);
+    }
 
     const JsonNode dir = d["direction"];
     if (dir.isString())

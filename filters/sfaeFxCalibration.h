@@ -100,11 +100,16 @@ struct AuxiliarySpec
   std::array<double, 3> centreOffset{};   ///< added to the centre (cm)
   std::array<Length, 3> radii;            ///< ellipsoid semi-axes along x, y, z
   std::map<std::string, double> areas;    ///< area name -> weight
-  bool alongNormal = false;               ///< direction = the neutral vertex normal
-  std::array<double, 3> direction{};      ///< else this unit vector
-  FapCombination intensity;               ///< in FAP units
-  FapUnit unit = FapUnit::MNS;            ///< the FAPU the intensity is measured in
-  double scale = 1;                       ///< displacement = intensity * unit size * scale
+  /// +1: only the face's left (x > 0), -1: only its right, 0: both. With a side, the weight
+  /// also fades in over `midlineFade` from the midline (a smoothstep of |x|), so motions toward
+  /// the midline vanish there instead of crossing it.
+  int side = 0;
+  Length midlineFade{0.0, "cm"};
+  bool alongNormal = false;          ///< direction = the neutral vertex normal
+  std::array<double, 3> direction{}; ///< else this unit vector
+  FapCombination intensity;          ///< in FAP units
+  FapUnit unit = FapUnit::MNS;       ///< the FAPU the intensity is measured in
+  double scale = 1;                  ///< displacement = intensity * unit size * scale
 };
 
 struct AuxiliaryCalibration

@@ -141,6 +141,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
       }
       for (int k = 0; k < 3; ++k)
         centre[k] += spec.centreOffset[k];
+      const double fade = spec.midlineFade.cm(*fapu);
       const double radii[3] = {spec.radii[0].cm(*fapu), spec.radii[1].cm(*fapu),
                                spec.radii[2].cm(*fapu)};
       std::vector<std::pair<int, double>> areas;
@@ -167,7 +168,17 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
           r2 += q * q;
         }
         if (r2 >= 1) continue;
-        const double falloff = 0.5 * (1 + std::cos(kPi * std::sqrt(r2)));
+        double falloff = 0.5 * (1 + std::cos(kPi * std::sqrt(r2)));
+        if (spec.side != 0)
+        {
+          const double x = spec.side * neutral[i][0]; // > 0 on the entry's side
+          if (x <= 0) continue;
+          if (fade > 0 && x < fade)
+          {
+            const double t = x / fade;
+            falloff *= t * t * (3 - 2 * t);
+          }
+        }
         ev.ids.push_back(i);
         ev.weight.push_back(static_cast<float>(w * falloff));
         for (int k = 0; k < 3; ++k)

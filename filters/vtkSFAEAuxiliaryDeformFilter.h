@@ -1,7 +1,9 @@
 // Auxiliary deformations: displacements that no single FAP owns, whose size is a weighted sum of
 // several FAPs (data/auxiliary.json). Each entry has a region (an ellipsoid around the neutral
 // mean of some feature points plus an offset, or around a position; a raised-cosine falloff
-// 0.5 (1 + cos(pi r)) of the ellipsoidal radius r), per-area weights (areas by name), a direction
+// 0.5 (1 + cos(pi r)) of the ellipsoidal radius r; optionally one side of the face only, faded in
+// from the midline so that motions toward it do not cross it), per-area weights (areas by name),
+// a direction
 // (a fixed unit vector or the vertex's neutral normal) and an intensity
 //
 //     I = clamp( sum_i w_i * part_i(FAP_i) )   in FAP units, then * FAPU(unit) * scale  (cm)

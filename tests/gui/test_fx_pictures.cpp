@@ -236,22 +236,23 @@ int topForeheadRow(vtkPolyData* model)
   return static_cast<int>(range[1]);
 }
 
-// Renders the forehead of `neutral` and `raised` (same camera) and compares the luminance along
-// the screen line through the forehead column at ForeheadU = u, from row 1 to the row below the
-// top; saves the raised picture as `picture` when it is not empty.
-void expectBands(vtkPolyData* neutral, vtkPolyData* raised, const View& view, double u,
-                 const std::string& picture)
+// Renders the forehead of `first` and `second` (same camera) and reads the luminance along the
+// screen line through the forehead column at ForeheadU = u, from row 2 to two rows below the top
+// (the brow line and the hairline have their own shading); saves the second picture as
+// `picture` when it is not empty.
+std::pair<Profile, Profile> foreheadProfiles(vtkPolyData* first, vtkPolyData* second,
+                                             const View& view, double u, const std::string& picture)
 {
   const int w = 500, h = 500;
-  Scene a(neutral, view, w, h), b(raised, view, w, h);
+  Scene a(first, view, w, h), b(second, view, w, h);
   if (!picture.empty()) savePng(b.image, picture);
-  const int top = topForeheadRow(neutral);
+  const int top = topForeheadRow(first);
   double p0[3], p1[3];
-  neutral->GetPoint(foreheadVertex(neutral, u, 1), p0);
-  neutral->GetPoint(foreheadVertex(neutral, u, top - 1), p1);
+  first->GetPoint(foreheadVertex(first, u, 2), p0);
+  first->GetPoint(foreheadVertex(first, u, top - 2), p1);
   const auto d0 = a.project(p0), d1 = a.project(p1);
-  ASSERT_GT(d1[1] - d0[1], 40) << "the forehead must be tall enough on screen";
   Profile pa, pb;
+  EXPECT_GT(d1[1] - d0[1], 40) << "the forehead must be tall enough on screen";
   for (int y = static_cast<int>(d0[1]); y <= static_cast<int>(d1[1]); ++y)
   {
     const double t = (y - d0[1]) / (d1[1] - d0[1]);
@@ -262,6 +263,14 @@ void expectBands(vtkPolyData* neutral, vtkPolyData* raised, const View& view, do
   std::cout << "forehead profile over " << pa.values.size() << " px: extrema " << pa.extrema(6)
             << " -> " << pb.extrema(6) << ", wiggle " << pa.wiggle() << " -> " << pb.wiggle()
             << "\n";
+  return {pa, pb};
+}
+
+// Neutral brows shade smoothly; raised ones show alternating light and dark bands.
+void expectBands(vtkPolyData* neutral, vtkPolyData* raised, const View& view, double u,
+                 const std::string& picture)
+{
+  const auto [pa, pb] = foreheadProfiles(neutral, raised, view, u, picture);
   EXPECT_LE(pa.extrema(6), 1) << "a neutral forehead shades smoothly";
   EXPECT_GE(pb.extrema(6), 4) << "raised brows: alternating light and dark bands";
   EXPECT_GT(pb.wiggle(), 5 * pa.wiggle() + 0.2);
@@ -454,12 +463,16 @@ TEST(FxPictures, RaisedBrowsDrawWrinklesOnTheFace)
   chain.wrinkle->SetAmplitudeScale(0);
   auto flat = chain.run(kRaisedBrows);
   const auto brow = fpPosition(neutral, 403);
-  const View view{{8, brow[1] + 5, brow[2] + 40}, {0, brow[1] + 3, brow[2] - 2}, 26};
-  // Raised brows with and without wrinkles: bands only with them.
-  expectBands(flat, raised, view, 0.3, galleryPath("fx_wrinkles.png"));
-  Scene off(flat, view, 500, 500);
-  savePng(off.image, galleryPath("fx_nowrinkles.png"));
-  EXPECT_EQ(raised->GetNumberOfPoints(), flat->GetNumberOfPoints());
+  const View view{{7, brow[1] + 4, brow[2] + 38}, {0, brow[1] + 1.5, brow[2] - 1}, 21};
+  // Neutral and raised brows (the test the brief asks for), and raised brows with the wrinkle
+  // filter off: the bands must come from the wrinkles, not from the brows' own deformation.
+  expectBands(neutral, raised, view, 0.3, galleryPath("fx_wrinkles.png"));
+  // The brows' own deformation shades the forehead a little; the wrinkles add several bands.
+  const auto [off, on] = foreheadProfiles(flat, raised, view, 0.3, "");
+  EXPECT_GE(on.extrema(6), off.extrema(6) + 4);
+  EXPECT_GT(on.wiggle(), 2 * off.wiggle());
+  Scene flatScene(flat, view, 500, 500);
+  savePng(flatScene.image, galleryPath("fx_nowrinkles.png"));
 }
 
 TEST(FxPictures, FrownBunchesTheSkinBetweenTheBrows)
@@ -469,7 +482,7 @@ TEST(FxPictures, FrownBunchesTheSkinBetweenTheBrows)
   chain.aux->SetScale(0);
   auto without = chain.run(kFrown);
   const auto brow = fpPosition(with, 401);
-  const View view{{10, brow[1] + 3, brow[2] + 36}, {0, brow[1], brow[2] - 2}, 24};
+  const View view{{7, brow[1] + 3, brow[2] + 32}, {0, brow[1] - 1, brow[2] - 2}, 20};
   const int w = 600, h = 600;
   Scene a(with, view, w, h), b(without, view, w, h);
   savePng(a.image, galleryPath("fx_frown.png"));

@@ -166,8 +166,13 @@ TEST(Auxiliary, FrownBunchesTheSkinBetweenTheBrows)
   const auto r = moved(frame, out, vertexNear(-0.5, 3.25));
   EXPECT_LT(l[0], -0.02);
   EXPECT_GT(r[0], 0.02);
-  EXPECT_GT(l[2], 0.0);
-  EXPECT_GT(moved(frame, out, vertexNear(0.0, 3.0))[2], 0.02) << "the glabella bulges";
+  // The glabella bulges forward, with a vertical groove on either side: the frown lines.
+  const double mid = moved(frame, out, vertexNear(0.0, 3.25))[2];
+  EXPECT_GT(mid, 0.02) << "the glabella bulges";
+  EXPECT_LT(l[2], mid - 0.02);
+  EXPECT_LT(r[2], mid - 0.02);
+  // Nothing crosses the midline: the vertices on it do not move sideways.
+  EXPECT_NEAR(moved(frame, out, vertexNear(0.0, 3.25))[0], 0.0, 1e-5);
   // Far from the brows nothing moves.
   EXPECT_EQ(moved(frame, out, vertexNear(0.0, 8.0)), (std::array<double, 3>{0, 0, 0}));
   // Raising the brows instead is no frown.
