@@ -23,7 +23,6 @@
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
@@ -433,12 +432,6 @@ TEST(FxPictures, SmileShowsTheNasolabialFurrowAndTheCheekBulge)
   const int w = 600, h = 600;
   Scene a(with, view, w, h), b(without, view, w, h);
   savePng(a.image, galleryPath("fx_smile_furrow.png"));
-  {
-    vtkNew<vtkXMLPolyDataWriter> wr;
-    wr->SetFileName((std::string(SFAE_BINARY_DIR) + "/fx_smile.vtp").c_str());
-    wr->SetInputData(with);
-    wr->Write();
-  }
   savePng(b.image, galleryPath("fx_smile_nofurrow.png"));
   const double cheek = meanChange(a, b, with, {"nasolabial_outer_l", "cheek_l"}, w, h);
   const double forehead = meanChange(a, b, with, {"forehead"}, w, h);

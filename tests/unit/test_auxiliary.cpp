@@ -265,5 +265,12 @@ TEST(Auxiliary, CalibrationErrorsNameFileLineAndKey)
               head + region + "\"direction\": \"normal\",\n" +
                   "\"intensity\": {\"terms\": [{\"fap\": \"yaw_l_eyeball\"}]}, \"unit\": \"ES\"}]}",
               4, "translational");
+  expectError(
+      "aux_fade_no_side.json",
+      head +
+          "\"region\": {\"centre\": \"4.1\", \"radii\": [1, 1, 1], \"areas\": {\"forehead\": 1},\n"
+          "\"midline_fade\": 0.5},\n\"direction\": \"normal\",\n" +
+          tail,
+      3, "side");
   expectError("aux_syntax.json", "{\"deformations\": [\n\n  {\"name\": }]}", 3, "JSON");
 }
