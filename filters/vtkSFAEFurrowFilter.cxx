@@ -83,6 +83,81 @@ std::vector<vtkIdType> lineFromField(vtkPolyData* model, const std::string& fiel
   return ids;
 }
 
+// What the per-model precomputation reads.
+struct ModelGeometry
+{
+  vtkPolyData* model;
+  const std::vector<int>& area;
+  const std::vector<std::array<double, 3>>& neutral;
+  const std::vector<std::array<double, 3>>& normals;
+  const sfae::Fapu& fapu;
+  int lineSmoothing;
+};
+
+// The zone-B vertices of one furrow with their static factor; `problem` tells why the furrow
+// was skipped (spec left null) or what the model lacks.
+FurrowVertices precomputeFurrow(const sfae::fx::FurrowSpec& spec, const ModelGeometry& g,
+                                std::string& problem)
+{
+  FurrowVertices fv;
+  const auto inner = sfae::fx::areaId(g.model, spec.innerArea);
+  const auto outer = sfae::fx::areaId(g.model, spec.outerArea);
+  const auto fp = sfae::fx::neutralFeaturePoint(g.model, spec.featurePoint, g.neutral);
+  if (!inner || !outer || !fp)
+  {
+    problem = "skipped: the model has no " +
+              (!inner   ? "area " + spec.innerArea
+               : !outer ? "area " + spec.outerArea
+                        : "feature point " + sfae::featurePointName(spec.featurePoint));
+    return fv;
+  }
+  std::vector<sfae::fx::Segment> line;
+  const auto lineIds = lineFromField(g.model, spec.lineField);
+  if (lineIds.size() >= 2)
+    line = sfae::fx::polylineSegments(lineIds, g.neutral);
+  else
+    line = sfae::fx::areaBoundarySegments(g.model->GetPolys(), g.area, *inner, *outer, g.neutral,
+                                          g.lineSmoothing);
+  if (line.empty())
+  {
+    problem = "skipped: areas " + spec.innerArea + " and " + spec.outerArea + " do not touch";
+    return fv;
+  }
+  std::vector<std::pair<int, double>> zone; // zone-B weight by area id
+  for (const auto& [name, weight] : spec.bulgeAreas)
+  {
+    if (auto id = sfae::fx::areaId(g.model, name))
+      zone.emplace_back(*id, weight);
+    else
+      problem += (problem.empty() ? "" : "; ") + ("the model has no area " + name);
+  }
+
+  const double radius = spec.radius.cm(g.fapu);
+  const double k2 = spec.K2.cm(g.fapu);
+  fv.spec = &spec;
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(g.area.size()); ++i)
+  {
+    double w = 0;
+    for (const auto& [id, weight] : zone)
+      if (g.area[i] == id) w = weight;
+    if (w <= 0) continue;
+    const auto& p = g.neutral[i];
+    const double dist =
+        std::sqrt((p[0] - (*fp)[0]) * (p[0] - (*fp)[0]) + (p[1] - (*fp)[1]) * (p[1] - (*fp)[1]) +
+                  (p[2] - (*fp)[2]) * (p[2] - (*fp)[2]));
+    const double d = dist / radius;
+    if (d >= 1) continue;
+    const double dLine = sfae::fx::distanceToSegments(p, line);
+    const double f = spec.K1 * w * 0.5 * (1 + std::cos(kPi * d)) * (1 - std::exp(-dLine / k2));
+    if (!(f > 0)) continue;
+    fv.ids.push_back(i);
+    fv.factor.push_back(static_cast<float>(f));
+    for (int k = 0; k < 3; ++k)
+      fv.normal.push_back(static_cast<float>(g.normals[i][k]));
+  }
+  return fv;
+}
+
 } // namespace
 
 int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
@@ -143,68 +218,15 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     const auto neutral = sfae::fx::neutralPositions(input);
     const auto normals = sfae::fx::neutralNormals(input, neutral);
 
+    const ModelGeometry geometry{input,   area,  neutral,
+                                 normals, *fapu, this->LineSmoothingIterations};
     for (const sfae::fx::FurrowSpec& spec : st.calibration->furrows)
     {
-      const auto inner = sfae::fx::areaId(input, spec.innerArea);
-      const auto outer = sfae::fx::areaId(input, spec.outerArea);
-      const auto fp = sfae::fx::neutralFeaturePoint(input, spec.featurePoint, neutral);
-      if (!inner || !outer || !fp)
-      {
-        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name
-                        << "' skipped: the model has no "
-                        << (!inner ? "area " + spec.innerArea
-                            : !outer
-                                ? "area " + spec.outerArea
-                                : "feature point " + sfae::featurePointName(spec.featurePoint)));
-        continue;
-      }
-      std::vector<sfae::fx::Segment> line;
-      const auto lineIds = lineFromField(input, spec.lineField);
-      if (lineIds.size() >= 2)
-        line = sfae::fx::polylineSegments(lineIds, neutral);
-      else
-        line = sfae::fx::areaBoundarySegments(input->GetPolys(), area, *inner, *outer, neutral,
-                                              this->LineSmoothingIterations);
-      if (line.empty())
-      {
-        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' skipped: areas "
-                        << spec.innerArea << " and " << spec.outerArea << " do not touch");
-        continue;
-      }
-      // Zone-B weight by area id.
-      std::vector<std::pair<int, double>> zone;
-      for (const auto& [name, weight] : spec.bulgeAreas)
-        if (auto id = sfae::fx::areaId(input, name))
-          zone.emplace_back(*id, weight);
-        else
-          vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "': the model has no area "
-                          << name);
-
-      const double radius = spec.radius.cm(*fapu);
-      const double k2 = spec.K2.cm(*fapu);
-      FurrowVertices fv;
-      fv.spec = &spec;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        double w = 0;
-        for (const auto& [id, weight] : zone)
-          if (area[i] == id) w = weight;
-        if (w <= 0) continue;
-        const auto& p = neutral[i];
-        const double dist = std::sqrt((p[0] - (*fp)[0]) * (p[0] - (*fp)[0]) +
-                                      (p[1] - (*fp)[1]) * (p[1] - (*fp)[1]) +
-                                      (p[2] - (*fp)[2]) * (p[2] - (*fp)[2]));
-        const double d = dist / radius;
-        if (d >= 1) continue;
-        const double dLine = sfae::fx::distanceToSegments(p, line);
-        const double f = spec.K1 * w * 0.5 * (1 + std::cos(kPi * d)) * (1 - std::exp(-dLine / k2));
-        if (!(f > 0)) continue;
-        fv.ids.push_back(i);
-        fv.factor.push_back(static_cast<float>(f));
-        for (int k = 0; k < 3; ++k)
-          fv.normal.push_back(static_cast<float>(normals[i][k]));
-      }
-      st.furrows.push_back(std::move(fv));
+      std::string problem;
+      FurrowVertices fv = precomputeFurrow(spec, geometry, problem);
+      if (!problem.empty())
+        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' " << problem);
+      if (fv.spec) st.furrows.push_back(std::move(fv));
     }
     st.key = key;
     st.smoothing = this->LineSmoothingIterations;

@@ -361,3 +361,22 @@ TEST(Furrow, SmoothedAreaBoundaryFollowsTheLineTheAreasStandFor)
   EXPECT_LT(smooth, raw);
   EXPECT_LT(smooth, 0.5 * kStep);
 }
+
+TEST(Furrow, AFurrowTheModelCannotHostIsSkippedTheOthersStillWork)
+{
+  const std::string good = testCalibration("TestLineL");
+  // The same furrow twice, the first naming an area the model does not have.
+  const std::string text =
+      R"({"furrows": [{"name": "ghost", "inner_area": "no_such_area",
+        "outer_area": "nasolabial_outer_l", "bulge_areas": {"nasolabial_outer_l": 1},
+        "feature_point": "8.3", "radius": 4.0, "K1": 0.8, "K2": 0.5,
+        "drive": {"terms": [{"fap": 12}], "full": 50}}, )" +
+      good.substr(good.find('{', good.find('[')));
+  vtkNew<vtkSFAEFurrowFilter> filter;
+  filter->SetCalibrationFile(writeTemp("furrow_ghost.json", text).c_str());
+  auto frame = frameOf(makeModel());
+  applySmile(frame, 0.6, 100);
+  const FurrowRun r = runFurrow(filter, frame);
+  ASSERT_EQ(r.out->GetNumberOfPoints(), frame->GetNumberOfPoints());
+  EXPECT_GT(bulgeAt(r, vertexNear(3.5, -3.0)), 0.02);
+}
