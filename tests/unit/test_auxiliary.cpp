@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -273,4 +274,13 @@ TEST(Auxiliary, CalibrationErrorsNameFileLineAndKey)
           tail,
       3, "side");
   expectError("aux_syntax.json", "{\"deformations\": [\n\n  {\"name\": }]}", 3, "JSON");
+}
+
+TEST(Auxiliary, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkSFAEAuxiliaryDeformFilter> aux;
+  std::ostringstream a;
+  aux->Print(a);
+  EXPECT_NE(a.str().find("auxiliary.json"), std::string::npos);
+  EXPECT_NE(a.str().find("Scale: 1"), std::string::npos);
 }

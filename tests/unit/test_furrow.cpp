@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -379,4 +380,15 @@ TEST(Furrow, AFurrowTheModelCannotHostIsSkippedTheOthersStillWork)
   const FurrowRun r = runFurrow(filter, frame);
   ASSERT_EQ(r.out->GetNumberOfPoints(), frame->GetNumberOfPoints());
   EXPECT_GT(bulgeAt(r, vertexNear(3.5, -3.0)), 0.02);
+}
+
+TEST(Furrow, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkSFAEFurrowFilter> f;
+  f->SetBulgeScale(0.5);
+  std::ostringstream s;
+  f->Print(s);
+  for (const char* key :
+       {"furrows.json", "BulgeScale: 0.5", "LineSmoothingIterations: 8", "PrecomputeCount: 0"})
+    EXPECT_NE(s.str().find(key), std::string::npos) << key;
 }

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace
 {
@@ -214,4 +215,14 @@ TEST(Wrinkle, AmplitudeFollowsTheFapUpToTheMaximumTilt)
     ASSERT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-4);
   }
   EXPECT_EQ(filter->GetPrecomputeCount(), 5); // one per model built here
+}
+
+TEST(Wrinkle, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkSFAEWrinkleFilter> f;
+  f->SetAmplitudeScale(2);
+  std::ostringstream s;
+  f->Print(s);
+  for (const char* key : {"wrinkles.json", "AmplitudeScale: 2", "PrecomputeCount: 0"})
+    EXPECT_NE(s.str().find(key), std::string::npos) << key;
 }
