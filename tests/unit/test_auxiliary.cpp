@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -166,8 +167,13 @@ TEST(Auxiliary, FrownBunchesTheSkinBetweenTheBrows)
   const auto r = moved(frame, out, vertexNear(-0.5, 3.25));
   EXPECT_LT(l[0], -0.02);
   EXPECT_GT(r[0], 0.02);
-  EXPECT_GT(l[2], 0.0);
-  EXPECT_GT(moved(frame, out, vertexNear(0.0, 3.0))[2], 0.02) << "the glabella bulges";
+  // The glabella bulges forward, with a vertical groove on either side: the frown lines.
+  const double mid = moved(frame, out, vertexNear(0.0, 3.25))[2];
+  EXPECT_GT(mid, 0.02) << "the glabella bulges";
+  EXPECT_LT(l[2], mid - 0.02);
+  EXPECT_LT(r[2], mid - 0.02);
+  // Nothing crosses the midline: the vertices on it do not move sideways.
+  EXPECT_NEAR(moved(frame, out, vertexNear(0.0, 3.25))[0], 0.0, 1e-5);
   // Far from the brows nothing moves.
   EXPECT_EQ(moved(frame, out, vertexNear(0.0, 8.0)), (std::array<double, 3>{0, 0, 0}));
   // Raising the brows instead is no frown.
@@ -260,5 +266,21 @@ TEST(Auxiliary, CalibrationErrorsNameFileLineAndKey)
               head + region + "\"direction\": \"normal\",\n" +
                   "\"intensity\": {\"terms\": [{\"fap\": \"yaw_l_eyeball\"}]}, \"unit\": \"ES\"}]}",
               4, "translational");
+  expectError(
+      "aux_fade_no_side.json",
+      head +
+          "\"region\": {\"centre\": \"4.1\", \"radii\": [1, 1, 1], \"areas\": {\"forehead\": 1},\n"
+          "\"midline_fade\": 0.5},\n\"direction\": \"normal\",\n" +
+          tail,
+      3, "side");
   expectError("aux_syntax.json", "{\"deformations\": [\n\n  {\"name\": }]}", 3, "JSON");
+}
+
+TEST(Auxiliary, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkSFAEAuxiliaryDeformFilter> aux;
+  std::ostringstream a;
+  aux->Print(a);
+  EXPECT_NE(a.str().find("auxiliary.json"), std::string::npos);
+  EXPECT_NE(a.str().find("Scale: 1"), std::string::npos);
 }

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -360,4 +361,34 @@ TEST(Furrow, SmoothedAreaBoundaryFollowsTheLineTheAreasStandFor)
   std::cout << "mean distance to the line: raw " << raw << " cm, smoothed " << smooth << " cm\n";
   EXPECT_LT(smooth, raw);
   EXPECT_LT(smooth, 0.5 * kStep);
+}
+
+TEST(Furrow, AFurrowTheModelCannotHostIsSkippedTheOthersStillWork)
+{
+  const std::string good = testCalibration("TestLineL");
+  // The same furrow twice, the first naming an area the model does not have.
+  const std::string text =
+      R"({"furrows": [{"name": "ghost", "inner_area": "no_such_area",
+        "outer_area": "nasolabial_outer_l", "bulge_areas": {"nasolabial_outer_l": 1},
+        "feature_point": "8.3", "radius": 4.0, "K1": 0.8, "K2": 0.5,
+        "drive": {"terms": [{"fap": 12}], "full": 50}}, )" +
+      good.substr(good.find('{', good.find('[')));
+  vtkNew<vtkSFAEFurrowFilter> filter;
+  filter->SetCalibrationFile(writeTemp("furrow_ghost.json", text).c_str());
+  auto frame = frameOf(makeModel());
+  applySmile(frame, 0.6, 100);
+  const FurrowRun r = runFurrow(filter, frame);
+  ASSERT_EQ(r.out->GetNumberOfPoints(), frame->GetNumberOfPoints());
+  EXPECT_GT(bulgeAt(r, vertexNear(3.5, -3.0)), 0.02);
+}
+
+TEST(Furrow, PrintSelfNamesEveryParameter)
+{
+  vtkNew<vtkSFAEFurrowFilter> f;
+  f->SetBulgeScale(0.5);
+  std::ostringstream s;
+  f->Print(s);
+  for (const char* key :
+       {"furrows.json", "BulgeScale: 0.5", "LineSmoothingIterations: 8", "PrecomputeCount: 0"})
+    EXPECT_NE(s.str().find(key), std::string::npos) << key;
 }
