@@ -413,9 +413,25 @@ Overlays::PickResult Overlays::pick(int x, int y)
   std::snprintf(head, sizeof head, "vertex %lld  area %s", static_cast<long long>(best),
                 area.c_str());
   r.description = head;
+  // A click "on" a feature point lands within a couple of millimetres of it, rarely on the
+  // vertex itself: the nearest FP vertex within that radius counts.
   if (auto* fp = vtkIntArray::SafeDownCast(face->GetPointData()->GetArray("FeaturePoint")))
   {
-    const int code = fp->GetValue(best);
+    constexpr double kFeaturePointPickRadius = 0.3; // cm
+    int code = -1;
+    double nearest = kFeaturePointPickRadius * kFeaturePointPickRadius;
+    for (vtkIdType i = 0; i < fp->GetNumberOfTuples(); ++i)
+    {
+      if (fp->GetValue(i) <= 0) continue;
+      double p[3];
+      face->GetPoint(i, p);
+      const double dd = vtkMath::Distance2BetweenPoints(p, hit);
+      if (dd < nearest)
+      {
+        nearest = dd;
+        code = fp->GetValue(i);
+      }
+    }
     if (code > 0)
     {
       r.description += "  FP " + featurePointName(code);
