@@ -21,6 +21,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "contract_names.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -350,50 +352,14 @@ TEST_F(FaceModel, NoSelfIntersectionsOfTheSkin)
 
 TEST_F(FaceModel, AreasPartsAndColours)
 {
-  const char* expected[] = {"scalp",
-                            "forehead",
-                            "brow_l",
-                            "brow_r",
-                            "upper_lid_l",
-                            "lower_lid_l",
-                            "upper_lid_r",
-                            "lower_lid_r",
-                            "nose",
-                            "cheek_l",
-                            "cheek_r",
-                            "nasolabial_inner_l",
-                            "nasolabial_outer_l",
-                            "nasolabial_inner_r",
-                            "nasolabial_outer_r",
-                            "upper_lip",
-                            "lower_lip",
-                            "lip_corner_l",
-                            "lip_corner_r",
-                            "chin",
-                            "jaw_l",
-                            "jaw_r",
-                            "ear_l",
-                            "ear_r",
-                            "neck",
-                            "eyeball_l",
-                            "iris_l",
-                            "pupil_l",
-                            "eyeball_r",
-                            "iris_r",
-                            "pupil_r",
-                            "teeth_upper",
-                            "teeth_lower",
-                            "tongue",
-                            "cavity_upper",
-                            "cavity_lower"};
+  const auto& expected = sfae::test::contractAreaNames();
   auto* names =
       vtkStringArray::SafeDownCast(Mesh->GetFieldData()->GetAbstractArray("SpecificAreaNames"));
   ASSERT_EQ(names->GetNumberOfValues(), 36);
   for (int i = 0; i < 36; ++i)
     EXPECT_EQ(names->GetValue(i), expected[i]);
   auto* parts = vtkStringArray::SafeDownCast(Mesh->GetFieldData()->GetAbstractArray("PartNames"));
-  const char* partNames[] = {"skin",        "eyeball_l", "eyeball_r", "teeth_upper",
-                             "teeth_lower", "tongue",    "cavity"};
+  const auto& partNames = sfae::test::contractPartNames();
   ASSERT_EQ(parts->GetNumberOfValues(), 7);
   for (int i = 0; i < 7; ++i)
     EXPECT_EQ(parts->GetValue(i), partNames[i]);

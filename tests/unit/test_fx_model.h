@@ -27,6 +27,8 @@
 
 #include <array>
 #include <cmath>
+#include "contract_names.h"
+
 #include <fstream>
 #include <map>
 #include <string>
@@ -35,46 +37,7 @@
 namespace fxtest
 {
 
-inline const std::vector<std::string>& areaNames()
-{
-  static const std::vector<std::string> names = {"scalp",
-                                                 "forehead",
-                                                 "brow_l",
-                                                 "brow_r",
-                                                 "upper_lid_l",
-                                                 "lower_lid_l",
-                                                 "upper_lid_r",
-                                                 "lower_lid_r",
-                                                 "nose",
-                                                 "cheek_l",
-                                                 "cheek_r",
-                                                 "nasolabial_inner_l",
-                                                 "nasolabial_outer_l",
-                                                 "nasolabial_inner_r",
-                                                 "nasolabial_outer_r",
-                                                 "upper_lip",
-                                                 "lower_lip",
-                                                 "lip_corner_l",
-                                                 "lip_corner_r",
-                                                 "chin",
-                                                 "jaw_l",
-                                                 "jaw_r",
-                                                 "ear_l",
-                                                 "ear_r",
-                                                 "neck",
-                                                 "eyeball_l",
-                                                 "iris_l",
-                                                 "pupil_l",
-                                                 "eyeball_r",
-                                                 "iris_r",
-                                                 "pupil_r",
-                                                 "teeth_upper",
-                                                 "teeth_lower",
-                                                 "tongue",
-                                                 "cavity_upper",
-                                                 "cavity_lower"};
-  return names;
-}
+inline const std::vector<std::string>& areaNames() { return sfae::test::contractAreaNames(); }
 
 inline int area(const std::string& name)
 {
