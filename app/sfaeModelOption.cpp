@@ -18,7 +18,7 @@ void ModelOption::addTo(CLI::App* cmd)
 {
   cmd->add_option("--model", path,
                   "face model file (.vtp/.vtk with the SFAE arrays); default: built-in face");
-  cmd->add_option("--face-parameters", parameters,
+  cmd->add_option("--params", parameters,
                   "parameter file of the built-in face (default data/face.json)");
 }
 
@@ -48,7 +48,7 @@ std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
   // command with its message before a window opens or a file is written.
   try
   {
-    p->updateChecked();
+    p->update();
   }
   catch (const std::runtime_error& e)
   {

@@ -164,6 +164,9 @@ void writeMesh(vtkPolyData* mesh, const std::string& path)
                         {
                           if (why.empty() || why.find("returned failure") != std::string::npos)
                             why = "the file could not be written completely (disk full?)";
+                          // "Ran out of disk space; deleting file: ./.face.tmp123.vtk": the
+                          // temporary is ours.
+                          why = why.substr(0, why.find("; deleting"));
                           throw std::runtime_error(path + ": write failed: " + why);
                         }
                       });

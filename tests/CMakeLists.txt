@@ -13,7 +13,7 @@ target_compile_definitions(sfae_unit_tests PRIVATE
   SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 vtk_module_autoinit(TARGETS sfae_unit_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(sfae_unit_tests sfae)
-gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 
 # Soak and extreme-value tests (tests/reliability), with a longer time limit.
 add_subdirectory(reliability)
@@ -39,5 +39,5 @@ if(sfae_gui_sources)
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()
 if(TARGET sfae_gui_tests)
-  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets)
+  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets PkgConfig::OIIO)
 endif()

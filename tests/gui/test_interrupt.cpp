@@ -1,13 +1,16 @@
-// "Nothing lost": a `sfae render` killed with SIGINT or SIGTERM stops at a frame boundary, says
-// how far it got, exits 130, and leaves every picture either complete or untouched (each one is
-// written under a temporary name and renamed). Runs the real executable under this test's X
-// server (tests/gui run under xvfb-run) and signals it once a few pictures exist.
+// "Nothing lost": a `sfae render` or `sfae export` of a FAP file killed with SIGINT or SIGTERM
+// stops at a frame boundary, says how far it got, exits 130, and leaves every output file either
+// complete or untouched (each one is written under a temporary name and renamed). Runs the real
+// executable under this test's X server (tests/gui run under xvfb-run) and signals it once a few
+// files exist.
 #include "../unit/cli_runner.h"
 #include "sfaeFapFile.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +22,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -46,10 +50,19 @@ fs::path writeLongFap(const fs::path& dir)
   return path;
 }
 
-std::string frameName(int i)
+/// What is run and how its files are named and checked.
+struct Command
+{
+  std::string name;      ///< "render" or "export"
+  std::string extension; ///< of the frame files
+  std::vector<std::string> extraArgs;
+  bool (*complete)(const fs::path&);
+};
+
+std::string frameName(int i, const std::string& ext)
 {
   char name[32];
-  std::snprintf(name, sizeof name, "frame_%05d.png", i);
+  std::snprintf(name, sizeof name, "frame_%05d%s", i, ext.c_str());
   return name;
 }
 
@@ -64,16 +77,36 @@ bool isCompletePng(const fs::path& p)
   return dims[0] == 160 && dims[1] == 120;
 }
 
+bool isCompleteVtp(const fs::path& p)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  if (!r->CanReadFile(p.string().c_str())) return false;
+  r->SetFileName(p.string().c_str());
+  r->Update();
+  return r->GetErrorCode() == 0 && r->GetOutput()->GetNumberOfPoints() > 1000 &&
+         r->GetOutput()->GetNumberOfPolys() > 1000;
+}
+
+const Command kRender{"render", ".png", {"--size", "160x120"}, isCompletePng};
+const Command kExport{"export", ".vtp", {}, isCompleteVtp};
+
 struct Killed
 {
   int status = -1;
   std::string err;
 };
 
-/// Starts `sfae render`, waits until `picturesBefore` pictures are new, sends `sig`, waits.
-Killed renderAndKill(const fs::path& dir, const fs::path& fap, int sig, int picturesBefore)
+/// Starts the command, waits until `filesBefore` files are new, sends `sig`, waits for the end.
+Killed runAndKill(const Command& c, const fs::path& dir, const fs::path& fap, int sig,
+                  int filesBefore)
 {
   const fs::path out = dir / "frames", err = dir / "stderr.txt";
+  std::vector<std::string> args = {SFAE_EXE, c.name, "--fap", fap.string(), "--out", out.string()};
+  args.insert(args.end(), c.extraArgs.begin(), c.extraArgs.end());
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0)
   {
@@ -81,18 +114,17 @@ Killed renderAndKill(const fs::path& dir, const fs::path& fap, int sig, int pict
     ::dup2(fd, 2);
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, 1);
-    ::execl(SFAE_EXE, SFAE_EXE, "render", "--fap", fap.c_str(), "--out", out.c_str(), "--size",
-            "160x120", static_cast<char*>(nullptr));
+    ::execv(SFAE_EXE, argv.data());
     ::_exit(127);
   }
-  // A picture is new when it is no longer the old content.
+  // A file is new when it is no longer the old content.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   for (;;)
   {
     int fresh = 0;
     for (int i = 0; i < kFrames; ++i)
-      if (sfae::test::slurpFile(out / frameName(i)) != kOld) ++fresh;
-    if (fresh >= picturesBefore || std::chrono::steady_clock::now() > deadline) break;
+      if (sfae::test::slurpFile(out / frameName(i, c.extension)) != kOld) ++fresh;
+    if (fresh >= filesBefore || std::chrono::steady_clock::now() > deadline) break;
     int st = 0;
     if (::waitpid(pid, &st, WNOHANG) == pid) return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ""};
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -106,15 +138,15 @@ Killed renderAndKill(const fs::path& dir, const fs::path& fap, int sig, int pict
   return k;
 }
 
-void expectStopsCleanly(int sig)
+void expectStopsCleanly(const Command& c, int sig)
 {
-  const fs::path dir = sfae::test::scratchDir("interrupt_" + std::to_string(sig));
+  const fs::path dir = sfae::test::scratchDir("interrupt_" + c.name + std::to_string(sig));
   const fs::path fap = writeLongFap(dir);
   fs::create_directories(dir / "frames");
   for (int i = 0; i < kFrames; ++i)
-    std::ofstream(dir / "frames" / frameName(i)) << kOld;
+    std::ofstream(dir / "frames" / frameName(i, c.extension)) << kOld;
 
-  const Killed k = renderAndKill(dir, fap, sig, 3);
+  const Killed k = runAndKill(c, dir, fap, sig, 3);
   EXPECT_EQ(k.status, 130) << k.err;
   std::smatch m;
   const std::regex said("sfae: interrupted \\(signal " + std::to_string(sig) +
@@ -125,12 +157,12 @@ void expectStopsCleanly(int sig)
   EXPECT_GE(done, 3);
   EXPECT_LT(done, kFrames) << "the run should have been stopped early";
 
-  // The first `done` pictures are new and complete; the others were never touched.
+  // The first `done` files are new and complete; the others were never touched.
   for (int i = 0; i < kFrames; ++i)
   {
-    const fs::path p = dir / "frames" / frameName(i);
+    const fs::path p = dir / "frames" / frameName(i, c.extension);
     if (i < done)
-      EXPECT_TRUE(isCompletePng(p)) << p;
+      EXPECT_TRUE(c.complete(p)) << p;
     else
       EXPECT_EQ(sfae::test::slurpFile(p), kOld) << p << " was changed after the stop";
   }
@@ -144,10 +176,20 @@ void expectStopsCleanly(int sig)
 
 TEST(Interrupt, RenderStopsAtAFrameBoundaryOnSigint)
 {
-  expectStopsCleanly(SIGINT);
+  expectStopsCleanly(kRender, SIGINT);
 }
 
 TEST(Interrupt, RenderStopsAtAFrameBoundaryOnSigterm)
 {
-  expectStopsCleanly(SIGTERM);
+  expectStopsCleanly(kRender, SIGTERM);
+}
+
+TEST(Interrupt, ExportStopsAtAFrameBoundaryOnSigint)
+{
+  expectStopsCleanly(kExport, SIGINT);
+}
+
+TEST(Interrupt, ExportStopsAtAFrameBoundaryOnSigterm)
+{
+  expectStopsCleanly(kExport, SIGTERM);
 }

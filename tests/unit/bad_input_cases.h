@@ -585,9 +585,7 @@ inline const std::vector<BadInputCase>& badInputCases()
     add(
         "out-unknown-format", "output: a format SFAE does not write",
         [](const fs::path&) { return simple("export --out face.obj"); },
-        "sfae: error: cannot write 'face.obj': unknown extension 'obj' (expected .vtp, .vtk or "
-        ".ply)",
-        1);
+        "sfae: error: face.obj: unknown mesh format '.obj' (expected .vtp, .vtk or .ply)", 1);
     for (const char* ext : {"vtp", "vtk", "ply"})
       add(
           std::string("out-disk-full-") + ext,
@@ -609,7 +607,7 @@ inline const std::vector<BadInputCase>& badInputCases()
             };
             return c;
           },
-          std::string("sfae: error: cannot write 'face.") + ext + "': " +
+          std::string("sfae: error: face.") + ext + ": write failed: " +
               (std::string(ext) == "vtk" ? "Ran out of disk space"
                                          : "the file could not be written completely (disk full?)"),
           1);
