@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   libtinygltf-dev
+  clang-14 libclang-rt-14-dev llvm-14 util-linux
 )
 missing=()
 for p in "${packages[@]}"; do

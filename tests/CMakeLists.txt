@@ -18,10 +18,12 @@ gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60
 # Soak and extreme-value tests (tests/reliability), with a longer time limit.
 add_subdirectory(reliability)
 
-# Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
+# Rendering tests (tests/gui/test_*.cpp) need an X server: each runs under its own Xvfb
+# (reliability/with-xvfb.sh: the server picks a free display, so parallel tests never collide
+# the way `xvfb-run -a` can).
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(sfae_gui_sources)
-  find_program(XVFB_RUN xvfb-run REQUIRED)
+  find_program(XVFB Xvfb REQUIRED)
   add_executable(sfae_gui_tests ${sfae_gui_sources})
   target_link_libraries(sfae_gui_tests PRIVATE sfae_core SFAE::Filters GTest::gtest_main
     nlohmann_json::nlohmann_json glm::glm ${VTK_LIBRARIES})
@@ -34,7 +36,7 @@ if(sfae_gui_sources)
   # One process (and one Xvfb server) per test: VTK 9.1's X interactor keeps global state, so
   # a window's event loop after another window was destroyed is not safe in one process.
   set_target_properties(sfae_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR
-    "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
+    "${CMAKE_CURRENT_SOURCE_DIR}/reliability/with-xvfb.sh")
   gtest_discover_tests(sfae_gui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()

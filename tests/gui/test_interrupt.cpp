@@ -1,7 +1,7 @@
 // "Nothing lost": a `sfae render` or `sfae export` of a FAP file killed with SIGINT or SIGTERM
 // stops at a frame boundary, says how far it got, exits 130, and leaves every output file either
 // complete or untouched (each one is written under a temporary name and renamed). Runs the real
-// executable under this test's X server (tests/gui run under xvfb-run) and signals it once a few
+// executable under this test's X server (tests/gui run under Xvfb) and signals it once a few
 // files exist.
 #include "../unit/cli_runner.h"
 #include "sfaeFapFile.h"

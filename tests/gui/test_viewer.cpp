@@ -205,13 +205,15 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
       [](vtkObject* caller, unsigned long, void* cd, void*)
       {
         auto* s = static_cast<StopAfter*>(cd);
-        if (std::chrono::steady_clock::now() - s->start > std::chrono::milliseconds(1000))
+        // The viewer picked its frame at this tick: the clock is read here, not after run(),
+        // which would add the last render (slow under the sanitizers) to the elapsed time.
+        s->last = std::chrono::steady_clock::now();
+        if (s->last - s->start > std::chrono::milliseconds(1000))
           static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
       });
   viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop);
   viewer.run();
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed = std::chrono::duration<double>(stopAfter.last - start).count();
   const double expected = elapsed * 10;
   EXPECT_NEAR(double(viewer.frameIndex()), expected, 2.5);
 }

@@ -25,7 +25,7 @@ struct BadInputCommand
   std::string args;             ///< after "sfae", shell-quoted where needed
   std::vector<std::string> env; ///< extra NAME=VALUE
   bool unprivileged = false;    ///< run as "nobody" when the tests run as root
-  bool display = false;         ///< run under xvfb-run (else DISPLAY is unset)
+  bool display = false;         ///< run under its own Xvfb (else DISPLAY is unset)
   int fileSizeLimitKb = 0;      ///< ulimit -f: writes beyond it fail like a full disk
   bool reportOnStdout = false;  ///< the words are part of the command's report (info)
   std::function<void(const fs::path& dir, const CliRun& r)> check; ///< extra assertions
@@ -70,7 +70,8 @@ inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
     cmd += " " + shellQuote(e);
   if (c.unprivileged && runningAsRoot())
     cmd += " setpriv --reuid=65534 --regid=65534 --clear-groups";
-  if (c.display) cmd += " xvfb-run -a -s '-screen 0 640x480x24'";
+  if (c.display)
+    cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../reliability/with-xvfb.sh");
   cmd += " " + shellQuote(SFAE_EXE) + " " + c.args + " >" + shellQuote(out.string()) + " 2>" +
          shellQuote(err.string()) + " </dev/null";
   const int raw = std::system(cmd.c_str());
