@@ -1,6 +1,7 @@
 #include "sfaeMeshIO.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeMeshTransfer.h"
 #include "sfaeModelCheck.h"
 #include "sfaeVtkMessages.h"
 
@@ -23,6 +24,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -190,6 +192,9 @@ vtkSmartPointer<vtkPolyData> runReader(Reader* r, const std::string& path, const
 }
 } // namespace
 
+// Sanitizer runtimes (sanitizer builds, fuzzing) define this; elsewhere it stays null.
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace
 {
 /// The VTK reader itself (no checks beyond VTK's own).
@@ -223,8 +228,8 @@ int readTimeoutSeconds()
 /// VTK 9.1's readers crash or hang on some malformed files (found by fuzzing: a legacy file
 /// that ends after "FIELD" makes vtkDataReader::ReadString dereference null; a compressed VTP
 /// block claiming 2^32 blocks spins for minutes). So the reader runs in a child process, which
-/// sends the mesh back as VTK XML written by VTK itself (read back safely here) or the error's
-/// text; a crash or a time-out of the child becomes an InputError naming the file.
+/// sends back the mesh (sfaeMeshTransfer.h: not VTK XML, which VTK can fail to read back) or
+/// the error's text; a crash or a time-out of the child becomes an InputError naming the file.
 vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const std::string& ext)
 {
   int fds[2];
@@ -240,19 +245,28 @@ vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const s
   if (pid == 0)
   {
     ::close(fds[0]);
+    // A crash here is reported by the parent: the parent's own crash handlers (libFuzzer's,
+    // which would write a crash report for the parent) must not run in the child.
+    if (__sanitizer_set_death_callback)
+      __sanitizer_set_death_callback(nullptr);
+    else
+    {
+      // A file claiming 10^9 points makes VTK allocate (and touch) gigabytes before it finds
+      // the data missing; capped, the allocation fails at once and VTK reports it. Generous:
+      // 1 GiB, or 64 bytes of memory per byte of file. (Not under the sanitizers, which
+      // reserve terabytes of address space for their shadow memory.)
+      std::error_code ec;
+      const std::uintmax_t size = std::filesystem::file_size(path, ec);
+      const rlim_t cap = std::max<rlim_t>(rlim_t(1) << 30, ec ? 0 : rlim_t(size) * 64);
+      const rlimit limit{cap, cap};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
     std::signal(SIGALRM, SIG_DFL);
     ::alarm(static_cast<unsigned>(timeout));
     std::string reply;
     try
     {
-      vtkSmartPointer<vtkPolyData> mesh = readDirect(path, ext);
-      vtkNew<vtkXMLPolyDataWriter> w;
-      w->SetInputData(mesh);
-      w->WriteToOutputStringOn();
-      w->SetDataModeToAppended();
-      w->EncodeAppendedDataOff();
-      w->SetCompressorTypeToNone();
-      reply = w->Write() ? "M" + w->GetOutputString() : "Ecould not pass the mesh on";
+      reply = "M" + packMesh(readDirect(path, ext));
     }
     catch (const InputError& e)
     {
@@ -295,14 +309,8 @@ vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const s
                                               : "exit " + std::to_string(WEXITSTATUS(status))) +
                          "): the file is damaged or not a VTK file");
   if (reply[0] == 'E') throw InputError(path, 0, reply.substr(1));
-  vtkNew<vtkXMLPolyDataReader> back;
-  back->ReadFromInputStringOn();
-  back->SetInputString(reply.substr(1));
-  VtkErrorCapture capture;
-  back->Update();
-  if (!capture.firstError().empty() || !back->GetOutput())
-    throw InputError(path, 0, "could not be read back (" + capture.firstError() + ")");
-  vtkSmartPointer<vtkPolyData> mesh = back->GetOutput();
+  vtkSmartPointer<vtkPolyData> mesh = unpackMesh(reply.substr(1));
+  if (!mesh) throw InputError(path, 0, "could not be read (the reader's result did not arrive)");
   return mesh;
 }
 } // namespace

@@ -11,6 +11,19 @@ namespace sfae
 {
 namespace
 {
+/// "Algorithm vtkPolyDataReader(0x55a8d5d83340) returned failure" without the "(0x...)": an
+/// address means nothing to the user.
+std::string withoutPointers(std::string m)
+{
+  for (std::size_t at; (at = m.find("(0x")) != std::string::npos;)
+  {
+    const std::size_t end = m.find(')', at);
+    if (end == std::string::npos) break;
+    m.erase(at, end - at + 1);
+  }
+  return m;
+}
+
 class CapturingOutputWindow : public vtkOutputWindow
 {
 public:
@@ -59,6 +72,7 @@ std::string VtkErrorCapture::firstError() const
   const auto* w = static_cast<CapturingOutputWindow*>(Window.Get());
   std::string m = w->FirstError.empty() ? w->Generic : w->FirstError;
   if (const auto p = m.find("): "); p != std::string::npos) m = m.substr(p + 3);
+  m = withoutPointers(m);
   while (!m.empty() && std::isspace(static_cast<unsigned char>(m.back())))
     m.pop_back();
   return m;
