@@ -37,14 +37,17 @@ esac
 # limit set out of the way); memory really used is still capped by -rss_limit_mb.
 # max_allocation_size_mb plays the part of the address-space cap the model reader's child gets
 # outside the sanitizers (sfaeMeshIO.cpp): a claimed 10^9 points fails to allocate at once.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=1024"
+# symbolize=0: VTK's readers crash in the model reader's child process on some inputs (that is
+# caught, see sfaeMeshIO.cpp), and symbolizing each such report took a second. To see a real
+# crash with names: build-asan/bin/TARGET ARTIFACT with ASAN_OPTIONS=symbolize=1.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=1024:symbolize=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/reliability/lsan.supp:print_suppressions=0"
 export ASAN_SYMBOLIZER_PATH=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
 export SFAE_DATA_DIR="$root/data"
 # The model reader's child process gives up after this many seconds (default 60): well inside
 # libFuzzer's 10 s hang limit, so a VTK reader that spins is the reader's error, not a hang.
-export SFAE_MODEL_READ_TIMEOUT=5
+export SFAE_MODEL_READ_TIMEOUT=1
 work="$root/$build/fuzz"
 mkdir -p "$work/artifacts" "$work/logs"
 

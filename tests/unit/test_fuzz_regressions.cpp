@@ -158,3 +158,23 @@ TEST(FuzzRegression, VtpFileThatHangsVtkTimesOut)
   // Either VTK gives up by itself or the time limit stops it; both name the file.
   EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
 }
+
+// fuzz_model_vtk: three more ways VTK 9.1's legacy reader fails on damaged files, each now the
+// file's error. A binary file on which the reader loops forever (the child's time limit stops
+// it); one whose mesh, handed to the parent as VTK XML, crashed VTK's XML reader there (the
+// hand-over has its own format now); one that made the reader allocate and touch gigabytes
+// (the child's address space is capped; under the sanitizers their allocation limit does it).
+TEST(FuzzRegression, DamagedLegacyFilesEndInAnInputError)
+{
+  ::setenv("SFAE_MODEL_READ_TIMEOUT", "2", 1);
+  for (const char* name : {"regression_binary_loops.vtk", "regression_xml_handback.vtk",
+                           "regression_huge_allocation.vtk"})
+  {
+    const std::string path = std::string(SFAE_TEST_DATA) + "/../fuzz/corpus/fuzz_model_vtk/" + name;
+    const auto start = std::chrono::steady_clock::now();
+    const std::string error = inputError([&] { sfae::readModelMesh(path); });
+    EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << name << ": " << error;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30)) << name;
+  }
+  ::unsetenv("SFAE_MODEL_READ_TIMEOUT");
+}
