@@ -1,0 +1,34 @@
+# Benchmarks (Google Benchmark): built with the project, run by scripts/bench.sh, which prints the
+# README's performance table. ctest's bench_smoke runs each once, briefly, so they cannot rot; no
+# test asserts a time.
+find_package(benchmark REQUIRED)
+
+add_library(sfae_bench_common STATIC bench_common.cpp bench_subdivide.cpp)
+target_link_libraries(sfae_bench_common PUBLIC sfae_core SFAE::Filters ${VTK_LIBRARIES})
+target_include_directories(sfae_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The filter benchmarks read the calibration loaders (private headers of SFAE::Filters).
+set(sfae_bench_filters_dir ${CMAKE_SOURCE_DIR}/filters)
+foreach(name deform frame scale)
+  add_executable(sfae_bench_${name} bench_${name}.cpp bench_main.cpp)
+  target_link_libraries(sfae_bench_${name} PRIVATE sfae_bench_common benchmark::benchmark)
+  target_include_directories(sfae_bench_${name} PRIVATE ${sfae_bench_filters_dir})
+  vtk_module_autoinit(TARGETS sfae_bench_${name} MODULES ${VTK_LIBRARIES})
+endforeach()
+
+add_executable(sfae_bench_interactive bench_interactive.cpp)
+target_link_libraries(sfae_bench_interactive PRIVATE sfae_bench_common SFAE::Widgets)
+vtk_module_autoinit(TARGETS sfae_bench_interactive MODULES ${VTK_LIBRARIES})
+
+add_executable(sfae_bench_batch bench_batch.cpp)
+target_link_libraries(sfae_bench_batch PRIVATE sfae_bench_common)
+add_dependencies(sfae_bench_batch sfae)
+
+if(SFAE_BUILD_TESTS)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME bench_smoke
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+      ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE_DIR:sfae_bench_deform>
+      $<TARGET_FILE:sfae> ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 600 LABELS bench)
+endif()

@@ -1,0 +1,132 @@
+// Figure 2: one full frame of the built-in face (deformation, auxiliary deformations, furrows,
+// normals, wrinkles, head pose: sfae::FacePipeline), all 66 low-level FAPs at mid-range values,
+// one thread; and the normals alone, vtkSFAEPointNormals against vtkPolyDataNormals on the same
+// deformed mesh, measured side by side in the same run.
+#include "bench_common.h"
+
+#include "sfaeFacePipeline.h"
+#include "vtkSFAEFapDeformFilter.h"
+#include "vtkSFAEPointNormals.h"
+
+#include <benchmark/benchmark.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+
+#include <memory>
+
+namespace
+{
+using sfaebench::allFapsFrame;
+
+const sfae::FapFrame& frame(int k)
+{
+  static const sfae::FapFrame frames[2] = {allFapsFrame(0.5), allFapsFrame(0.45)};
+  return frames[k & 1];
+}
+
+sfae::FacePipeline& pipeline()
+{
+  static auto p = []
+  {
+    auto made = std::make_unique<sfae::FacePipeline>();
+    made->setFrame(frame(0));
+    made->update();
+    return made;
+  }();
+  return *p;
+}
+
+// The deformed face at mid-range, frozen: the input of both normals filters.
+vtkPolyData* deformedFace()
+{
+  static vtkSmartPointer<vtkPolyData> face = []
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(pipeline().update());
+    copy->GetPointData()->SetNormals(nullptr);
+    return copy;
+  }();
+  return face;
+}
+
+void meshCounters(benchmark::State& state, vtkPolyData* pd)
+{
+  state.counters["points"] = static_cast<double>(pd->GetNumberOfPoints());
+  state.counters["triangles"] = static_cast<double>(pd->GetNumberOfPolys());
+}
+
+void BM_FullFrame(benchmark::State& state)
+{
+  sfae::FacePipeline& p = pipeline();
+  int k = 0;
+  for (auto _ : state)
+  {
+    p.setFrame(frame(++k));
+    benchmark::DoNotOptimize(p.update());
+  }
+  meshCounters(state, p.neutral());
+}
+
+void BM_Normals_SFAE(benchmark::State& state)
+{
+  vtkNew<vtkSFAEPointNormals> normals;
+  normals->SetInputData(deformedFace());
+  normals->Update(); // the triangle/incidence cache is built once per mesh, as in the pipeline
+  for (auto _ : state)
+  {
+    normals->Modified();
+    normals->Update();
+    benchmark::DoNotOptimize(normals->GetOutput()->GetPointData()->GetNormals());
+  }
+  meshCounters(state, deformedFace());
+}
+
+// vtkPolyDataNormals asked for what vtkSFAEPointNormals computes: smooth point normals over the
+// given triangles, no splitting at sharp edges, no reordering, no cell normals. (Its defaults,
+// with splitting and consistency, cost more: Normals/VTKDefaults.)
+void BM_Normals_VTK(benchmark::State& state)
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(deformedFace());
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  normals->ComputeCellNormalsOff();
+  normals->ComputePointNormalsOn();
+  for (auto _ : state)
+  {
+    normals->Modified();
+    normals->Update();
+    benchmark::DoNotOptimize(normals->GetOutput()->GetPointData()->GetNormals());
+  }
+  meshCounters(state, deformedFace());
+}
+
+void BM_Normals_VTKDefaults(benchmark::State& state)
+{
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(deformedFace());
+  for (auto _ : state)
+  {
+    normals->Modified();
+    normals->Update();
+    benchmark::DoNotOptimize(normals->GetOutput()->GetPointData()->GetNormals());
+  }
+  meshCounters(state, deformedFace());
+}
+
+void oneThread(const benchmark::State&)
+{
+  sfaebench::useThreads(1);
+}
+
+BENCHMARK(BM_FullFrame)->Name("Frame/SFAE")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Normals_SFAE)->Name("Normals/SFAE")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Normals_VTK)->Name("Normals/VTK")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Normals_VTKDefaults)
+    ->Name("Normals/VTKDefaults")
+    ->Setup(oneThread)
+    ->Unit(benchmark::kMicrosecond);
+} // namespace

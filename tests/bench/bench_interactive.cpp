@@ -1,0 +1,161 @@
+// Figure 4: the interactive frame rate. The viewer (sfae::FaceViewer, the full pipeline, the FAP
+// slider panel, FXAA, multisampling off) in a 1280x720 window under Xvfb; a scripted drag of the
+// open_jaw slider back and forth, one mouse move per displayed frame (each move changes the FAP,
+// re-runs the pipeline and renders). Reports the frames per second of each drag and their median.
+//
+//   sfae_bench_interactive [--quick] [--offscreen] [--moves N] [--drags N] [--json FILE]
+#include "bench_common.h"
+
+#include "sfaeFacePipeline.h"
+#include "sfaeFaceViewer.h"
+#include "vtkSFAEFapSliderPanel.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Options
+{
+  int moves = 120; // mouse moves (frames) per drag
+  int drags = 7;   // timed drags; the median is reported
+  bool offscreen = false;
+  std::string json;
+};
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string
+    {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--quick")
+      o.moves = 10, o.drags = 1;
+    else if (a == "--offscreen")
+      o.offscreen = true;
+    else if (a == "--moves")
+      o.moves = std::max(2, std::atoi(next().c_str()));
+    else if (a == "--drags")
+      o.drags = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--json")
+      o.json = next();
+    else
+      throw std::runtime_error(
+          "unknown option " + a +
+          " (expected --quick, --offscreen, --moves N, --drags N, --json FILE)");
+  }
+  return o;
+}
+
+struct RenderCounter
+{
+  long renders = 0;
+  static void onEnd(vtkObject*, unsigned long, void* cd, void*)
+  {
+    ++static_cast<RenderCounter*>(cd)->renders;
+  }
+};
+
+// One drag of the knob of slider `row` from t0 to t1 of its travel in `moves` steps; returns
+// the seconds it took from the first move to the release.
+double drag(sfae::FaceViewer& viewer, int row, double t0, double t1, int moves)
+{
+  vtkRenderWindowInteractor* iren = viewer.interactor();
+  int from[2], to[2];
+  viewer.panel()->GetKnobDisplayPosition(row, t0, from);
+  viewer.panel()->GetKnobDisplayPosition(row, t1, to);
+  iren->SetEventInformation(from[0], from[1], 0, 0);
+  iren->MouseMoveEvent();
+  iren->LeftButtonPressEvent();
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 1; k <= moves; ++k)
+  {
+    const int x = from[0] + (to[0] - from[0]) * k / moves;
+    iren->SetEventInformation(x, from[1], 0, 0);
+    iren->MouseMoveEvent();
+  }
+  iren->LeftButtonReleaseEvent();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    const Options o = parse(argc, argv);
+    if (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY"))
+    {
+      std::cerr << "sfae_bench_interactive: no X display; run it under xvfb-run -a -s \"-screen 0 "
+                   "1280x1024x24\"\n";
+      return 2;
+    }
+    sfae::FacePipeline pipeline;
+    sfae::ViewerOptions vo;
+    vo.width = 1280;
+    vo.height = 720;
+    vo.offscreen = o.offscreen;
+    sfae::FaceViewer viewer(pipeline, vo);
+    viewer.panel()->SetPage(2); // jaw, chin, inner lips: open_jaw is row 0
+    RenderCounter counter;
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(&counter);
+    cb->SetCallback(&RenderCounter::onEnd);
+    viewer.window()->AddObserver(vtkCommand::EndEvent, cb);
+
+    // Warm-up: shaders compiled, buffers allocated, caches warm.
+    drag(viewer, 0, 0.1, 0.9, std::max(4, o.moves / 4));
+    std::vector<double> fps;
+    long renders = 0, moves = 0;
+    for (int d = 0; d < o.drags; ++d)
+    {
+      const long before = counter.renders;
+      // Back and forth, so the face opens and closes.
+      const double s =
+          d % 2 ? drag(viewer, 0, 0.9, 0.1, o.moves) : drag(viewer, 0, 0.1, 0.9, o.moves);
+      fps.push_back(o.moves / s);
+      renders += counter.renders - before;
+      moves += o.moves;
+    }
+    const double med = sfaebench::median(fps);
+    const double rendersPerMove = moves ? double(renders) / moves : 0.0;
+    std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves: median %.1f fps "
+                "(%.2f renders per move)\n",
+                sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
+                o.drags, o.moves, med, rendersPerMove);
+    if (!o.json.empty())
+    {
+      std::ofstream out(o.json);
+      out << "{\"fps_median\": " << med << ", \"fps\": [";
+      for (size_t i = 0; i < fps.size(); ++i)
+        out << (i ? ", " : "") << fps[i];
+      out << "], \"renders_per_move\": " << rendersPerMove << ", \"width\": 1280, \"height\": 720"
+          << ", \"offscreen\": " << (o.offscreen ? "true" : "false") << ", \"machine\": \""
+          << sfaebench::machineLine() << "\"}\n";
+      if (!out) throw std::runtime_error(o.json + ": cannot write");
+    }
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "sfae_bench_interactive: error: " << e.what() << "\n";
+    return 1;
+  }
+}
