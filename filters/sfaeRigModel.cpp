@@ -70,10 +70,9 @@ M3 rotZ(double t)
   const double c = std::cos(t), s = std::sin(t);
   return M3{V3{c, -s, 0}, V3{s, c, 0}, V3{0, 0, 1}};
 }
-// Rodrigues: rotation of v by angle t about the unit axis a.
-V3 rotateAbout(const V3& v, const V3& a, double t)
+// Rodrigues: rotation of v about the unit axis a by the angle whose cosine and sine are c, s.
+V3 rotateAbout(const V3& v, const V3& a, double c, double s)
 {
-  const double c = std::cos(t), s = std::sin(t);
   const V3 axv = cross(a, v);
   const double adv = dot(a, v);
   return {v[0] * c + axv[0] * s + a[0] * adv * (1 - c),
@@ -389,6 +388,14 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         JawWeight.push_back(static_cast<float>(w));
       }
     }
+    std::vector<float> distinct = JawWeight;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    JawDistinct.assign(distinct.begin(), distinct.end());
+    JawWeightIndex.resize(JawWeight.size());
+    for (size_t k = 0; k < JawWeight.size(); ++k)
+      JawWeightIndex[k] = static_cast<int>(
+          std::lower_bound(distinct.begin(), distinct.end(), JawWeight[k]) - distinct.begin());
   }
 
   // ---- eyes
@@ -440,7 +447,11 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
           }
         }
         if (s < n && std::find(lidIds.begin(), lidIds.end(), area[s]) != lidIds.end())
+        {
           eye.lids.push_back(s);
+          const double neutralGap = norm(sub(Neutral[s], eye.centre)) - eye.radius;
+          eye.lidRadius.push_back(eye.radius + std::min(LidClearance, std::max(0.0, neutralGap)));
+        }
       }
       Eyes.push_back(std::move(eye));
     }
@@ -480,7 +491,11 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     for (int i = 0; i < n; ++i)
       if (std::find(ids.begin(), ids.end(), area[i]) != ids.end() &&
           in.points[i][2] >= map.depthAt(in.points[i][0], in.points[i][1]))
+      {
         map.lipSamples.push_back(i);
+        const double neutralGap = Neutral[i][2] - map.depthAt(Neutral[i][0], Neutral[i][1]);
+        map.lipGap.push_back(std::min(LipClearance, std::max(0.0, neutralGap)));
+      }
   };
   buildTeeth(UpperTeeth, rig.lips.upperTeethPart, rig.lips.upperAreas, "lips.upper_areas");
   buildTeeth(LowerTeeth, rig.lips.lowerTeethPart, rig.lips.lowerAreas, "lips.lower_areas");
@@ -523,20 +538,21 @@ double RigModel::jawAngleOf(const FapVector& faps) const
   return std::isfinite(open) ? jawAngleFor(open) : 0.0;
 }
 
-void RigModel::deform(const FapVector& faps, std::vector<float>& points,
-                      std::vector<float>& displacement, std::vector<float>& fpPositions) const
+void RigModel::deform(const FapVector& faps, float* points, float* displacement,
+                      float* fpPositions) const
 {
   const int S = NumSamples;
-  std::vector<V3> pos(S);
-  std::vector<V3> disp(S);
-  std::vector<V3> slotVec(EqFaps.size());
+  Pos.resize(S);
+  SlotVec.resize(EqFaps.size());
+  std::vector<V3>& pos = Pos;
+  const std::vector<V3>& slotVec = SlotVec;
   for (size_t k = 0; k < EqFaps.size(); ++k)
   {
     const double v = faps[EqFaps[k] - 1];
-    slotVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+    SlotVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
   }
 
-  // 1. eq. 3 gathered per sample: no write conflicts.
+  // 1. eq. 3 gathered per sample: no write conflicts. The displacement output is final here.
   vtkSMPTools::For(0, S,
                    [&](int begin, int end)
                    {
@@ -551,7 +567,9 @@ void RigModel::deform(const FapVector& faps, std::vector<float>& points,
                          d[1] += w * v[1];
                          d[2] += w * v[2];
                        }
-                       disp[s] = d;
+                       if (s < NumPoints)
+                         for (int c = 0; c < 3; ++c)
+                           displacement[3 * s + c] = static_cast<float>(d[c]);
                        pos[s] = add(Neutral[s], d);
                      }
                    });
@@ -574,13 +592,12 @@ void RigModel::deform(const FapVector& faps, std::vector<float>& points,
 
   // 3. lips stay in front of their teeth (by the neutral gap, at most the clearance).
   for (const TeethMap* map : {&UpperTeeth, &LowerTeeth})
-    for (int s : map->lipSamples)
+    for (size_t k = 0; k < map->lipSamples.size(); ++k)
     {
-      V3& p = pos[s];
+      V3& p = pos[map->lipSamples[k]];
       const double z = map->depthAt(p[0], p[1]);
       if (!std::isfinite(z)) continue;
-      const double neutralGap = Neutral[s][2] - map->depthAt(Neutral[s][0], Neutral[s][1]);
-      const double gap = std::min(LipClearance, std::max(0.0, neutralGap));
+      const double gap = map->lipGap[k];
       if (p[2] < z + gap) p[2] = z + gap;
     }
 
@@ -632,11 +649,10 @@ void RigModel::deform(const FapVector& faps, std::vector<float>& points,
     }
     // Lids slide over the eyeball: pushed forward (z only) out of the sphere.
     const V3 c = add(e.centre, t);
-    for (int s : e.lids)
+    for (size_t k = 0; k < e.lids.size(); ++k)
     {
-      V3& p = pos[s];
-      const double neutralGap = norm(sub(Neutral[s], e.centre)) - e.radius;
-      const double rs = e.radius + std::min(LidClearance, std::max(0.0, neutralGap));
+      V3& p = pos[e.lids[k]];
+      const double rs = e.lidRadius[k];
       const double dx = p[0] - c[0], dy = p[1] - c[1];
       const double h2 = dx * dx + dy * dy;
       if (h2 >= rs * rs || p[2] < c[2]) continue;
@@ -657,32 +673,36 @@ void RigModel::deform(const FapVector& faps, std::vector<float>& points,
   }
   if (theta != 0 || jawT[0] != 0 || jawT[1] != 0 || jawT[2] != 0)
   {
+    JawCosSin.resize(JawDistinct.size());
+    for (size_t j = 0; j < JawDistinct.size(); ++j)
+      JawCosSin[j] = {std::cos(JawDistinct[j] * theta), std::sin(JawDistinct[j] * theta)};
+    const std::vector<std::array<double, 2>>& cosSin = JawCosSin;
     vtkSMPTools::For(0, static_cast<int>(JawSamples.size()),
                      [&](int begin, int end)
                      {
                        for (int k = begin; k < end; ++k)
                        {
                          const double w = JawWeight[k];
+                         const auto& [c, sn] = cosSin[JawWeightIndex[k]];
                          V3& p = pos[JawSamples[k]];
-                         p = add(add(Hinge, rotateAbout(sub(p, Hinge), HingeAxis, w * theta)),
+                         p = add(add(Hinge, rotateAbout(sub(p, Hinge), HingeAxis, c, sn)),
                                  scale(jawT, w));
                        }
                      });
   }
 
-  points.resize(3 * static_cast<size_t>(NumPoints));
-  displacement.resize(3 * static_cast<size_t>(NumPoints));
-  for (int i = 0; i < NumPoints; ++i)
-    for (int c = 0; c < 3; ++c)
-    {
-      points[3 * i + c] = static_cast<float>(pos[i][c]);
-      displacement[3 * i + c] = static_cast<float>(disp[i][c]);
-    }
-  fpPositions.resize(3 * FpSample.size());
+  vtkSMPTools::For(0, NumPoints,
+                   [&](int begin, int end)
+                   {
+                     for (int i = begin; i < end; ++i)
+                       for (int c = 0; c < 3; ++c)
+                         points[3 * i + c] = static_cast<float>(pos[i][c]);
+                   });
   for (size_t k = 0; k < FpSample.size(); ++k)
     for (int c = 0; c < 3; ++c)
       fpPositions[3 * k + c] = static_cast<float>(pos[FpSample[k]][c]);
 }
+
 
 const RigInfluence* RigModel::influence(int fapNumber) const
 {

@@ -74,10 +74,12 @@ public:
              InfluenceWeight weight);
 
   /// Deforms one frame. `faps` = effective low-level values (index n-1). Writes the moved
-  /// points (mesh points only), the eq.-3 displacement per mesh point and the moved position
-  /// of every feature point (in fpCodes order).
-  void deform(const FapVector& faps, std::vector<float>& points, std::vector<float>& displacement,
-              std::vector<float>& fpPositions) const;
+  /// points (3 * numberOfPoints() floats, mesh points only), the eq.-3 displacement per mesh
+  /// point (same size) and the moved position of every feature point (3 *
+  /// numberOfFeaturePoints(), in fpCodes order). The filter passes its output arrays, so a
+  /// frame writes each value once. Not reentrant: one frame at a time per model (the scratch
+  /// positions are kept between frames to spare the allocation).
+  void deform(const FapVector& faps, float* points, float* displacement, float* fpPositions) const;
 
   const RigInfluence* influence(int fap) const;
   /// Jaw weight of every mesh point (0 = still, 1 = moves with the jaw).
@@ -87,6 +89,7 @@ public:
   /// The jaw angle a frame produces (from its open_jaw value).
   double jawAngleOf(const FapVector& faps) const;
   int numberOfPoints() const { return NumPoints; }
+  int numberOfFeaturePoints() const { return static_cast<int>(FpSample.size()); }
 
 private:
   struct Eye
@@ -94,6 +97,7 @@ private:
     std::array<double, 3> centre{}, axis{};
     double radius = 0, pupilAngle = 0, irisAngle = 0;
     std::vector<int> samples, pupil, iris, lids;
+    std::vector<double> lidRadius; ///< per lid: radius + its neutral clearance (frame-invariant)
     int yawFap = 0, pitchFap = 0, thrustFap = 0, dilateFap = 0;
   };
   struct TeethMap
@@ -102,6 +106,7 @@ private:
     int nx = 0, ny = 0;
     std::vector<float> zmax; ///< -inf where no tooth
     std::vector<int> lipSamples;
+    std::vector<double> lipGap; ///< per lip sample: its neutral gap, at most the clearance
     double depthAt(double x, double y) const;
   };
 
@@ -122,6 +127,10 @@ private:
   // jaw
   std::vector<int> JawSamples;
   std::vector<float> JawWeight;
+  // Many jaw samples share a weight (the rigid chin and teeth all have 1), so a frame evaluates
+  // cos and sin of w * theta once per distinct weight: JawDistinct[JawWeightIndex[k]] = weight k.
+  std::vector<int> JawWeightIndex;
+  std::vector<double> JawDistinct;
   std::array<double, 3> Hinge{}, HingeAxis{}, JawReference{};
   int OpenFap = 0, ThrustFap = 0, ShiftFap = 0;
 
@@ -132,6 +141,11 @@ private:
   std::vector<int> TongueSamples;
   int TongueRollFap = 0, TongueAxisSample = -1;
   double TongueHalfWidth = 0;
+
+  // Per-frame scratch, kept so a frame allocates nothing.
+  mutable std::vector<std::array<double, 3>> Pos;     ///< samples, in the frame's steps
+  mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: FAP * unit * direction
+  mutable std::vector<std::array<double, 2>> JawCosSin;
 };
 
 } // namespace sfae

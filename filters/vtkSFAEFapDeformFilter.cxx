@@ -48,7 +48,6 @@ struct vtkSFAEFapDeformFilter::Internals
   std::map<int, vtkSFAEFapDeformFilter::Influence> Influences; // filled on request
 
   sfae::FapVector Effective{};
-  std::vector<float> Points, Displacement, FpPositions;
 };
 
 namespace
@@ -341,25 +340,29 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   }
 
   I.Effective = sfae::effectiveFaps(this->Frame, I.HighLevel);
-  I.Model.deform(I.Effective, I.Points, I.Displacement, I.FpPositions);
   this->JawAngle = I.Model.jawAngleOf(I.Effective);
 
-  output->CopyStructure(input);
+  // Fresh output arrays every frame (downstream filters may still hold the last ones); the rig
+  // writes straight into them.
   const vtkIdType n = input->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(n);
-  std::copy(I.Points.begin(), I.Points.end(),
-            static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0));
-  output->SetPoints(points);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-
   vtkNew<vtkFloatArray> displacement;
   displacement->SetName("Displacement");
   displacement->SetNumberOfComponents(3);
   displacement->SetNumberOfTuples(n);
-  std::copy(I.Displacement.begin(), I.Displacement.end(), displacement->GetPointer(0));
+  vtkNew<vtkFloatArray> fps;
+  fps->SetName("FeaturePointPositions");
+  fps->SetNumberOfComponents(3);
+  fps->SetNumberOfTuples(I.Model.numberOfFeaturePoints());
+  I.Model.deform(I.Effective, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0),
+                 displacement->GetPointer(0), fps->GetPointer(0));
+
+  output->CopyStructure(input);
+  output->SetPoints(points);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
   output->GetPointData()->AddArray(displacement);
 
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
@@ -369,11 +372,6 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   for (int i = 0; i < sfae::kNumFaps; ++i)
     values->SetValue(i, I.Effective[i]);
   output->GetFieldData()->AddArray(values);
-  vtkNew<vtkFloatArray> fps;
-  fps->SetName("FeaturePointPositions");
-  fps->SetNumberOfComponents(3);
-  fps->SetNumberOfTuples(static_cast<vtkIdType>(I.FpPositions.size() / 3));
-  std::copy(I.FpPositions.begin(), I.FpPositions.end(), fps->GetPointer(0));
   output->GetFieldData()->AddArray(fps);
   return 1;
 }
