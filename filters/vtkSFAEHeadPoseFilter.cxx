@@ -163,6 +163,14 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
     outNormals->SetNumberOfComponents(3);
     outNormals->SetNumberOfTuples(n);
   }
+  // The rotation of one point (and its normal) with the weight its height gives; points
+  // below the fade are copied exactly. Float arrays (the pipeline's) are read and written in
+  // place; other types go through the generic tuple interface.
+  auto* inF = vtkFloatArray::FastDownCast(inPts->GetData());
+  auto* inNF = inNormals ? vtkFloatArray::FastDownCast(inNormals) : nullptr;
+  const bool fast = inF && (!inNormals || inNF);
+  float* outP = static_cast<vtkFloatArray*>(outPts->GetData())->GetPointer(0);
+  float* outN = inNormals ? outNormals->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n,
                    [&](vtkIdType begin, vtkIdType end)
                    {
@@ -170,31 +178,41 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
                      double lastW = -1;
                      for (vtkIdType i = begin; i < end; ++i)
                      {
-                       double p[3];
-                       inPts->GetPoint(i, p);
+                       double p[3], nrm[3] = {0, 0, 0};
+                       if (fast)
+                       {
+                         const float* f = inF->GetPointer(3 * i);
+                         p[0] = f[0], p[1] = f[1], p[2] = f[2];
+                         if (inNF)
+                         {
+                           const float* g = inNF->GetPointer(3 * i);
+                           nrm[0] = g[0], nrm[1] = g[1], nrm[2] = g[2];
+                         }
+                       }
+                       else
+                       {
+                         inPts->GetPoint(i, p);
+                         if (inNormals) inNormals->GetTuple(i, nrm);
+                       }
                        const double w = weightAt(p[1]);
                        if (w <= 0) // below the fade: exactly still
                        {
-                         outPts->SetPoint(i, p);
-                         if (inNormals) outNormals->SetTuple(i, inNormals->GetTuple3(i));
+                         for (int a = 0; a < 3; ++a)
+                         {
+                           outP[3 * i + a] = static_cast<float>(p[a]);
+                           if (outN) outN[3 * i + a] = static_cast<float>(nrm[a]);
+                         }
                          continue;
                        }
                        if (w != lastW) rotationFor(w, m), lastW = w;
                        const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};
-                       double q[3];
                        for (int a = 0; a < 3; ++a)
-                         q[a] = pivot[a] + m[a][0] * r[0] + m[a][1] * r[1] + m[a][2] * r[2];
-                       outPts->SetPoint(i, q);
-                       if (inNormals)
-                       {
-                         double nrm[3];
-                         inNormals->GetTuple(i, nrm);
-                         float o[3];
+                         outP[3 * i + a] = static_cast<float>(pivot[a] + m[a][0] * r[0] +
+                                                              m[a][1] * r[1] + m[a][2] * r[2]);
+                       if (outN)
                          for (int a = 0; a < 3; ++a)
-                           o[a] = static_cast<float>(m[a][0] * nrm[0] + m[a][1] * nrm[1] +
-                                                     m[a][2] * nrm[2]);
-                         outNormals->SetTypedTuple(i, o);
-                       }
+                           outN[3 * i + a] = static_cast<float>(m[a][0] * nrm[0] + m[a][1] * nrm[1] +
+                                                                m[a][2] * nrm[2]);
                      }
                    });
   output->SetPoints(outPts);

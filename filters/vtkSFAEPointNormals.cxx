@@ -27,6 +27,7 @@ struct vtkSFAEPointNormals::Topology
   std::vector<std::array<vtkIdType, 3>> Triangles;
   std::vector<vtkIdType> Offsets; // size NumberOfPoints + 1
   std::vector<vtkIdType> Incident;
+  std::vector<float> FaceNormals; // per-frame scratch, kept to spare the allocation
 
   void Build(vtkPolyData* pd)
   {
@@ -83,22 +84,32 @@ int vtkSFAEPointNormals::RequestData(vtkInformation*, vtkInformationVector** inp
   {
     this->Cache->Build(input);
   }
-  const Topology& topo = *this->Cache;
+  Topology& topo = *this->Cache;
 
+  // Float points (what the pipeline produces) are read in place; others are converted once.
   vtkPoints* points = input->GetPoints();
-  std::vector<float> xyz(3 * n);
-  for (vtkIdType i = 0; i < n; ++i)
+  std::vector<float> converted;
+  const float* xyz = nullptr;
+  if (auto* f = vtkFloatArray::FastDownCast(points->GetData()))
+    xyz = f->GetPointer(0);
+  else
   {
-    double p[3];
-    points->GetPoint(i, p);
-    xyz[3 * i] = static_cast<float>(p[0]);
-    xyz[3 * i + 1] = static_cast<float>(p[1]);
-    xyz[3 * i + 2] = static_cast<float>(p[2]);
+    converted.resize(3 * n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      converted[3 * i] = static_cast<float>(p[0]);
+      converted[3 * i + 1] = static_cast<float>(p[1]);
+      converted[3 * i + 2] = static_cast<float>(p[2]);
+    }
+    xyz = converted.data();
   }
 
   // Pass 1: one area vector (twice the area, along the face normal) per triangle.
   const vtkIdType nt = static_cast<vtkIdType>(topo.Triangles.size());
-  std::vector<float> faceNormals(3 * nt);
+  topo.FaceNormals.resize(3 * nt);
+  float* faceNormals = topo.FaceNormals.data();
   vtkSMPTools::For(0, nt,
                    [&](vtkIdType begin, vtkIdType end)
                    {

@@ -5,16 +5,25 @@
 #include "bench_common.h"
 
 #include "sfaeFacePipeline.h"
+#include "vtkSFAEAuxiliaryDeformFilter.h"
 #include "vtkSFAEFapDeformFilter.h"
+#include "vtkSFAEFurrowFilter.h"
+#include "vtkSFAEHeadPoseFilter.h"
 #include "vtkSFAEPointNormals.h"
+#include "vtkSFAEWrinkleFilter.h"
 
 #include <benchmark/benchmark.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 
+#include <chrono>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -57,6 +66,32 @@ void meshCounters(benchmark::State& state, vtkPolyData* pd)
   state.counters["triangles"] = static_cast<double>(pd->GetNumberOfPolys());
 }
 
+// Wall time spent in each stage's RequestData (between the algorithm's StartEvent and
+// EndEvent), so the table can say where a frame goes.
+struct StageClock
+{
+  std::string name;
+  double seconds = 0;
+  std::chrono::steady_clock::time_point started;
+  vtkNew<vtkCallbackCommand> start, end;
+  StageClock(const std::string& n, vtkAlgorithm* a) : name(n)
+  {
+    start->SetClientData(this);
+    start->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
+                       { static_cast<StageClock*>(cd)->started = std::chrono::steady_clock::now(); });
+    end->SetClientData(this);
+    end->SetCallback(
+        [](vtkObject*, unsigned long, void* cd, void*)
+        {
+          auto* c = static_cast<StageClock*>(cd);
+          c->seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - c->started).count();
+        });
+    a->AddObserver(vtkCommand::StartEvent, start);
+    a->AddObserver(vtkCommand::EndEvent, end);
+  }
+};
+
 void BM_FullFrame(benchmark::State& state)
 {
   sfae::FacePipeline& p = pipeline();
@@ -67,6 +102,33 @@ void BM_FullFrame(benchmark::State& state)
     benchmark::DoNotOptimize(p.update());
   }
   meshCounters(state, p.neutral());
+}
+
+// The same frame with a clock on every stage (observers cost a little, hence a separate run).
+void BM_FrameStages(benchmark::State& state)
+{
+  sfae::FacePipeline& p = pipeline();
+  std::vector<std::unique_ptr<StageClock>> clocks;
+  const std::pair<const char*, vtkAlgorithm*> stages[] = {
+      {"deform", p.deformFilter()},   {"auxiliary", p.auxiliaryFilter()},
+      {"furrow", p.furrowFilter()},   {"normals", p.normalsFilter()},
+      {"wrinkle", p.wrinkleFilter()}, {"headpose", p.headPoseFilter()}};
+  for (const auto& [name, algorithm] : stages)
+    clocks.push_back(std::make_unique<StageClock>(name, algorithm));
+  int k = 0;
+  for (auto _ : state)
+  {
+    p.setFrame(frame(++k));
+    benchmark::DoNotOptimize(p.update());
+  }
+  for (const auto& c : clocks)
+  {
+    c->name.append("_us");
+    state.counters[c->name] = c->seconds * 1e6 / static_cast<double>(state.iterations());
+    c->name.erase(c->name.size() - 3);
+  }
+  for (const auto& [name, algorithm] : stages)
+    algorithm->RemoveAllObservers();
 }
 
 void BM_Normals_SFAE(benchmark::State& state)
@@ -123,6 +185,7 @@ void oneThread(const benchmark::State&)
 }
 
 BENCHMARK(BM_FullFrame)->Name("Frame/SFAE")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameStages)->Name("Frame/Stages")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Normals_SFAE)->Name("Normals/SFAE")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Normals_VTK)->Name("Normals/VTK")->Setup(oneThread)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Normals_VTKDefaults)
