@@ -703,7 +703,6 @@ void RigModel::deform(const FapVector& faps, float* points, float* displacement,
       fpPositions[3 * k + c] = static_cast<float>(pos[FpSample[k]][c]);
 }
 
-
 const RigInfluence* RigModel::influence(int fapNumber) const
 {
   for (const RigInfluence& inf : Influences)

@@ -211,8 +211,8 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
                                                               m[a][1] * r[1] + m[a][2] * r[2]);
                        if (outN)
                          for (int a = 0; a < 3; ++a)
-                           outN[3 * i + a] = static_cast<float>(m[a][0] * nrm[0] + m[a][1] * nrm[1] +
-                                                                m[a][2] * nrm[2]);
+                           outN[3 * i + a] = static_cast<float>(
+                               m[a][0] * nrm[0] + m[a][1] * nrm[1] + m[a][2] * nrm[2]);
                      }
                    });
   output->SetPoints(outPts);

@@ -107,6 +107,7 @@ struct FaceViewer::Internals
   int PressPos[2] = {-1, -1};
   std::chrono::steady_clock::time_point LastTick;
   bool UpdatingTimeline = false;
+  bool DragWithoutFxaa = false; // FXAA suspended while a slider is dragged
   double MeasuredFps = 0;
 
   Internals(FacePipeline& p, const ViewerOptions& o) : Pipeline(p), Options(o) {}
@@ -141,12 +142,31 @@ struct FaceViewer::Internals
     return buf;
   }
 
-  void refresh()
+  /// Updates the status and overlays; renders unless the caller is a slider widget's
+  /// InteractionEvent: vtkSliderWidget renders the window itself right after that event, and a
+  /// second render would halve the frame rate of a drag (rendering is most of a frame).
+  void refresh(bool render = true)
   {
     const std::string s = status();
     Status->SetInput(s.c_str());
     Window->SetWindowName(("SFAE - " + s).c_str());
     Overlay->update(OverlayState, SelectedFap, GroupEllipsoids);
+    if (render) Window->Render();
+  }
+
+  // On llvmpipe FXAA is half the cost of a 1280x720 frame; a drag is a moving picture, so its
+  // frames skip it and the picture at release gets it back.
+  void suspendFxaaForDrag()
+  {
+    if (DragWithoutFxaa || !Scene.renderer()->GetUseFXAA()) return;
+    Scene.renderer()->UseFXAAOff();
+    DragWithoutFxaa = true;
+  }
+  void restoreFxaaAfterDrag()
+  {
+    if (!DragWithoutFxaa) return;
+    DragWithoutFxaa = false;
+    Scene.renderer()->UseFXAAOn();
     Window->Render();
   }
 
@@ -225,7 +245,8 @@ struct FaceViewer::Internals
     self->Playing = false;
     if (n > 2) self->SelectedFap = n;
     self->Pipeline.setFrame(self->Panel->GetFrame());
-    self->refresh();
+    self->suspendFxaaForDrag();
+    self->refresh(false); // the slider widget renders next
   }
 
   static void onTimeline(vtkObject*, unsigned long, void* cd, void*)
@@ -236,7 +257,8 @@ struct FaceViewer::Internals
     self->Playing = false;
     self->showFrame(std::size_t(std::lround(rep->GetValue())));
     self->PlayTime = self->Sequence.timeOf(self->Frame);
-    self->refresh();
+    self->suspendFxaaForDrag();
+    self->refresh(false); // the timeline widget renders next
   }
 
   // A click is a press and release at the same spot; anything else is a camera drag.
@@ -250,6 +272,7 @@ struct FaceViewer::Internals
       self->PressPos[1] = pos[1];
       return;
     }
+    self->restoreFxaaAfterDrag();
     if (std::abs(pos[0] - self->PressPos[0]) <= 2 && std::abs(pos[1] - self->PressPos[1]) <= 2)
     {
       const std::string text = self->Self->pickAt(pos[0], pos[1]);

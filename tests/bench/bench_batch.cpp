@@ -95,6 +95,7 @@ sfae::FapSequence animation(int frames)
 struct Run
 {
   double seconds = 0;
+  double cpuSeconds = 0; // the child's user + system time, all its threads
   long maxRssKb = 0;
 };
 
@@ -124,6 +125,8 @@ Run renderOnce(const Options& o, const std::string& fap, const std::string& out)
   Run r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.maxRssKb = usage.ru_maxrss;
+  r.cpuSeconds = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("sfae render failed (status " + std::to_string(status) + ")");
   return r;
@@ -140,7 +143,7 @@ int main(int argc, char** argv)
     const std::string out = (fs::path(o.work) / "frames").string();
     sfae::writeFapFile(fap, animation(o.frames));
 
-    std::vector<double> fps, seconds;
+    std::vector<double> fps, seconds, cpu;
     long peakKb = 0;
     renderOnce(o, fap, out); // warm-up: page cache, shader cache
     for (int r = 0; r < o.runs; ++r)
@@ -148,6 +151,7 @@ int main(int argc, char** argv)
       const Run run = renderOnce(o, fap, out);
       seconds.push_back(run.seconds);
       fps.push_back(o.frames / run.seconds);
+      cpu.push_back(run.cpuSeconds / o.frames);
       peakKb = std::max(peakKb, run.maxRssKb);
     }
     size_t written = 0;
@@ -157,16 +161,18 @@ int main(int argc, char** argv)
       throw std::runtime_error("expected " + std::to_string(o.frames) + " pictures in " + out +
                                ", found " + std::to_string(written));
     const double med = sfaebench::median(fps);
-    std::printf("batch: %s, %d frames at 1280x720, %d runs: median %.1f fps (%.2f s), peak RSS "
-                "%.0f MB\n",
+    const double cpuMed = sfaebench::median(cpu);
+    std::printf("batch: %s, %d frames at 1280x720, %d runs: median %.1f fps (%.2f s, %.1f ms CPU "
+                "per frame), peak RSS %.0f MB\n",
                 sfaebench::machineLine().c_str(), o.frames, o.runs, med, sfaebench::median(seconds),
-                peakKb / 1024.0);
+                cpuMed * 1e3, peakKb / 1024.0);
     if (!o.json.empty())
     {
       std::ofstream js(o.json);
       js << "{\"fps_median\": " << med << ", \"seconds_median\": " << sfaebench::median(seconds)
-         << ", \"frames\": " << o.frames << ", \"peak_rss_mb\": " << peakKb / 1024.0
-         << ", \"machine\": \"" << sfaebench::machineLine() << "\"}\n";
+         << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"frames\": " << o.frames
+         << ", \"peak_rss_mb\": " << peakKb / 1024.0 << ", \"machine\": \""
+         << sfaebench::machineLine() << "\"}\n";
       if (!js) throw std::runtime_error(o.json + ": cannot write");
     }
     return 0;

@@ -16,6 +16,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +64,15 @@ Options parse(int argc, char** argv)
           " (expected --quick, --offscreen, --moves N, --drags N, --json FILE)");
   }
   return o;
+}
+
+// CPU seconds of this process (all threads: llvmpipe rasterises on its own threads), so the
+// cost of a frame can be read apart from what other processes take from the cores.
+double cpuSeconds()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 struct RenderCounter
@@ -122,31 +133,48 @@ int main(int argc, char** argv)
 
     // Warm-up: shaders compiled, buffers allocated, caches warm.
     drag(viewer, 0, 0.1, 0.9, std::max(4, o.moves / 4));
-    std::vector<double> fps;
+    std::vector<double> fps, cpuPerFrame;
     long renders = 0, moves = 0;
     for (int d = 0; d < o.drags; ++d)
     {
       const long before = counter.renders;
+      const double cpu0 = cpuSeconds();
       // Back and forth, so the face opens and closes.
       const double s =
           d % 2 ? drag(viewer, 0, 0.9, 0.1, o.moves) : drag(viewer, 0, 0.1, 0.9, o.moves);
       fps.push_back(o.moves / s);
+      cpuPerFrame.push_back((cpuSeconds() - cpu0) / o.moves);
       renders += counter.renders - before;
       moves += o.moves;
     }
+    // The same window re-rendered with nothing changed: the renderer's share of a frame.
+    std::vector<double> renderOnly;
+    for (int d = 0; d < o.drags; ++d)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 0; k < o.moves; ++k)
+        viewer.window()->Render();
+      renderOnly.push_back(
+          o.moves /
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    const double renderMed = sfaebench::median(renderOnly);
     const double med = sfaebench::median(fps);
+    const double cpuMed = sfaebench::median(cpuPerFrame);
     const double rendersPerMove = moves ? double(renders) / moves : 0.0;
     std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves: median %.1f fps "
-                "(%.2f renders per move)\n",
+                "(%.2f renders per move, %.1f ms CPU per frame); re-render alone %.1f fps\n",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
-                o.drags, o.moves, med, rendersPerMove);
+                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed);
     if (!o.json.empty())
     {
       std::ofstream out(o.json);
       out << "{\"fps_median\": " << med << ", \"fps\": [";
       for (size_t i = 0; i < fps.size(); ++i)
         out << (i ? ", " : "") << fps[i];
-      out << "], \"renders_per_move\": " << rendersPerMove << ", \"width\": 1280, \"height\": 720"
+      out << "], \"renders_per_move\": " << rendersPerMove
+          << ", \"render_only_fps_median\": " << renderMed
+          << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"width\": 1280, \"height\": 720"
           << ", \"offscreen\": " << (o.offscreen ? "true" : "false") << ", \"machine\": \""
           << sfaebench::machineLine() << "\"}\n";
       if (!out) throw std::runtime_error(o.json + ": cannot write");

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Builds SFAE's performance table from one benchmark run (scripts/bench.sh writes the inputs).
+
+Reads, from the run directory: deform.json, frame.json, scale.json (Google Benchmark JSON with
+median aggregates), interactive.json and batch.json (the two drivers' own summaries). Prints one
+markdown table (figure, SFAE, baseline, ratio, goal, met?) and the machine line; with --readme
+FILE, also puts them into FILE's "## Performance" section (created at the end if missing).
+"""
+import json
+import math
+import os
+import sys
+
+UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def load(run_dir, name):
+    path = os.path.join(run_dir, name)
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"bench_table: {path}: {e}")
+
+
+def medians(doc):
+    """name -> (seconds, counters) of every benchmark's median aggregate (or its only run)."""
+    out = {}
+    for b in doc.get("benchmarks", []):
+        name = b.get("run_name", b["name"])
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        secs = b["real_time"] * UNIT[b.get("time_unit", "ns")]
+        if b.get("run_type") == "aggregate" or name not in out:
+            out[name] = (secs, b)
+    return out
+
+
+def fmt_time(s):
+    if s < 1e-3:
+        return f"{s * 1e6:.1f} µs"
+    if s < 1:
+        return f"{s * 1e3:.2f} ms"
+    return f"{s:.2f} s"
+
+
+def yes(ok):
+    return "yes" if ok else "**no**"
+
+
+def main(argv):
+    if len(argv) < 2:
+        sys.exit("usage: bench_table.py RUN_DIR [--readme README.md]")
+    run_dir = argv[1]
+    readme = argv[argv.index("--readme") + 1] if "--readme" in argv else None
+
+    deform = load(run_dir, "deform.json")
+    d = medians(deform)
+    f = medians(load(run_dir, "frame.json"))
+    sc = medians(load(run_dir, "scale.json"))
+    inter = load(run_dir, "interactive.json")
+    batch = load(run_dir, "batch.json")
+
+    rows = []
+    sfae, counters = d["Deform/SFAE"]
+    direct, floor = d["Deform/Direct"][0], d["Deform/Floor"][0]
+    tris = int(counters["triangles"])
+    pts = int(counters["points"])
+    infl = int(counters["influenced"])
+    rows.append((f"Deformation, built-in face ({tris:,} triangles, {pts:,} points, {infl:,} "
+                 "influenced), 66 FAPs, 1 thread: vs direct (A)",
+                 fmt_time(sfae), fmt_time(direct), f"{direct / sfae:.0f}× faster",
+                 "≥ 20× faster", yes(direct / sfae >= 20)))
+    rows.append(("Deformation: vs memory floor (B, memcpy of the bytes moved)", fmt_time(sfae),
+                 fmt_time(floor), f"{sfae / floor:.1f}× the floor", "within 3×",
+                 yes(sfae / floor <= 3)))
+    frame = f["Frame/SFAE"][0]
+    rows.append(("Full frame (deformation, auxiliary, furrows, normals, wrinkles, head pose), "
+                 "1 thread", fmt_time(frame), "–", "–", "≤ 1 ms", yes(frame <= 1e-3)))
+    ns, nv = f["Normals/SFAE"][0], f["Normals/VTK"][0]
+    nvd = f.get("Normals/VTKDefaults", (None,))[0]
+    extra = f" (defaults: {fmt_time(nvd)})" if nvd else ""
+    rows.append(("Normals: vtkSFAEPointNormals vs vtkPolyDataNormals (same output settings), "
+                 "1 thread", fmt_time(ns), fmt_time(nv) + extra, f"{nv / ns:.0f}× faster",
+                 "≥ 10× faster", yes(nv / ns >= 10)))
+
+    # Scale: the rows of each size, 2 threads against 1.
+    sizes = sorted({int(v[1]["triangles"]) for v in sc.values()})
+    by = {}
+    for name, (secs, b) in sc.items():
+        by[(int(b["triangles"]), int(b["threads"]))] = (secs, b)
+    per_point = {}
+    for t in sizes:
+        one, two = by.get((t, 1)), by.get((t, 2))
+        if not one or not two:
+            continue
+        infl = one[1]["influenced"]
+        per_point[t] = two[0] / infl
+    smallest = min((t for t in per_point if t >= 50_000), default=None)
+    for t in sizes:
+        one, two = by.get((t, 1)), by.get((t, 2))
+        if not one or not two:
+            continue
+        infl = int(one[1]["influenced"])
+        label = (f"Scale: {t / 1e3:,.0f}k triangles ({int(one[1]['points']):,} points, "
+                 f"{infl:,} influenced), full frame, 2 threads vs 1; "
+                 f"{two[0] / infl * 1e9:.0f} ns per influenced point")
+        if t == max(sizes):
+            goal, ok = "≤ 20 ms on 2 threads; linear", two[0] <= 20e-3
+            if smallest:
+                ok = ok and per_point[t] <= 1.5 * per_point[smallest]
+        elif t >= 50_000 and smallest:
+            goal, ok = "linear (≤ 1.5× the 60k cost per point)", \
+                per_point[t] <= 1.5 * per_point[smallest]
+        else:
+            goal, ok = "(reference)", None
+        rows.append((label, fmt_time(two[0]), fmt_time(one[0]) + " (1 thread)",
+                     f"{one[0] / two[0]:.2f}× speed-up", goal, "–" if ok is None else yes(ok)))
+
+    fps = inter["fps_median"]
+    rows.append((f"Interactive: slider drag in the viewer, 1280×720, Xvfb, MSAA off "
+                 f"({inter['renders_per_move']:.1f} renders per move)", f"{fps:.0f} fps", "–", "–",
+                 "≥ 60 fps", yes(fps >= 60)))
+    bfps = batch["fps_median"]
+    rows.append((f"Batch: `sfae render` of {batch['frames']} frames at 1280×720 (PNG), "
+                 f"peak memory {batch['peak_rss_mb']:.0f} MB",
+                 f"{bfps:.1f} fps ({batch['seconds_median']:.2f} s)", "real time: 25 fps",
+                 f"{bfps / 25:.2f}× real time", "> 25 fps", yes(bfps > 25)))
+
+    ctx = deform.get("context", {})
+    machine = ctx.get("machine", inter.get("machine", "unknown machine"))
+    mhz = ctx.get("mhz_per_cpu")
+    lines = ["| figure | SFAE | baseline | ratio | goal | met? |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| " + " | ".join(str(c) for c in r) + " |")
+    lines.append("")
+    lines.append(f"Machine: {machine}" + (f", {mhz} MHz" if mhz else "") +
+                 f"; {ctx.get('date', '')}. Medians of interleaved repetitions after warm-up "
+                 "(scripts/bench.sh).")
+    table = "\n".join(lines)
+    print(table)
+
+    if readme:
+        with open(readme) as fh:
+            text = fh.read()
+        marker = "## Performance"
+        start = text.find("\n" + marker + "\n")
+        body = open(os.path.join(os.path.dirname(__file__), "README_section.md")).read()
+        section = marker + "\n\n" + body.replace("@TABLE@", table).strip() + "\n"
+        if start < 0:
+            text = text.rstrip("\n") + "\n\n" + section
+        else:
+            end = text.find("\n## ", start + 1)
+            text = text[:start + 1] + section + (text[end:] if end >= 0 else "")
+        with open(readme, "w") as fh:
+            fh.write(text)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
