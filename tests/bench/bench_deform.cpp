@@ -10,6 +10,8 @@
 #include "bench_common.h"
 
 #include "sfaeDataPath.h"
+#include "sfaeFapu.h"
+#include "sfaeFxModel.h"
 #include "sfaeInfluenceConfig.h"
 #include "sfaeRigConfig.h"
 #include "vtkSFAEFapDeformFilter.h"
@@ -74,10 +76,7 @@ DirectModel makeDirectModel(vtkSFAEFapDeformFilter* filter)
   }
   auto* names =
       vtkStringArray::SafeDownCast(face->GetFieldData()->GetAbstractArray("SpecificAreaNames"));
-  vtkDataArray* fapuArray = face->GetFieldData()->GetArray("FAPU");
-  sfae::Fapu fapu{fapuArray->GetComponent(0, 0), fapuArray->GetComponent(1, 0),
-                  fapuArray->GetComponent(2, 0), fapuArray->GetComponent(3, 0),
-                  fapuArray->GetComponent(4, 0)};
+  const sfae::Fapu fapu = *sfae::fx::readFapu(face);
   const sfae::RigConfig rig = sfae::loadRigConfig(sfae::dataFile("rigid.json"));
   const sfae::InfluenceConfig cfg =
       sfae::loadInfluenceConfig(sfae::dataFile("influence.json"), rig.rigidFaps);

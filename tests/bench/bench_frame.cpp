@@ -77,8 +77,9 @@ struct StageClock
   StageClock(const std::string& n, vtkAlgorithm* a) : name(n)
   {
     start->SetClientData(this);
-    start->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
-                       { static_cast<StageClock*>(cd)->started = std::chrono::steady_clock::now(); });
+    start->SetCallback(
+        [](vtkObject*, unsigned long, void* cd, void*)
+        { static_cast<StageClock*>(cd)->started = std::chrono::steady_clock::now(); });
     end->SetClientData(this);
     end->SetCallback(
         [](vtkObject*, unsigned long, void* cd, void*)
