@@ -46,6 +46,9 @@ void writeImage(vtkImageData* image, const std::string& path)
         if (!out)
           throw std::runtime_error(path + ": cannot create an image writer: " + OIIO::geterror());
         OIIO::ImageSpec spec(w, h, nc, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+        // zlib level 1 instead of 6: measured 3x faster per 1280x720 frame (a fifth of a batch
+        // render was deflate), files about a fifth larger, pixels the same.
+        if (ext == ".png") spec.attribute("png:compressionLevel", 1);
         if (!out->open(tmp, spec)) throw std::runtime_error(path + ": " + out->geterror());
         // VTK's first row is the bottom one; OpenImageIO wants the top row first, so start at the
         // last row and walk back with a negative stride.

@@ -23,7 +23,7 @@ bin=$build/bin
 out=$build/bench
 mkdir -p "$out"
 
-reps=9 min_time=0.2 drags=7 runs=3
+reps=9 min_time=0.2 drags=5 runs=3
 if [ $quick -eq 1 ]; then reps=3 min_time=0.05 drags=3 runs=1; fi
 gbench() {
   local name=$1
@@ -39,7 +39,7 @@ gbench scale
 
 xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
 echo "bench.sh: interactive" >&2
-"${xvfb[@]}" "$bin/sfae_bench_interactive" --drags $drags --json "$out/interactive.json" >&2
+"${xvfb[@]}" "$bin/sfae_bench_interactive" --drags $drags --moves 60 --json "$out/interactive.json" >&2
 echo "bench.sh: batch" >&2
 "${xvfb[@]}" "$bin/sfae_bench_batch" --sfae "$bin/sfae" --runs $runs --work "$out/batch" \
   --json "$out/batch.json" >&2

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -145,7 +146,10 @@ int main(int argc, char** argv)
 
     std::vector<double> fps, seconds, cpu;
     long peakKb = 0;
-    renderOnce(o, fap, out); // warm-up: page cache, shader cache
+    // Warm-up on a short file: libraries in the page cache, Mesa's shader cache filled.
+    const std::string warmFap = (fs::path(o.work) / "warmup.fap").string();
+    sfae::writeFapFile(warmFap, animation(std::min(o.frames, 5)));
+    renderOnce(o, warmFap, out);
     for (int r = 0; r < o.runs; ++r)
     {
       const Run run = renderOnce(o, fap, out);
