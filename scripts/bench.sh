@@ -22,6 +22,7 @@ SFAE_BUILD_DIR=$build scripts/setup.sh >/dev/null
 bin=$build/bin
 out=$build/bench
 mkdir -p "$out"
+cp /proc/loadavg "$out/loadavg.txt"
 
 reps=9 min_time=0.2 drags=5 runs=3
 if [ $quick -eq 1 ]; then reps=3 min_time=0.05 drags=3 runs=1; fi

@@ -20,7 +20,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 
-#include <chrono>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,27 +66,32 @@ void meshCounters(benchmark::State& state, vtkPolyData* pd)
   state.counters["triangles"] = static_cast<double>(pd->GetNumberOfPolys());
 }
 
-// Wall time spent in each stage's RequestData (between the algorithm's StartEvent and
-// EndEvent), so the table can say where a frame goes.
+// CPU time of the calling thread spent in each stage's RequestData (between the algorithm's
+// StartEvent and EndEvent; one thread, so all of the stage's work), so the table can say where a
+// frame goes. Thread CPU time rather than wall time: other processes do not inflate it.
 struct StageClock
 {
   std::string name;
   double seconds = 0;
-  std::chrono::steady_clock::time_point started;
+  double started = 0;
+  static double threadSeconds()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
   vtkNew<vtkCallbackCommand> start, end;
   StageClock(const std::string& n, vtkAlgorithm* a) : name(n)
   {
     start->SetClientData(this);
-    start->SetCallback(
-        [](vtkObject*, unsigned long, void* cd, void*)
-        { static_cast<StageClock*>(cd)->started = std::chrono::steady_clock::now(); });
+    start->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
+                       { static_cast<StageClock*>(cd)->started = threadSeconds(); });
     end->SetClientData(this);
     end->SetCallback(
         [](vtkObject*, unsigned long, void* cd, void*)
         {
           auto* c = static_cast<StageClock*>(cd);
-          c->seconds +=
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - c->started).count();
+          c->seconds += threadSeconds() - c->started;
         });
     a->AddObserver(vtkCommand::StartEvent, start);
     a->AddObserver(vtkCommand::EndEvent, end);

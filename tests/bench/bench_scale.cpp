@@ -95,5 +95,7 @@ BENCHMARK(BM_ScaleFrame)
     ->Name("Scale/Frame")
     ->ArgNames({"ktris", "threads"})
     ->ArgsProduct({{0, 60, 250, 1000}, {1, 2}})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime() // cpu_time = all threads' CPU time, to read the load apart
     ->Unit(benchmark::kMillisecond);
 } // namespace

@@ -23,14 +23,18 @@ def load(run_dir, name):
         sys.exit(f"bench_table: {path}: {e}")
 
 
-def medians(doc):
-    """name -> (seconds, counters) of every benchmark's median aggregate (or its only run)."""
+def medians(doc, clock="real_time"):
+    """name -> (seconds, counters) of every benchmark's median aggregate (or its only run).
+
+    One-thread figures read cpu_time (the benchmark thread's own time: on a shared machine the
+    wall clock also counts what other processes take); two-thread figures must read real_time.
+    """
     out = {}
     for b in doc.get("benchmarks", []):
         name = b.get("run_name", b["name"])
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        secs = b["real_time"] * UNIT[b.get("time_unit", "ns")]
+        secs = b[clock] * UNIT[b.get("time_unit", "ns")]
         if b.get("run_type") == "aggregate" or name not in out:
             out[name] = (secs, b)
     return out
@@ -55,8 +59,8 @@ def main(argv):
     readme = argv[argv.index("--readme") + 1] if "--readme" in argv else None
 
     deform = load(run_dir, "deform.json")
-    d = medians(deform)
-    f = medians(load(run_dir, "frame.json"))
+    d = medians(deform, "cpu_time")
+    f = medians(load(run_dir, "frame.json"), "cpu_time")
     sc = medians(load(run_dir, "scale.json"))
     inter = load(run_dir, "interactive.json")
     batch = load(run_dir, "batch.json")
@@ -114,16 +118,24 @@ def main(argv):
                 per_point[t] <= 1.5 * per_point[smallest]
         else:
             goal, ok = "(reference)", None
+        cpu2 = two[1]["cpu_time"] * UNIT[two[1].get("time_unit", "ns")]
+        label += f"; CPU of all threads per frame: {fmt_time(cpu2)}"
         rows.append((label, fmt_time(two[0]), fmt_time(one[0]) + " (1 thread)",
                      f"{one[0] / two[0]:.2f}× speed-up", goal, "–" if ok is None else yes(ok)))
 
     fps = inter["fps_median"]
-    rows.append((f"Interactive: slider drag in the viewer, 1280×720, Xvfb, MSAA off "
-                 f"({inter['renders_per_move']:.1f} renders per move)", f"{fps:.0f} fps", "–", "–",
-                 "≥ 60 fps", yes(fps >= 60)))
+    cores = os.cpu_count() or 1
+    icpu = inter.get("cpu_ms_per_frame", 0)
+    label = (f"Interactive: slider drag in the viewer, 1280×720, Xvfb, MSAA off "
+             f"({inter['renders_per_move']:.1f} renders per move")
+    if icpu:
+        label += (f", {icpu:.0f} ms CPU per frame: {cores} idle cores would give at most "
+                  f"{1e3 * cores / icpu:.0f} fps")
+    rows.append((label + ")", f"{fps:.1f} fps", "–", "–", "≥ 60 fps", yes(fps >= 60)))
     bfps = batch["fps_median"]
+    bcpu = batch.get("cpu_ms_per_frame", 0)
     rows.append((f"Batch: `sfae render` of {batch['frames']} frames at 1280×720 (PNG), "
-                 f"peak memory {batch['peak_rss_mb']:.0f} MB",
+                 f"peak memory {batch['peak_rss_mb']:.0f} MB, {bcpu:.0f} ms CPU per frame",
                  f"{bfps:.1f} fps ({batch['seconds_median']:.2f} s)", "real time: 25 fps",
                  f"{bfps / 25:.2f}× real time", "> 25 fps", yes(bfps > 25)))
 
@@ -134,9 +146,17 @@ def main(argv):
     for r in rows:
         lines.append("| " + " | ".join(str(c) for c in r) + " |")
     lines.append("")
+    load_avg = ""
+    try:
+        with open(os.path.join(run_dir, "loadavg.txt")) as fh:
+            load_avg = fh.read().split()[0]
+    except OSError:
+        pass
     lines.append(f"Machine: {machine}" + (f", {mhz} MHz" if mhz else "") +
+                 (f", load average {load_avg} when the run started" if load_avg else "") +
                  f"; {ctx.get('date', '')}. Medians of interleaved repetitions after warm-up "
-                 "(scripts/bench.sh).")
+                 "(scripts/bench.sh); one-thread rows are the thread's CPU time, two-thread rows, "
+                 "frame rates and the batch are wall-clock.")
     table = "\n".join(lines)
     print(table)
 
