@@ -169,6 +169,8 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
   auto* inF = vtkFloatArray::FastDownCast(inPts->GetData());
   auto* inNF = inNormals ? vtkFloatArray::FastDownCast(inNormals) : nullptr;
   const bool fast = inF && (!inNormals || inNF);
+  const float* inP = fast ? inF->GetPointer(0) : nullptr;
+  const float* inN = fast && inNF ? inNF->GetPointer(0) : nullptr;
   float* outP = static_cast<vtkFloatArray*>(outPts->GetData())->GetPointer(0);
   float* outN = inNormals ? outNormals->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n,
@@ -181,13 +183,11 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
                        double p[3], nrm[3] = {0, 0, 0};
                        if (fast)
                        {
-                         const float* f = inF->GetPointer(3 * i);
-                         p[0] = f[0], p[1] = f[1], p[2] = f[2];
-                         if (inNF)
-                         {
-                           const float* g = inNF->GetPointer(3 * i);
-                           nrm[0] = g[0], nrm[1] = g[1], nrm[2] = g[2];
-                         }
+                         for (int a = 0; a < 3; ++a)
+                           p[a] = inP[3 * i + a];
+                         if (inN)
+                           for (int a = 0; a < 3; ++a)
+                             nrm[a] = inN[3 * i + a];
                        }
                        else
                        {
