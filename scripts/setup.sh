@@ -10,7 +10,7 @@ packages=(
   libvtk9-dev python3-vtk9 python3-numpy
   libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth x11-utils
   libtinygltf-dev
 )
 missing=()

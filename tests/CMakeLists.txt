@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# Rendering tests run through this wrapper: the suite's shared Xvfb when DISPLAY is set, else
+# a private one (xvfb-run).
+set(SFAE_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh CACHE INTERNAL "")
 include(GoogleTest)
 
 # Unit tests: every tests/unit/test_*.cpp goes into one GoogleTest binary. Tests that run the
@@ -31,7 +34,7 @@ if(sfae_gui_sources)
   # One process (and one Xvfb server) per test: VTK 9.1's X interactor keeps global state, so
   # a window's event loop after another window was destroyed is not safe in one process.
   set_target_properties(sfae_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR
-    "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
+    "${SFAE_WITH_DISPLAY}")
   gtest_discover_tests(sfae_gui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()

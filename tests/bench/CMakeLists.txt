@@ -27,7 +27,7 @@ add_dependencies(sfae_bench_batch sfae)
 if(SFAE_BUILD_TESTS)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_test(NAME bench_smoke
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+    COMMAND ${SFAE_WITH_DISPLAY}
       ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE_DIR:sfae_bench_deform>
       $<TARGET_FILE:sfae> ${CMAKE_CURRENT_BINARY_DIR}/smoke)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 600 LABELS bench)

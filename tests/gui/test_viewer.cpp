@@ -190,30 +190,33 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
   EXPECT_EQ(viewer.frameIndex(), 26u);
   EXPECT_NE(viewer.statusText().find("frame 27/30"), std::string::npos);
 
-  // Wall-clock playback through the event loop: about one second at 10 fps.
+  // Wall-clock playback through the event loop: about one second at 10 fps. The observer runs
+  // after the viewer's own tick (lower priority) and notes the time and the frame shown then,
+  // so a loaded machine that ticks rarely still compares like with like.
   viewer.setFrameIndex(0);
   viewer.play();
-  viewer.interactor()->CreateRepeatingTimer(10);
-  struct StopAfter
+  struct Watch
   {
+    FaceViewer* viewer;
     std::chrono::steady_clock::time_point start, last;
-  } stopAfter{std::chrono::steady_clock::now(), {}};
-  const auto start = stopAfter.start;
+    std::size_t frameAtLast = 0;
+  } watch{&viewer, std::chrono::steady_clock::now(), {}, 0};
   vtkNew<vtkCallbackCommand> stop;
-  stop->SetClientData(&stopAfter);
+  stop->SetClientData(&watch);
   stop->SetCallback(
       [](vtkObject* caller, unsigned long, void* cd, void*)
       {
-        auto* s = static_cast<StopAfter*>(cd);
-        if (std::chrono::steady_clock::now() - s->start > std::chrono::milliseconds(1000))
+        auto* w = static_cast<Watch*>(cd);
+        w->last = std::chrono::steady_clock::now();
+        w->frameAtLast = w->viewer->frameIndex();
+        if (w->last - w->start > std::chrono::milliseconds(1000))
           static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
       });
-  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop);
+  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop, -1.0);
   viewer.run();
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double expected = elapsed * 10;
-  EXPECT_NEAR(double(viewer.frameIndex()), expected, 2.5);
+  const double elapsed = std::chrono::duration<double>(watch.last - watch.start).count();
+  EXPECT_GT(elapsed, 0.9);
+  EXPECT_NEAR(double(watch.frameAtLast), elapsed * 10, 2.5);
 }
 
 TEST(Viewer, ExportedFilesReadBackEqual)

@@ -21,7 +21,7 @@ endforeach()
 # The example script, run as a user would (it renders, so under Xvfb).
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME python.example_pipeline
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${SFAE_SYSTEM_PYTHON}
+  COMMAND ${SFAE_WITH_DISPLAY} ${SFAE_SYSTEM_PYTHON}
     ${CMAKE_SOURCE_DIR}/examples/python/sfae_pipeline.py
     --fap ${CMAKE_SOURCE_DIR}/examples/fap/smile.fap
     --out ${CMAKE_CURRENT_BINARY_DIR}/example_pipeline --every 5)
