@@ -181,7 +181,20 @@ void Builder::label()
     default:
     {
       const VertexTag& t = tags[v];
-      if (t.region == RegionEar || t.region == RegionEye) break;
+      if (t.region == RegionEye) break;
+      if (t.region == RegionEar)
+      {
+        // the leaf keeps the skin colour; the rings where it joins the head take the hair
+        // around it, so no skin-coloured block stands out of the hair above the ear
+        const double attach = smoothstep(0.55, 0.95, double(t.ring) / t.rings);
+        c = mix(c, P.scalp, attach * S.hair(t.s, t.y));
+        break;
+      }
+      // living skin is rosier over the cheeks than over the forehead and the jaw
+      if (!t.dome)
+        c = mix(c, P.blush,
+                P.blushAmount *
+                    bell(std::hypot(std::abs(t.s) - P.blushS, t.y - P.blushY) / P.blushRadius));
       const double rho = std::abs(S.lipCoordinate(t.s, t.y));
       const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
       c = mix(c, P.lips, lip);
@@ -203,9 +216,7 @@ void Builder::label()
       // hair: above the hairline, which runs by azimuth from the forehead over the temples,
       // in front of and behind the ear down to the nape (a curve, so the edge crosses the coarse
       // back columns without steps)
-      const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
-      const double hair = smoothstep(-P.hairBlend, P.hairBlend, M.points[v].y - P.hairline(az));
-      c = mix(c, P.scalp, hair * (t.region == RegionEar ? 0.0 : 1.0));
+      c = mix(c, P.scalp, S.hair(t.s, t.dome ? M.points[v].y : t.y));
     }
     }
     M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};

@@ -293,6 +293,9 @@ Params loadParams(const std::string& file)
   p.earBlock = r.fixed<4>("ears.block");
   p.earRings = r.list("ears.ring_widths", 3, true);
   p.earConcha = r.num("ears.concha_depth");
+  p.earHelix = r.num("ears.helix.height");
+  p.earHelixAt = r.positive("ears.helix.at");
+  p.earLobe = r.num("ears.lobe");
 
   const json& bumps = r.at("bumps.list");
   if (!bumps.is_array()) r.fail("bumps.list", "expected an array");
@@ -373,6 +376,11 @@ Params loadParams(const std::string& file)
   p.teeth = r.colour("palette.teeth");
   p.tongue = r.colour("palette.tongue");
   p.cavity = r.colour("palette.cavity");
+  p.blush = r.colour("palette.blush.colour");
+  p.blushS = r.num("palette.blush.centre.0");
+  p.blushY = r.num("palette.blush.centre.1");
+  p.blushRadius = r.positive("palette.blush.radius");
+  p.blushAmount = r.num("palette.blush.amount");
   p.scalp = r.colour("palette.scalp");
   p.lipBlend = r.positive("palette.lip_blend");
   p.browBlend = r.positive("palette.brow_blend");
@@ -383,6 +391,8 @@ Params loadParams(const std::string& file)
   p.browTail = r.positive("palette.brow_stroke.tail_half_height");
   p.hairline = r.curve("palette.hairline_by_azimuth");
   p.hairBlend = r.positive("palette.hair_blend");
+  p.hairVolume = r.num("head.hair_volume.thickness");
+  p.hairVolumeRamp = r.positive("head.hair_volume.ramp");
   return p;
 }
 

@@ -82,6 +82,8 @@ struct Params
   std::array<double, 4> earBlock{14.7, 16.5, 0.3, 6.4};
   std::vector<double> earRings;
   double earConcha = 0.35;
+  double earHelix = 0.15, earHelixAt = 0.2; ///< rolled rim: height (cm), ring fraction of its crest
+  double earLobe = 0.4;                     ///< how far the lobe stands off, relative to the helix
 
   // bumps
   std::vector<Bump> bumps;
@@ -110,6 +112,9 @@ struct Params
 
   // palette
   Rgb skin, lips, brow, sclera, iris, pupil, teeth, tongue, cavity, scalp;
+  Rgb blush;                         ///< colour the cheeks tend to
+  double blushS = 3.6, blushY = 0.2; ///< centre of the blush (chart cm, left side)
+  double blushRadius = 2.2, blushAmount = 0.25;
   double lipBlend = 0.08, browBlend = 0.15;
   /// Painted brow (albedo only; the brow areas use areas.brow): a stroke from inner_s to outer_s
   /// whose arch peaks at `browPeakAt` of its length, `browStrokeArch` above areas.brow.y, and
@@ -117,6 +122,7 @@ struct Params
   double browPeakAt = 0.62, browStrokeArch = 0.35, browHead = 0.2, browTail = 0.07;
   Curve hairline;         ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
   double hairBlend = 0.4; ///< half width of the skin-to-hair colour blend (cm)
+  double hairVolume = 0.4, hairVolumeRamp = 2.0; ///< scalp rise under the hair (cm), over (cm)
 };
 
 /// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key

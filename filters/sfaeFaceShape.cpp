@@ -183,6 +183,21 @@ double Shape::lipCoordinate(double s, double y, double* cosNu) const
   return y >= P.mouthY ? rho : -rho;
 }
 
+double Shape::hair(double s, double y) const
+{
+  return smoothstep(-P.hairBlend, P.hairBlend, hairDistance(s, y));
+}
+
+double Shape::hairDistance(double s, double y) const
+{
+  const double az = std::abs(azimuth(s)) * 180.0 / M_PI;
+  // slope of the hairline per cm of chart s (1 degree of azimuth = scaleS * pi / 180 cm)
+  const double da = 0.5;
+  const double slope = (P.hairline(az + da) - P.hairline(std::max(0.0, az - da))) /
+                       ((az + da - std::max(0.0, az - da)) * P.scaleS * M_PI / 180.0);
+  return (y - P.hairline(az)) / std::sqrt(1 + slope * slope);
+}
+
 double Shape::nose(double s, double y) const
 {
   const double h = P.noseHeight(y);

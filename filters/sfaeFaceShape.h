@@ -49,6 +49,12 @@ public:
 
   /// Vertical lip coordinate: 0 at the seam, 1 at the vermilion border (+ upper, - lower).
   double lipCoordinate(double s, double y, double* cosNu = nullptr) const;
+  /// How much hair covers the skin point at azimuth column s and height y (0 skin .. 1 hair):
+  /// a blend across the hairline measured across the line, so the steep runs (in front of and
+  /// behind the ear) are as soft as the level ones.
+  double hair(double s, double y) const;
+  /// Signed distance (cm, + towards the crown) from the hairline, across the line.
+  double hairDistance(double s, double y) const;
   /// Cupid's bow: relative height change of the upper vermilion border at lateral position x.
   double bow(double x) const;
 

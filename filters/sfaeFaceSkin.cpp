@@ -486,15 +486,29 @@ void Builder::buildSkin()
         }
         else if (region == RegionEar)
         {
-          // the ear: a leaf pulled out of the head and leaning back; ring 0 is its rim
-          const double fall = std::pow(1.0 - double(r) / T, 1.3);
-          const double rim = 0.3 + 0.7 * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          // The ear: a leaf pulled out of the head and leaning back; ring 0 is its rim. The
+          // front half of the slit (sn < 0) becomes the outer face: a rolled helix along the
+          // rim, the scapha inside it and the concha bowl in front of the ear canal. The lower
+          // end is the lobe: it stands off nearly as far as the helix and stays flat.
+          const double q = double(r) / T; // 0 at the rim, 1 where the leaf joins the head
+          const double fall = std::pow(1.0 - q, 1.3);
+          const double lobe = 1 - smoothstep(-0.95, -0.55, t.cn);
+          const double rimEnd = t.cn > 0 ? 0.3 : 0.3 + P.earLobe * lobe;
+          const double rim = rimEnd + (1 - rimEnd) * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
           const double a = S.azimuth(t.s);
           const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
           const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};
-          const double concha =
-              t.sn < 0 ? -P.earConcha * bell((double(r) / T - 0.45) / 0.35) * rim : 0.0;
-          x += n * (P.earProtrusion * fall * rim + concha) + back * (P.earBack * fall * rim);
+          double outer = 0;
+          if (t.sn < 0)
+          {
+            const double bowl = bell((t.cn + 0.15) / 0.8) * (1 - lobe);
+            const double helix = P.earHelix * bell((q - P.earHelixAt) / P.earHelixAt) *
+                                 (1 - 0.6 * lobe) * std::sqrt(rim);
+            const double scapha = 0.35 * P.earConcha * bell((q - 0.38) / 0.2) * (1 - lobe);
+            const double concha = P.earConcha * bell((q - 0.62) / 0.26) * bowl;
+            outer = helix - scapha - concha;
+          }
+          x += n * (P.earProtrusion * fall * rim + outer) + back * (P.earBack * fall * rim);
         }
         rb.ring[r][k] = vertex(x, PartSkin, t);
       }
@@ -522,6 +536,30 @@ void Builder::buildSkin()
   {
     eye[e] = ringBlock(eyeB[e], S.eyeFrame(e == 0 ? 1 : -1), eyeHeights, Lids, RegionEye);
     ear[e] = ringBlock(earB[e], S.earFrame(e == 0 ? 1 : -1), P.earRings, Welded, RegionEar);
+  }
+
+  // Hair volume: the scalp rises where the hair is, from nothing at the hairline to
+  // hairVolume over hairVolumeRamp cm inside it, away from the head's vertical axis (from a
+  // point below the crown over the dome), so the hair reads as a layer over the skull and not
+  // as paint.
+  for (size_t v = 0; v < M.points.size(); ++v)
+  {
+    const VertexTag& t = tags[v];
+    if (M.part[v] != PartSkin || t.region == RegionEye || t.region == RegionMouth) continue;
+    glm::dvec3& x = M.points[v];
+    const double d = S.hairDistance(t.s, t.dome ? x.y : t.y);
+    if (d <= 0) continue;
+    if (t.region == RegionEar) continue;
+    // the hair lies flat around the ear, so the leaf stands clear of it
+    const double as = std::abs(t.s), ey = t.dome ? x.y : t.y;
+    const double earDist = std::hypot(std::max({0.0, P.earBlock[0] - as, as - P.earBlock[1]}),
+                                      std::max({0.0, P.earBlock[2] - ey, ey - P.earBlock[3]}));
+    const double w = P.hairVolume * smoothstep(0.0, P.hairVolumeRamp, d) *
+                     smoothstep(0.0, P.hairVolumeRamp, earDist);
+    // horizontal up to the midline hairline (the forehead rows keep their heights), then from
+    // the axis point at that height towards the crown
+    const glm::dvec3 axis{0, std::min(x.y, P.hairlineY), 0};
+    x += w * glm::normalize(x - axis);
   }
 }
 
