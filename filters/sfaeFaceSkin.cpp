@@ -504,11 +504,14 @@ void Builder::buildSkin()
             const double bowl = bell((t.cn + 0.15) / 0.8) * (1 - lobe);
             const double helix = P.earHelix * bell((q - P.earHelixAt) / P.earHelixAt) *
                                  (1 - 0.6 * lobe) * std::sqrt(rim);
-            const double scapha = 0.35 * P.earConcha * bell((q - 0.38) / 0.2) * (1 - lobe);
+            const double scapha = 0.35 * P.earConcha * bell((q - 0.38) / 0.2) * (1 - lobe) *
+                                  (1 - smoothstep(0.5, 0.85, t.cn));
             const double concha = P.earConcha * bell((q - 0.62) / 0.26) * bowl;
             outer = helix - scapha - concha;
           }
-          x += n * (P.earProtrusion * fall * rim + outer) + back * (P.earBack * fall * rim);
+          // the hollows never sink the outer face back to the head (nor through the back face)
+          const double lift = P.earProtrusion * fall * rim;
+          x += n * (lift + std::max(outer, -0.6 * lift)) + back * (P.earBack * fall * rim);
         }
         rb.ring[r][k] = vertex(x, PartSkin, t);
       }
