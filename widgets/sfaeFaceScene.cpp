@@ -48,7 +48,7 @@ FaceScene::FaceScene()
   vtkProperty* p = this->Actor->GetProperty();
   // Skin reads as skin with a broad, weak highlight: a sharp or strong one looks like plastic.
   p->SetInterpolationToGouraud();
-  p->SetAmbient(0.12);
+  p->SetAmbient(0.15);
   p->SetDiffuse(0.85);
   p->SetSpecular(0.12);
   p->SetSpecularPower(14);
