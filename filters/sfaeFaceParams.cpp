@@ -393,6 +393,7 @@ Params loadParams(const std::string& file)
   p.hairBlend = r.positive("palette.hair_blend");
   p.hairVolume = r.num("head.hair_volume.thickness");
   p.hairVolumeRamp = r.positive("head.hair_volume.ramp");
+  p.hairEarClearance = r.positive("head.hair_volume.ear_clearance");
   return p;
 }
 

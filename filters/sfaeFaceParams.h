@@ -123,6 +123,7 @@ struct Params
   Curve hairline;         ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
   double hairBlend = 0.4; ///< half width of the skin-to-hair colour blend (cm)
   double hairVolume = 0.4, hairVolumeRamp = 2.0; ///< scalp rise under the hair (cm), over (cm)
+  double hairEarClearance = 1.0; ///< the hair volume fades to nothing over this (cm) at the ear
 };
 
 /// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key

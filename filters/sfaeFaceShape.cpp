@@ -190,12 +190,18 @@ double Shape::hair(double s, double y) const
 
 double Shape::hairDistance(double s, double y) const
 {
+  // distance in the chart (cm) to the hairline sampled every half degree of azimuth; a local
+  // slope correction would shrink the distance far above the steep runs behind the ear
   const double az = std::abs(azimuth(s)) * 180.0 / M_PI;
-  // slope of the hairline per cm of chart s (1 degree of azimuth = scaleS * pi / 180 cm)
-  const double da = 0.5;
-  const double slope = (P.hairline(az + da) - P.hairline(std::max(0.0, az - da))) /
-                       ((az + da - std::max(0.0, az - da)) * P.scaleS * M_PI / 180.0);
-  return (y - P.hairline(az)) / std::sqrt(1 + slope * slope);
+  const double cmPerDegree = P.scaleS * M_PI / 180.0;
+  double best = std::abs(y - P.hairline(az));
+  for (double a = std::max(0.0, az - 30.0); a <= std::min(180.0, az + 30.0); a += 0.5)
+  {
+    const double ds = (a - az) * cmPerDegree;
+    if (std::abs(ds) >= best) continue;
+    best = std::min(best, std::hypot(ds, y - P.hairline(a)));
+  }
+  return y >= P.hairline(az) ? best : -best;
 }
 
 double Shape::nose(double s, double y) const

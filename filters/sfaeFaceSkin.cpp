@@ -544,21 +544,29 @@ void Builder::buildSkin()
   // Hair volume: the scalp rises where the hair is, from nothing at the hairline to
   // hairVolume over hairVolumeRamp cm inside it, away from the head's vertical axis (from a
   // point below the crown over the dome), so the hair reads as a layer over the skull and not
-  // as paint.
+  // as paint. Beside and behind the ear the hair lies flat (the leaf stands clear of it); over
+  // the ear block's top the volume returns, carried by the rings where the leaf joins the head.
+  const double C = P.hairEarClearance;
   for (size_t v = 0; v < M.points.size(); ++v)
   {
     const VertexTag& t = tags[v];
     if (M.part[v] != PartSkin || t.region == RegionEye || t.region == RegionMouth) continue;
     glm::dvec3& x = M.points[v];
-    const double d = S.hairDistance(t.s, t.dome ? x.y : t.y);
+    const double ey = t.dome ? x.y : t.y;
+    const double d = S.hairDistance(t.s, ey);
     if (d <= 0) continue;
-    if (t.region == RegionEar) continue;
-    // the hair lies flat around the ear, so the leaf stands clear of it
-    const double as = std::abs(t.s), ey = t.dome ? x.y : t.y;
-    const double earDist = std::hypot(std::max({0.0, P.earBlock[0] - as, as - P.earBlock[1]}),
-                                      std::max({0.0, P.earBlock[2] - ey, ey - P.earBlock[3]}));
-    const double w = P.hairVolume * smoothstep(0.0, P.hairVolumeRamp, d) *
-                     smoothstep(0.0, P.hairVolumeRamp, earDist);
+    const double overTop = smoothstep(P.earBlock[3] - C, P.earBlock[3], ey);
+    double clear;
+    if (t.region == RegionEar)
+      clear = overTop * smoothstep(0.55, 0.95, double(t.ring) / t.rings);
+    else
+    {
+      const double as = std::abs(t.s);
+      const double beside = std::max({0.0, P.earBlock[0] - as, as - P.earBlock[1]});
+      const double below = std::max(0.0, P.earBlock[2] - ey);
+      clear = std::max(smoothstep(0.0, C, std::hypot(beside, below)), overTop);
+    }
+    const double w = P.hairVolume * smoothstep(0.0, P.hairVolumeRamp, d) * clear;
     // horizontal up to the midline hairline (the forehead rows keep their heights), then from
     // the axis point at that height towards the crown
     const glm::dvec3 axis{0, std::min(x.y, P.hairlineY), 0};
