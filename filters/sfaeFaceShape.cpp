@@ -91,6 +91,8 @@ Shape::Shape(const Params& p) : P(p)
   Mouth.kNeg = p.mouthStretchDown;
   VermilionMu = mouthMu(p.mouthRings[p.vermilionRing]);
   NasolabialMu = mouthMu(p.mouthRings[p.nasolabialRing]);
+  for (double a = 0; a <= 180.0 + 1e-9; a += HairlineStep)
+    Hairline.push_back(p.hairline(a));
 }
 
 double Shape::mouthMu(double height) const
@@ -190,18 +192,20 @@ double Shape::hair(double s, double y) const
 
 double Shape::hairDistance(double s, double y) const
 {
-  // distance in the chart (cm) to the hairline sampled every half degree of azimuth; a local
-  // slope correction would shrink the distance far above the steep runs behind the ear
+  // distance in the chart (cm) to the sampled hairline; a local slope correction would shrink
+  // the distance far above the steep runs behind the ear
   const double az = std::abs(azimuth(s)) * 180.0 / M_PI;
   const double cmPerDegree = P.scaleS * M_PI / 180.0;
-  double best = std::abs(y - P.hairline(az));
-  for (double a = std::max(0.0, az - 30.0); a <= std::min(180.0, az + 30.0); a += 0.5)
+  const double h = P.hairline(az);
+  double best = std::abs(y - h);
+  const int n = static_cast<int>(Hairline.size());
+  const int k0 = static_cast<int>(az / HairlineStep);
+  for (int k = std::max(0, k0 - 60); k <= std::min(n - 1, k0 + 61); ++k)
   {
-    const double ds = (a - az) * cmPerDegree;
-    if (std::abs(ds) >= best) continue;
-    best = std::min(best, std::hypot(ds, y - P.hairline(a)));
+    const double ds = (k * HairlineStep - az) * cmPerDegree;
+    if (std::abs(ds) < best) best = std::min(best, std::hypot(ds, y - Hairline[k]));
   }
-  return y >= P.hairline(az) ? best : -best;
+  return y >= h ? best : -best;
 }
 
 double Shape::nose(double s, double y) const

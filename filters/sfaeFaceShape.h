@@ -73,6 +73,8 @@ private:
   const Params& P;
   EllipticFrame Mouth;
   double VermilionMu = 1, NasolabialMu = 1;
+  std::vector<double> Hairline; ///< hairline height every HairlineStep degrees of azimuth
+  static constexpr double HairlineStep = 0.5;
 };
 
 /// Raised cosine: 1 at 0, 0 from |t| >= 1, smooth.
