@@ -49,6 +49,12 @@ public:
 
   /// Vertical lip coordinate: 0 at the seam, 1 at the vermilion border (+ upper, - lower).
   double lipCoordinate(double s, double y, double* cosNu = nullptr) const;
+  /// How much hair covers the skin point at azimuth column s and height y (0 skin .. 1 hair):
+  /// a blend across the hairline measured across the line, so the steep runs (in front of and
+  /// behind the ear) are as soft as the level ones.
+  double hair(double s, double y) const;
+  /// Signed distance (cm, + towards the crown) from the hairline, across the line.
+  double hairDistance(double s, double y) const;
   /// Cupid's bow: relative height change of the upper vermilion border at lateral position x.
   double bow(double x) const;
 
@@ -67,6 +73,8 @@ private:
   const Params& P;
   EllipticFrame Mouth;
   double VermilionMu = 1, NasolabialMu = 1;
+  std::vector<double> Hairline; ///< hairline height every HairlineStep degrees of azimuth
+  static constexpr double HairlineStep = 0.5;
 };
 
 /// Raised cosine: 1 at 0, 0 from |t| >= 1, smooth.
