@@ -2,21 +2,50 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeMeshIO.h"
+#include "sfaeModelLoader.h"
 #include "vtkSFAEFaceSource.h"
+#include "vtkSFAEFapDeformFilter.h"
 
 #include <vtkAlgorithmOutput.h>
 #include <vtkPolyData.h>
 #include <vtkTrivialProducer.h>
 
 #include <filesystem>
+#include <iostream>
+#include <vector>
 
 namespace sfae::app
 {
+namespace
+{
+// Merged influence files written to the temporary directory live as long as the process.
+struct TemporaryFiles
+{
+  std::vector<std::string> paths;
+  ~TemporaryFiles()
+  {
+    std::error_code ec;
+    for (const auto& p : paths)
+      std::filesystem::remove(p, ec);
+  }
+};
+TemporaryFiles& temporaryFiles()
+{
+  static TemporaryFiles files;
+  return files;
+}
+} // namespace
 
 void ModelOption::addTo(CLI::App* cmd)
 {
   cmd->add_option("--model", path,
-                  "face model file (.vtp/.vtk with the SFAE arrays); default: built-in face");
+                  "face model file: .vtp/.vtk with the SFAE arrays, or .obj/.ply/.vtp/.vtk "
+                  "with --fp; default: built-in face");
+  cmd->add_option("--fp", featurePoints,
+                  "feature-point file of the --model mesh (data/feature-points.schema.json): "
+                  "the rig is derived from it");
+  cmd->add_option("--write-rig", writeRig,
+                  "write the derived rig of --model/--fp as an editable feature-point file");
   cmd->add_option("--params", parameters,
                   "parameter file of the built-in face (default data/face.json)");
 }
@@ -34,10 +63,25 @@ std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
     }
     return p;
   }
-  vtkSmartPointer<vtkPolyData> mesh = readModelMesh(path);
+  if (!writeRig.empty() && featurePoints.empty())
+    throw InputError(writeRig, 0, "--write-rig needs --fp (a rig is derived from it)");
+  ModelLoadOptions o;
+  o.meshPath = path;
+  o.featurePointPath = featurePoints;
+  o.writeCalibration = writeRig;
+  LoadedModel loaded = loadModel(o);
+  for (const auto& w : loaded.warnings)
+    std::cerr << w.text() << "\n";
+  for (const auto& note : loaded.notes)
+    std::cerr << "sfae: note: " << note << "\n";
+  if (!loaded.influenceFile.empty() && writeRig.empty())
+    temporaryFiles().paths.push_back(loaded.influenceFile);
   vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(mesh);
-  return std::make_unique<FacePipeline>(producer->GetOutputPort());
+  producer->SetOutput(loaded.model);
+  auto p = std::make_unique<FacePipeline>(producer->GetOutputPort());
+  if (!loaded.influenceFile.empty())
+    p->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
+  return p;
 }
 
 std::string ModelOption::displayName() const

@@ -13,11 +13,14 @@ namespace sfae::app
 
 struct ModelOption
 {
-  std::string path;       ///< empty: the built-in face
-  std::string parameters; ///< face parameter file for the built-in face (default data/face.json)
+  std::string path;          ///< empty: the built-in face
+  std::string featurePoints; ///< feature-point file of a loaded mesh (--fp)
+  std::string writeRig;      ///< where to write the derived rig (--write-rig)
+  std::string parameters;    ///< face parameter file for the built-in face (default data/face.json)
 
   void addTo(CLI::App* cmd);
   /// The pipeline on the chosen model. Throws InputError for a missing or unreadable model.
+  /// Warnings and notes of a derived rig go to stderr.
   std::unique_ptr<FacePipeline> makePipeline() const;
   std::string displayName() const;
 };

@@ -1,0 +1,166 @@
+#include "sfaeModelLoader.h"
+
+#include "sfaeDataPath.h"
+#include "sfaeDerivedRig.h"
+#include "sfaeFeaturePointFile.h"
+#include "sfaeMeshIO.h"
+#include "sfaeObjReader.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTriangleFilter.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+namespace sfae
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+void checkReadable(const std::string& path, const char* what)
+{
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, 0, std::string(what) + " not found");
+  if (fs::is_directory(path, ec))
+    throw InputError(path, 0, std::string("is a directory, expected ") + what);
+  if (!std::ifstream(path).good()) throw InputError(path, 0, "cannot be read (permissions?)");
+}
+
+vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
+{
+  vtkNew<vtkPLYReader> r;
+  if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a PLY file");
+  r->SetFileName(path.c_str());
+  r->Update();
+  if (r->GetErrorCode() != 0 || !r->GetOutput() || r->GetOutput()->GetNumberOfPolys() == 0)
+    throw InputError(path, 0, "could not be read as a PLY mesh with faces");
+  vtkSmartPointer<vtkPolyData> m = r->GetOutput();
+  return m;
+}
+
+// Polygons to triangles; vtkTriangleFilter keeps the point ids.
+vtkSmartPointer<vtkPolyData> triangulated(vtkPolyData* mesh)
+{
+  vtkNew<vtkTriangleFilter> t;
+  t->SetInputData(mesh);
+  t->PassVertsOff();
+  t->PassLinesOff();
+  t->Update();
+  vtkSmartPointer<vtkPolyData> out = t->GetOutput();
+  return out;
+}
+
+// Groups of a VTK-format mesh: its Part array with PartNames, if it has them.
+MeshGroups groupsOf(vtkPolyData* mesh)
+{
+  MeshGroups g;
+  vtkDataArray* part = mesh->GetPointData()->GetArray("Part");
+  auto* names = vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("PartNames"));
+  if (part && names)
+  {
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+      g.names.push_back(names->GetValue(i));
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+      g.pointGroup.push_back(static_cast<int>(part->GetComponent(i, 0)));
+  }
+  return g;
+}
+
+void writeText(const std::string& path, const std::string& text)
+{
+  writeFileAtomically(path,
+                      [&](const std::string& tmp)
+                      {
+                        std::ofstream out(tmp, std::ios::binary);
+                        out << text;
+                        out.close();
+                        if (!out) throw std::runtime_error(path + ": write failed");
+                      });
+}
+} // namespace
+
+bool isLoadableMeshExtension(const std::string& ext)
+{
+  return ext == ".obj" || ext == ".ply" || ext == ".vtp" || ext == ".vtk";
+}
+
+LoadedModel loadModel(const ModelLoadOptions& o)
+{
+  checkReadable(o.meshPath, "model file");
+  const std::string ext = meshExtension(o.meshPath);
+  if (!isLoadableMeshExtension(ext))
+    throw InputError(o.meshPath, 0,
+                     "unknown model format '" + ext + "' (expected .obj, .ply, .vtp or .vtk)");
+  LoadedModel out;
+  if (o.featurePointPath.empty())
+  {
+    if (ext == ".obj" || ext == ".ply")
+      throw InputError(o.meshPath, 0,
+                       "a " + ext +
+                           " mesh needs a feature-point file (--fp FILE); see "
+                           "data/feature-points.schema.json");
+    out.model = readModelMesh(o.meshPath);
+    return out;
+  }
+  checkReadable(o.featurePointPath, "feature-point file");
+  const FeaturePointFile fp = readFeaturePointFile(o.featurePointPath);
+
+  vtkSmartPointer<vtkPolyData> mesh;
+  MeshGroups groups;
+  if (ext == ".obj")
+  {
+    ObjMesh obj = readObj(o.meshPath);
+    mesh = obj.mesh;
+    groups.names = obj.groups;
+    groups.pointGroup = obj.pointGroup;
+    groups.triangleGroup = obj.triangleGroup;
+  }
+  else
+  {
+    vtkSmartPointer<vtkPolyData> raw =
+        ext == ".ply" ? readPly(o.meshPath) : readModelMesh(o.meshPath);
+    groups = groupsOf(raw);
+    mesh = triangulated(raw);
+  }
+  if (mesh->GetNumberOfPoints() == 0) throw InputError(o.meshPath, 0, "the mesh has no points");
+
+  DerivedRig rig = deriveRig(mesh, groups, fp);
+  out.model = rig.model;
+  out.warnings = rig.warnings;
+  out.notes = rig.notes;
+  if (!rig.influenceOverrides.empty())
+  {
+    std::string path = o.influenceOutput;
+    if (path.empty() && !o.writeCalibration.empty())
+      path = (fs::path(o.writeCalibration).parent_path() /
+              (fs::path(o.writeCalibration).stem().string() + ".influence.json"))
+                 .string();
+    if (path.empty())
+      path =
+          (fs::temp_directory_path() / ("sfae-" + std::to_string(::getpid()) + "-" +
+                                        fs::path(o.meshPath).stem().string() + ".influence.json"))
+              .string();
+    writeText(path, mergeInfluence(dataFile("influence.json"), rig.influenceOverrides));
+    out.influenceFile = path;
+    out.notes.push_back("influence overrides merged into " + path);
+  }
+  if (!o.writeCalibration.empty())
+  {
+    rig.calibration.mesh = fs::path(o.meshPath).filename().string();
+    writeFeaturePointFile(rig.calibration, o.writeCalibration);
+    out.notes.push_back("derived rig written to " + o.writeCalibration);
+  }
+  return out;
+}
+
+} // namespace sfae
