@@ -626,7 +626,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     std::map<std::array<long long, 3>, int> byPos;
     std::vector<int> node(n, -1);
     int numNodes = 0;
-    const double q = 1e-6 * diag;
+    // Seams of separately modelled pieces (face and back of the head) are often a hair apart.
+    const double q = 1e-4 * diag;
     for (vtkIdType i = 0; i < n; ++i)
       if (used[i] && part[i] == Skin)
       {
@@ -830,7 +831,30 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
           if (dm <= cap[s] && (!allowed[s] || allowed[s](nodePos[m]))) heap.emplace(dm, m, s);
         }
     }
-    // Skin the growth never reached (islands, stray pieces): the Euclidean-nearest owned node.
+    // Skin enclosed by capped areas (the inside of the mouth behind the lips, eye sockets
+    // behind the lids) continues the area around it, still along the surface.
+    int enclosed = 0;
+    {
+      for (int k = 0; k < numNodes; ++k)
+        if (owner[k] >= 0)
+          for (int m : adj[k])
+            if (owner[m] < 0) heap.emplace(dist(nodePos[k], nodePos[m]), m, owner[k]);
+      while (!heap.empty())
+      {
+        const auto [d, k, s] = heap.top();
+        heap.pop();
+        if (owner[k] >= 0) continue;
+        owner[k] = s;
+        ++enclosed;
+        for (int m : adj[k])
+          if (owner[m] < 0) heap.emplace(d + dist(nodePos[k], nodePos[m]), m, s);
+      }
+    }
+    if (enclosed > 0)
+      out.notes.push_back(std::to_string(enclosed) +
+                          " skin points lie behind the lips or lids: they take the area around "
+                          "them");
+    // Skin not connected to any seed (separate pieces): the Euclidean-nearest owned node.
     int unreached = 0;
     for (int k = 0; k < numNodes; ++k)
       if (owner[k] < 0) ++unreached;
@@ -917,9 +941,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
   {
     const std::string& a = area[i] >= 0 ? areaNames()[area[i]] : std::string();
     std::array<unsigned char, 3> c = {222, 178, 158}; // skin
-    if (a == "upper_lip" || a == "lower_lip")
-      c = {196, 118, 112};
-    else if (a.rfind("eyeball", 0) == 0)
+    // Lips keep the skin colour: a derived lip area is wider than the red of the lips.
+    if (a.rfind("eyeball", 0) == 0)
       c = {238, 236, 230};
     else if (a.rfind("iris", 0) == 0)
       c = {86, 110, 140};
