@@ -703,7 +703,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         for (int corner : {inner, outer})
           if (ok({mid, corner})) seeds[k].seeds.push_back(lerp(P3(mid), P3(corner), 0.6));
       }
-      seeds.push_back(seedsOf("lip_corner" + s, {c(2, 4), c(8, 3)}, 0.1 * mw));
+      seeds.push_back(seedsOf("lip_corner" + s, {c(2, 4), c(8, 3)}, 0.14 * mw));
       seeds.push_back(seedsOf("cheek" + s, {c(5, 1), c(5, 3)}, inf));
       seeds.push_back(seedsOf("jaw" + s, {c(2, 13)}, inf));
       if (ok({c(2, 11), c(2, 13)}))
@@ -745,7 +745,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
                             {fpCode(9, 3), fpCode(9, 12), fpCode(9, 13), fpCode(9, 14),
                              fpCode(9, 6), fpCode(9, 7), fpCode(9, 15), fpCode(9, 4), fpCode(9, 5),
                              fpCode(9, 1), fpCode(9, 2)},
-                            0.22 * es));
+                            0.16 * es));
     seeds.push_back(
         seedsOf("chin", {fpCode(2, 1), fpCode(2, 10), fpCode(2, 11), fpCode(2, 12)}, inf));
     {
@@ -834,6 +834,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     // Skin enclosed by capped areas (the inside of the mouth behind the lips, eye sockets
     // behind the lids) continues the area around it, still along the surface.
     int enclosed = 0;
+    std::vector<char> enclosedNode(numNodes, 0);
     {
       for (int k = 0; k < numNodes; ++k)
         if (owner[k] >= 0)
@@ -845,6 +846,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         heap.pop();
         if (owner[k] >= 0) continue;
         owner[k] = s;
+        enclosedNode[k] = 1;
         ++enclosed;
         for (int m : adj[k])
           if (owner[m] < 0) heap.emplace(d + dist(nodePos[k], nodePos[m]), m, s);
@@ -881,8 +883,19 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       out.notes.push_back(std::to_string(unreached) +
                           " skin points are not connected to the face: labelled by proximity");
     }
+    // Enclosed skin near the mouth is the mouth's inside: the cavity areas, which the lip FAPs
+    // and the jaw move the way they move the built-in face's cavity (rather than the inside
+    // being dragged out through the corners with the lip-corner area).
+    const V3 mouthCentre = mul(add(P3(fpCode(2, 2)), P3(fpCode(2, 3))), 0.5);
+    for (int k = 0; k < numNodes; ++k)
+      if (enclosedNode[k] && dist(nodePos[k], mouthCentre) < mw)
+        owner[k] = -2 - (nodePos[k][1] >= mouthCentre[1] ? areaId("cavity_upper")
+                                                         : areaId("cavity_lower"));
     for (vtkIdType i = 0; i < n; ++i)
-      if (node[i] >= 0 && area[i] < 0 && owner[node[i]] >= 0) area[i] = setArea[owner[node[i]]];
+      if (node[i] >= 0 && area[i] < 0 && owner[node[i]] <= -2)
+        area[i] = -2 - owner[node[i]];
+      else if (node[i] >= 0 && area[i] < 0 && owner[node[i]] >= 0)
+        area[i] = setArea[owner[node[i]]];
   }
 
   // ---- upper and lower lids meet at the line through the eye corners (growth alone lets one

@@ -727,3 +727,20 @@ TEST(Byoh, CommandLineLoadsAnObjWithItsFeaturePointFile)
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("--fp"), std::string::npos) << r.err;
 }
+
+// The example feature-point file of examples/models/ fits the built-in face written as VTK.
+TEST(Byoh, ExampleFeaturePointFileFitsTheBuiltInFace)
+{
+  const fs::path dir = scratchDir("byoh_example");
+  const fs::path mesh = dir / "face.vtk";
+  sfae::writeMesh(builtIn(), mesh.string());
+  const fs::path fp =
+      fs::path(SFAE_TEST_DATA) / ".." / ".." / "examples" / "models" / "builtin-face.fp.json";
+  const sfae::LoadedModel m = load(mesh, fp);
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front().text();
+  ASSERT_FALSE(m.influenceFile.empty()); // the file overrides raise_l_cornerlip
+  for (int c = 0; c < 5; ++c)
+    EXPECT_NEAR(m.model->GetFieldData()->GetArray("FAPU")->GetComponent(c, 0),
+                builtIn()->GetFieldData()->GetArray("FAPU")->GetComponent(c, 0), 0.01);
+  expectConformance(m.model, m.influenceFile);
+}
