@@ -197,7 +197,8 @@ struct AreaSeeds
 };
 } // namespace
 
-std::string mergeInfluence(const std::string& baseInfluenceFile, const std::string& overrides)
+std::string mergeInfluence(const std::string& baseInfluenceFile, const std::string& overrides,
+                           int smoothingIterations)
 {
   json base = rigjson::loadFile(baseInfluenceFile);
   json& faps = base["faps"];
@@ -233,6 +234,7 @@ std::string mergeInfluence(const std::string& baseInfluenceFile, const std::stri
         faps[name][k.key()] = *k;
     }
   }
+  if (smoothingIterations >= 0) base["area_smoothing_iterations"] = smoothingIterations;
   return base.dump(1);
 }
 
@@ -515,6 +517,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     }
     out.influenceOverrides = merged.dump();
   }
+  if (fp.areaSmoothingIterations) out.areaSmoothingIterations = *fp.areaSmoothingIterations;
   auto P3 = [&](int code) { return fpPos.at(code); };
 
   // ---- teeth rows, cavity, eyeballs

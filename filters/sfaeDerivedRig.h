@@ -49,6 +49,7 @@ struct DerivedRig
   /// influence.json overrides (FAPs switched off for missing FPs, then the file's own "faps"
   /// over them); empty when nothing is overridden.
   std::string influenceOverrides;
+  int areaSmoothingIterations = -1; ///< replaces influence.json's value when >= 0
   std::vector<Warning> warnings;
   std::vector<std::string> notes; ///< what was estimated or will be skipped
 };
@@ -59,8 +60,10 @@ SFAEFILTERS_EXPORT DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& gro
                                         const FeaturePointFile& fp);
 
 /// `baseInfluenceFile` (data/influence.json) with the FAP entries of `overrides` (a JSON
-/// object keyed by FAP name) merged over it key by key, as JSON text.
+/// object keyed by FAP name) merged over it key by key, and area_smoothing_iterations
+/// replaced when `smoothingIterations` >= 0, as JSON text.
 SFAEFILTERS_EXPORT std::string mergeInfluence(const std::string& baseInfluenceFile,
-                                              const std::string& overrides);
+                                              const std::string& overrides,
+                                              int smoothingIterations = -1);
 
 } // namespace sfae

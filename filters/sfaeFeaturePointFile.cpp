@@ -215,6 +215,8 @@ FeaturePointFile readFeaturePointFile(const std::string& path)
       }
       f.fapOverrides = v.dump();
     }
+    else if (k == "area_smoothing_iterations")
+      f.areaSmoothingIterations = static_cast<int>(rigjson::number(v, path, k, 0, 100));
     else if (k == "fapu")
     {
       const json& u = v;
@@ -235,7 +237,8 @@ FeaturePointFile readFeaturePointFile(const std::string& path)
     else
       rigjson::fail(path, k,
                     "unknown key (expected mesh, vertex_count, snap_warning_distance, "
-                    "feature_points, parts, areas, faps, fapu, eyeballs, license)");
+                    "feature_points, parts, areas, faps, area_smoothing_iterations, fapu, "
+                    "eyeballs, license)");
   }
   if (f.points.empty()) rigjson::fail(path, "feature_points", "missing or empty");
   return f;
@@ -283,6 +286,7 @@ void writeFeaturePointFile(const FeaturePointFile& f, const std::string& path)
                         {"centre_r", vec((*f.eyeballCenters)[1])},
                         {"radius", *f.eyeballRadius}};
   if (!f.fapOverrides.empty()) root["faps"] = json::parse(f.fapOverrides);
+  if (f.areaSmoothingIterations) root["area_smoothing_iterations"] = *f.areaSmoothingIterations;
   if (!f.areas.empty())
   {
     json areas = json::object();

@@ -45,6 +45,9 @@ struct FeaturePointFile
   std::map<std::string, PartSelection> parts;
   std::map<std::string, std::vector<long long>> areas; ///< specific-area name -> vertex ids
   std::string fapOverrides; ///< JSON object keyed by FAP name, merged over influence.json (or "")
+  /// Replaces influence.json's area_smoothing_iterations (a mesh dense where areas meet needs
+  /// more passes for the same smoothing distance).
+  std::optional<int> areaSmoothingIterations;
   std::optional<Fapu> fapu;
   std::optional<std::array<std::array<double, 3>, 2>> eyeballCenters; ///< left, right
   std::optional<double> eyeballRadius;

@@ -138,7 +138,7 @@ LoadedModel loadModel(const ModelLoadOptions& o)
   out.model = rig.model;
   out.warnings = rig.warnings;
   out.notes = rig.notes;
-  if (!rig.influenceOverrides.empty())
+  if (!rig.influenceOverrides.empty() || rig.areaSmoothingIterations >= 0)
   {
     std::string path = o.influenceOutput;
     if (path.empty() && !o.writeCalibration.empty())
@@ -150,7 +150,8 @@ LoadedModel loadModel(const ModelLoadOptions& o)
           (fs::temp_directory_path() / ("sfae-" + std::to_string(::getpid()) + "-" +
                                         fs::path(o.meshPath).stem().string() + ".influence.json"))
               .string();
-    writeText(path, mergeInfluence(dataFile("influence.json"), rig.influenceOverrides));
+    writeText(path, mergeInfluence(dataFile("influence.json"), rig.influenceOverrides,
+                                   rig.areaSmoothingIterations));
     out.influenceFile = path;
     out.notes.push_back("influence overrides merged into " + path);
   }

@@ -744,3 +744,22 @@ TEST(Byoh, ExampleFeaturePointFileFitsTheBuiltInFace)
                 builtIn()->GetFieldData()->GetArray("FAPU")->GetComponent(c, 0), 0.01);
   expectConformance(m.model, m.influenceFile);
 }
+
+TEST(Byoh, SmoothingPassesCanBeSetPerMesh)
+{
+  const Fixture& f = shuffled();
+  auto j = nlohmann::json::parse(sfae::test::slurpFile(f.fp));
+  j["area_smoothing_iterations"] = 20;
+  const fs::path fp = f.dir / "smooth.fp.json";
+  writeJson(j, fp);
+  const sfae::LoadedModel m = load(f.obj, fp);
+  ASSERT_FALSE(m.influenceFile.empty());
+  const auto merged = nlohmann::json::parse(sfae::test::slurpFile(m.influenceFile));
+  EXPECT_EQ(merged["area_smoothing_iterations"].get<int>(), 20);
+  // Every FAP of the base file is still there (the right ones spelled out, not mirrored).
+  EXPECT_TRUE(merged["faps"].contains("raise_r_cornerlip"));
+  expectConformance(m.model, m.influenceFile);
+  j["area_smoothing_iterations"] = 1000;
+  writeJson(j, fp);
+  EXPECT_THROW(load(f.obj, fp), sfae::InputError);
+}
