@@ -984,8 +984,15 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
   fd->AddArray(an);
   vtkNew<vtkStringArray> pn;
   pn->SetName("PartNames");
-  for (const auto& s : partNames())
-    pn->InsertNextValue(s);
+  {
+    // A part the mesh does not have is listed without its name, so the rig does not look for
+    // it (the lips-against-teeth rule, for one, needs teeth to be there).
+    std::vector<char> present(partNames().size(), 0);
+    for (vtkIdType i = 0; i < n; ++i)
+      if (used[i]) present[part[i]] = 1;
+    for (size_t k = 0; k < partNames().size(); ++k)
+      pn->InsertNextValue(present[k] || k == Skin ? partNames()[k] : std::string());
+  }
   fd->AddArray(pn);
   std::vector<int> codes;
   for (const auto& [code, p] : fpPos)

@@ -286,12 +286,18 @@ const std::vector<Compared>& comparedFaps()
   return f;
 }
 
-void expectConformance(vtkPolyData* model, const std::string& influence)
+// `withEyes` false: a model without eyeball parts, whose eyeball thrusts cannot move.
+void expectConformance(vtkPolyData* model, const std::string& influence, bool withEyes = true)
 {
   int tested = 0;
   for (const sfae::FapInfo& f : sfae::fapTable())
   {
     if (f.kind != sfae::FapKind::Translation) continue;
+    if (!withEyes && f.name.find("eyeball") != std::string_view::npos)
+    {
+      ++tested;
+      continue;
+    }
     const double v = 0.25 * f.maxValue;
     auto out = deform(model, {{f.number, v}}, influence);
     const V3 d = sub(fpPosition(out, f.featurePoint), fpPosition(model, f.featurePoint));
@@ -762,4 +768,28 @@ TEST(Byoh, SmoothingPassesCanBeSetPerMesh)
   j["area_smoothing_iterations"] = 1000;
   writeJson(j, fp);
   EXPECT_THROW(load(f.obj, fp), sfae::InputError);
+}
+
+// PLY keeps the vertex order; without parts the eyes are skipped with a note, the rest works.
+TEST(Byoh, PlyMeshWithoutPartsAnimatesItsSkin)
+{
+  const Fixture& f = shuffled();
+  vtkNew<vtkPolyData> bare;
+  bare->SetPoints(builtIn()->GetPoints());
+  bare->SetPolys(builtIn()->GetPolys());
+  const fs::path mesh = f.dir / "face.ply";
+  sfae::writeMesh(bare, mesh.string());
+  auto j = sidecar(
+      builtIn(), [](vtkIdType i) { return static_cast<long long>(i); }, false,
+      [](const V3& p) { return p; });
+  j.erase("parts");
+  const fs::path fp = f.dir / "ply.fp.json";
+  writeJson(j, fp);
+  const sfae::LoadedModel m = load(mesh, fp);
+  EXPECT_EQ(m.model->GetNumberOfPoints(), builtIn()->GetNumberOfPoints());
+  EXPECT_EQ(m.model->GetFieldData()->GetArray("EyeballCenters"), nullptr);
+  EXPECT_TRUE(std::any_of(m.notes.begin(), m.notes.end(),
+                          [](const std::string& s)
+                          { return s.find("eyeball") != std::string::npos; }));
+  expectConformance(m.model, m.influenceFile, false);
 }
