@@ -450,6 +450,16 @@ TEST(Byoh, GivenAreasReproduceTheBuiltInRig)
 
 // Scale and position do not matter: a copy 1.7 times as large, moved, deforms the same
 // (displacements 1.7 times as large) to float precision.
+namespace
+{
+std::string areaNameOf(vtkPolyData* model, int id)
+{
+  auto* names =
+      vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("SpecificAreaNames"));
+  return names && id >= 0 && id < names->GetNumberOfValues() ? names->GetValue(id) : "";
+}
+} // namespace
+
 TEST(Byoh, ScaledAndMovedCopyDeformsTheSame)
 {
   const Fixture& f = shuffled();
@@ -485,10 +495,24 @@ TEST(Byoh, ScaledAndMovedCopyDeformsTheSame)
   const sfae::LoadedModel ref = load(f.obj, f.fp);
   EXPECT_NEAR(big.model->GetFieldData()->GetArray("FAPU")->GetComponent(1, 0),
               s * ref.model->GetFieldData()->GetArray("FAPU")->GetComponent(1, 0), 1e-4);
+  // The same areas, except that a vertex exactly on the midline, equidistant from a left and a
+  // right seed, may fall to either twin when the coordinates are scaled (rounding breaks the
+  // tie): those few are allowed, any other difference is not.
+  int midlineTies = 0;
   for (vtkIdType i = 0; i < builtIn()->GetNumberOfPoints(); ++i)
-    ASSERT_EQ(pointInt(big.model, "SpecificArea", i),
-              pointInt(ref.model, "SpecificArea", f.perm[i]))
-        << i;
+  {
+    const int a = pointInt(big.model, "SpecificArea", i);
+    const int b = pointInt(ref.model, "SpecificArea", f.perm[i]);
+    if (a == b) continue;
+    double p[3];
+    builtIn()->GetPoint(i, p);
+    const std::string na = areaNameOf(ref.model, a), nb = areaNameOf(ref.model, b);
+    const bool twins = na.size() > 2 && nb.size() > 2 &&
+                       na.substr(0, na.size() - 2) == nb.substr(0, nb.size() - 2);
+    ASSERT_TRUE(std::abs(p[0]) < 1e-4 && twins) << i << ": " << na << " vs " << nb;
+    ++midlineTies;
+  }
+  EXPECT_LE(midlineTies, 10);
   for (const auto& [name, v, tol] : comparedFaps())
   {
     const int n = *sfae::fapByName(name);
