@@ -52,35 +52,48 @@ void ModelOption::addTo(CLI::App* cmd)
 
 std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
 {
+  std::unique_ptr<FacePipeline> p;
   if (path.empty())
   {
-    auto p = std::make_unique<FacePipeline>();
+    p = std::make_unique<FacePipeline>();
     if (!parameters.empty())
     {
-      if (!std::filesystem::is_regular_file(parameters))
-        throw InputError(parameters, 0, "face parameter file not found");
+      checkReadableFile(parameters, "a face parameter file (JSON)");
       p->faceSource()->SetParameterFile(parameters.c_str());
     }
-    return p;
   }
-  if (!writeRig.empty() && featurePoints.empty())
-    throw InputError(writeRig, 0, "--write-rig needs --fp (a rig is derived from it)");
-  ModelLoadOptions o;
-  o.meshPath = path;
-  o.featurePointPath = featurePoints;
-  o.writeCalibration = writeRig;
-  LoadedModel loaded = loadModel(o);
-  for (const auto& w : loaded.warnings)
-    std::cerr << w.text() << "\n";
-  for (const auto& note : loaded.notes)
-    std::cerr << "sfae: note: " << note << "\n";
-  if (!loaded.influenceFile.empty() && writeRig.empty())
-    temporaryFiles().paths.push_back(loaded.influenceFile);
-  vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(loaded.model);
-  auto p = std::make_unique<FacePipeline>(producer->GetOutputPort());
-  if (!loaded.influenceFile.empty())
-    p->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
+  else
+  {
+    if (!writeRig.empty() && featurePoints.empty())
+      throw InputError(writeRig, 0, "--write-rig needs --fp (a rig is derived from it)");
+    ModelLoadOptions o;
+    o.meshPath = path;
+    o.featurePointPath = featurePoints;
+    o.writeCalibration = writeRig;
+    LoadedModel loaded = loadModel(o);
+    for (const auto& w : loaded.warnings)
+      std::cerr << w.text() << "\n";
+    for (const auto& note : loaded.notes)
+      std::cerr << "sfae: note: " << note << "\n";
+    if (!loaded.influenceFile.empty() && writeRig.empty())
+      temporaryFiles().paths.push_back(loaded.influenceFile);
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(loaded.model);
+    p = std::make_unique<FacePipeline>(producer->GetOutputPort());
+    if (!loaded.influenceFile.empty())
+      p->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
+  }
+  // One neutral update now, so a calibration file or a model the filters cannot use stops the
+  // command with its message before a window opens or a file is written.
+  try
+  {
+    p->update();
+  }
+  catch (const std::runtime_error& e)
+  {
+    if (path.empty()) throw; // the message names the data file already
+    throw InputError(path, 0, std::string("cannot be used as a face model: ") + e.what());
+  }
   return p;
 }
 

@@ -1,6 +1,7 @@
 #include "sfaeFxJson.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeJsonParse.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <algorithm>
@@ -142,28 +143,14 @@ std::string describe(const nlohmann::json& v)
 
 std::shared_ptr<const JsonFile> JsonFile::load(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(readWholeFile(path, "a JSON calibration file"), path);
 }
 
 std::shared_ptr<const JsonFile> JsonFile::parse(const std::string& text, const std::string& path)
 {
   auto file = std::make_shared<JsonFile>();
   file->Path = path;
-  try
-  {
-    file->Value = nlohmann::json::parse(text);
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    int line = 1;
-    for (size_t i = 0; i < e.byte && i < text.size(); ++i)
-      if (text[i] == '\n') ++line;
-    throw InputError(path, line, std::string("not valid JSON: ") + e.what());
-  }
+  file->Value = parseJsonText(text, path);
   LineMapper(text, file->Lines).run();
   return file;
 }
