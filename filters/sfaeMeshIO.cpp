@@ -307,13 +307,19 @@ vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const s
 }
 } // namespace
 
+vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path)
+{
+  checkReadableFile(path, "a mesh file (.vtp or .vtk)");
+  const std::string ext = meshExtension(path);
+  if (ext != ".vtp" && ext != ".vtk")
+    throw InputError(path, 0, "unknown mesh format '" + ext + "' (expected .vtp or .vtk)");
+  return readInChildProcess(path, ext);
+}
+
 vtkSmartPointer<vtkPolyData> readModelMesh(const std::string& path, std::vector<Warning>* warnings)
 {
   checkReadableFile(path, "a model file (.vtp or .vtk)");
-  const std::string ext = meshExtension(path);
-  if (ext != ".vtp" && ext != ".vtk")
-    throw InputError(path, 0, "unknown model format '" + ext + "' (expected .vtp or .vtk)");
-  vtkSmartPointer<vtkPolyData> mesh = readInChildProcess(path, ext);
+  vtkSmartPointer<vtkPolyData> mesh = readMeshFile(path);
   checkFaceModel(mesh, path, warnings);
   return mesh;
 }

@@ -32,6 +32,10 @@ SFAEFILTERS_EXPORT void writeMesh(vtkPolyData* mesh, const std::string& path);
 /// old file.
 SFAEFILTERS_EXPORT bool plyFileIsComplete(const std::string& path, vtkPolyData* mesh);
 
+/// Reads a .vtp or .vtk mesh as it is (no model check: a user's mesh that a feature-point file
+/// will turn into a model), in a child process so a reader crash or hang is an error, not ours.
+SFAEFILTERS_EXPORT vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path);
+
 /// Reads a .vtp or .vtk face model and checks it (sfaeModelCheck.h). Throws sfae::InputError
 /// naming the file when it is missing, a directory, unreadable, not polydata, malformed (with
 /// VTK's own first complaint in the message; nothing is printed), or fails the model check.

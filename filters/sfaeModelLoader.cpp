@@ -27,14 +27,6 @@ namespace
 {
 namespace fs = std::filesystem;
 
-void checkReadable(const std::string& path, const char* what)
-{
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, 0, std::string(what) + " not found");
-  if (fs::is_directory(path, ec))
-    throw InputError(path, 0, std::string("is a directory, expected ") + what);
-  if (!std::ifstream(path).good()) throw InputError(path, 0, "cannot be read (permissions?)");
-}
 
 vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
 {
@@ -96,7 +88,7 @@ bool isLoadableMeshExtension(const std::string& ext)
 
 LoadedModel loadModel(const ModelLoadOptions& o)
 {
-  checkReadable(o.meshPath, "model file");
+  checkReadableFile(o.meshPath, "a model file (.obj, .ply, .vtp or .vtk)");
   const std::string ext = meshExtension(o.meshPath);
   if (!isLoadableMeshExtension(ext))
     throw InputError(o.meshPath, 0,
@@ -109,10 +101,10 @@ LoadedModel loadModel(const ModelLoadOptions& o)
                        "a " + ext +
                            " mesh needs a feature-point file (--fp FILE); see "
                            "data/feature-points.schema.json");
-    out.model = readModelMesh(o.meshPath);
+    out.model = readModelMesh(o.meshPath, &out.warnings);
     return out;
   }
-  checkReadable(o.featurePointPath, "feature-point file");
+  checkReadableFile(o.featurePointPath, "a feature-point file (JSON)");
   const FeaturePointFile fp = readFeaturePointFile(o.featurePointPath);
 
   vtkSmartPointer<vtkPolyData> mesh;
@@ -128,7 +120,7 @@ LoadedModel loadModel(const ModelLoadOptions& o)
   else
   {
     vtkSmartPointer<vtkPolyData> raw =
-        ext == ".ply" ? readPly(o.meshPath) : readModelMesh(o.meshPath);
+        ext == ".ply" ? readPly(o.meshPath) : readMeshFile(o.meshPath);
     groups = groupsOf(raw);
     mesh = triangulated(raw);
   }

@@ -348,7 +348,7 @@ inline const std::vector<BadInputCase>& badInputCases()
     add(
         "model-missing", "model: missing",
         [](const fs::path&) { return renderWith("", "none.vtp"); },
-        "sfae: error: none.vtp: no such file (expected a model file (.vtp or .vtk))", 1);
+        "sfae: error: none.vtp: no such file (expected a model file (.obj, .ply, .vtp or .vtk))", 1);
     add(
         "model-directory", "model: a directory instead of a file",
         [](const fs::path& d)
@@ -356,7 +356,7 @@ inline const std::vector<BadInputCase>& badInputCases()
           fs::create_directory(d / "head.vtp");
           return renderWith("", "head.vtp");
         },
-        "sfae: error: head.vtp: is a directory, expected a model file (.vtp or .vtk)", 1);
+        "sfae: error: head.vtp: is a directory, expected a model file (.obj, .ply, .vtp or .vtk)", 1);
     add(
         "model-unreadable", "model: no read permission",
         [](const fs::path& d)
@@ -369,8 +369,8 @@ inline const std::vector<BadInputCase>& badInputCases()
         "sfae: error: model.vtk: cannot be opened for reading: Permission denied", 1);
     add(
         "model-unknown-format", "model: a format SFAE does not read",
-        [](const fs::path& d) { return renderModel(d, "v 0 0 0\n", "head.obj"); },
-        "sfae: error: head.obj: unknown model format '.obj' (expected .vtp or .vtk)", 1);
+        [](const fs::path& d) { return renderModel(d, "solid x\nendsolid x\n", "head.stl"); },
+        "sfae: error: head.stl: unknown model format '.stl' (expected .obj, .ply, .vtp or .vtk)", 1);
     add(
         "model-empty", "model: empty .vtk", [](const fs::path& d) { return renderModel(d, ""); },
         "sfae: error: model.vtk: not a legacy VTK polydata file", 1);
