@@ -1,5 +1,7 @@
 #include "sfaeDerivedRig.h"
 
+#include "sfaeFaceBuilder.h"
+
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
 #include "sfaeMpeg4Tables.h"
@@ -72,48 +74,25 @@ constexpr double kSpineBehindEarsEs = 0.180;
 // to these names; keeping the order keeps area ids comparable with the built-in face).
 const std::vector<std::string>& areaNames()
 {
-  static const std::vector<std::string> names = {"scalp",
-                                                 "forehead",
-                                                 "brow_l",
-                                                 "brow_r",
-                                                 "upper_lid_l",
-                                                 "lower_lid_l",
-                                                 "upper_lid_r",
-                                                 "lower_lid_r",
-                                                 "nose",
-                                                 "cheek_l",
-                                                 "cheek_r",
-                                                 "nasolabial_inner_l",
-                                                 "nasolabial_outer_l",
-                                                 "nasolabial_inner_r",
-                                                 "nasolabial_outer_r",
-                                                 "upper_lip",
-                                                 "lower_lip",
-                                                 "lip_corner_l",
-                                                 "lip_corner_r",
-                                                 "chin",
-                                                 "jaw_l",
-                                                 "jaw_r",
-                                                 "ear_l",
-                                                 "ear_r",
-                                                 "neck",
-                                                 "eyeball_l",
-                                                 "iris_l",
-                                                 "pupil_l",
-                                                 "eyeball_r",
-                                                 "iris_r",
-                                                 "pupil_r",
-                                                 "teeth_upper",
-                                                 "teeth_lower",
-                                                 "tongue",
-                                                 "cavity_upper",
-                                                 "cavity_lower"};
+  // Built from the face builder's table, the one place the names and their order are written.
+  static const std::vector<std::string> names = []
+  {
+    std::vector<std::string> n;
+    for (int i = 0; i < face::NumAreas; ++i)
+      n.emplace_back(face::areaName(i));
+    return n;
+  }();
   return names;
 }
 const std::vector<std::string>& partNames()
 {
-  static const std::vector<std::string> names = {
-      "skin", "eyeball_l", "eyeball_r", "teeth_upper", "teeth_lower", "tongue", "cavity"};
+  static const std::vector<std::string> names = []
+  {
+    std::vector<std::string> n;
+    for (int i = 0; i < face::NumParts; ++i)
+      n.emplace_back(face::partName(i));
+    return n;
+  }();
   return names;
 }
 int areaId(const std::string& name)

@@ -27,7 +27,6 @@ namespace
 {
 namespace fs = std::filesystem;
 
-
 vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
 {
   vtkNew<vtkPLYReader> r;
