@@ -140,7 +140,7 @@ struct vtkSFAEFapSliderPanel::Internals
                     std::string(sfae::visemeTable()[std::clamp(v, 0, 14)].name).c_str());
       break;
     case HighLevelField::VisemeBlend:
-      std::snprintf(buf, sizeof buf, "1 viseme blend (/63)");
+      std::snprintf(buf, sizeof buf, "1 viseme blend = %d/63", v);
       break;
     case HighLevelField::ExpressionSelect1:
     case HighLevelField::ExpressionSelect2:
@@ -150,8 +150,8 @@ struct vtkSFAEFapSliderPanel::Internals
       break;
     case HighLevelField::ExpressionIntensity1:
     case HighLevelField::ExpressionIntensity2:
-      std::snprintf(buf, sizeof buf, "2 expression %d intensity (/63)",
-                    b.field == HighLevelField::ExpressionIntensity1 ? 1 : 2);
+      std::snprintf(buf, sizeof buf, "2 expression %d intensity = %d/63",
+                    b.field == HighLevelField::ExpressionIntensity1 ? 1 : 2, v);
       break;
     }
     return buf;
