@@ -23,5 +23,12 @@ if [ -z "${DISPLAY:-}" ] || ! xdpyinfo >/dev/null 2>&1; then
 fi
 trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true' EXIT
 
-cd "$build"
-ctest --output-on-failure -j "$(nproc)" "$@"
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" "$@")
+
+# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan) and every fuzz
+# target for a bounded time: opt-in with SFAE_FULL=1 until they are verified clean on the whole
+# merged code base (then they become part of the default run and of CI).
+if [ -n "${SFAE_FULL:-}" ]; then
+  scripts/sanitize.sh
+  scripts/fuzz.sh --ci
+fi
