@@ -94,10 +94,16 @@ option(SFAE_WRAP_PYTHON "Wrap the VTK modules for Python (the sfae package)" ON)
 if(SFAE_WRAP_PYTHON)
   # here, not in python/: the Python3::Module target VTK::Python links must be visible where
   # VTK's imported targets live
+  set(sfae_vtk_libraries ${VTK_LIBRARIES})
   find_package(VTK REQUIRED COMPONENTS Python WrappingPythonCore)
+  # find_package resets VTK_LIBRARIES to the components just asked for; later targets need all.
+  set(VTK_LIBRARIES ${sfae_vtk_libraries})
   add_subdirectory(python)
   if(SFAE_BUILD_TESTS)
     add_subdirectory(tests/python)
   endif()
 endif()
 # ---- end: Python bindings and glTF export ----
+if(SFAE_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()

@@ -91,6 +91,8 @@ Shape::Shape(const Params& p) : P(p)
   Mouth.kNeg = p.mouthStretchDown;
   VermilionMu = mouthMu(p.mouthRings[p.vermilionRing]);
   NasolabialMu = mouthMu(p.mouthRings[p.nasolabialRing]);
+  for (double a = 0; a <= 180.0 + 1e-9; a += HairlineStep)
+    Hairline.push_back(p.hairline(a));
 }
 
 double Shape::mouthMu(double height) const
@@ -181,6 +183,29 @@ double Shape::lipCoordinate(double s, double y, double* cosNu) const
   if (cosNu) *cosNu = cn;
   const double rho = mu / VermilionMu;
   return y >= P.mouthY ? rho : -rho;
+}
+
+double Shape::hair(double s, double y) const
+{
+  return smoothstep(-P.hairBlend, P.hairBlend, hairDistance(s, y));
+}
+
+double Shape::hairDistance(double s, double y) const
+{
+  // distance in the chart (cm) to the sampled hairline; a local slope correction would shrink
+  // the distance far above the steep runs behind the ear
+  const double az = std::abs(azimuth(s)) * 180.0 / M_PI;
+  const double cmPerDegree = P.scaleS * M_PI / 180.0;
+  const double h = P.hairline(az);
+  double best = std::abs(y - h);
+  const int n = static_cast<int>(Hairline.size());
+  const int k0 = static_cast<int>(az / HairlineStep);
+  for (int k = std::max(0, k0 - 60); k <= std::min(n - 1, k0 + 61); ++k)
+  {
+    const double ds = (k * HairlineStep - az) * cmPerDegree;
+    if (std::abs(ds) < best) best = std::min(best, std::hypot(ds, y - Hairline[k]));
+  }
+  return y >= h ? best : -best;
 }
 
 double Shape::nose(double s, double y) const

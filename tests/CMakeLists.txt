@@ -1,4 +1,7 @@
 find_package(GTest REQUIRED)
+# Rendering tests run through this wrapper: the suite's shared Xvfb when DISPLAY is set, else
+# a private one (xvfb-run).
+set(SFAE_WITH_DISPLAY ${CMAKE_CURRENT_SOURCE_DIR}/with-display.sh CACHE INTERNAL "")
 include(GoogleTest)
 
 # Unit tests: every tests/unit/test_*.cpp goes into one GoogleTest binary. Tests that run the
@@ -18,12 +21,10 @@ gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60
 # Soak and extreme-value tests (tests/reliability), with a longer time limit.
 add_subdirectory(reliability)
 
-# Rendering tests (tests/gui/test_*.cpp) need an X server: each runs under its own Xvfb
-# (reliability/with-xvfb.sh: the server picks a free display, so parallel tests never collide
-# the way `xvfb-run -a` can).
+# Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(sfae_gui_sources)
-  find_program(XVFB Xvfb REQUIRED)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
   add_executable(sfae_gui_tests ${sfae_gui_sources})
   target_link_libraries(sfae_gui_tests PRIVATE sfae_core SFAE::Filters GTest::gtest_main
     nlohmann_json::nlohmann_json glm::glm ${VTK_LIBRARIES})
@@ -36,7 +37,7 @@ if(sfae_gui_sources)
   # One process (and one Xvfb server) per test: VTK 9.1's X interactor keeps global state, so
   # a window's event loop after another window was destroyed is not safe in one process.
   set_target_properties(sfae_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR
-    "${CMAKE_CURRENT_SOURCE_DIR}/reliability/with-xvfb.sh")
+    "${SFAE_WITH_DISPLAY}")
   gtest_discover_tests(sfae_gui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()
