@@ -11,9 +11,9 @@
 #
 # Seeds come from tests/fuzz/corpus/<target> (committed, never written to); what the fuzzer finds
 # goes to build-asan/fuzz/corpus/<target>, crashing inputs to build-asan/fuzz/artifacts/. Each run
-# ends with a line per target: executions, seconds, result. A crash found becomes a regression
-# test: copy the artifact into tests/data/fuzz/<target>/ (tests/unit/test_fuzz_regressions.cpp
-# replays every file there).
+# ends with a line per target: executions, seconds, result. A crash found becomes a regression:
+# the artifact goes into the target's seed corpus as regression_<what>.<ext> (so every run
+# replays it) and a test of the fixed behaviour into tests/unit/test_fuzz_regressions.cpp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
