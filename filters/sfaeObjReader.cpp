@@ -8,6 +8,7 @@
 #include <vtkPolyData.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -40,6 +41,9 @@ double toDouble(std::string_view tok, const std::string& path, int line)
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size())
     throw InputError(path, line, "expected a number, found '" + s + "'");
+  // strtod reads "nan", "inf" and turns 1e999 into inf: none is a coordinate (found by fuzzing).
+  if (!std::isfinite(v))
+    throw InputError(path, line, "expected a finite number, found '" + s + "'");
   return v;
 }
 
@@ -81,7 +85,12 @@ ObjMesh readObj(const std::string& path)
       {
         const std::string_view tok = nextToken(s);
         if (tok.empty()) throw InputError(path, line, "a vertex needs three coordinates");
-        xyz.push_back(static_cast<float>(toDouble(tok, path, line)));
+        // The points are floats, and squared distances of them must stay finite too.
+        const double v = toDouble(tok, path, line);
+        if (std::fabs(v) > 1e15)
+          throw InputError(path, line,
+                           "coordinate " + std::string(tok) + " is out of range (|x| <= 1e15)");
+        xyz.push_back(static_cast<float>(v));
       }
     }
     else if (key == "f")

@@ -21,7 +21,7 @@ build=${SFAE_ASAN_BUILD_DIR:-build-asan}
 targets=(fuzz_fap_reader
   fuzz_face_json fuzz_influence_json fuzz_rigid_json fuzz_visemes_json fuzz_expressions_json
   fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
-  fuzz_model_vtp fuzz_model_vtk)
+  fuzz_model_vtp fuzz_model_vtk fuzz_obj_reader fuzz_feature_points_json)
 
 mode=one
 case "${1:-}" in
@@ -64,6 +64,7 @@ dict_of() {
     fuzz_fap_reader) echo "$root/tests/fuzz/dict/fap.dict" ;;
     fuzz_model_vtp) echo "$root/tests/fuzz/dict/vtp.dict" ;;
     fuzz_model_vtk) echo "$root/tests/fuzz/dict/vtk.dict" ;;
+    fuzz_obj_reader) echo "$root/tests/fuzz/dict/obj.dict" ;;
     *) echo "$root/tests/fuzz/dict/json.dict" ;;
   esac
 }
@@ -76,6 +77,7 @@ run_target() {
   mkdir -p "$corpus"
   # The current data file is a seed too (the committed copy may be older).
   case "$t" in
+    fuzz_feature_points_json) ;;
     fuzz_*_json) cp "$root/data/$(echo "$t" | sed 's/^fuzz_//; s/_json$//').json" "$corpus/current.json" ;;
   esac
   local start=$SECONDS status=0

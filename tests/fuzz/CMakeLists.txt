@@ -16,6 +16,10 @@ foreach(format face influence rigid visemes expressions furrows wrinkles auxilia
   target_compile_definitions(fuzz_${format}_json PRIVATE SFAE_FUZZ_FORMAT="${format}")
 endforeach()
 
+# The project's own readers of loaded heads (issue 8): OBJ and the feature-point file.
+sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIES})
+sfae_add_fuzzer(fuzz_feature_points_json fuzz_feature_points_json.cpp SFAE::Filters)
+
 foreach(ext vtp vtk)
   sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})
   target_compile_definitions(fuzz_model_${ext} PRIVATE SFAE_FUZZ_EXTENSION=".${ext}")

@@ -8,6 +8,7 @@
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
 #include "sfaeMeshIO.h"
+#include "sfaeObjReader.h"
 #include "sfaeRigConfig.h"
 
 #include "cli_runner.h"
@@ -177,4 +178,19 @@ TEST(FuzzRegression, DamagedLegacyFilesEndInAnInputError)
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30)) << name;
   }
   ::unsetenv("SFAE_MODEL_READ_TIMEOUT");
+}
+
+// fuzz_obj_reader: strtod read "nan", "inf" and 4.58e308 (beyond float: the cast to the float
+// points was undefined) as coordinates. The OBJ reader now refuses them with the line.
+TEST(FuzzRegression, ObjCoordinatesMustBeFiniteFloats)
+{
+  const auto dir = sfae::test::scratchDir("fuzzreg");
+  const char* lines[] = {"v 1 2 4.58211e308\n", "v nan 0 0\n", "v 0 inf 0\n", "v 0 0 1e999\n"};
+  for (const char* bad : lines)
+  {
+    const auto path = (dir / "bad.obj").string();
+    std::ofstream(path) << "v 0 0 0\nv 1 0 0\n" << bad << "f 1 2 3\n";
+    const std::string error = inputError([&] { sfae::readObj(path); });
+    EXPECT_EQ(error.rfind(path + ":3: ", 0), 0u) << bad << error;
+  }
 }

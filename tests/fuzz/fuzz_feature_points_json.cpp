@@ -1,0 +1,55 @@
+// libFuzzer target: the feature-point file of a loaded face mesh (filters/sfaeFeaturePointFile,
+// the "sidecar" of data/feature-points.schema.json). Malformed input must end in
+// sfae::InputError; what it accepts must hold valid feature point codes and finite positions,
+// and must survive being written and read back (the derived rig writes this format).
+#include "fuzz_support.h"
+
+#include "sfaeDiagnostics.h"
+#include "sfaeFeaturePointFile.h"
+#include "sfaeMpeg4Tables.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace
+{
+void check(bool ok, const char* what)
+{
+  if (!ok)
+  {
+    std::fprintf(stderr, "fuzz_feature_points_json: %s\n", what);
+    std::abort();
+  }
+}
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  static const std::string path = sfae::fuzz::scratchFile(".json");
+  static const std::string back = sfae::fuzz::scratchFile(".back.json");
+  sfae::fuzz::writeInput(path, data, size);
+  sfae::FeaturePointFile f;
+  try
+  {
+    f = sfae::readFeaturePointFile(path);
+  }
+  catch (const sfae::InputError&)
+  {
+    return 0;
+  }
+  for (const auto& [code, entry] : f.points)
+  {
+    check(sfae::featurePoint(code) != nullptr, "accepted a code that is not a feature point");
+    check(entry.vertex || entry.position, "a point with neither vertex nor position");
+    if (entry.position)
+      for (double c : *entry.position)
+        check(std::isfinite(c), "non-finite position");
+  }
+  // What was accepted is written the way the derived rig writes it, and must read back.
+  sfae::writeFeaturePointFile(f, back);
+  const sfae::FeaturePointFile again = sfae::readFeaturePointFile(back);
+  check(again.points.size() == f.points.size(), "write-then-read changed the points");
+  check(again.parts.size() == f.parts.size(), "write-then-read changed the parts");
+  return 0;
+}
