@@ -71,7 +71,7 @@ inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
   if (c.unprivileged && runningAsRoot())
     cmd += " setpriv --reuid=65534 --regid=65534 --clear-groups";
   if (c.display)
-    cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../reliability/with-xvfb.sh");
+    cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../with-display.sh");
   cmd += " " + shellQuote(SFAE_EXE) + " " + c.args + " >" + shellQuote(out.string()) + " 2>" +
          shellQuote(err.string()) + " </dev/null";
   const int raw = std::system(cmd.c_str());
