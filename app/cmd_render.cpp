@@ -3,6 +3,7 @@
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceScene.h"
 #include "sfaeFrameOptions.h"
+#include "sfaeFrameWriter.h"
 #include "sfaeImageOutput.h"
 #include "sfaeInterrupt.h"
 #include "sfaeModelOption.h"
@@ -141,17 +142,19 @@ int run(const RenderOptions& o)
 
   installInterruptHandlers();
   ProgressBar bar("render", long(paths.size()));
-  std::size_t done = 0;
+  FrameWriter writer; // encodes frame k while frame k+1 renders
   for (std::size_t i = 0; i < seq.frames.size(); ++i)
   {
     if (interrupted()) break;
     pipeline->setFrame(seq.frames[i]);
     overlays.update(overlay, o.selectFap, false);
     window->Render();
-    writeScreenshot(window, paths[i]);
-    ++done;
-    bar.update(long(done));
+    writer.submit(grabRenderedWindow(window), paths[i]);
+    bar.update(long(writer.written()));
   }
+  writer.finish();
+  const std::size_t done = writer.written();
+  bar.update(long(done));
   bar.finish();
   if (interrupted())
   {

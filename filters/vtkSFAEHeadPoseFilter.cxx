@@ -16,7 +16,10 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 
 vtkStandardNewMacro(vtkSFAEHeadPoseFilter);
 
@@ -63,14 +66,45 @@ void axisAngle(const double m[3][3], double axis[3], double& angle)
     axis[i] /= len;
 }
 
-void rodrigues(const double axis[3], double angle, double m[3][3])
+void rodrigues(const double axis[3], double c, double s, double m[3][3])
 {
-  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+  const double t = 1 - c;
   const double x = axis[0], y = axis[1], z = axis[2];
   m[0][0] = t * x * x + c, m[0][1] = t * x * y - s * z, m[0][2] = t * x * z + s * y;
   m[1][0] = t * x * y + s * z, m[1][1] = t * y * y + c, m[1][2] = t * y * z - s * x;
   m[2][0] = t * x * z - s * y, m[2][1] = t * y * z + s * x, m[2][2] = t * z * z + c;
 }
+/// cos and sin of w * angle for any w in [0, 1], without a sin/cos call per point: the neck's
+/// fade gives each of its points its own w, and a sincos per point was a tenth of a frame on
+/// large meshes. A table holds the sines and cosines at steps of angle / kSteps; the remainder
+/// (at most a step, |x| <= pi / kSteps) is added by the angle-addition formulas with Taylor
+/// series whose truncation error (x^7 / 5040 < 1e-20) is below double rounding.
+class FractionalRotation
+{
+public:
+  static constexpr int kSteps = 1024;
+  explicit FractionalRotation(double angle) : Angle(angle), Step(angle / kSteps)
+  {
+    for (int k = 0; k <= kSteps; ++k)
+    {
+      Cos[k] = std::cos(k * Step);
+      Sin[k] = std::sin(k * Step);
+    }
+  }
+  void cosSin(double w, double& c, double& s) const
+  {
+    const int k = std::clamp(static_cast<int>(w * kSteps), 0, kSteps);
+    const double x = w * Angle - k * Step, x2 = x * x;
+    const double cx = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30));
+    const double sx = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+    c = Cos[k] * cx - Sin[k] * sx;
+    s = Sin[k] * cx + Cos[k] * sx;
+  }
+
+private:
+  double Angle, Step;
+  std::array<double, kSteps + 1> Cos, Sin;
+};
 } // namespace
 
 void vtkSFAEHeadPoseFilter::RotationMatrix(double pitch, double yaw, double roll, double m[3][3])
@@ -143,12 +177,17 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
     if (fade <= 0 || y >= pivot[1]) return 1.0;
     return sfae::smoothRamp(1.0 - (pivot[1] - y) / fade);
   };
+  const auto fraction = std::make_unique<FractionalRotation>(angle);
   auto rotationFor = [&](double w, double m[3][3])
   {
     if (w >= 1.0)
       std::copy(&full[0][0], &full[0][0] + 9, &m[0][0]);
     else
-      rodrigues(axis, w * angle, m);
+    {
+      double c, s;
+      fraction->cosSin(w, c, s);
+      rodrigues(axis, c, s, m);
+    }
   };
 
   vtkPoints* inPts = input->GetPoints();

@@ -90,4 +90,24 @@ void writeFileAtomically(const std::string& path,
   }
 }
 
+void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes,
+                const std::string& shownAs)
+{
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(shownAs + ": cannot write: " + std::strerror(errno));
+  const std::size_t wrote = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
+  const int writeErrno = errno;
+  const bool flushed = std::fflush(f) == 0;
+  const int flushErrno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (wrote != bytes.size() || !flushed || !closed)
+  {
+    const int e = wrote != bytes.size() ? writeErrno : flushed ? errno : flushErrno;
+    throw std::runtime_error(shownAs + ": write failed: " +
+                             (e == ENOSPC || e == EFBIG
+                                  ? std::string("disk full (") + std::strerror(e) + ")"
+                                  : std::string(std::strerror(e))));
+  }
+}
+
 } // namespace sfae

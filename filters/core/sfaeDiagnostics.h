@@ -49,4 +49,10 @@ std::string readWholeFile(const std::string& path, const std::string& expected);
 void writeFileAtomically(const std::string& path,
                          const std::function<void(const std::string& tmpPath)>& writer);
 
+/// Writes `bytes` to the file `path` (created or truncated), checking every write and the close,
+/// so a full disk is an error rather than a short file. Messages name `shownAs` (the user's name
+/// for the file, not a temporary). Throws std::runtime_error.
+void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes,
+                const std::string& shownAs);
+
 } // namespace sfae

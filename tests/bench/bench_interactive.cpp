@@ -13,8 +13,12 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkNew.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include <sys/resource.h>
 
@@ -158,14 +162,38 @@ int main(int argc, char** argv)
           o.moves /
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
+    // The same window with every prop hidden: what one displayed frame costs with nothing in
+    // it (background, VTK's framebuffer blits, the swap to the X server), the ceiling of any
+    // frame rate in this window.
+    vtkRendererCollection* renderers = viewer.window()->GetRenderers();
+    renderers->InitTraversal();
+    while (vtkRenderer* r = renderers->GetNextItem())
+    {
+      vtkPropCollection* props = r->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* p = props->GetNextProp())
+        p->VisibilityOff();
+    }
+    std::vector<double> emptyOnly;
+    for (int d = 0; d < o.drags; ++d)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      for (int k = 0; k < o.moves; ++k)
+        viewer.window()->Render();
+      emptyOnly.push_back(
+          o.moves /
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    const double emptyMed = sfaebench::median(emptyOnly);
     const double renderMed = sfaebench::median(renderOnly);
     const double med = sfaebench::median(fps);
     const double cpuMed = sfaebench::median(cpuPerFrame);
     const double rendersPerMove = moves ? double(renders) / moves : 0.0;
     std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves: median %.1f fps "
-                "(%.2f renders per move, %.1f ms CPU per frame); re-render alone %.1f fps\n",
+                "(%.2f renders per move, %.1f ms CPU per frame); re-render alone %.1f fps; "
+                "empty window %.1f fps\n",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
-                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed);
+                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed, emptyMed);
     if (!o.json.empty())
     {
       std::ofstream out(o.json);
@@ -174,6 +202,7 @@ int main(int argc, char** argv)
         out << (i ? ", " : "") << fps[i];
       out << "], \"renders_per_move\": " << rendersPerMove
           << ", \"render_only_fps_median\": " << renderMed
+          << ", \"empty_window_fps_median\": " << emptyMed
           << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"width\": 1280, \"height\": 720"
           << ", \"offscreen\": " << (o.offscreen ? "true" : "false") << ", \"machine\": \""
           << sfaebench::machineLine() << "\"}\n";

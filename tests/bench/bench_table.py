@@ -131,6 +131,9 @@ def main(argv):
     if icpu:
         label += (f", {icpu:.0f} ms CPU per frame: {cores} idle cores would give at most "
                   f"{1e3 * cores / icpu:.0f} fps")
+    empty = inter.get("empty_window_fps_median")
+    if empty:
+        label += f"; the same window with nothing in it: {empty:.0f} fps"
     rows.append((label + ")", f"{fps:.1f} fps", "–", "–", "≥ 60 fps", yes(fps >= 60)))
     bfps = batch["fps_median"]
     bcpu = batch.get("cpu_ms_per_frame", 0)

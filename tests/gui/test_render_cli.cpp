@@ -30,7 +30,7 @@ Image readImage(const fs::path& p)
   img.h = spec.height;
   img.channels = spec.nchannels;
   img.pixels.resize(size_t(img.w) * img.h * img.channels);
-  in->read_image(OIIO::TypeDesc::UINT8, img.pixels.data());
+  in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, img.pixels.data());
   in->close();
   return img;
 }

@@ -70,8 +70,7 @@ inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
     cmd += " " + shellQuote(e);
   if (c.unprivileged && runningAsRoot())
     cmd += " setpriv --reuid=65534 --regid=65534 --clear-groups";
-  if (c.display)
-    cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../with-display.sh");
+  if (c.display) cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../with-display.sh");
   cmd += " " + shellQuote(SFAE_EXE) + " " + c.args + " >" + shellQuote(out.string()) + " 2>" +
          shellQuote(err.string()) + " </dev/null";
   const int raw = std::system(cmd.c_str());
@@ -349,7 +348,8 @@ inline const std::vector<BadInputCase>& badInputCases()
     add(
         "model-missing", "model: missing",
         [](const fs::path&) { return renderWith("", "none.vtp"); },
-        "sfae: error: none.vtp: no such file (expected a model file (.obj, .ply, .vtp or .vtk))", 1);
+        "sfae: error: none.vtp: no such file (expected a model file (.obj, .ply, .vtp or .vtk))",
+        1);
     add(
         "model-directory", "model: a directory instead of a file",
         [](const fs::path& d)
@@ -357,7 +357,8 @@ inline const std::vector<BadInputCase>& badInputCases()
           fs::create_directory(d / "head.vtp");
           return renderWith("", "head.vtp");
         },
-        "sfae: error: head.vtp: is a directory, expected a model file (.obj, .ply, .vtp or .vtk)", 1);
+        "sfae: error: head.vtp: is a directory, expected a model file (.obj, .ply, .vtp or .vtk)",
+        1);
     add(
         "model-unreadable", "model: no read permission",
         [](const fs::path& d)
@@ -371,7 +372,8 @@ inline const std::vector<BadInputCase>& badInputCases()
     add(
         "model-unknown-format", "model: a format SFAE does not read",
         [](const fs::path& d) { return renderModel(d, "solid x\nendsolid x\n", "head.stl"); },
-        "sfae: error: head.stl: unknown model format '.stl' (expected .obj, .ply, .vtp or .vtk)", 1);
+        "sfae: error: head.stl: unknown model format '.stl' (expected .obj, .ply, .vtp or .vtk)",
+        1);
     add(
         "model-empty", "model: empty .vtk", [](const fs::path& d) { return renderModel(d, ""); },
         "sfae: error: model.vtk: not a legacy VTK polydata file", 1);
@@ -612,6 +614,25 @@ inline const std::vector<BadInputCase>& badInputCases()
               (std::string(ext) == "vtk" ? "Ran out of disk space"
                                          : "the file could not be written completely (disk full?)"),
           1);
+    add(
+        "out-disk-full-frames",
+        "output: disk full during a batch render (no truncated frame, no temporary left)",
+        [](const fs::path& d)
+        {
+          // The first frame already exceeds the limit; the writer must not report it as written.
+          auto c = simple("render --fap " + fixture("gaps.fap") + " --out frames --size 640x480");
+          c.display = true;
+          c.fileSizeLimitKb = 32;
+          c.check = [](const fs::path& dir, const CliRun&)
+          {
+            ASSERT_TRUE(fs::is_directory(dir / "frames"));
+            for (const auto& e : fs::directory_iterator(dir / "frames"))
+              ADD_FAILURE() << "left behind: " << e.path();
+          };
+          (void)d;
+          return c;
+        },
+        "sfae: error: frames/frame_00000.png: write failed: disk full (File too large)", 1);
     return v;
   }();
   return cases;
