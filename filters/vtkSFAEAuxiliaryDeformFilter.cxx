@@ -1,5 +1,6 @@
 #include "vtkSFAEAuxiliaryDeformFilter.h"
 
+#include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxModel.h"
@@ -16,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -33,6 +35,7 @@ struct EntryVertices
   std::vector<vtkIdType> ids;
   std::vector<float> weight;
   std::vector<float> direction; // 3 per vertex
+  std::vector<int> slot;        // per vertex: its place in Cache::touched
 };
 } // namespace
 
@@ -44,6 +47,8 @@ struct vtkSFAEAuxiliaryDeformFilter::Cache
   sfae::fx::ModelKey key;
   sfae::Fapu fapu;
   std::vector<EntryVertices> entries;
+  std::vector<vtkIdType> touched; // every vertex some entry moves, ascending
+  sfae::ArrayRecycler arrays;     // output points and displacements, reused once no one holds them
 };
 
 vtkSFAEAuxiliaryDeformFilter::vtkSFAEAuxiliaryDeformFilter() : State(std::make_unique<Cache>())
@@ -187,12 +192,26 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
       }
       st.entries.push_back(std::move(ev));
     }
+    // The frame sums displacements over the vertices some entry reaches only, not over the
+    // whole mesh (at 1M triangles a mesh-sized buffer was most of this filter's time).
+    st.touched.clear();
+    for (const EntryVertices& ev : st.entries)
+      st.touched.insert(st.touched.end(), ev.ids.begin(), ev.ids.end());
+    std::sort(st.touched.begin(), st.touched.end());
+    st.touched.erase(std::unique(st.touched.begin(), st.touched.end()), st.touched.end());
+    for (EntryVertices& ev : st.entries)
+    {
+      ev.slot.resize(ev.ids.size());
+      for (std::size_t k = 0; k < ev.ids.size(); ++k)
+        ev.slot[k] = static_cast<int>(
+            std::lower_bound(st.touched.begin(), st.touched.end(), ev.ids[k]) - st.touched.begin());
+    }
     st.key = key;
     ++this->PrecomputeCount;
   }
 
   // Per frame: the entries' intensities, then their displacements summed per vertex.
-  std::vector<double> delta(3 * n, 0.0);
+  std::vector<double> delta(3 * st.touched.size(), 0.0);
   bool any = false;
   for (const EntryVertices& ev : st.entries)
   {
@@ -206,7 +225,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
                      {
                        for (vtkIdType k = begin; k < end; ++k)
                          for (int c = 0; c < 3; ++c)
-                           delta[3 * ev.ids[k] + c] +=
+                           delta[3 * ev.slot[k] + c] +=
                                intensity * ev.weight[k] * ev.direction[3 * k + c];
                      });
   }
@@ -214,38 +233,30 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
   vtkDataArray* inDisp = sfae::fx::vectorArray(input, "Displacement");
   if (!any && inDisp) return 1; // nothing to add: the input's points and arrays pass as they are
 
-  vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->DeepCopy(input->GetPoints());
-  vtkSmartPointer<vtkDataArray> disp;
+  vtkSmartPointer<vtkPoints> points = st.arrays.pointsCopyOf(input->GetPoints());
+  vtkSmartPointer<vtkFloatArray> disp;
   if (inDisp)
-  {
-    disp = vtk::TakeSmartPointer(inDisp->NewInstance());
-    disp->DeepCopy(inDisp);
-  }
+    disp = st.arrays.copyOf(inDisp);
   else
   {
-    auto f = vtkSmartPointer<vtkFloatArray>::New();
-    f->SetName("Displacement");
-    f->SetNumberOfComponents(3);
-    f->SetNumberOfTuples(n);
-    f->Fill(0);
-    disp = f;
+    disp = st.arrays.floats("Displacement", 3, n);
+    disp->Fill(0);
   }
   if (any)
   {
-    vtkDataArray* pts = points->GetData();
-    vtkSMPTools::For(0, n,
+    float* p = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
+    float* dp = disp->GetPointer(0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(st.touched.size()),
                      [&](vtkIdType begin, vtkIdType end)
                      {
-                       for (vtkIdType i = begin; i < end; ++i)
+                       for (vtkIdType j = begin; j < end; ++j)
                        {
-                         const double* d = &delta[3 * i];
-                         if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+                         const double* d = &delta[3 * j];
+                         const vtkIdType i = st.touched[j];
                          for (int c = 0; c < 3; ++c)
                          {
-                           pts->SetComponent(i, c, pts->GetComponent(i, c) + d[c]);
-                           disp->SetComponent(i, c, disp->GetComponent(i, c) + d[c]);
+                           p[3 * i + c] = static_cast<float>(p[3 * i + c] + d[c]);
+                           dp[3 * i + c] = static_cast<float>(dp[3 * i + c] + d[c]);
                          }
                        }
                      });

@@ -1,5 +1,6 @@
 #include "vtkSFAEFapDeformFilter.h"
 
+#include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
@@ -12,13 +13,13 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkSmartPointer.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
 #include <cmath>
@@ -30,6 +31,7 @@ vtkStandardNewMacro(vtkSFAEFapDeformFilter);
 
 struct vtkSFAEFapDeformFilter::Internals
 {
+  sfae::ArrayRecycler Arrays; // output points and displacements, reused once no one holds them
   // Calibration, keyed by the resolved file names it was read from.
   std::string InfluencePath, RigidPath, VisemePath, ExpressionPath;
   std::string Stamp; // modification times of the four files when they were read
@@ -352,16 +354,11 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   I.Effective = sfae::effectiveFaps(this->Frame, I.HighLevel);
   this->JawAngle = I.Model.jawAngleOf(I.Effective);
 
-  // Fresh output arrays every frame (downstream filters may still hold the last ones); the rig
-  // writes straight into them.
+  // Output arrays no one else holds (downstream filters may still hold the last ones); the rig
+  // writes every value straight into them.
   const vtkIdType n = input->GetNumberOfPoints();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkFloatArray> displacement;
-  displacement->SetName("Displacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(n);
+  vtkSmartPointer<vtkPoints> points = I.Arrays.points(n);
+  vtkSmartPointer<vtkFloatArray> displacement = I.Arrays.floats("Displacement", 3, n);
   vtkNew<vtkFloatArray> fps;
   fps->SetName("FeaturePointPositions");
   fps->SetNumberOfComponents(3);

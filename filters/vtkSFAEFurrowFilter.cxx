@@ -1,5 +1,6 @@
 #include "vtkSFAEFurrowFilter.h"
 
+#include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxFurrowLine.h"
@@ -41,6 +42,7 @@ struct FurrowVertices
 
 struct vtkSFAEFurrowFilter::Cache
 {
+  sfae::ArrayRecycler arrays; // output points and arrays, reused once no one holds them
   std::optional<sfae::fx::FurrowCalibration> calibration;
   std::string loadedFile;
   vtkMTimeType calibrationStamp = 0; // bumps at every load so the model cache follows
@@ -237,14 +239,10 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   }
 
   // Per frame: h = |dx| * factor * gate along the neutral normal.
-  vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->DeepCopy(input->GetPoints());
-  vtkSmartPointer<vtkDataArray> disp = vtk::TakeSmartPointer(inDisp->NewInstance());
-  disp->DeepCopy(inDisp);
-  vtkNew<vtkFloatArray> bulge;
-  bulge->SetName("FurrowBulge");
-  bulge->SetNumberOfTuples(input->GetNumberOfPoints());
+  vtkSmartPointer<vtkPoints> points = st.arrays.pointsCopyOf(input->GetPoints());
+  vtkSmartPointer<vtkDataArray> disp = st.arrays.copyOf(inDisp);
+  vtkSmartPointer<vtkFloatArray> bulge =
+      st.arrays.floats("FurrowBulge", 1, input->GetNumberOfPoints());
   bulge->Fill(0);
 
   for (const FurrowVertices& fv : st.furrows)

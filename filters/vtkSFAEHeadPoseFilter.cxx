@@ -1,5 +1,6 @@
 #include "vtkSFAEHeadPoseFilter.h"
 
+#include "sfaeArrayRecycler.h"
 #include "sfaeInfluenceWeight.h"
 #include "sfaeMpeg4Tables.h"
 
@@ -107,6 +108,14 @@ private:
 };
 } // namespace
 
+struct vtkSFAEHeadPoseFilter::Recycler : sfae::ArrayRecycler
+{
+};
+
+vtkSFAEHeadPoseFilter::vtkSFAEHeadPoseFilter() : Arrays(std::make_unique<Recycler>()) {}
+
+vtkSFAEHeadPoseFilter::~vtkSFAEHeadPoseFilter() = default;
+
 void vtkSFAEHeadPoseFilter::RotationMatrix(double pitch, double yaw, double roll, double m[3][3])
 {
   const double cp = std::cos(pitch), sp = std::sin(pitch);
@@ -184,24 +193,19 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
       std::copy(&full[0][0], &full[0][0] + 9, &m[0][0]);
     else
     {
-      double c, s;
+      double c = 1, s = 0;
       fraction->cosSin(w, c, s);
       rodrigues(axis, c, s, m);
     }
   };
 
   vtkPoints* inPts = input->GetPoints();
-  vtkNew<vtkPoints> outPts;
-  outPts->SetDataTypeToFloat();
-  outPts->SetNumberOfPoints(n);
+  vtkSmartPointer<vtkPoints> outPts = this->Arrays->points(n);
   vtkDataArray* inNormals = input->GetPointData()->GetNormals();
-  vtkNew<vtkFloatArray> outNormals;
+  vtkSmartPointer<vtkFloatArray> outNormals;
   if (inNormals)
-  {
-    outNormals->SetName(inNormals->GetName() ? inNormals->GetName() : "Normals");
-    outNormals->SetNumberOfComponents(3);
-    outNormals->SetNumberOfTuples(n);
-  }
+    outNormals =
+        this->Arrays->floats(inNormals->GetName() ? inNormals->GetName() : "Normals", 3, n);
   // The rotation of one point (and its normal) with the weight its height gives; points
   // below the fade are copied exactly. Float arrays (the pipeline's) are read and written in
   // place; other types go through the generic tuple interface.
@@ -265,7 +269,7 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
     fps->SetNumberOfTuples(positions->GetNumberOfTuples());
     for (vtkIdType k = 0; k < positions->GetNumberOfTuples(); ++k)
     {
-      double p[3], m[3][3];
+      double p[3], m[3][3] = {};
       positions->GetTuple(k, p);
       rotationFor(weightAt(p[1]), m);
       const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};

@@ -17,6 +17,8 @@
 #include "SFAEFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory>
+
 class SFAEFILTERS_EXPORT vtkSFAEHeadPoseFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -33,13 +35,16 @@ public:
   static void RotationMatrix(double pitch, double yaw, double roll, double m[3][3]);
 
 protected:
-  vtkSFAEHeadPoseFilter() = default;
-  ~vtkSFAEHeadPoseFilter() override = default;
+  vtkSFAEHeadPoseFilter();
+  ~vtkSFAEHeadPoseFilter() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double NeckFadeLength = 5.0;
 
 private:
+  struct Recycler; // output points and normals, reused once no one holds them
+  std::unique_ptr<Recycler> Arrays;
+
   vtkSFAEHeadPoseFilter(const vtkSFAEHeadPoseFilter&) = delete;
   void operator=(const vtkSFAEHeadPoseFilter&) = delete;
 };

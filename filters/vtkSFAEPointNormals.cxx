@@ -1,5 +1,6 @@
 #include "vtkSFAEPointNormals.h"
 
+#include "sfaeArrayRecycler.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkFloatArray.h"
@@ -21,6 +22,7 @@ vtkStandardNewMacro(vtkSFAEPointNormals);
 // count decide it, so it survives every frame in which only the points move.
 struct vtkSFAEPointNormals::Topology
 {
+  sfae::ArrayRecycler Arrays; // the output normals, reused once no one holds them
   vtkMTimeType PolysTime = 0;
   vtkIdType NumberOfPoints = -1;
   vtkCellArray* Polys = nullptr;
@@ -128,10 +130,7 @@ int vtkSFAEPointNormals::RequestData(vtkInformation*, vtkInformationVector** inp
                    });
 
   // Pass 2: gather per point (no write conflicts, so no atomics).
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(n);
+  vtkSmartPointer<vtkFloatArray> normals = topo.Arrays.floats("Normals", 3, n);
   float* out = normals->GetPointer(0);
   const float sign = this->FlipNormals ? -1.0f : 1.0f;
   vtkSMPTools::For(0, n,

@@ -1,5 +1,6 @@
 #include "vtkSFAEWrinkleFilter.h"
 
+#include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxModel.h"
@@ -35,6 +36,7 @@ double smoothstep(double edge0, double edge1, double x)
 
 struct vtkSFAEWrinkleFilter::Cache
 {
+  sfae::ArrayRecycler arrays; // the output normals, reused once no one holds them
   std::optional<sfae::fx::WrinkleCalibration> calibration;
   std::string loadedFile;
   vtkMTimeType calibrationStamp = 0;
@@ -155,9 +157,7 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
                           this->AmplitudeScale;
   if (!(ampLeft > 0) && !(ampRight > 0)) return 1; // brows neutral or lowered: normals as they are
 
-  vtkNew<vtkFloatArray> normals;
-  normals->DeepCopy(inNormals);
-  normals->SetName("Normals");
+  vtkSmartPointer<vtkFloatArray> normals = st.arrays.copyOf(inNormals, "Normals");
   const double aL = std::max(0.0, ampLeft), aR = std::max(0.0, ampRight);
   vtkSMPTools::For(0, static_cast<vtkIdType>(st.ids.size()),
                    [&](vtkIdType begin, vtkIdType end)

@@ -8,6 +8,7 @@
 #   scripts/fuzz.sh --long [RUNS]     every target until RUNS executions (default 10,000,000) or
 #                                     SFAE_FUZZ_SECONDS (default 3600), whichever comes first
 #   scripts/fuzz.sh TARGET [ARGS...]  one target (e.g. fuzz_fap_reader) with libFuzzer ARGS
+#   SFAE_FUZZ_JOBS (default: the cores) targets run at once; SFAE_FUZZ_WORK moves corpora and logs
 #
 # Seeds come from tests/fuzz/corpus/<target> (committed, never written to); what the fuzzer finds
 # goes to build-asan/fuzz/corpus/<target>, crashing inputs to build-asan/fuzz/artifacts/. Each run
@@ -27,7 +28,7 @@ mode=one
 case "${1:-}" in
   --ci) mode=ci; seconds=${SFAE_FUZZ_SECONDS:-60}; runs=0 ;;
   --long) mode=long; seconds=${SFAE_FUZZ_SECONDS:-3600}; runs=${2:-10000000} ;;
-  ""|-h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+  ""|-h|--help) sed -n '2,18p' "$0"; exit 0 ;;
 esac
 
 [ -x "$build/bin/fuzz_fap_reader" ] || scripts/sanitize.sh --build
@@ -48,7 +49,8 @@ export SFAE_DATA_DIR="$root/data"
 # The model reader's child process gives up after this many seconds (default 60): well inside
 # libFuzzer's 10 s hang limit, so a VTK reader that spins is the reader's error, not a hang.
 export SFAE_MODEL_READ_TIMEOUT=1
-work="$root/$build/fuzz"
+# SFAE_FUZZ_WORK: another place for corpora, logs and artifacts (a long campaign beside CI runs).
+work=${SFAE_FUZZ_WORK:-$root/$build/fuzz}
 mkdir -p "$work/artifacts" "$work/logs"
 
 # Inputs are cut at max_len: text formats stay small, models need room for a few hundred vertices.
@@ -108,5 +110,5 @@ fi
 
 [ "$runs" -gt 0 ] || runs=-1
 printf '%s\n' "${targets[@]}" |
-  xargs -P "$(nproc)" -I{} bash -c "run_target {} $seconds $runs" | tee "$work/summary-$mode.txt"
+  xargs -P "${SFAE_FUZZ_JOBS:-$(nproc)}" -I{} bash -c "run_target {} $seconds $runs" | tee "$work/summary-$mode.txt"
 ! grep -q FAILED "$work/summary-$mode.txt"

@@ -1,5 +1,9 @@
 #include "bench_common.h"
 
+#include <cstring>
+#include <vector>
+#include <vtkAlgorithm.h>
+
 #include "sfaeMpeg4Tables.h"
 #include "vtkSFAEFaceSource.h"
 
@@ -68,6 +72,45 @@ int useThreads(int n)
 {
   vtkSMPTools::Initialize(n);
   return vtkSMPTools::GetEstimatedNumberOfThreads();
+}
+
+double streamingCopyBytesPerSecond()
+{
+  const vtkIdType n = vtkIdType(256) << 20;
+  std::vector<char> a(n, 1), b(n, 2);
+  const vtkIdType chunk = vtkIdType(1) << 20;
+  double best = 0;
+  for (int rep = 0; rep < 5; ++rep)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    vtkSMPTools::For(0, n / chunk,
+                     [&](vtkIdType begin, vtkIdType end)
+                     {
+                       for (vtkIdType c = begin; c < end; ++c)
+                         std::memcpy(b.data() + c * chunk, a.data() + c * chunk, chunk);
+                     });
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, double(n) / s);
+  }
+  return best;
+}
+
+StageClock::StageClock(const std::string& n, vtkAlgorithm* a, bool wallClock)
+    : name(n), wall(wallClock)
+{
+  start->SetClientData(this);
+  start->SetCallback(
+      [](vtkObject*, unsigned long, void* cd, void*)
+      { static_cast<StageClock*>(cd)->started = static_cast<StageClock*>(cd)->now(); });
+  end->SetClientData(this);
+  end->SetCallback(
+      [](vtkObject*, unsigned long, void* cd, void*)
+      {
+        auto* c = static_cast<StageClock*>(cd);
+        c->seconds += c->now() - c->started;
+      });
+  a->AddObserver(vtkCommand::StartEvent, start);
+  a->AddObserver(vtkCommand::EndEvent, end);
 }
 
 } // namespace sfaebench

@@ -4,11 +4,18 @@
 
 #include "sfaeFapFrame.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <ctime>
 
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 namespace sfaebench
@@ -32,5 +39,32 @@ double median(std::vector<double> values);
 /// Sets the number of threads vtkSMPTools may use (TBB backend) and returns the number it
 /// reports it will use.
 int useThreads(int n);
+
+/// Bytes per second that memcpy moves (read + write counted once) between two 256 MB buffers,
+/// split over the SMP threads: the streaming rate of the memory system, caches out of play.
+double streamingCopyBytesPerSecond();
+
+/// Time spent in one pipeline stage's RequestData (between the algorithm's StartEvent and
+/// EndEvent), summed over frames, so a table can say where a frame goes. By default the calling
+/// thread's CPU time (other processes do not inflate it: right for one thread); with `wall`,
+/// elapsed time (what a stage costs when it runs on several threads).
+struct StageClock
+{
+  std::string name;
+  bool wall = false;
+  double seconds = 0;
+  double started = 0;
+  double now() const
+  {
+    if (wall)
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+  vtkNew<vtkCallbackCommand> start, end;
+  StageClock(const std::string& n, vtkAlgorithm* a, bool wallClock = false);
+};
 
 } // namespace sfaebench

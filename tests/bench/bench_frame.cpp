@@ -66,38 +66,6 @@ void meshCounters(benchmark::State& state, vtkPolyData* pd)
   state.counters["triangles"] = static_cast<double>(pd->GetNumberOfPolys());
 }
 
-// CPU time of the calling thread spent in each stage's RequestData (between the algorithm's
-// StartEvent and EndEvent; one thread, so all of the stage's work), so the table can say where a
-// frame goes. Thread CPU time rather than wall time: other processes do not inflate it.
-struct StageClock
-{
-  std::string name;
-  double seconds = 0;
-  double started = 0;
-  static double threadSeconds()
-  {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-  }
-  vtkNew<vtkCallbackCommand> start, end;
-  StageClock(const std::string& n, vtkAlgorithm* a) : name(n)
-  {
-    start->SetClientData(this);
-    start->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
-                       { static_cast<StageClock*>(cd)->started = threadSeconds(); });
-    end->SetClientData(this);
-    end->SetCallback(
-        [](vtkObject*, unsigned long, void* cd, void*)
-        {
-          auto* c = static_cast<StageClock*>(cd);
-          c->seconds += threadSeconds() - c->started;
-        });
-    a->AddObserver(vtkCommand::StartEvent, start);
-    a->AddObserver(vtkCommand::EndEvent, end);
-  }
-};
-
 void BM_FullFrame(benchmark::State& state)
 {
   sfae::FacePipeline& p = pipeline();
@@ -114,13 +82,13 @@ void BM_FullFrame(benchmark::State& state)
 void BM_FrameStages(benchmark::State& state)
 {
   sfae::FacePipeline& p = pipeline();
-  std::vector<std::unique_ptr<StageClock>> clocks;
+  std::vector<std::unique_ptr<sfaebench::StageClock>> clocks;
   const std::pair<const char*, vtkAlgorithm*> stages[] = {
       {"deform", p.deformFilter()},   {"auxiliary", p.auxiliaryFilter()},
       {"furrow", p.furrowFilter()},   {"normals", p.normalsFilter()},
       {"wrinkle", p.wrinkleFilter()}, {"headpose", p.headPoseFilter()}};
   for (const auto& [name, algorithm] : stages)
-    clocks.push_back(std::make_unique<StageClock>(name, algorithm));
+    clocks.push_back(std::make_unique<sfaebench::StageClock>(name, algorithm));
   int k = 0;
   for (auto _ : state)
   {

@@ -10,12 +10,23 @@
 #include "bench_subdivide.h"
 
 #include "sfaeFacePipeline.h"
+#include "vtkSFAEAuxiliaryDeformFilter.h"
 #include "vtkSFAEFapDeformFilter.h"
+#include "vtkSFAEFurrowFilter.h"
+#include "vtkSFAEHeadPoseFilter.h"
+#include "vtkSFAEPointNormals.h"
+#include "vtkSFAEWrinkleFilter.h"
 
 #include <benchmark/benchmark.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTrivialProducer.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include <cmath>
 #include <map>
@@ -91,11 +102,73 @@ void BM_ScaleFrame(benchmark::State& state)
   state.counters["threads"] = threads;
 }
 
+// Where a frame of the largest mesh goes on two threads: each stage's elapsed time.
+void BM_ScaleStages(benchmark::State& state)
+{
+  Scaled& s = scaled(state.range(0));
+  const int threads = sfaebench::useThreads(static_cast<int>(state.range(1)));
+  sfae::FacePipeline& p = *s.pipeline;
+  const std::pair<const char*, vtkAlgorithm*> stages[] = {
+      {"deform", p.deformFilter()},   {"auxiliary", p.auxiliaryFilter()},
+      {"furrow", p.furrowFilter()},   {"normals", p.normalsFilter()},
+      {"wrinkle", p.wrinkleFilter()}, {"headpose", p.headPoseFilter()}};
+  std::vector<std::unique_ptr<sfaebench::StageClock>> clocks;
+  for (const auto& [name, algorithm] : stages)
+    clocks.push_back(std::make_unique<sfaebench::StageClock>(name, algorithm, true));
+  int k = 0;
+  for (auto _ : state)
+  {
+    p.setFrame(frame(++k));
+    benchmark::DoNotOptimize(p.update());
+  }
+  for (const auto& c : clocks)
+    state.counters[c->name + "_ms"] = c->seconds * 1e3 / static_cast<double>(state.iterations());
+  for (const auto& [name, algorithm] : stages)
+    algorithm->RemoveAllObservers();
+  state.counters["threads"] = threads;
+
+  // What bounds a frame of this size: the bytes the stages write (arrays an output has and its
+  // input has not: each stage reads at least as much) against the rate the threads can stream
+  // memory that does not fit the caches.
+  double written = 0;
+  for (const auto& [name, algorithm] : stages)
+  {
+    auto* in = vtkPolyData::SafeDownCast(algorithm->GetInputDataObject(0, 0));
+    auto* out = vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0));
+    if (!in || !out) continue;
+    auto bytes = [](vtkDataArray* a)
+    { return static_cast<double>(a->GetNumberOfValues()) * a->GetDataTypeSize(); };
+    if (out->GetPoints() &&
+        (!in->GetPoints() || out->GetPoints()->GetData() != in->GetPoints()->GetData()))
+      written += bytes(out->GetPoints()->GetData());
+    vtkPointData* opd = out->GetPointData();
+    for (int a = 0; a < opd->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* arr = opd->GetArray(a);
+      if (!arr) continue;
+      bool shared = false;
+      for (int b = 0; b < in->GetPointData()->GetNumberOfArrays() && !shared; ++b)
+        shared = in->GetPointData()->GetArray(b) == arr;
+      if (!shared) written += bytes(arr);
+    }
+  }
+  const double copyRate = sfaebench::streamingCopyBytesPerSecond();
+  state.counters["written_MB"] = written / 1e6;
+  state.counters["copy_GBps"] = copyRate / 1e9;
+  state.counters["stream_floor_ms"] = 2 * written / copyRate * 1e3; // read + write once
+}
+
 BENCHMARK(BM_ScaleFrame)
     ->Name("Scale/Frame")
     ->ArgNames({"ktris", "threads"})
     ->ArgsProduct({{0, 60, 250, 1000}, {1, 2}})
     ->UseRealTime()
     ->MeasureProcessCPUTime() // cpu_time = all threads' CPU time, to read the load apart
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleStages)
+    ->Name("Scale/Stages")
+    ->ArgNames({"ktris", "threads"})
+    ->Args({1000, 2})
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 } // namespace

@@ -190,32 +190,37 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
   EXPECT_EQ(viewer.frameIndex(), 26u);
   EXPECT_NE(viewer.statusText().find("frame 27/30"), std::string::npos);
 
-  // Wall-clock playback through the event loop: about one second at 10 fps. The observer runs
-  // after the viewer's own tick (lower priority) and notes the time and the frame shown then,
-  // so a loaded machine that ticks rarely still compares like with like.
+  // Wall-clock playback through the event loop: about one second at 10 fps. One observer runs
+  // before the viewer's own tick and notes the time the tick starts (when the viewer reads its
+  // clock); one runs after it and notes the frame that tick chose. The tick's render is left
+  // out, so a slow build (the sanitizers) or a loaded machine still compares like with like.
   viewer.setFrameIndex(0);
   viewer.play();
   struct Watch
   {
     FaceViewer* viewer;
-    std::chrono::steady_clock::time_point start, last;
+    std::chrono::steady_clock::time_point start, tickStart, last;
     std::size_t frameAtLast = 0;
-  } watch{&viewer, std::chrono::steady_clock::now(), {}, 0};
-  vtkNew<vtkCallbackCommand> stop;
-  stop->SetClientData(&watch);
-  stop->SetCallback(
+  } watch{&viewer, std::chrono::steady_clock::now(), {}, {}, 0};
+  vtkNew<vtkCallbackCommand> before, after;
+  before->SetClientData(&watch);
+  before->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
+                      { static_cast<Watch*>(cd)->tickStart = std::chrono::steady_clock::now(); });
+  after->SetClientData(&watch);
+  after->SetCallback(
       [](vtkObject* caller, unsigned long, void* cd, void*)
       {
         auto* w = static_cast<Watch*>(cd);
-        w->last = std::chrono::steady_clock::now();
+        w->last = w->tickStart;
         w->frameAtLast = w->viewer->frameIndex();
-        if (w->last - w->start > std::chrono::milliseconds(1000))
+        if (std::chrono::steady_clock::now() - w->start > std::chrono::milliseconds(1000))
           static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
       });
-  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop, -1.0);
+  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, before, 10.0);
+  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, after, -1.0);
   viewer.run();
   const double elapsed = std::chrono::duration<double>(watch.last - watch.start).count();
-  EXPECT_GT(elapsed, 0.9);
+  EXPECT_GT(elapsed, 0.5);
   EXPECT_NEAR(double(watch.frameAtLast), elapsed * 10, 2.5);
 }
 
