@@ -8,7 +8,8 @@
 #   scripts/fuzz.sh --long [RUNS]     every target until RUNS executions (default 10,000,000) or
 #                                     SFAE_FUZZ_SECONDS (default 3600), whichever comes first
 #   scripts/fuzz.sh TARGET [ARGS...]  one target (e.g. fuzz_fap_reader) with libFuzzer ARGS
-#   SFAE_FUZZ_JOBS (default: the cores) targets run at once; SFAE_FUZZ_WORK moves corpora and logs
+#   SFAE_FUZZ_JOBS (default: the cores) targets run at once; SFAE_FUZZ_WORK moves corpora and logs;
+#   SFAE_FUZZ_TARGETS picks targets and their order
 #
 # Seeds come from tests/fuzz/corpus/<target> (committed, never written to); what the fuzzer finds
 # goes to build-asan/fuzz/corpus/<target>, crashing inputs to build-asan/fuzz/artifacts/. Each run
@@ -23,12 +24,14 @@ targets=(fuzz_fap_reader
   fuzz_face_json fuzz_influence_json fuzz_rigid_json fuzz_visemes_json fuzz_expressions_json
   fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
   fuzz_model_vtp fuzz_model_vtk fuzz_obj_reader fuzz_feature_points_json)
+# SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
+[ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
 
 mode=one
 case "${1:-}" in
   --ci) mode=ci; seconds=${SFAE_FUZZ_SECONDS:-60}; runs=0 ;;
   --long) mode=long; seconds=${SFAE_FUZZ_SECONDS:-3600}; runs=${2:-10000000} ;;
-  ""|-h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+  ""|-h|--help) awk 'NR > 1 && /^#/ { print } /^set /{ exit }' "$0"; exit 0 ;;
 esac
 
 [ -x "$build/bin/fuzz_fap_reader" ] || scripts/sanitize.sh --build

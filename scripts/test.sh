@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Sets SFAE up (scripts/setup.sh) and runs the whole test suite through CTest: unit and
-# command-line tests, the Python tests, and the rendering tests on one shared Xvfb server.
+# command-line tests, the Python tests, and the rendering tests on one shared Xvfb server; then
+# the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh,
+# in build-asan) and every libFuzzer target for a bounded time (scripts/fuzz.sh --ci).
+# SFAE_QUICK=1 stops after the first stage (a developer's quick check; CI runs all three).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -25,10 +28,9 @@ trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true' EXIT
 
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" "$@")
 
-# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan) and every fuzz
-# target for a bounded time: opt-in with SFAE_FULL=1 until they are verified clean on the whole
-# merged code base (then they become part of the default run and of CI).
-if [ -n "${SFAE_FULL:-}" ]; then
-  scripts/sanitize.sh
+if [ -z "${SFAE_QUICK:-}" ]; then
+  echo "test.sh: the suite under AddressSanitizer and UndefinedBehaviorSanitizer (build-asan)"
+  scripts/sanitize.sh "$@"
+  echo "test.sh: every fuzz target for ${SFAE_FUZZ_SECONDS:-60} s"
   scripts/fuzz.sh --ci
 fi

@@ -109,6 +109,20 @@ double drag(sfae::FaceViewer& viewer, int row, double t0, double t1, int moves)
   iren->LeftButtonReleaseEvent();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+// Median renders per second of `runs` runs of `renders` back-to-back Render() calls.
+double rerenderRate(vtkRenderWindow* window, int runs, int renders)
+{
+  std::vector<double> rates;
+  for (int r = 0; r < runs; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < renders; ++k)
+      window->Render();
+    rates.push_back(
+        renders / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return sfaebench::median(rates);
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -152,16 +166,7 @@ int main(int argc, char** argv)
       moves += o.moves;
     }
     // The same window re-rendered with nothing changed: the renderer's share of a frame.
-    std::vector<double> renderOnly;
-    for (int d = 0; d < o.drags; ++d)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      for (int k = 0; k < o.moves; ++k)
-        viewer.window()->Render();
-      renderOnly.push_back(
-          o.moves /
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
+    const double renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
     // The same window with every prop hidden: what one displayed frame costs with nothing in
     // it (background, VTK's framebuffer blits, the swap to the X server), the ceiling of any
     // frame rate in this window.
@@ -174,18 +179,7 @@ int main(int argc, char** argv)
       while (vtkProp* p = props->GetNextProp())
         p->VisibilityOff();
     }
-    std::vector<double> emptyOnly;
-    for (int d = 0; d < o.drags; ++d)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      for (int k = 0; k < o.moves; ++k)
-        viewer.window()->Render();
-      emptyOnly.push_back(
-          o.moves /
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    const double emptyMed = sfaebench::median(emptyOnly);
-    const double renderMed = sfaebench::median(renderOnly);
+    const double emptyMed = rerenderRate(viewer.window(), o.drags, o.moves);
     const double med = sfaebench::median(fps);
     const double cpuMed = sfaebench::median(cpuPerFrame);
     const double rendersPerMove = moves ? double(renders) / moves : 0.0;

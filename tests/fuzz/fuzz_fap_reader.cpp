@@ -3,6 +3,8 @@
 // Beyond "no crash": malformed input must end in sfae::InputError and nothing else (main turns any
 // other exception into a message that names no file), and whatever the reader accepts must be a
 // sequence the writer accepts and that reads back the same — the reader's promise to the writer.
+#include "fuzz_support.h"
+
 #include "sfaeFapFile.h"
 
 #include <cmath>
@@ -46,15 +48,6 @@ bool sameFrames(const sfae::FapSequence& a, const sfae::FapSequence& b)
   return true;
 }
 
-void check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "fuzz_fap_reader: %s\n", what);
-    std::abort();
-  }
-}
-
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
@@ -75,12 +68,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   int previous = -1;
   for (const sfae::FapFrame& f : r.sequence.frames)
   {
-    check(f.frameNumber > previous, "frame numbers do not increase");
+    sfae::fuzz::require(f.frameNumber > previous, "frame numbers do not increase");
     previous = f.frameNumber;
     for (double v : f.value)
-      check(std::isfinite(v), "a value is not finite");
+      sfae::fuzz::require(std::isfinite(v), "a value is not finite");
   }
-  check(std::isfinite(r.sequence.duration()), "the duration is not finite");
+  sfae::fuzz::require(std::isfinite(r.sequence.duration()), "the duration is not finite");
 
   // Fill-ins change values without changing the mask, so only plain decodes round-trip.
   if (options.interpolateLeftRight || options.interpolateInnerOuterLip) return 0;
@@ -88,6 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   sfae::writeFap(out, r.sequence); // throws (and so fails the run) if it refuses the sequence
   std::istringstream back(out.str());
   const sfae::FapReadResult again = sfae::readFap(back, "written.fap", options);
-  check(sameFrames(r.sequence, again.sequence), "write-then-read changed the sequence");
+  sfae::fuzz::require(sameFrames(r.sequence, again.sequence),
+                      "write-then-read changed the sequence");
   return 0;
 }

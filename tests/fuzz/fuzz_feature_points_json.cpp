@@ -12,18 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace
-{
-void check(bool ok, const char* what)
-{
-  if (!ok)
-  {
-    std::fprintf(stderr, "fuzz_feature_points_json: %s\n", what);
-    std::abort();
-  }
-}
-} // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   static const std::string path = sfae::fuzz::scratchFile(".json");
@@ -40,16 +28,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   for (const auto& [code, entry] : f.points)
   {
-    check(sfae::featurePoint(code) != nullptr, "accepted a code that is not a feature point");
-    check(entry.vertex || entry.position, "a point with neither vertex nor position");
+    sfae::fuzz::require(sfae::featurePoint(code) != nullptr,
+                        "accepted a code that is not a feature point");
+    sfae::fuzz::require(entry.vertex || entry.position, "a point with neither vertex nor position");
     if (entry.position)
       for (double c : *entry.position)
-        check(std::isfinite(c), "non-finite position");
+        sfae::fuzz::require(std::isfinite(c), "non-finite position");
   }
   // What was accepted is written the way the derived rig writes it, and must read back.
   sfae::writeFeaturePointFile(f, back);
   const sfae::FeaturePointFile again = sfae::readFeaturePointFile(back);
-  check(again.points.size() == f.points.size(), "write-then-read changed the points");
-  check(again.parts.size() == f.parts.size(), "write-then-read changed the parts");
+  sfae::fuzz::require(again.points.size() == f.points.size(), "write-then-read changed the points");
+  sfae::fuzz::require(again.parts.size() == f.parts.size(), "write-then-read changed the parts");
   return 0;
 }

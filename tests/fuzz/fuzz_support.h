@@ -4,9 +4,11 @@
 // input would otherwise print a block to stderr and slow the run down to the terminal's speed).
 #pragma once
 
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <unistd.h>
@@ -34,6 +36,15 @@ inline void writeInput(const std::string& path, const uint8_t* data, size_t size
     std::perror(path.c_str());
     std::abort();
   }
+}
+
+/// Ends the run when an input the reader accepted breaks one of its promises: libFuzzer keeps
+/// the input as a crash and the message names the target (the program) and the promise.
+inline void require(bool ok, const char* what)
+{
+  if (ok) return;
+  std::fprintf(stderr, "%s: %s\n", program_invocation_short_name, what);
+  std::abort();
 }
 
 } // namespace sfae::fuzz
