@@ -33,6 +33,7 @@ struct RenderOptions
   std::string size = "1280x720";
   std::string camera = "front";
   std::string format = "png";
+  std::string antialias = "fxaa";
   std::vector<std::string> overlays;
   int selectFap = 3;
   bool noFurrows = false, noWrinkles = false, noAuxiliary = false;
@@ -133,7 +134,9 @@ int run(const RenderOptions& o)
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(w, h);
-  scene.renderer()->UseFXAAOn();
+  // FXAA is a third of a 1280x720 frame on llvmpipe: "--antialias off" trades the smooth edges
+  // for speed when pictures are only a preview.
+  scene.renderer()->SetUseFXAA(o.antialias == "fxaa");
   scene.attach(window);
   Overlays overlays(*pipeline, scene);
   if (!seq.frames.empty()) pipeline->setFrame(seq.frames.front());
@@ -180,6 +183,9 @@ CommandRegistrar reg(
       cmd->add_option("--size", opts->size, "image size WIDTHxHEIGHT (default 1280x720)");
       cmd->add_option("--camera", opts->camera, "front, side, three-quarter or closeup");
       cmd->add_option("--format", opts->format, "png (default), exr or tif, for --fap runs");
+      cmd->add_option("--antialias", opts->antialias,
+                      "fxaa (default: smooth edges) or off (faster pictures)")
+          ->check(CLI::IsMember({"fxaa", "off"}));
       cmd->add_option("--overlay", opts->overlays, "ellipsoids, weights, areas, fps (repeatable)")
           ->delimiter(',');
       cmd->add_option("--select-fap", opts->selectFap, "FAP whose ellipsoid/weights are shown")

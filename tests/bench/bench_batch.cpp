@@ -100,11 +100,13 @@ struct Run
   long maxRssKb = 0;
 };
 
-Run renderOnce(const Options& o, const std::string& fap, const std::string& out)
+Run renderOnce(const Options& o, const std::string& fap, const std::string& out,
+               bool antialias = true)
 {
   fs::remove_all(out);
-  const std::vector<std::string> args = {o.sfae,  "render", "--fap",  fap,
-                                         "--out", out,      "--size", "1280x720"};
+  const std::vector<std::string> args = {
+      o.sfae, "render", "--fap",    fap,           "--out",
+      out,    "--size", "1280x720", "--antialias", antialias ? "fxaa" : "off"};
   std::vector<char*> argv;
   for (const auto& a : args)
     argv.push_back(const_cast<char*>(a.c_str()));
@@ -144,19 +146,23 @@ int main(int argc, char** argv)
     const std::string out = (fs::path(o.work) / "frames").string();
     sfae::writeFapFile(fap, animation(o.frames));
 
-    std::vector<double> fps, seconds, cpu;
+    std::vector<double> fps, seconds, cpu, fpsNoAa, cpuNoAa;
     long peakKb = 0;
     // Warm-up on a short file: libraries in the page cache, Mesa's shader cache filled.
     const std::string warmFap = (fs::path(o.work) / "warmup.fap").string();
     sfae::writeFapFile(warmFap, animation(std::min(o.frames, 5)));
     renderOnce(o, warmFap, out);
+    // The default (FXAA) and "--antialias off" alternate, so both see the same machine.
     for (int r = 0; r < o.runs; ++r)
     {
+      const Run plain = renderOnce(o, fap, out, false);
+      fpsNoAa.push_back(o.frames / plain.seconds);
+      cpuNoAa.push_back(plain.cpuSeconds / o.frames);
       const Run run = renderOnce(o, fap, out);
       seconds.push_back(run.seconds);
       fps.push_back(o.frames / run.seconds);
       cpu.push_back(run.cpuSeconds / o.frames);
-      peakKb = std::max(peakKb, run.maxRssKb);
+      peakKb = std::max({peakKb, run.maxRssKb, plain.maxRssKb});
     }
     size_t written = 0;
     for (const auto& e : fs::directory_iterator(out))
@@ -166,15 +172,18 @@ int main(int argc, char** argv)
                                ", found " + std::to_string(written));
     const double med = sfaebench::median(fps);
     const double cpuMed = sfaebench::median(cpu);
+    const double medNoAa = sfaebench::median(fpsNoAa);
+    const double cpuNoAaMed = sfaebench::median(cpuNoAa);
     std::printf("batch: %s, %d frames at 1280x720, %d runs: median %.1f fps (%.2f s, %.1f ms CPU "
-                "per frame), peak RSS %.0f MB\n",
+                "per frame), --antialias off %.1f fps (%.1f ms CPU per frame), peak RSS %.0f MB\n",
                 sfaebench::machineLine().c_str(), o.frames, o.runs, med, sfaebench::median(seconds),
-                cpuMed * 1e3, peakKb / 1024.0);
+                cpuMed * 1e3, medNoAa, cpuNoAaMed * 1e3, peakKb / 1024.0);
     if (!o.json.empty())
     {
       std::ofstream js(o.json);
       js << "{\"fps_median\": " << med << ", \"seconds_median\": " << sfaebench::median(seconds)
-         << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"frames\": " << o.frames
+         << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"fps_median_no_aa\": " << medNoAa
+         << ", \"cpu_ms_per_frame_no_aa\": " << cpuNoAaMed * 1e3 << ", \"frames\": " << o.frames
          << ", \"peak_rss_mb\": " << peakKb / 1024.0 << ", \"machine\": \""
          << sfaebench::machineLine() << "\"}\n";
       if (!js) throw std::runtime_error(o.json + ": cannot write");

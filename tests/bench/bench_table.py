@@ -141,6 +141,12 @@ def main(argv):
                  f"peak memory {batch['peak_rss_mb']:.0f} MB, {bcpu:.0f} ms CPU per frame",
                  f"{bfps:.1f} fps ({batch['seconds_median']:.2f} s)", "real time: 25 fps",
                  f"{bfps / 25:.2f}× real time", "> 25 fps", yes(bfps > 25)))
+    nfps = batch.get("fps_median_no_aa")
+    if nfps:
+        ncpu = batch.get("cpu_ms_per_frame_no_aa", 0)
+        rows.append((f"Batch with `--antialias off` (no FXAA), same file, {ncpu:.0f} ms CPU per frame",
+                     f"{nfps:.1f} fps", "real time: 25 fps", f"{nfps / 25:.2f}× real time",
+                     "> 25 fps", yes(nfps > 25)))
 
     ctx = deform.get("context", {})
     machine = ctx.get("machine", inter.get("machine", "unknown machine"))

@@ -85,6 +85,31 @@ TEST(RenderCli, PosedFrameAndFormats)
   EXPECT_NE(bad.err.find("WIDTHxHEIGHT"), std::string::npos);
 }
 
+TEST(RenderCli, AntialiasOffKeepsThePictureButHardensItsEdges)
+{
+  // FXAA only touches pixels on contrast edges: with it off, the same frame differs along the
+  // silhouette and feature lines, and nowhere by much on average.
+  const fs::path dir = sfae::test::scratchDir("render_aa");
+  for (const char* aa : {"fxaa", "off"})
+    ASSERT_EQ(runSfae("render --set 3=300 --size 320x320 --antialias " + std::string(aa) +
+                      " --out " + shellQuote((dir / (std::string(aa) + ".png")).string()))
+                  .status,
+              0);
+  const Image smooth = readImage(dir / "fxaa.png"), hard = readImage(dir / "off.png");
+  ASSERT_EQ(smooth.pixels.size(), hard.pixels.size());
+  long changed = 0, total = 0;
+  for (size_t i = 0; i < smooth.pixels.size(); ++i)
+  {
+    const int d = std::abs(int(smooth.pixels[i]) - int(hard.pixels[i]));
+    changed += d > 2;
+    total += d;
+  }
+  EXPECT_GT(changed, 200) << "FXAA on and off gave the same picture";
+  EXPECT_LT(double(total) / smooth.pixels.size(), 2.0) << "more than the edges changed";
+  EXPECT_EQ(runSfae("render --antialias msaa --out " + shellQuote((dir / "x.png").string())).status,
+            2);
+}
+
 TEST(RenderCli, NoDisplayIsAClearError)
 {
   const fs::path dir = sfae::test::scratchDir("render_nodisplay");
