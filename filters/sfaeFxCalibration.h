@@ -8,7 +8,9 @@
 #include "sfaeMpeg4Tables.h"
 
 #include <array>
+#include <exception>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +123,35 @@ struct AuxiliaryCalibration
 FurrowCalibration loadFurrowCalibration(const std::string& path);
 WrinkleCalibration loadWrinkleCalibration(const std::string& path);
 AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path);
+
+/// One effect filter's calibration, read once per file name. `stamp` changes with every load, so
+/// the per-model caches keyed by it (ModelKey) rebuild when the file does.
+template <class Calibration> struct CalibrationSlot
+{
+  std::optional<Calibration> calibration;
+  std::string loadedFile;
+  unsigned long stamp = 0;
+
+  /// Reads `file` unless it is the one held. On failure nothing is held and the message (file,
+  /// line, what was expected) is returned for the filter to report.
+  std::optional<std::string> ensure(const std::string& file,
+                                    Calibration (*load)(const std::string&))
+  {
+    if (calibration && loadedFile == file) return std::nullopt;
+    try
+    {
+      calibration = load(file);
+      loadedFile = file;
+      ++stamp;
+      return std::nullopt;
+    }
+    catch (const std::exception& e)
+    {
+      calibration.reset();
+      return std::string(e.what());
+    }
+  }
+};
 
 } // namespace fx
 } // namespace sfae

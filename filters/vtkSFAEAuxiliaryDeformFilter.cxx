@@ -41,9 +41,7 @@ struct EntryVertices
 
 struct vtkSFAEAuxiliaryDeformFilter::Cache
 {
-  std::optional<sfae::fx::AuxiliaryCalibration> calibration;
-  std::string loadedFile;
-  vtkMTimeType calibrationStamp = 0;
+  sfae::fx::CalibrationSlot<sfae::fx::AuxiliaryCalibration> slot;
   sfae::fx::ModelKey key;
   sfae::Fapu fapu;
   std::vector<EntryVertices> entries;
@@ -63,7 +61,7 @@ vtkSFAEAuxiliaryDeformFilter::~vtkSFAEAuxiliaryDeformFilter()
 
 void vtkSFAEAuxiliaryDeformFilter::ReloadCalibration()
 {
-  this->State->calibration.reset();
+  this->State->slot.calibration.reset();
   this->Modified();
 }
 
@@ -85,26 +83,16 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
   }
 
   Cache& st = *this->State;
-  const std::string file = this->CalibrationFile ? this->CalibrationFile : "";
-  if (!st.calibration || st.loadedFile != file)
+  if (const auto error = st.slot.ensure(this->CalibrationFile ? this->CalibrationFile : "",
+                                        &sfae::fx::loadAuxiliaryCalibration))
   {
-    try
-    {
-      st.calibration = sfae::fx::loadAuxiliaryCalibration(file);
-      st.loadedFile = file;
-      ++st.calibrationStamp;
-    }
-    catch (const std::exception& e)
-    {
-      st.calibration.reset();
-      vtkErrorMacro(<< e.what());
-      output->Initialize(); // never a partial result
-      return 0;
-    }
+    vtkErrorMacro(<< *error);
+    output->Initialize(); // never a partial result
+    return 0;
   }
 
   const vtkIdType n = input->GetNumberOfPoints();
-  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
+  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.slot.stamp);
   if (key != st.key)
   {
     st.entries.clear();
@@ -121,7 +109,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
     st.fapu = *fapu;
     const auto neutral = sfae::fx::neutralPositions(input);
     const auto normals = sfae::fx::neutralNormals(input, neutral);
-    for (const sfae::fx::AuxiliarySpec& spec : st.calibration->deformations)
+    for (const sfae::fx::AuxiliarySpec& spec : st.slot.calibration->deformations)
     {
       std::array<double, 3> centre = spec.centrePosition;
       if (!spec.centreFeaturePoints.empty())
@@ -273,7 +261,7 @@ void vtkSFAEAuxiliaryDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
-  if (this->State->calibration)
-    os << indent << "Deformations: " << this->State->calibration->deformations.size() << " loaded, "
-       << this->State->entries.size() << " on the current model\n";
+  if (this->State->slot.calibration)
+    os << indent << "Deformations: " << this->State->slot.calibration->deformations.size()
+       << " loaded, " << this->State->entries.size() << " on the current model\n";
 }

@@ -43,9 +43,7 @@ struct FurrowVertices
 struct vtkSFAEFurrowFilter::Cache
 {
   sfae::ArrayRecycler arrays; // output points and arrays, reused once no one holds them
-  std::optional<sfae::fx::FurrowCalibration> calibration;
-  std::string loadedFile;
-  vtkMTimeType calibrationStamp = 0; // bumps at every load so the model cache follows
+  sfae::fx::CalibrationSlot<sfae::fx::FurrowCalibration> slot;
   sfae::fx::ModelKey key;
   int smoothing = -1; // LineSmoothingIterations the cache was built with
   std::vector<FurrowVertices> furrows;
@@ -63,7 +61,7 @@ vtkSFAEFurrowFilter::~vtkSFAEFurrowFilter()
 
 void vtkSFAEFurrowFilter::ReloadCalibration()
 {
-  this->State->calibration.reset();
+  this->State->slot.calibration.reset();
   this->Modified();
 }
 
@@ -184,25 +182,15 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   }
 
   Cache& st = *this->State;
-  const std::string file = this->CalibrationFile ? this->CalibrationFile : "";
-  if (!st.calibration || st.loadedFile != file)
+  if (const auto error = st.slot.ensure(this->CalibrationFile ? this->CalibrationFile : "",
+                                        &sfae::fx::loadFurrowCalibration))
   {
-    try
-    {
-      st.calibration = sfae::fx::loadFurrowCalibration(file);
-      st.loadedFile = file;
-      ++st.calibrationStamp;
-    }
-    catch (const std::exception& e)
-    {
-      st.calibration.reset();
-      vtkErrorMacro(<< e.what());
-      output->Initialize(); // never a partial result
-      return 0;
-    }
+    vtkErrorMacro(<< *error);
+    output->Initialize(); // never a partial result
+    return 0;
   }
 
-  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
+  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.slot.stamp);
   if (key != st.key || st.smoothing != this->LineSmoothingIterations)
   {
     st.furrows.clear();
@@ -225,7 +213,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
 
     const ModelGeometry geometry{input,   area,  neutral,
                                  normals, *fapu, this->LineSmoothingIterations};
-    for (const sfae::fx::FurrowSpec& spec : st.calibration->furrows)
+    for (const sfae::fx::FurrowSpec& spec : st.slot.calibration->furrows)
     {
       std::string problem;
       FurrowVertices fv = precomputeFurrow(spec, geometry, problem);
@@ -297,7 +285,7 @@ void vtkSFAEFurrowFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BulgeScale: " << this->BulgeScale << "\n";
   os << indent << "LineSmoothingIterations: " << this->LineSmoothingIterations << "\n";
   os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
-  if (this->State->calibration)
-    os << indent << "Furrows: " << this->State->calibration->furrows.size() << " loaded, "
+  if (this->State->slot.calibration)
+    os << indent << "Furrows: " << this->State->slot.calibration->furrows.size() << " loaded, "
        << this->State->furrows.size() << " on the current model\n";
 }

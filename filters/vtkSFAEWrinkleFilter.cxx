@@ -37,9 +37,7 @@ double smoothstep(double edge0, double edge1, double x)
 struct vtkSFAEWrinkleFilter::Cache
 {
   sfae::ArrayRecycler arrays; // the output normals, reused once no one holds them
-  std::optional<sfae::fx::WrinkleCalibration> calibration;
-  std::string loadedFile;
-  vtkMTimeType calibrationStamp = 0;
+  sfae::fx::CalibrationSlot<sfae::fx::WrinkleCalibration> slot;
   sfae::fx::ModelKey key;
   // Forehead vertices with a non-zero fade: id, fade * sin(...), and the left-side blend s(u).
   std::vector<vtkIdType> ids;
@@ -59,7 +57,7 @@ vtkSFAEWrinkleFilter::~vtkSFAEWrinkleFilter()
 
 void vtkSFAEWrinkleFilter::ReloadCalibration()
 {
-  this->State->calibration.reset();
+  this->State->slot.calibration.reset();
   this->Modified();
 }
 
@@ -93,27 +91,17 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
   }
 
   Cache& st = *this->State;
-  const std::string file = this->CalibrationFile ? this->CalibrationFile : "";
-  if (!st.calibration || st.loadedFile != file)
+  if (const auto error = st.slot.ensure(this->CalibrationFile ? this->CalibrationFile : "",
+                                        &sfae::fx::loadWrinkleCalibration))
   {
-    try
-    {
-      st.calibration = sfae::fx::loadWrinkleCalibration(file);
-      st.loadedFile = file;
-      ++st.calibrationStamp;
-    }
-    catch (const std::exception& e)
-    {
-      st.calibration.reset();
-      vtkErrorMacro(<< e.what());
-      output->Initialize(); // never a partial result
-      return 0;
-    }
+    vtkErrorMacro(<< *error);
+    output->Initialize(); // never a partial result
+    return 0;
   }
-  const sfae::fx::WrinkleCalibration& cal = *st.calibration;
+  const sfae::fx::WrinkleCalibration& cal = *st.slot.calibration;
 
   const vtkIdType n = input->GetNumberOfPoints();
-  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.calibrationStamp);
+  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.slot.stamp);
   if (key != st.key)
   {
     st.ids.clear();
