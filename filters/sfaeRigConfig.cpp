@@ -102,6 +102,16 @@ void readJaw(RigConfig& cfg, const json& j)
   }
 }
 
+/// The "unit" of an object's lengths: cm or a neutral-face distance (so they scale with a head).
+std::string lengthUnitOf(const json& object, const std::string& file, const std::string& key)
+{
+  const std::string unit =
+      rigjson::text(rigjson::member(object, "unit", file, key), file, key + ".unit");
+  if (!rigjson::isLengthUnit(unit))
+    rigjson::fail(file, key + ".unit", "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
+  return unit;
+}
+
 void readEyes(RigConfig& cfg, const json& e)
 {
   const std::string& file = cfg.file;
@@ -128,8 +138,9 @@ void readEyes(RigConfig& cfg, const json& e)
                                             key + ".pupil_fp");
     cfg.eyes.push_back(eye);
   }
-  cfg.lidClearance = rigjson::number(rigjson::member(e, "lid_clearance_cm", file, "eyes"), file,
-                                     "eyes.lid_clearance_cm", 0, 1);
+  cfg.lidClearance = rigjson::number(rigjson::member(e, "lid_clearance", file, "eyes"), file,
+                                     "eyes.lid_clearance", 0, 1);
+  cfg.eyeLengthUnit = lengthUnitOf(e, file, "eyes");
   cfg.pupilMinFraction = rigjson::number(rigjson::member(e, "pupil_min_fraction", file, "eyes"),
                                          file, "eyes.pupil_min_fraction", 0.01, 0.99);
   cfg.pupilMaxFraction = rigjson::number(rigjson::member(e, "pupil_max_fraction", file, "eyes"),
@@ -149,10 +160,11 @@ void readLips(RigConfig& cfg, const json& l)
                                           file, "lips.upper_teeth_part");
   cfg.lips.lowerTeethPart = rigjson::text(rigjson::member(l, "lower_teeth_part", file, "lips"),
                                           file, "lips.lower_teeth_part");
-  cfg.lips.clearance = rigjson::number(rigjson::member(l, "clearance_cm", file, "lips"), file,
-                                       "lips.clearance_cm", 0, 1);
+  cfg.lips.clearance =
+      rigjson::number(rigjson::member(l, "clearance", file, "lips"), file, "lips.clearance", 0, 1);
   cfg.lips.cell =
-      rigjson::number(rigjson::member(l, "cell_cm", file, "lips"), file, "lips.cell_cm", 0.01, 1);
+      rigjson::number(rigjson::member(l, "cell", file, "lips"), file, "lips.cell", 0.001, 1);
+  cfg.lips.unit = lengthUnitOf(l, file, "lips");
 }
 
 void readTongue(RigConfig& cfg, const json& t)

@@ -55,8 +55,9 @@ struct RigLips
 {
   std::vector<std::string> upperAreas, lowerAreas; ///< kept in front of upper / lower teeth
   std::string upperTeethPart = "teeth_upper", lowerTeethPart = "teeth_lower";
-  double clearance = 0.02; ///< cm
-  double cell = 0.1;       ///< cm, resolution of the teeth depth map
+  double clearance = 0.02; ///< in `unit`
+  double cell = 0.1;       ///< in `unit`, resolution of the teeth depth map
+  std::string unit = "cm"; ///< cm or a neutral-face distance (MNS0, ...)
 };
 
 struct RigTongue
@@ -71,7 +72,8 @@ struct RigConfig
   std::string file;
   RigJaw jaw;
   std::vector<RigEye> eyes;
-  double lidClearance = 0.05;                              ///< cm beyond the eyeball radius
+  double lidClearance = 0.05; ///< beyond the eyeball radius, in eyeLengthUnit
+  std::string eyeLengthUnit = "cm";
   double pupilMinFraction = 0.15, pupilMaxFraction = 0.85; ///< of the iris radius
   RigLips lips;
   RigTongue tongue;

@@ -148,10 +148,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   NumPoints = n;
   if (!in.fapu.valid()) throw std::runtime_error("the model's FAPU are not all positive");
   Units = in.fapu;
-  LidClearance = rig.lidClearance;
+  LidClearance = rig.lidClearance * rigjson::lengthUnit(rig.eyeLengthUnit, Units);
   PupilMin = rig.pupilMinFraction;
   PupilMax = rig.pupilMaxFraction;
-  LipClearance = rig.lips.clearance;
+  LipClearance = rig.lips.clearance * rigjson::lengthUnit(rig.lips.unit, Units);
   if (in.specificArea.size() != in.points.size() || in.part.size() != in.points.size() ||
       in.featurePoint.size() != in.points.size())
     throw std::runtime_error("the model's point arrays do not match its points");
@@ -471,7 +471,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         y0 = std::min(y0, in.points[i][1]), y1 = std::max(y1, in.points[i][1]);
       }
     if (x0 > x1) return;
-    map.cell = rig.lips.cell;
+    map.cell = rig.lips.cell * rigjson::lengthUnit(rig.lips.unit, Units);
     map.x0 = x0 - map.cell;
     map.y0 = y0 - map.cell;
     map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;

@@ -531,11 +531,11 @@ TEST(Byoh, ScaledAndMovedCopyDeformsTheSame)
       sum += std::pow(norm(sub(da, db)), 2);
       ++moving;
     }
-    // Not exactly equal: rigid.json gives the jaw hinge offset and the lid and lip clearances
-    // in cm, which do not scale with the head. The eq.-3 FAPs (FAPU-relative) agree to float
-    // precision, the jaw and the lids within 3% RMS of the peak.
+    // Every length of the calibration is FAPU-relative (rigid.json gives the jaw hinge offset and
+    // the lid and lip clearances in MNS0 and IRISD0), so the scaled head moves the same to float
+    // precision (the jaw and the lids differed by 2% while those were in cm).
     const double e = moving ? std::sqrt(sum / moving) / peak : 0.0;
-    EXPECT_LT(e, 0.03) << name;
+    EXPECT_LT(e, 1e-4) << name;
     std::cout << "[ byoh ] scaled x" << s << ", " << name << ": RMS difference " << 100 * e
               << "% of the peak\n";
   }
