@@ -38,7 +38,7 @@ gbench deform
 gbench frame
 gbench scale
 
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 echo "bench.sh: interactive" >&2
 "${xvfb[@]}" "$bin/sfae_bench_interactive" --drags $drags --moves 60 --json "$out/interactive.json" >&2
 echo "bench.sh: batch" >&2

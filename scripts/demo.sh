@@ -12,11 +12,11 @@ if [ -n "${DISPLAY:-}" ]; then
 fi
 echo "demo: no display; rendering headless under Xvfb into sfae-demo/"
 mkdir -p sfae-demo
-xvfb-run -a -s "-screen 0 1920x1080x24" $sfae render --out sfae-demo/face_front.png --size 800x800
-xvfb-run -a -s "-screen 0 1920x1080x24" $sfae render --camera three-quarter --expression joy \
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" $sfae render --out sfae-demo/face_front.png --size 800x800
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" $sfae render --camera three-quarter --expression joy \
   --out sfae-demo/joy_three_quarter.png --size 800x800
-xvfb-run -a -s "-screen 0 1920x1080x24" $sfae view --screenshot sfae-demo/viewer.png \
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" $sfae view --screenshot sfae-demo/viewer.png \
   --overlay ellipsoids,weights --select-fap 53
-xvfb-run -a -s "-screen 0 1920x1080x24" $sfae render --fap examples/fap/smile.fap \
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" $sfae render --fap examples/fap/smile.fap \
   --out sfae-demo/smile --size 640x480
 echo "demo: pictures in $(pwd)/sfae-demo"

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=examples/gallery
-x() { xvfb-run -a -s "-screen 0 1920x1080x24" "$@"; }
+x() { xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"; }
 # The picture tests write into SFAE_GALLERY_DIR when it is set.
 SFAE_GALLERY_DIR="$(pwd)/$out" x build/bin/sfae_gui_tests \
   --gtest_filter='FaceGallery.*:DeformPictures.*:FxPictures.*'

@@ -5,4 +5,6 @@
 if [ -n "${DISPLAY:-}" ] && xdpyinfo >/dev/null 2>&1; then
   exec "$@"
 fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+# -noreset: without it the server resets whenever its last client disconnects, and a window
+# opened during the reset fails with "bad X server connection" (tests open one after another).
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"

@@ -7,7 +7,7 @@ frames (PNG) and meshes (.vtp).
 Run with Debian's /usr/bin/python3 (the one python3-vtk9 is built for), the sfae package on the
 path and, for the pictures, an X server (xvfb-run -a ... when headless):
 
-    PYTHONPATH=build/lib/python3/site-packages xvfb-run -a -s "-screen 0 1280x1024x24" \
+    PYTHONPATH=build/lib/python3/site-packages xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
         /usr/bin/python3 examples/python/sfae_pipeline.py --fap examples/fap/smile.fap --out out
 """
 
