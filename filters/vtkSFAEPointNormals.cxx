@@ -14,6 +14,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkSFAEPointNormals);
@@ -26,9 +28,11 @@ struct vtkSFAEPointNormals::Topology
   vtkMTimeType PolysTime = 0;
   vtkIdType NumberOfPoints = -1;
   vtkCellArray* Polys = nullptr;
-  std::vector<std::array<vtkIdType, 3>> Triangles;
-  std::vector<vtkIdType> Offsets; // size NumberOfPoints + 1
-  std::vector<vtkIdType> Incident;
+  // 32-bit ids: a frame streams these tables, and at 1M triangles 64-bit ones were 30 MB more
+  // per frame to read (Build refuses meshes whose counts do not fit).
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  std::vector<std::int32_t> Offsets; // size NumberOfPoints + 1
+  std::vector<std::int32_t> Incident;
   std::vector<float> FaceNormals; // per-frame scratch, kept to spare the allocation
 
   void Build(vtkPolyData* pd)
@@ -43,18 +47,20 @@ struct vtkSFAEPointNormals::Topology
     {
       // Polygons are fanned so that any polygon contributes its area vector.
       for (vtkIdType k = 1; k + 1 < npts; ++k)
-        this->Triangles.push_back({ids[0], ids[k], ids[k + 1]});
+        this->Triangles.push_back({static_cast<std::int32_t>(ids[0]),
+                                   static_cast<std::int32_t>(ids[k]),
+                                   static_cast<std::int32_t>(ids[k + 1])});
     }
     this->Offsets.assign(this->NumberOfPoints + 1, 0);
     for (const auto& t : this->Triangles)
-      for (vtkIdType p : t)
+      for (std::int32_t p : t)
         ++this->Offsets[p + 1];
     for (vtkIdType i = 0; i < this->NumberOfPoints; ++i)
       this->Offsets[i + 1] += this->Offsets[i];
     this->Incident.resize(this->Offsets.back());
-    std::vector<vtkIdType> fill(this->Offsets.begin(), this->Offsets.end() - 1);
-    for (vtkIdType t = 0; t < static_cast<vtkIdType>(this->Triangles.size()); ++t)
-      for (vtkIdType p : this->Triangles[t])
+    std::vector<std::int32_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (std::int32_t t = 0; t < static_cast<std::int32_t>(this->Triangles.size()); ++t)
+      for (std::int32_t p : this->Triangles[t])
         this->Incident[fill[p]++] = t;
   }
 
@@ -84,6 +90,14 @@ int vtkSFAEPointNormals::RequestData(vtkInformation*, vtkInformationVector** inp
   }
   if (this->Cache->Stale(input))
   {
+    // The incidence tables use 32-bit ids (fanned polygons give at most 3 per connectivity id).
+    if (n >= std::numeric_limits<std::int32_t>::max() / 3 ||
+        input->GetPolys()->GetNumberOfConnectivityIds() >=
+            std::numeric_limits<std::int32_t>::max() / 3)
+    {
+      vtkErrorMacro(<< "the mesh is too large for 32-bit vertex ids (" << n << " points)");
+      return 0;
+    }
     this->Cache->Build(input);
   }
   Topology& topo = *this->Cache;

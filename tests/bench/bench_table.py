@@ -62,6 +62,8 @@ def main(argv):
     d = medians(deform, "cpu_time")
     f = medians(load(run_dir, "frame.json"), "cpu_time")
     sc = medians(load(run_dir, "scale.json"))
+    stages = {k: v for k, v in sc.items() if k.startswith("Scale/Stages")}
+    sc = {k: v for k, v in sc.items() if not k.startswith("Scale/Stages")}
     inter = load(run_dir, "interactive.json")
     batch = load(run_dir, "batch.json")
 
@@ -122,6 +124,20 @@ def main(argv):
         label += f"; CPU of all threads per frame: {fmt_time(cpu2)}"
         rows.append((label, fmt_time(two[0]), fmt_time(one[0]) + " (1 thread)",
                      f"{one[0] / two[0]:.2f}× speed-up", goal, "–" if ok is None else yes(ok)))
+
+    # Where the largest frame goes on two threads, against what streaming its arrays costs.
+    for name, (secs, b) in stages.items():
+        parts = ", ".join(f"{k[:-3]} {b[k]:.1f}" for k in
+                          ("deform_ms", "auxiliary_ms", "furrow_ms", "normals_ms", "wrinkle_ms",
+                           "headpose_ms") if k in b)
+        floor_ms = b.get("stream_floor_ms", 0)
+        rows.append((f"Scale: the largest frame on 2 threads by stage, ms ({parts}); it writes "
+                     f"{b.get('written_MB', 0):.0f} MB of arrays, memcpy streams "
+                     f"{b.get('copy_GBps', 0):.1f} GB/s on 2 threads: reading and writing that "
+                     "once is the floor",
+                     fmt_time(secs), f"{floor_ms:.2f} ms (floor)",
+                     f"{secs * 1e3 / floor_ms:.1f}× the floor" if floor_ms else "–",
+                     "(what limits the 1M row)", "–"))
 
     fps = inter["fps_median"]
     cores = os.cpu_count() or 1
