@@ -22,6 +22,21 @@
 #include <iostream>
 #include <unistd.h>
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SFAE_SOAK_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define SFAE_SOAK_UNDER_ASAN 1
+#endif
+#ifdef SFAE_SOAK_UNDER_ASAN
+#include <sanitizer/allocator_interface.h>
+constexpr const char* kMeasured = "heap in use";
+#else
+constexpr const char* kMeasured = "resident memory";
+#endif
+
 namespace
 {
 
@@ -32,6 +47,18 @@ double residentMb()
   long pages = 0, resident = 0;
   statm >> pages >> resident;
   return resident * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+/// The memory a leak would grow, in MB: resident memory; under AddressSanitizer the heap bytes in
+/// use instead, because ASan keeps freed blocks in a quarantine (256 MB by default) that fills
+/// while the pipeline plays, and resident memory grows with it though nothing leaks.
+double liveMb()
+{
+#ifdef SFAE_SOAK_UNDER_ASAN
+  return __sanitizer_get_current_allocated_bytes() / (1024.0 * 1024.0);
+#else
+  return residentMb();
+#endif
 }
 
 /// The first non-finite coordinate of the points and normals, or -1.
@@ -100,16 +127,17 @@ TEST(Soak, HundredThousandFramesKeepMemoryFlatAndGeometryFinite)
     ASSERT_TRUE(out && out->GetNumberOfPoints() > 0) << "frame " << k;
     const vtkIdType bad = firstNonFinite(out);
     ASSERT_EQ(bad, -1) << "frame " << k << ": vertex " << bad << " is not finite";
-    if (k == warmUp) before = residentMb();
-    if (k > warmUp && k % 1000 == 0) peak = std::max(peak, residentMb());
+    if (k == warmUp) before = liveMb();
+    if (k > warmUp && k % 1000 == 0) peak = std::max(peak, liveMb());
   }
-  const double after = residentMb();
+  const double after = liveMb();
   peak = std::max(peak, after);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "soak: " << frames << " frames in " << seconds << " s (" << 1000.0 * seconds / frames
-            << " ms/frame); resident memory " << before << " MB after " << warmUp << " frames, "
-            << after << " MB at the end, peak " << peak << " MB\n";
+            << " ms/frame); " << kMeasured << " " << before << " MB after " << warmUp << " frames, "
+            << after << " MB at the end, peak " << peak << " MB (resident " << residentMb()
+            << " MB)\n";
   // Loose: a leak of even 100 bytes a frame would add ~10 MB over 100,000 frames.
   EXPECT_LT(peak - before, 8.0) << "memory grows while playing";
 }
