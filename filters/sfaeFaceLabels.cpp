@@ -217,6 +217,13 @@ void Builder::label()
       // in front of and behind the ear down to the nape (a curve, so the edge crosses the coarse
       // back columns without steps)
       c = mix(c, P.scalp, S.hair(t.s, t.dome ? M.points[v].y : t.y));
+      // the side parting shows a thin line of scalp
+      const glm::dvec3& x = M.points[v];
+      if (x.z > P.partBackZ && x.y > P.hairlineY - 2.0)
+        c = mix(c, P.skin,
+                P.partingShade * bell((x.x - P.partX) / (0.5 * P.partWidth)) *
+                    smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z) *
+                    smoothstep(0.3, 1.0, S.hairDistance(t.s, t.dome ? x.y : t.y)));
     }
     }
     M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};
@@ -309,7 +316,7 @@ void Builder::label()
     fpVertex[L ? 1009 : 1010] = ringVertex(er, outer, isPlus);
   }
   fpVertex[1104] = crownVertex;
-  fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairThickness, 0);
+  fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairOverCrown, 0);
   {
     int backmost = backColumn.front();
     for (int v : backColumn)
@@ -341,7 +348,9 @@ void Builder::label()
     double bd = 1e30;
     for (size_t v = 0; v < n; ++v)
     {
-      if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].dome || tags[v].region == RegionEar)
+      // dome vertices only for targets on the dome (11.x on the hairline)
+      if (M.part[v] != PartSkin || owner[v] >= 0 || (tags[v].dome && y < P.skullStartY) ||
+          tags[v].region == RegionEar)
         continue;
       const double d = std::hypot(tags[v].s - s, tags[v].y - y);
       if (d < bd)

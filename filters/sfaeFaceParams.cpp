@@ -357,7 +357,7 @@ Params loadParams(const std::string& file)
     }
     p.targets.push_back(t);
   }
-  p.hairThickness = r.positive("feature_points.hair_thickness");
+  p.hairOverCrown = r.positive("feature_points.hair_thickness");
   p.spineTop = r.fixed<3>("feature_points.top_of_spine");
 
   p.skin = r.colour("palette.skin");
@@ -384,9 +384,15 @@ Params loadParams(const std::string& file)
   p.browTail = r.positive("palette.brow_stroke.tail_half_height");
   p.hairline = r.curve("palette.hairline_by_azimuth");
   p.hairBlend = r.positive("palette.hair_blend");
-  p.hairVolume = r.num("head.hair_volume.thickness");
-  p.hairVolumeRamp = r.positive("head.hair_volume.ramp");
+  p.partingShade = r.num("palette.parting_shade");
+  p.hairThickness = r.curve("head.hair_volume.thickness_by_y");
+  p.hairRamp = r.curve("head.hair_volume.ramp_by_azimuth");
   p.hairEarClearance = r.positive("head.hair_volume.ear_clearance");
+  p.hairEarClearanceBack = r.positive("head.hair_volume.ear_clearance_behind");
+  p.partX = r.num("head.hair_volume.parting.x");
+  p.partBackZ = r.num("head.hair_volume.parting.back_z");
+  p.partDepth = r.num("head.hair_volume.parting.depth");
+  p.partWidth = r.positive("head.hair_volume.parting.half_width");
   return p;
 }
 

@@ -107,7 +107,7 @@ struct Params
     bool azimuth = false;
   };
   std::vector<Target> targets;
-  double hairThickness = 0.5;
+  double hairOverCrown = 0.5;                    ///< 11.5 above the crown vertex
   std::array<double, 3> spineTop{0, -2.5, -3.0}; ///< 7.1
 
   // palette
@@ -120,10 +120,16 @@ struct Params
   /// whose arch peaks at `browPeakAt` of its length, `browStrokeArch` above areas.brow.y, and
   /// thins from the head to the tail.
   double browPeakAt = 0.62, browStrokeArch = 0.35, browHead = 0.2, browTail = 0.07;
-  Curve hairline;         ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
-  double hairBlend = 0.4; ///< half width of the skin-to-hair colour blend (cm)
-  double hairVolume = 0.4, hairVolumeRamp = 2.0; ///< scalp rise under the hair (cm), over (cm)
-  double hairEarClearance = 1.0; ///< the hair volume fades to nothing over this (cm) at the ear
+  Curve hairline;            ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
+  double hairBlend = 0.4;    ///< half width of the skin-to-hair colour blend (cm)
+  double partingShade = 0.3; ///< how much skin colour shows along the side parting
+  Curve hairThickness; ///< scalp rise under the hair (cm) by height (fuller at the crown, sides)
+  Curve hairRamp;      ///< over how many cm inside the hairline it is reached, by azimuth
+  double hairEarClearance = 1.0;     ///< the hair volume fades to nothing over this (cm) at the ear
+  double hairEarClearanceBack = 2.0; ///< the same behind the ear, where the leaf leans back
+  /// Side parting: a groove in the hair volume along x = partX from the front hairline back to
+  /// partBackZ; partDepth = fraction of the volume missing at the line, partWidth its half width.
+  double partX = 2.5, partBackZ = -2.0, partDepth = 0.5, partWidth = 0.4;
 };
 
 /// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key

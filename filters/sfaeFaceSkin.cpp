@@ -541,12 +541,14 @@ void Builder::buildSkin()
     ear[e] = ringBlock(earB[e], S.earFrame(e == 0 ? 1 : -1), P.earRings, Welded, RegionEar);
   }
 
-  // Hair volume: the scalp rises where the hair is, from nothing at the hairline to
-  // hairVolume over hairVolumeRamp cm inside it, away from the head's vertical axis (from a
-  // point below the crown over the dome), so the hair reads as a layer over the skull and not
-  // as paint. Beside and behind the ear the hair lies flat (the leaf stands clear of it); over
-  // the ear block's top the volume returns, carried by the rings where the leaf joins the head.
-  const double C = P.hairEarClearance;
+  // Hair volume: the scalp rises where the hair is, from nothing at the hairline to the
+  // thickness for its height over a ramp that depends on the azimuth (long at the forehead, where
+  // the hair sweeps back, short at the nape, where a bob ends in an edge), away from the head's
+  // vertical axis (from a point below the crown over the dome), so the hair reads as a layer
+  // over the skull and not as paint. A side parting is a groove along x = partX. Beside and
+  // behind the ear the hair lies close (the leaf stands clear of it); over the ear block's top
+  // the volume returns, carried by the rings where the leaf joins the head.
+  const double C = P.hairEarClearance, Cb = P.hairEarClearanceBack;
   for (size_t v = 0; v < M.points.size(); ++v)
   {
     const VertexTag& t = tags[v];
@@ -562,11 +564,16 @@ void Builder::buildSkin()
     else
     {
       const double as = std::abs(t.s);
-      const double beside = std::max({0.0, P.earBlock[0] - as, as - P.earBlock[1]});
-      const double below = std::max(0.0, P.earBlock[2] - ey);
-      clear = std::max(smoothstep(0.0, C, std::hypot(beside, below)), overTop);
+      const double front = std::max(0.0, P.earBlock[0] - as) / C;
+      const double behind = std::max(0.0, as - P.earBlock[1]) / Cb;
+      const double below = std::max(0.0, P.earBlock[2] - ey) / C;
+      clear = std::max(smoothstep(0.0, 1.0, std::hypot(std::max(front, behind), below)), overTop);
     }
-    const double w = P.hairVolume * smoothstep(0.0, P.hairVolumeRamp, d) * clear;
+    const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
+    double w = P.hairThickness(ey) * smoothstep(0.0, P.hairRamp(az), d) * clear;
+    if (x.z > P.partBackZ && ey > P.hairlineY - 2.0)
+      w *= 1 - P.partDepth * bell((x.x - P.partX) / P.partWidth) *
+                   smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z);
     // horizontal up to the midline hairline (the forehead rows keep their heights), then from
     // the axis point at that height towards the crown
     const glm::dvec3 axis{0, std::min(x.y, P.hairlineY), 0};

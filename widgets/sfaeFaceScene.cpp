@@ -61,7 +61,9 @@ FaceScene::FaceScene()
 
   // Three-point rig in camera coordinates, so it follows the view: a warm key from the upper
   // left, a cool dimmer fill from the right, a rim from behind to separate the head from the
-  // background.
+  // background; plus a weak warm bounce from below (light off the chest and a table in a real
+  // room), without which the undersides of the nose and the jaw fall to the ambient level and
+  // read as dark bars.
   this->Renderer->AutomaticLightCreationOff();
   auto addLight = [this](double x, double y, double z, double r, double g, double b, double i)
   {
@@ -76,6 +78,7 @@ FaceScene::FaceScene()
   addLight(-0.6, 0.7, 1.0, 1.0, 0.97, 0.92, 0.85);
   addLight(0.9, -0.1, 0.8, 0.85, 0.9, 1.0, 0.40);
   addLight(0.2, 0.6, -1.0, 1.0, 1.0, 1.0, 0.30);
+  addLight(0.0, -1.0, 0.55, 1.0, 0.9, 0.82, 0.22);
 }
 
 FaceScene::~FaceScene() = default;
