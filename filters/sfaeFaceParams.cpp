@@ -289,6 +289,9 @@ Params loadParams(const std::string& file)
   p.earHelix = r.num("ears.helix.height");
   p.earHelixAt = r.positive("ears.helix.at");
   p.earLobe = r.num("ears.lobe");
+  p.earAntihelix = r.num("ears.antihelix.height");
+  p.earAntihelixAt = r.positive("ears.antihelix.at");
+  p.earTragus = r.num("ears.tragus");
 
   const json& bumps = r.at("bumps.list");
   if (!bumps.is_array()) r.fail("bumps.list", "expected an array");

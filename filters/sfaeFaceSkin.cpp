@@ -507,7 +507,12 @@ void Builder::buildSkin()
             const double scapha = 0.35 * P.earConcha * bell((q - 0.38) / 0.2) * (1 - lobe) *
                                   (1 - smoothstep(0.5, 0.85, t.cn));
             const double concha = P.earConcha * bell((q - 0.62) / 0.26) * bowl;
-            outer = helix - scapha - concha;
+            // the antihelix: a ridge between the scapha and the concha, from above the concha
+            // down to the antitragus; the tragus: a flap at the front attachment, over the canal
+            const double antihelix = P.earAntihelix * bell((q - P.earAntihelixAt) / 0.16) *
+                                     (1 - lobe) * (1 - smoothstep(0.55, 0.9, t.cn));
+            const double tragus = P.earTragus * bell((q - 0.88) / 0.14) * bell((t.cn + 0.2) / 0.3);
+            outer = helix + antihelix + tragus - scapha - concha;
           }
           // the hollows never sink the outer face back to the head (nor through the back face)
           const double lift = P.earProtrusion * fall * rim;
