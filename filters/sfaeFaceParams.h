@@ -84,8 +84,9 @@ struct Params
   double earConcha = 0.35;
   double earHelix = 0.15, earHelixAt = 0.2; ///< rolled rim: height (cm), ring fraction of its crest
   double earLobe = 0.4;                     ///< how far the lobe stands off, relative to the helix
-  double earAntihelix = 0.1, earAntihelixAt = 0.45; ///< ridge inside the scapha: height, ring fraction
-  double earTragus = 0.2; ///< the tragus: a flap in front of the concha (cm out of the head)
+  double earAntihelix = 0.1,
+         earAntihelixAt = 0.45; ///< ridge inside the scapha: height, ring fraction
+  double earTragus = 0.2;       ///< the tragus: a flap in front of the concha (cm out of the head)
 
   // bumps
   std::vector<Bump> bumps;

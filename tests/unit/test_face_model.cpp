@@ -37,7 +37,7 @@
 namespace
 {
 // Stated quality: no triangle of the model has an angle below this.
-constexpr double kMinAngleDegrees = 3.9; // achieved: 3.93 (ear ends); see data/face.md
+constexpr double kMinAngleDegrees = 5.0; // achieved: 5.08 (neck rows); see data/face.md
 // Left/right feature points mirror each other within this (cm).
 constexpr double kSymmetryTolerance = 1e-3;
 
@@ -469,6 +469,41 @@ TEST_F(FaceModel, FeaturePointsWhereTheStandardPutsThem)
   EXPECT_GT(irisR, 0.4);
   // neutral face: lids tangent to the iris
   EXPECT_NEAR(fp(301).y - fp(303).y, 2 * irisR, 0.05);
+}
+
+// 11.1 is the midline hairline: above it the albedo is hair, below it forehead skin; and the
+// hair has volume (the scalp over the crown stands above the skull's dome, so 11.4 is higher
+// than the hairline by more than the bare dome would give).
+TEST_F(FaceModel, HairlineAndHairVolume)
+{
+  auto* col = vtkUnsignedCharArray::SafeDownCast(Mesh->GetPointData()->GetArray("BaseColor"));
+  auto* part = ints("Part");
+  ASSERT_NE(col, nullptr);
+  auto lum = [&](vtkIdType v)
+  { return col->GetComponent(v, 0) + col->GetComponent(v, 1) + col->GetComponent(v, 2); };
+  const V3 h = fp(1101);
+  const double hl = lum(fpVertex(1101));
+  int above = 0, below = 0;
+  for (vtkIdType i = 0; i < Mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    Mesh->GetPoint(i, x);
+    if (part->GetValue(i) != 0 || std::abs(x[0]) > 1e-6 || x[2] < 0) continue;
+    if (x[1] > h.y + 1.5)
+    {
+      EXPECT_LT(lum(i), hl - 60) << "midline vertex at y " << x[1] << " above the hairline";
+      ++above;
+    }
+    else if (x[1] < h.y - 1.5 && x[1] > fp(403).y + 0.5)
+    {
+      EXPECT_GT(lum(i), hl + 60) << "midline vertex at y " << x[1] << " below the hairline";
+      ++below;
+    }
+  }
+  EXPECT_GT(above, 3);
+  EXPECT_GT(below, 3);
+  // the crown rises with the hair: at least 1 cm over the bare skull's top (14.5 in face.json)
+  EXPECT_GT(fp(1104).y, 15.0);
 }
 
 TEST_F(FaceModel, FapuWithinHumanRanges)
