@@ -348,9 +348,7 @@ void Builder::label()
     double bd = 1e30;
     for (size_t v = 0; v < n; ++v)
     {
-      // dome vertices only for targets on the dome (11.x on the hairline)
-      if (M.part[v] != PartSkin || owner[v] >= 0 || (tags[v].dome && y < P.skullStartY) ||
-          tags[v].region == RegionEar)
+      if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].dome || tags[v].region == RegionEar)
         continue;
       const double d = std::hypot(tags[v].s - s, tags[v].y - y);
       if (d < bd)

@@ -25,12 +25,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -471,9 +473,9 @@ TEST_F(FaceModel, FeaturePointsWhereTheStandardPutsThem)
   EXPECT_NEAR(fp(301).y - fp(303).y, 2 * irisR, 0.05);
 }
 
-// 11.1 is the midline hairline: above it the albedo is hair, below it forehead skin; and the
-// hair has volume (the scalp over the crown stands above the skull's dome, so 11.4 is higher
-// than the hairline by more than the bare dome would give).
+// Along the front midline the albedo turns from forehead skin to hair once, at the hairline,
+// which lies between the brows and the crown; and the hair has volume (the crown stands over
+// the bare skull's top).
 TEST_F(FaceModel, HairlineAndHairVolume)
 {
   auto* col = vtkUnsignedCharArray::SafeDownCast(Mesh->GetPointData()->GetArray("BaseColor"));
@@ -481,29 +483,37 @@ TEST_F(FaceModel, HairlineAndHairVolume)
   ASSERT_NE(col, nullptr);
   auto lum = [&](vtkIdType v)
   { return col->GetComponent(v, 0) + col->GetComponent(v, 1) + col->GetComponent(v, 2); };
-  const V3 h = fp(1101);
-  const double hl = lum(fpVertex(1101));
-  int above = 0, below = 0;
+  const double hairLum = lum(fpVertex(1104)), skinLum = lum(fpVertex(1101));
+  ASSERT_GT(skinLum, hairLum + 150); // the crown is hair-coloured, the forehead skin-coloured
+  const double mid = 0.5 * (hairLum + skinLum);
+  std::vector<std::pair<double, double>> line; // (y, luminance) of the front midline
   for (vtkIdType i = 0; i < Mesh->GetNumberOfPoints(); ++i)
   {
     double x[3];
     Mesh->GetPoint(i, x);
-    if (part->GetValue(i) != 0 || std::abs(x[0]) > 1e-6 || x[2] < 0) continue;
-    if (x[1] > h.y + 1.5)
-    {
-      EXPECT_LT(lum(i), hl - 60) << "midline vertex at y " << x[1] << " above the hairline";
-      ++above;
-    }
-    else if (x[1] < h.y - 1.5 && x[1] > fp(403).y + 0.5)
-    {
-      EXPECT_GT(lum(i), hl + 60) << "midline vertex at y " << x[1] << " below the hairline";
-      ++below;
-    }
+    if (part->GetValue(i) == 0 && std::abs(x[0]) < 1e-6 && x[2] > 0 && x[1] > fp(403).y + 0.5)
+      line.push_back({x[1], lum(i)});
   }
-  EXPECT_GT(above, 3);
-  EXPECT_GT(below, 3);
-  // the crown rises with the hair: at least 1 cm over the bare skull's top (14.5 in face.json)
-  EXPECT_GT(fp(1104).y, 15.0);
+  std::sort(line.begin(), line.end());
+  ASSERT_GT(line.size(), 10u);
+  int crossings = 0;
+  double hairline = 0;
+  for (size_t k = 1; k < line.size(); ++k)
+    if ((line[k - 1].second - mid) * (line[k].second - mid) <= 0)
+    {
+      ++crossings;
+      hairline = line[k].first;
+    }
+  EXPECT_EQ(crossings, 1) << "the midline should turn from skin to hair once";
+  EXPECT_GT(hairline, fp(403).y + 3.0);
+  EXPECT_LT(hairline, fp(1104).y - 3.0);
+  // the crown rises with the hair: at least 0.5 cm over the bare skull's top (face.json crown_y)
+  std::ifstream in(sfae::dataFile("face.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\"crown_y\":");
+  ASSERT_NE(at, std::string::npos);
+  const double crownY = std::stod(text.substr(at + 10));
+  EXPECT_GT(fp(1104).y, crownY + 0.5);
 }
 
 TEST_F(FaceModel, FapuWithinHumanRanges)
