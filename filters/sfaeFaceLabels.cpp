@@ -181,7 +181,21 @@ void Builder::label()
     default:
     {
       const VertexTag& t = tags[v];
-      if (t.region == RegionEye) break;
+      if (t.region == RegionEye)
+      {
+        // the lash line: dark along the upper lid margin, heavier towards the outer corner, a
+        // trace on the lower lid; without it the open lids read as a stare
+        if (t.ring <= 2)
+        {
+          const double along =
+              smoothstep(-0.95, -0.2, t.cn) * (0.7 + 0.3 * smoothstep(0.0, 0.8, t.cn));
+          static constexpr double byRing[3] = {1.0, 0.9, 0.55};
+          const double amount =
+              t.sn > 0 ? byRing[t.ring] * P.lashUpper : (t.ring == 0 ? P.lashLower : 0.0);
+          c = mix(c, P.lash, amount * along);
+        }
+        break;
+      }
       if (t.region == RegionEar)
       {
         // the leaf keeps the skin colour; the rings where it joins the head take the hair

@@ -388,6 +388,9 @@ Params loadParams(const std::string& file)
   p.hairline = r.curve("palette.hairline_by_azimuth");
   p.hairBlend = r.positive("palette.hair_blend");
   p.partingShade = r.num("palette.parting_shade");
+  p.lash = r.colour("palette.lash_line.colour");
+  p.lashUpper = r.num("palette.lash_line.upper");
+  p.lashLower = r.num("palette.lash_line.lower");
   p.hairThickness = r.curve("head.hair_volume.thickness_by_y");
   p.hairRamp = r.curve("head.hair_volume.ramp_by_azimuth");
   p.hairEarClearance = r.positive("head.hair_volume.ear_clearance");

@@ -126,6 +126,8 @@ struct Params
   Curve hairline;            ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
   double hairBlend = 0.4;    ///< half width of the skin-to-hair colour blend (cm)
   double partingShade = 0.3; ///< how much skin colour shows along the side parting
+  Rgb lash;                  ///< lash line colour along the lid margins
+  double lashUpper = 0.8, lashLower = 0.3; ///< its strength on the upper and lower margin
   Curve hairThickness; ///< scalp rise under the hair (cm) by height (fuller at the crown, sides)
   Curve hairRamp;      ///< over how many cm inside the hairline it is reached, by azimuth
   double hairEarClearance = 1.0;     ///< the hair volume fades to nothing over this (cm) at the ear
