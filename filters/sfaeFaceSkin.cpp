@@ -575,7 +575,11 @@ void Builder::buildSkin()
       clear = std::max(smoothstep(0.0, 1.0, std::hypot(std::max(front, behind), below)), overTop);
     }
     const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
-    double w = P.hairThickness(ey) * smoothstep(0.0, P.hairRamp(az), d) * clear;
+    // ease-out: the hair rises fastest at the hairline, where its colour is still blending in,
+    // and is level where it is fully hair-coloured (a smoothstep put the steepest, darkest part
+    // of the rise inside the dark hair and drew a dark ridge along the hairline)
+    const double rise = std::min(1.0, d / P.hairRamp(az));
+    double w = P.hairThickness(ey) * (1 - (1 - rise) * (1 - rise)) * clear;
     if (x.z > P.partBackZ && ey > P.hairlineY - 2.0)
       w *= 1 - P.partDepth * bell((x.x - P.partX) / P.partWidth) *
                    smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z);
