@@ -493,8 +493,11 @@ void Builder::buildSkin()
           const double q = double(r) / T; // 0 at the rim, 1 where the leaf joins the head
           const double fall = std::pow(1.0 - q, 1.3);
           const double lobe = 1 - smoothstep(-0.95, -0.55, t.cn);
-          const double rimEnd = t.cn > 0 ? 0.45 : 0.3 + P.earLobe * lobe;
-          const double rim = rimEnd + (1 - rimEnd) * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          const double rimEnd = t.cn > 0 ? 0.45 : 0.15 + P.earLobe * lobe;
+          // the lift tapers slowly towards the lobe end, so the lobe slopes into the cheek instead
+          // of standing on a shelf whose underside shades as a dark notch
+          const double rim = rimEnd + (1 - rimEnd) * std::pow(std::max(0.0, 1 - t.cn * t.cn),
+                                                              t.cn > 0 ? 0.35 : 0.5);
           const double a = S.azimuth(t.s);
           const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
           const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};
