@@ -194,6 +194,9 @@ void Builder::label()
               t.sn > 0 ? byRing[t.ring] * P.lashUpper : (t.ring == 0 ? P.lashLower : 0.0);
           c = mix(c, P.lash, amount * along);
         }
+        // thin lid skin over the orbit looks a little darker and warmer than the cheek
+        else
+          c = mix(c, P.lidShadow, P.lidShadowAmount * (1 - smoothstep(3.0, t.rings, t.ring)));
         break;
       }
       if (t.region == RegionEar)
@@ -201,6 +204,7 @@ void Builder::label()
         // the leaf keeps the skin colour; the rings where it joins the head take the hair
         // around it, so no skin-coloured block stands out of the hair above the ear
         const double attach = smoothstep(0.55, 0.95, double(t.ring) / t.rings);
+        c = mix(c, P.blush, P.earTint * (1 - attach)); // thin, well-perfused skin
         c = mix(c, P.scalp, attach * S.hair(t.s, t.y));
         break;
       }
@@ -209,6 +213,11 @@ void Builder::label()
         c = mix(c, P.blush,
                 P.blushAmount *
                     bell(std::hypot(std::abs(t.s) - P.blushS, t.y - P.blushY) / P.blushRadius));
+      // the nose tip and alae are rosier too
+      if (!t.dome)
+        c = mix(c, P.blush,
+                P.noseTint * bell(std::hypot(t.s / P.noseTintRadius[0],
+                                             (t.y - P.noseTintY) / P.noseTintRadius[1])));
       const double rho = std::abs(S.lipCoordinate(t.s, t.y));
       const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
       c = mix(c, P.lips, lip);

@@ -388,6 +388,13 @@ Params loadParams(const std::string& file)
   p.hairline = r.curve("palette.hairline_by_azimuth");
   p.hairBlend = r.positive("palette.hair_blend");
   p.partingShade = r.num("palette.parting_shade");
+  p.lidShadow = r.colour("palette.lid_shadow.colour");
+  p.lidShadowAmount = r.num("palette.lid_shadow.amount");
+  p.earTint = r.num("palette.ear_tint");
+  p.noseTint = r.num("palette.nose_tint.amount");
+  p.noseTintY = r.num("palette.nose_tint.y");
+  p.noseTintRadius = {r.positive("palette.nose_tint.radius.0"),
+                      r.positive("palette.nose_tint.radius.1")};
   p.lash = r.colour("palette.lash_line.colour");
   p.lashUpper = r.num("palette.lash_line.upper");
   p.lashLower = r.num("palette.lash_line.lower");

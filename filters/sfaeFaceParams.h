@@ -126,8 +126,13 @@ struct Params
   Curve hairline;            ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
   double hairBlend = 0.4;    ///< half width of the skin-to-hair colour blend (cm)
   double partingShade = 0.3; ///< how much skin colour shows along the side parting
-  Rgb lash;                  ///< lash line colour along the lid margins
-  double lashUpper = 0.8, lashLower = 0.3; ///< its strength on the upper and lower margin
+  Rgb lidShadow;             ///< the lid skin tends to this colour (from the lid margin out)
+  double lidShadowAmount = 0.15;
+  double earTint = 0.3;                   ///< the ear leaf tends to the blush colour by this
+  double noseTint = 0.2, noseTintY = 0.0; ///< blush on the nose tip: amount, height
+  std::array<double, 2> noseTintRadius{1.0, 1.2}; ///< its radii (chart s, y)
+  Rgb lash;                                       ///< lash line colour along the lid margins
+  double lashUpper = 0.8, lashLower = 0.3;        ///< its strength on the upper and lower margin
   Curve hairThickness; ///< scalp rise under the hair (cm) by height (fuller at the crown, sides)
   Curve hairRamp;      ///< over how many cm inside the hairline it is reached, by azimuth
   double hairEarClearance = 1.0;     ///< the hair volume fades to nothing over this (cm) at the ear
