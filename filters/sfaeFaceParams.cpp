@@ -243,6 +243,7 @@ Params loadParams(const std::string& file)
   p.eyeStretchDown = r.positive("eyes.stretch_down");
   p.eyeRings = r.list("eyes.ring_heights", 3, true);
   p.lidThickness = r.list("eyes.lid_thickness", 1);
+  p.lidCrease = r.num("eyes.lid_crease");
   p.lidRings = r.integer("eyes.lid_rings", 1, static_cast<int>(p.eyeRings.size()));
   p.eyeballSegments = r.integer("eyes.eyeball_segments", 12, 96);
   if (p.irisRadius >= p.eyeballRadius) r.fail("eyes.iris_radius", "must be below eyeball_radius");

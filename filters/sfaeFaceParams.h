@@ -59,6 +59,7 @@ struct Params
   std::vector<double> eyeRings;     ///< ring heights above the lid margin (cm)
   std::vector<double> lidThickness; ///< extra radius over the eyeball per lid ring (cm)
   int lidRings = 4;                 ///< rings that belong to the lids
+  double lidCrease = 0.1;           ///< depth of the upper lid crease (cm), at ring lidRings
   int eyeballSegments = 32;
 
   // mouth

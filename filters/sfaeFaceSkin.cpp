@@ -481,6 +481,10 @@ void Builder::buildSkin()
             const double pull = 1.0 - double(r) / P.lidRings;
             x += pull * (onSphere - x);
           }
+          // the upper lid crease: the first ring beyond the lid sinks towards the eyeball, so
+          // the orbital skin above folds over the lid
+          if (r == P.lidRings && t.sn > 0)
+            x -= P.lidCrease * std::pow(t.sn, 0.7) * glm::normalize(x - C);
           const double minR = Rl + (r < P.lidRings ? thick : P.lidThickness.back());
           if (glm::distance(x, C) < minR) x = C + minR * glm::normalize(x - C);
         }
