@@ -268,7 +268,29 @@ void Builder::buildSkin()
       {
         if (cellInBlock(j, i)) continue;
         const int i1 = (i + k0) % Nc;
-        quad(grid[j][i], grid[j][i1], grid[j + 1][i1], grid[j + 1][i]);
+        const int a = grid[j][i], b = grid[j][i1], c = grid[j + 1][i1], d = grid[j + 1][i];
+        // Beside the two mirror lines (front and back midline) the shorter diagonal is mirrored,
+        // so every cell pair would fan from the same end of its midline edge and the area-weighted
+        // normals there would tilt (a dark line down the throat). Alternating the fan by row
+        // gives every midline vertex as much surface above as below.
+        const bool rightOfMirror = i == half || i == 0, leftOfMirror = i1 == half || i1 == 0;
+        if (rightOfMirror != leftOfMirror)
+        {
+          const bool fanBottom = j % 2 == 0; // fan from the midline vertex of row j, else j + 1
+          const bool useAC = rightOfMirror == fanBottom;
+          if (useAC)
+          {
+            triangle(a, b, c);
+            triangle(a, c, d);
+          }
+          else
+          {
+            triangle(a, b, d);
+            triangle(b, c, d);
+          }
+        }
+        else
+          quad(a, b, c, d);
       }
     }
     else
