@@ -181,12 +181,30 @@ void Builder::label()
     default:
     {
       const VertexTag& t = tags[v];
-      if (t.region == RegionEye) break;
+      if (t.region == RegionEye)
+      {
+        // the lash line: dark along the upper lid margin, heavier towards the outer corner, a
+        // trace on the lower lid; without it the open lids read as a stare
+        if (t.ring <= 2)
+        {
+          const double along =
+              smoothstep(-0.95, -0.2, t.cn) * (0.7 + 0.3 * smoothstep(0.0, 0.8, t.cn));
+          static constexpr double byRing[3] = {1.0, 0.9, 0.55};
+          const double amount =
+              t.sn > 0 ? byRing[t.ring] * P.lashUpper : (t.ring == 0 ? P.lashLower : 0.0);
+          c = mix(c, P.lash, amount * along);
+        }
+        // thin lid skin over the orbit looks a little darker and warmer than the cheek
+        else
+          c = mix(c, P.lidShadow, P.lidShadowAmount * (1 - smoothstep(3.0, t.rings, t.ring)));
+        break;
+      }
       if (t.region == RegionEar)
       {
         // the leaf keeps the skin colour; the rings where it joins the head take the hair
         // around it, so no skin-coloured block stands out of the hair above the ear
         const double attach = smoothstep(0.55, 0.95, double(t.ring) / t.rings);
+        c = mix(c, P.blush, P.earTint * (1 - attach)); // thin, well-perfused skin
         c = mix(c, P.scalp, attach * S.hair(t.s, t.y));
         break;
       }
@@ -195,6 +213,11 @@ void Builder::label()
         c = mix(c, P.blush,
                 P.blushAmount *
                     bell(std::hypot(std::abs(t.s) - P.blushS, t.y - P.blushY) / P.blushRadius));
+      // the nose tip and alae are rosier too
+      if (!t.dome)
+        c = mix(c, P.blush,
+                P.noseTint * bell(std::hypot(t.s / P.noseTintRadius[0],
+                                             (t.y - P.noseTintY) / P.noseTintRadius[1])));
       const double rho = std::abs(S.lipCoordinate(t.s, t.y));
       const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
       c = mix(c, P.lips, lip);
@@ -217,6 +240,13 @@ void Builder::label()
       // in front of and behind the ear down to the nape (a curve, so the edge crosses the coarse
       // back columns without steps)
       c = mix(c, P.scalp, S.hair(t.s, t.dome ? M.points[v].y : t.y));
+      // the side parting shows a thin line of scalp
+      const glm::dvec3& x = M.points[v];
+      if (x.z > P.partBackZ && x.y > P.hairlineY - 2.0)
+        c = mix(c, P.skin,
+                P.partingShade * bell((x.x - P.partX) / (0.5 * P.partWidth)) *
+                    smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z) *
+                    smoothstep(0.3, 1.0, S.hairDistance(t.s, t.dome ? x.y : t.y)));
     }
     }
     M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};
@@ -309,7 +339,7 @@ void Builder::label()
     fpVertex[L ? 1009 : 1010] = ringVertex(er, outer, isPlus);
   }
   fpVertex[1104] = crownVertex;
-  fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairThickness, 0);
+  fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairOverCrown, 0);
   {
     int backmost = backColumn.front();
     for (int v : backColumn)

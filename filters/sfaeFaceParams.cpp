@@ -243,6 +243,7 @@ Params loadParams(const std::string& file)
   p.eyeStretchDown = r.positive("eyes.stretch_down");
   p.eyeRings = r.list("eyes.ring_heights", 3, true);
   p.lidThickness = r.list("eyes.lid_thickness", 1);
+  p.lidCrease = r.num("eyes.lid_crease");
   p.lidRings = r.integer("eyes.lid_rings", 1, static_cast<int>(p.eyeRings.size()));
   p.eyeballSegments = r.integer("eyes.eyeball_segments", 12, 96);
   if (p.irisRadius >= p.eyeballRadius) r.fail("eyes.iris_radius", "must be below eyeball_radius");
@@ -289,6 +290,9 @@ Params loadParams(const std::string& file)
   p.earHelix = r.num("ears.helix.height");
   p.earHelixAt = r.positive("ears.helix.at");
   p.earLobe = r.num("ears.lobe");
+  p.earAntihelix = r.num("ears.antihelix.height");
+  p.earAntihelixAt = r.positive("ears.antihelix.at");
+  p.earTragus = r.num("ears.tragus");
 
   const json& bumps = r.at("bumps.list");
   if (!bumps.is_array()) r.fail("bumps.list", "expected an array");
@@ -357,7 +361,7 @@ Params loadParams(const std::string& file)
     }
     p.targets.push_back(t);
   }
-  p.hairThickness = r.positive("feature_points.hair_thickness");
+  p.hairOverCrown = r.positive("feature_points.hair_thickness");
   p.spineTop = r.fixed<3>("feature_points.top_of_spine");
 
   p.skin = r.colour("palette.skin");
@@ -384,9 +388,25 @@ Params loadParams(const std::string& file)
   p.browTail = r.positive("palette.brow_stroke.tail_half_height");
   p.hairline = r.curve("palette.hairline_by_azimuth");
   p.hairBlend = r.positive("palette.hair_blend");
-  p.hairVolume = r.num("head.hair_volume.thickness");
-  p.hairVolumeRamp = r.positive("head.hair_volume.ramp");
+  p.partingShade = r.num("palette.parting_shade");
+  p.lidShadow = r.colour("palette.lid_shadow.colour");
+  p.lidShadowAmount = r.num("palette.lid_shadow.amount");
+  p.earTint = r.num("palette.ear_tint");
+  p.noseTint = r.num("palette.nose_tint.amount");
+  p.noseTintY = r.num("palette.nose_tint.y");
+  p.noseTintRadius = {r.positive("palette.nose_tint.radius.0"),
+                      r.positive("palette.nose_tint.radius.1")};
+  p.lash = r.colour("palette.lash_line.colour");
+  p.lashUpper = r.num("palette.lash_line.upper");
+  p.lashLower = r.num("palette.lash_line.lower");
+  p.hairThickness = r.curve("head.hair_volume.thickness_by_y");
+  p.hairRamp = r.curve("head.hair_volume.ramp_by_azimuth");
   p.hairEarClearance = r.positive("head.hair_volume.ear_clearance");
+  p.hairEarClearanceBack = r.positive("head.hair_volume.ear_clearance_behind");
+  p.partX = r.num("head.hair_volume.parting.x");
+  p.partBackZ = r.num("head.hair_volume.parting.back_z");
+  p.partDepth = r.num("head.hair_volume.parting.depth");
+  p.partWidth = r.positive("head.hair_volume.parting.half_width");
   return p;
 }
 

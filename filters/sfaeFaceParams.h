@@ -59,6 +59,7 @@ struct Params
   std::vector<double> eyeRings;     ///< ring heights above the lid margin (cm)
   std::vector<double> lidThickness; ///< extra radius over the eyeball per lid ring (cm)
   int lidRings = 4;                 ///< rings that belong to the lids
+  double lidCrease = 0.1;           ///< depth of the upper lid crease (cm), at ring lidRings
   int eyeballSegments = 32;
 
   // mouth
@@ -84,6 +85,9 @@ struct Params
   double earConcha = 0.35;
   double earHelix = 0.15, earHelixAt = 0.2; ///< rolled rim: height (cm), ring fraction of its crest
   double earLobe = 0.4;                     ///< how far the lobe stands off, relative to the helix
+  double earAntihelix = 0.1,
+         earAntihelixAt = 0.45; ///< ridge inside the scapha: height, ring fraction
+  double earTragus = 0.2;       ///< the tragus: a flap in front of the concha (cm out of the head)
 
   // bumps
   std::vector<Bump> bumps;
@@ -107,7 +111,7 @@ struct Params
     bool azimuth = false;
   };
   std::vector<Target> targets;
-  double hairThickness = 0.5;
+  double hairOverCrown = 0.5;                    ///< 11.5 above the crown vertex
   std::array<double, 3> spineTop{0, -2.5, -3.0}; ///< 7.1
 
   // palette
@@ -120,10 +124,23 @@ struct Params
   /// whose arch peaks at `browPeakAt` of its length, `browStrokeArch` above areas.brow.y, and
   /// thins from the head to the tail.
   double browPeakAt = 0.62, browStrokeArch = 0.35, browHead = 0.2, browTail = 0.07;
-  Curve hairline;         ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
-  double hairBlend = 0.4; ///< half width of the skin-to-hair colour blend (cm)
-  double hairVolume = 0.4, hairVolumeRamp = 2.0; ///< scalp rise under the hair (cm), over (cm)
-  double hairEarClearance = 1.0; ///< the hair volume fades to nothing over this (cm) at the ear
+  Curve hairline;            ///< height of the hairline (cm) by azimuth (degrees, 0 = midline)
+  double hairBlend = 0.4;    ///< half width of the skin-to-hair colour blend (cm)
+  double partingShade = 0.3; ///< how much skin colour shows along the side parting
+  Rgb lidShadow;             ///< the lid skin tends to this colour (from the lid margin out)
+  double lidShadowAmount = 0.15;
+  double earTint = 0.3;                   ///< the ear leaf tends to the blush colour by this
+  double noseTint = 0.2, noseTintY = 0.0; ///< blush on the nose tip: amount, height
+  std::array<double, 2> noseTintRadius{1.0, 1.2}; ///< its radii (chart s, y)
+  Rgb lash;                                       ///< lash line colour along the lid margins
+  double lashUpper = 0.8, lashLower = 0.3;        ///< its strength on the upper and lower margin
+  Curve hairThickness; ///< scalp rise under the hair (cm) by height (fuller at the crown, sides)
+  Curve hairRamp;      ///< over how many cm inside the hairline it is reached, by azimuth
+  double hairEarClearance = 1.0;     ///< the hair volume fades to nothing over this (cm) at the ear
+  double hairEarClearanceBack = 2.0; ///< the same behind the ear, where the leaf leans back
+  /// Side parting: a groove in the hair volume along x = partX from the front hairline back to
+  /// partBackZ; partDepth = fraction of the volume missing at the line, partWidth its half width.
+  double partX = 2.5, partBackZ = -2.0, partDepth = 0.5, partWidth = 0.4;
 };
 
 /// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key

@@ -268,7 +268,29 @@ void Builder::buildSkin()
       {
         if (cellInBlock(j, i)) continue;
         const int i1 = (i + k0) % Nc;
-        quad(grid[j][i], grid[j][i1], grid[j + 1][i1], grid[j + 1][i]);
+        const int a = grid[j][i], b = grid[j][i1], c = grid[j + 1][i1], d = grid[j + 1][i];
+        // Beside the two mirror lines (front and back midline) the shorter diagonal is mirrored,
+        // so every cell pair would fan from the same end of its midline edge and the area-weighted
+        // normals there would tilt (a dark line down the throat). Alternating the fan by row
+        // gives every midline vertex as much surface above as below.
+        const bool rightOfMirror = i == half || i == 0, leftOfMirror = i1 == half || i1 == 0;
+        if (rightOfMirror != leftOfMirror)
+        {
+          const bool fanBottom = j % 2 == 0; // fan from the midline vertex of row j, else j + 1
+          const bool useAC = rightOfMirror == fanBottom;
+          if (useAC)
+          {
+            triangle(a, b, c);
+            triangle(a, c, d);
+          }
+          else
+          {
+            triangle(a, b, d);
+            triangle(b, c, d);
+          }
+        }
+        else
+          quad(a, b, c, d);
       }
     }
     else
@@ -481,6 +503,10 @@ void Builder::buildSkin()
             const double pull = 1.0 - double(r) / P.lidRings;
             x += pull * (onSphere - x);
           }
+          // the upper lid crease: the first ring beyond the lid sinks towards the eyeball, so
+          // the orbital skin above folds over the lid
+          if (r == P.lidRings && t.sn > 0)
+            x -= P.lidCrease * std::pow(t.sn, 0.7) * glm::normalize(x - C);
           const double minR = Rl + (r < P.lidRings ? thick : P.lidThickness.back());
           if (glm::distance(x, C) < minR) x = C + minR * glm::normalize(x - C);
         }
@@ -493,8 +519,11 @@ void Builder::buildSkin()
           const double q = double(r) / T; // 0 at the rim, 1 where the leaf joins the head
           const double fall = std::pow(1.0 - q, 1.3);
           const double lobe = 1 - smoothstep(-0.95, -0.55, t.cn);
-          const double rimEnd = t.cn > 0 ? 0.3 : 0.3 + P.earLobe * lobe;
-          const double rim = rimEnd + (1 - rimEnd) * std::pow(std::max(0.0, 1 - t.cn * t.cn), 0.35);
+          const double rimEnd = t.cn > 0 ? 0.45 : 0.15 + P.earLobe * lobe;
+          // the lift tapers slowly towards the lobe end, so the lobe slopes into the cheek instead
+          // of standing on a shelf whose underside shades as a dark notch
+          const double rim = rimEnd + (1 - rimEnd) * std::pow(std::max(0.0, 1 - t.cn * t.cn),
+                                                              t.cn > 0 ? 0.35 : 0.5);
           const double a = S.azimuth(t.s);
           const glm::dvec3 n{std::sin(a), 0, std::cos(a)};
           const glm::dvec3 back = f.side * glm::dvec3{std::cos(a), 0, -std::sin(a)};
@@ -507,7 +536,12 @@ void Builder::buildSkin()
             const double scapha = 0.35 * P.earConcha * bell((q - 0.38) / 0.2) * (1 - lobe) *
                                   (1 - smoothstep(0.5, 0.85, t.cn));
             const double concha = P.earConcha * bell((q - 0.62) / 0.26) * bowl;
-            outer = helix - scapha - concha;
+            // the antihelix: a ridge between the scapha and the concha, from above the concha
+            // down to the antitragus; the tragus: a flap at the front attachment, over the canal
+            const double antihelix = P.earAntihelix * bell((q - P.earAntihelixAt) / 0.16) *
+                                     (1 - lobe) * (1 - smoothstep(0.55, 0.9, t.cn));
+            const double tragus = P.earTragus * bell((q - 0.88) / 0.14) * bell((t.cn + 0.2) / 0.3);
+            outer = helix + antihelix + tragus - scapha - concha;
           }
           // the hollows never sink the outer face back to the head (nor through the back face)
           const double lift = P.earProtrusion * fall * rim;
@@ -541,12 +575,14 @@ void Builder::buildSkin()
     ear[e] = ringBlock(earB[e], S.earFrame(e == 0 ? 1 : -1), P.earRings, Welded, RegionEar);
   }
 
-  // Hair volume: the scalp rises where the hair is, from nothing at the hairline to
-  // hairVolume over hairVolumeRamp cm inside it, away from the head's vertical axis (from a
-  // point below the crown over the dome), so the hair reads as a layer over the skull and not
-  // as paint. Beside and behind the ear the hair lies flat (the leaf stands clear of it); over
-  // the ear block's top the volume returns, carried by the rings where the leaf joins the head.
-  const double C = P.hairEarClearance;
+  // Hair volume: the scalp rises where the hair is, from nothing at the hairline to the
+  // thickness for its height over a ramp that depends on the azimuth (long at the forehead, where
+  // the hair sweeps back, short at the nape, where a bob ends in an edge), away from the head's
+  // vertical axis (from a point below the crown over the dome), so the hair reads as a layer
+  // over the skull and not as paint. A side parting is a groove along x = partX. Beside and
+  // behind the ear the hair lies close (the leaf stands clear of it); over the ear block's top
+  // the volume returns, carried by the rings where the leaf joins the head.
+  const double C = P.hairEarClearance, Cb = P.hairEarClearanceBack;
   for (size_t v = 0; v < M.points.size(); ++v)
   {
     const VertexTag& t = tags[v];
@@ -562,11 +598,20 @@ void Builder::buildSkin()
     else
     {
       const double as = std::abs(t.s);
-      const double beside = std::max({0.0, P.earBlock[0] - as, as - P.earBlock[1]});
-      const double below = std::max(0.0, P.earBlock[2] - ey);
-      clear = std::max(smoothstep(0.0, C, std::hypot(beside, below)), overTop);
+      const double front = std::max(0.0, P.earBlock[0] - as) / C;
+      const double behind = std::max(0.0, as - P.earBlock[1]) / Cb;
+      const double below = std::max(0.0, P.earBlock[2] - ey) / C;
+      clear = std::max(smoothstep(0.0, 1.0, std::hypot(std::max(front, behind), below)), overTop);
     }
-    const double w = P.hairVolume * smoothstep(0.0, P.hairVolumeRamp, d) * clear;
+    const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
+    // ease-out: the hair rises fastest at the hairline, where its colour is still blending in,
+    // and is level where it is fully hair-coloured (a smoothstep put the steepest, darkest part
+    // of the rise inside the dark hair and drew a dark ridge along the hairline)
+    const double rise = std::min(1.0, d / P.hairRamp(az));
+    double w = P.hairThickness(ey) * (1 - (1 - rise) * (1 - rise)) * clear;
+    if (x.z > P.partBackZ && ey > P.hairlineY - 2.0)
+      w *= 1 - P.partDepth * bell((x.x - P.partX) / P.partWidth) *
+                   smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z);
     // horizontal up to the midline hairline (the forehead rows keep their heights), then from
     // the axis point at that height towards the crown
     const glm::dvec3 axis{0, std::min(x.y, P.hairlineY), 0};

@@ -25,19 +25,21 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
 namespace
 {
 // Stated quality: no triangle of the model has an angle below this.
-constexpr double kMinAngleDegrees = 3.9; // achieved: 3.93 (ear ends); see data/face.md
+constexpr double kMinAngleDegrees = 5.0; // achieved: 5.08 (neck rows); see data/face.md
 // Left/right feature points mirror each other within this (cm).
 constexpr double kSymmetryTolerance = 1e-3;
 
@@ -469,6 +471,49 @@ TEST_F(FaceModel, FeaturePointsWhereTheStandardPutsThem)
   EXPECT_GT(irisR, 0.4);
   // neutral face: lids tangent to the iris
   EXPECT_NEAR(fp(301).y - fp(303).y, 2 * irisR, 0.05);
+}
+
+// Along the front midline the albedo turns from forehead skin to hair once, at the hairline,
+// which lies between the brows and the crown; and the hair has volume (the crown stands over
+// the bare skull's top).
+TEST_F(FaceModel, HairlineAndHairVolume)
+{
+  auto* col = vtkUnsignedCharArray::SafeDownCast(Mesh->GetPointData()->GetArray("BaseColor"));
+  auto* part = ints("Part");
+  ASSERT_NE(col, nullptr);
+  auto lum = [&](vtkIdType v)
+  { return col->GetComponent(v, 0) + col->GetComponent(v, 1) + col->GetComponent(v, 2); };
+  const double hairLum = lum(fpVertex(1104)), skinLum = lum(fpVertex(1101));
+  ASSERT_GT(skinLum, hairLum + 150); // the crown is hair-coloured, the forehead skin-coloured
+  const double mid = 0.5 * (hairLum + skinLum);
+  std::vector<std::pair<double, double>> line; // (y, luminance) of the front midline
+  for (vtkIdType i = 0; i < Mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    Mesh->GetPoint(i, x);
+    if (part->GetValue(i) == 0 && std::abs(x[0]) < 1e-6 && x[2] > 0 && x[1] > fp(403).y + 0.5)
+      line.push_back({x[1], lum(i)});
+  }
+  std::sort(line.begin(), line.end());
+  ASSERT_GT(line.size(), 10u);
+  int crossings = 0;
+  double hairline = 0;
+  for (size_t k = 1; k < line.size(); ++k)
+    if ((line[k - 1].second - mid) * (line[k].second - mid) <= 0)
+    {
+      ++crossings;
+      hairline = line[k].first;
+    }
+  EXPECT_EQ(crossings, 1) << "the midline should turn from skin to hair once";
+  EXPECT_GT(hairline, fp(403).y + 3.0);
+  EXPECT_LT(hairline, fp(1104).y - 3.0);
+  // the crown rises with the hair: at least 0.5 cm over the bare skull's top (face.json crown_y)
+  std::ifstream in(sfae::dataFile("face.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\"crown_y\":");
+  ASSERT_NE(at, std::string::npos);
+  const double crownY = std::stod(text.substr(at + 10));
+  EXPECT_GT(fp(1104).y, crownY + 0.5);
 }
 
 TEST_F(FaceModel, FapuWithinHumanRanges)
