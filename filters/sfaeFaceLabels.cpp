@@ -371,9 +371,12 @@ void Builder::label()
     double bd = 1e30;
     for (size_t v = 0; v < n; ++v)
     {
-      if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].dome || tags[v].region == RegionEar)
-        continue;
-      const double d = std::hypot(tags[v].s - s, tags[v].y - y);
+      if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].region == RegionEar) continue;
+      // On the dome the chart row is not a height: compare with the vertex's own height there
+      // (as the hair colouring does), so targets above the dome start (11.x on the hairline)
+      // reach it.
+      const double vy = tags[v].dome ? M.points[v].y : tags[v].y;
+      const double d = std::hypot(tags[v].s - s, vy - y);
       if (d < bd)
       {
         bd = d;

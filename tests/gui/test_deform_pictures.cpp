@@ -24,6 +24,8 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -41,9 +43,14 @@ vtkPolyData* face()
   return model;
 }
 
+/// An image region as fractions of width and height (y from the bottom): x0, x1, y0, y1.
+using Box = std::array<double, 4>;
+
 struct Shot
 {
   std::vector<unsigned char> rgb; // kWidth x kHeight, bottom row first
+  Box mouth{}, brows{};           // where the neutral face's lips and brows are in the picture
+  double diffIn(const Shot& o, const Box& b) const { return diffIn(o, b[0], b[1], b[2], b[3]); }
   double diffIn(const Shot& o, double x0, double x1, double y0, double y1) const
   {
     double sum = 0;
@@ -108,7 +115,7 @@ Shot render(const Setup& setup, const std::string& png, double azimuth = 0)
   ren->AddLight(fill);
   ren->AddLight(rim);
 
-  // Frame the face from the neutral feature points (hairline to chin).
+  // Frame the face from the neutral feature points (hairline 11.1 to chin 2.1).
   double bounds[6];
   face()->GetBounds(bounds);
   vtkDataArray* codes = face()->GetFieldData()->GetArray("FeaturePointCodes");
@@ -132,6 +139,7 @@ Shot render(const Setup& setup, const std::string& png, double azimuth = 0)
   ren->ResetCameraClippingRange();
 
   vtkNew<vtkRenderWindow> win;
+  Shot shot;
   win->SetOffScreenRendering(1);
   win->SetMultiSamples(0);
   win->SetSize(kWidth, kHeight);
@@ -143,7 +151,28 @@ Shot render(const Setup& setup, const std::string& png, double azimuth = 0)
   grab->ReadFrontBufferOff();
   grab->Update();
   vtkImageData* img = grab->GetOutput();
-  Shot shot;
+  // The regions the checks compare, from the neutral feature points seen through this camera,
+  // with a margin: the outer lip contour (8.x) and the brows (4.1-4.6).
+  auto boxOf = [&](std::initializer_list<int> fps, double mx, double below, double above)
+  {
+    Box b{1, 0, 1, 0};
+    for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+    {
+      const int c = static_cast<int>(codes->GetComponent(k, 0));
+      if (std::find(fps.begin(), fps.end(), c) == fps.end()) continue;
+      double p[3];
+      pos->GetTuple(k, p);
+      ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+      ren->WorldToDisplay();
+      const double* d = ren->GetDisplayPoint();
+      b = {std::min(b[0], d[0] / kWidth), std::max(b[1], d[0] / kWidth),
+           std::min(b[2], d[1] / kHeight), std::max(b[3], d[1] / kHeight)};
+    }
+    return Box{std::max(0.0, b[0] - mx), std::min(1.0, b[1] + mx), std::max(0.0, b[2] - below),
+               std::min(1.0, b[3] + above)};
+  };
+  shot.mouth = boxOf({801, 802, 803, 804, 805, 806, 807, 808}, 0.06, 0.06, 0.04);
+  shot.brows = boxOf({401, 402, 403, 404, 405, 406}, 0.08, 0.03, 0.07);
   const auto* p = static_cast<unsigned char*>(img->GetScalarPointer());
   const int nc = img->GetNumberOfScalarComponents();
   shot.rgb.resize(3 * kWidth * kHeight);
@@ -181,9 +210,6 @@ const Shot& neutral()
   static Shot s = render([](vtkSFAEFapDeformFilter*) {}, "deform_neutral.png");
   return s;
 }
-// Image regions (fractions of width/height, y from the bottom) of a front view.
-constexpr double kMouth[4] = {0.3, 0.7, 0.25, 0.45};
-constexpr double kBrows[4] = {0.15, 0.85, 0.76, 0.92};
 } // namespace
 
 TEST(DeformPictures, Smile)
@@ -198,8 +224,7 @@ TEST(DeformPictures, Smile)
                               {"lift_l_cheek", 60},
                               {"lift_r_cheek", 60}}),
                         "deform_smile.png");
-  EXPECT_GT(s.diffIn(neutral(), kMouth[0], kMouth[1], kMouth[2], kMouth[3]),
-            3 * s.diffIn(neutral(), kBrows[0], kBrows[1], kBrows[2], kBrows[3]) + 0.5);
+  EXPECT_GT(s.diffIn(neutral(), neutral().mouth), 3 * s.diffIn(neutral(), neutral().brows) + 0.5);
 }
 
 TEST(DeformPictures, FrownAndRaisedBrows)
@@ -219,8 +244,8 @@ TEST(DeformPictures, FrownAndRaisedBrows)
                                    {"raise_r_o_eyebrow", 220}}),
                              "deform_brows_raised.png");
   for (const Shot* s : {&frown, &raised})
-    EXPECT_GT(s->diffIn(neutral(), kBrows[0], kBrows[1], kBrows[2], kBrows[3]),
-              3 * s->diffIn(neutral(), kMouth[0], kMouth[1], kMouth[2], kMouth[3]) + 0.5);
+    EXPECT_GT(s->diffIn(neutral(), neutral().brows),
+              3 * s->diffIn(neutral(), neutral().mouth) + 0.5);
 }
 
 TEST(DeformPictures, Expressions)
@@ -245,9 +270,7 @@ TEST(DeformPictures, Visemes)
     for (char& c : file)
       c = static_cast<char>(std::tolower(c));
     const Shot s = render([&](vtkSFAEFapDeformFilter* f) { f->SetViseme(code, 0, 63); }, file);
-    EXPECT_GT(s.diffIn(neutral(), kMouth[0], kMouth[1], kMouth[2], kMouth[3]),
-              s.diffIn(neutral(), kBrows[0], kBrows[1], kBrows[2], kBrows[3]))
-        << name;
+    EXPECT_GT(s.diffIn(neutral(), neutral().mouth), s.diffIn(neutral(), neutral().brows)) << name;
   }
 }
 

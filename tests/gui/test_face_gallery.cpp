@@ -1,7 +1,8 @@
-// Renders the built-in face (BaseColor, point normals, Gouraud, key + fill lights, no MSAA)
+// Renders the built-in face (sfae::FaceScene: BaseColor, Gouraud, the viewer's lights, FXAA)
 // from the front, side and three-quarter, plus shaded + wireframe close-ups of the mouth, an
 // eye, the forehead and a nasolabial furrow. Checks that the face fills the frame and is lit;
 // writes the PNGs to $SFAE_GALLERY_DIR (e.g. examples/gallery) or the build directory.
+#include "sfaeFaceScene.h"
 #include "vtkSFAEFaceSource.h"
 
 #include "vtkActor.h"
@@ -45,18 +46,11 @@ TEST(FaceGallery, RendersTheFaceFromAllSides)
 {
   vtkNew<vtkSFAEFaceSource> face;
   face->Update();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(face->GetOutputPort());
-  mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("BaseColor");
-  mapper->SetColorModeToDirectScalars();
-  mapper->ScalarVisibilityOn();
-  mapper->SetResolveCoincidentTopologyToPolygonOffset();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetInterpolationToGouraud();
-  actor->GetProperty()->SetSpecular(0.12);
-  actor->GetProperty()->SetSpecularPower(18);
+  // The scene `sfae render` and the viewer use (material, light rig, bounce from below), so the
+  // pictures show the face as users see it; a flat background keeps the coverage check simple.
+  sfae::FaceScene scene;
+  scene.setInputConnection(face->GetOutputPort());
+  scene.faceMapper()->SetResolveCoincidentTopologyToPolygonOffset();
   vtkNew<vtkPolyDataMapper> wireMapper;
   wireMapper->SetInputConnection(face->GetOutputPort());
   wireMapper->ScalarVisibilityOff();
@@ -66,22 +60,11 @@ TEST(FaceGallery, RendersTheFaceFromAllSides)
   wire->GetProperty()->SetColor(0.15, 0.1, 0.1);
   wire->GetProperty()->LightingOff();
 
-  vtkNew<vtkRenderer> ren;
-  ren->AddActor(actor);
+  vtkRenderer* ren = scene.renderer();
   ren->AddActor(wire);
+  ren->GradientBackgroundOff();
   ren->SetBackground(0.24, 0.26, 0.3);
-  ren->RemoveAllLights();
-  vtkNew<vtkLight> key, fill;
-  key->SetLightTypeToCameraLight();
-  key->SetPosition(1.0, 1.2, 1.5);
-  key->SetFocalPoint(0, 0, 0);
-  key->SetIntensity(0.85);
-  fill->SetLightTypeToCameraLight();
-  fill->SetPosition(-1.5, -0.3, 1.0);
-  fill->SetFocalPoint(0, 0, 0);
-  fill->SetIntensity(0.35);
-  ren->AddLight(key);
-  ren->AddLight(fill);
+  ren->UseFXAAOn();
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
   win->SetMultiSamples(0);
@@ -110,6 +93,7 @@ TEST(FaceGallery, RendersTheFaceFromAllSides)
     win->Render();
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(win);
+    grab->ShouldRerenderOff();
     grab->Update();
     vtkImageData* img = grab->GetOutput();
     // the face covers a good part of the frame and is not black

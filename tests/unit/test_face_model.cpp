@@ -483,8 +483,8 @@ TEST_F(FaceModel, HairlineAndHairVolume)
   ASSERT_NE(col, nullptr);
   auto lum = [&](vtkIdType v)
   { return col->GetComponent(v, 0) + col->GetComponent(v, 1) + col->GetComponent(v, 2); };
-  const double hairLum = lum(fpVertex(1104)), skinLum = lum(fpVertex(1101));
-  ASSERT_GT(skinLum, hairLum + 150); // the crown is hair-coloured, the forehead skin-coloured
+  const double hairLum = lum(fpVertex(1104)), skinLum = lum(fpVertex(503));
+  ASSERT_GT(skinLum, hairLum + 150); // the crown is hair-coloured, the cheek skin-coloured
   const double mid = 0.5 * (hairLum + skinLum);
   std::vector<std::pair<double, double>> line; // (y, luminance) of the front midline
   for (vtkIdType i = 0; i < Mesh->GetNumberOfPoints(); ++i)
@@ -507,6 +507,10 @@ TEST_F(FaceModel, HairlineAndHairVolume)
   EXPECT_EQ(crossings, 1) << "the midline should turn from skin to hair once";
   EXPECT_GT(hairline, fp(403).y + 3.0);
   EXPECT_LT(hairline, fp(1104).y - 3.0);
+  // 11.1 is the middle border between hair and forehead (MPEG-4): on that hairline. The colour
+  // blends over about 1.5 cm (a soft hairline) and 11.1 sits where the blend begins.
+  EXPECT_NEAR(fp(1101).y, hairline, 1.0);
+  EXPECT_LE(fp(1101).y, hairline);
   // the crown rises with the hair: at least 0.5 cm over the bare skull's top (face.json crown_y)
   std::ifstream in(sfae::dataFile("face.json"));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
