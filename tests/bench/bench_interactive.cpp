@@ -19,6 +19,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <vtkSmartPointer.h>
 
 #include <sys/resource.h>
 
@@ -27,8 +28,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -123,6 +126,50 @@ double rerenderRate(vtkRenderWindow* window, int runs, int renders)
   }
   return sfaebench::median(rates);
 }
+// rerenderRate with only the props `show` accepts visible. The widgets make their
+// representations visible again as they render, so the props are hidden before every render.
+double rerenderRateShowing(vtkRenderWindow* window, int runs, int renders,
+                           std::function<bool(vtkProp*)> show)
+{
+  struct Hide
+  {
+    vtkRenderWindow* window;
+    std::function<bool(vtkProp*)> show;
+    static void onStart(vtkObject*, unsigned long, void* cd, void*)
+    {
+      auto* h = static_cast<Hide*>(cd);
+      vtkRendererCollection* renderers = h->window->GetRenderers();
+      renderers->InitTraversal();
+      while (vtkRenderer* r = renderers->GetNextItem())
+      {
+        vtkPropCollection* props = r->GetViewProps();
+        props->InitTraversal();
+        while (vtkProp* p = props->GetNextProp())
+          if (!h->show(p)) p->VisibilityOff();
+      }
+    }
+  } hide{window, std::move(show)};
+  // What is visible now is put back afterwards (the overlays stay off, the face on).
+  std::vector<std::pair<vtkSmartPointer<vtkProp>, int>> visible;
+  vtkRendererCollection* renderers = window->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem())
+  {
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      visible.emplace_back(p, p->GetVisibility());
+  }
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&hide);
+  cb->SetCallback(&Hide::onStart);
+  const unsigned long tag = window->AddObserver(vtkCommand::StartEvent, cb);
+  const double rate = rerenderRate(window, runs, renders);
+  window->RemoveObserver(tag);
+  for (const auto& [p, v] : visible)
+    p->SetVisibility(v);
+  return rate;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -167,27 +214,21 @@ int main(int argc, char** argv)
     }
     // The same window re-rendered with nothing changed: the renderer's share of a frame.
     const double renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
-    // The same window with every prop hidden: what one displayed frame costs with nothing in
-    // it (background, VTK's framebuffer blits, the swap to the X server), the ceiling of any
-    // frame rate in this window.
-    vtkRendererCollection* renderers = viewer.window()->GetRenderers();
-    renderers->InitTraversal();
-    while (vtkRenderer* r = renderers->GetNextItem())
-    {
-      vtkPropCollection* props = r->GetViewProps();
-      props->InitTraversal();
-      while (vtkProp* p = props->GetNextProp())
-        p->VisibilityOff();
-    }
-    const double emptyMed = rerenderRate(viewer.window(), o.drags, o.moves);
+    // The same window showing only some props: nothing (what a displayed frame costs with
+    // nothing in it: background, VTK's framebuffer blits, the swap to the X server, the ceiling
+    // of any frame rate in this window), then the face alone (the 3D actors).
+    const double emptyMed =
+        rerenderRateShowing(viewer.window(), o.drags, o.moves, [](vtkProp*) { return false; });
+    const double faceMed = rerenderRateShowing(viewer.window(), o.drags, o.moves,
+                                               [](vtkProp* p) { return p->IsA("vtkActor") != 0; });
     const double med = sfaebench::median(fps);
     const double cpuMed = sfaebench::median(cpuPerFrame);
     const double rendersPerMove = moves ? double(renders) / moves : 0.0;
     std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves: median %.1f fps "
                 "(%.2f renders per move, %.1f ms CPU per frame); re-render alone %.1f fps; "
-                "empty window %.1f fps\n",
+                "empty window %.1f fps; the face alone %.1f fps\n",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
-                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed, emptyMed);
+                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed, emptyMed, faceMed);
     if (!o.json.empty())
     {
       std::ofstream out(o.json);
@@ -197,7 +238,8 @@ int main(int argc, char** argv)
       out << "], \"renders_per_move\": " << rendersPerMove
           << ", \"render_only_fps_median\": " << renderMed
           << ", \"empty_window_fps_median\": " << emptyMed
-          << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3 << ", \"width\": 1280, \"height\": 720"
+          << ", \"face_only_fps_median\": " << faceMed << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3
+          << ", \"width\": 1280, \"height\": 720"
           << ", \"offscreen\": " << (o.offscreen ? "true" : "false") << ", \"machine\": \""
           << sfaebench::machineLine() << "\"}\n";
       if (!out) throw std::runtime_error(o.json + ": cannot write");

@@ -150,6 +150,9 @@ def main(argv):
     empty = inter.get("empty_window_fps_median")
     if empty:
         label += f"; the same window with nothing in it: {empty:.0f} fps"
+    face_only = inter.get("face_only_fps_median")
+    if face_only:
+        label += f", with the face alone: {face_only:.0f} fps"
     rows.append((label + ")", f"{fps:.1f} fps", "–", "–", "≥ 60 fps", yes(fps >= 60)))
     bfps = batch["fps_median"]
     bcpu = batch.get("cpu_ms_per_frame", 0)
