@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 namespace sfae
 {
@@ -296,14 +295,7 @@ void writeFeaturePointFile(const FeaturePointFile& f, const std::string& path)
   }
   if (!f.license.empty()) root["license"] = f.license;
   const std::string text = twoLevels(root);
-  writeFileAtomically(path,
-                      [&](const std::string& tmp)
-                      {
-                        std::ofstream out(tmp, std::ios::binary);
-                        out << text;
-                        out.close();
-                        if (!out) throw std::runtime_error(path + ": write failed");
-                      });
+  writeTextAtomically(path, text);
 }
 
 } // namespace sfae

@@ -17,7 +17,6 @@
 #include <vtkTriangleFilter.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include <unistd.h>
 
@@ -67,17 +66,6 @@ MeshGroups groupsOf(vtkPolyData* mesh)
   return g;
 }
 
-void writeText(const std::string& path, const std::string& text)
-{
-  writeFileAtomically(path,
-                      [&](const std::string& tmp)
-                      {
-                        std::ofstream out(tmp, std::ios::binary);
-                        out << text;
-                        out.close();
-                        if (!out) throw std::runtime_error(path + ": write failed");
-                      });
-}
 } // namespace
 
 bool isLoadableMeshExtension(const std::string& ext)
@@ -141,8 +129,8 @@ LoadedModel loadModel(const ModelLoadOptions& o)
           (fs::temp_directory_path() / ("sfae-" + std::to_string(::getpid()) + "-" +
                                         fs::path(o.meshPath).stem().string() + ".influence.json"))
               .string();
-    writeText(path, mergeInfluence(dataFile("influence.json"), rig.influenceOverrides,
-                                   rig.areaSmoothingIterations));
+    writeTextAtomically(path, mergeInfluence(dataFile("influence.json"), rig.influenceOverrides,
+                                             rig.areaSmoothingIterations));
     out.influenceFile = path;
     out.notes.push_back("influence overrides merged into " + path);
   }

@@ -110,4 +110,10 @@ void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes
   }
 }
 
+void writeTextAtomically(const std::string& path, const std::string& text)
+{
+  const std::vector<unsigned char> bytes(text.begin(), text.end());
+  writeFileAtomically(path, [&](const std::string& tmp) { writeBytes(tmp, bytes, path); });
+}
+
 } // namespace sfae

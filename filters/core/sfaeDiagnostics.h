@@ -55,4 +55,7 @@ void writeFileAtomically(const std::string& path,
 void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes,
                 const std::string& shownAs);
 
+/// Writes a text file atomically (writeFileAtomically) with checked writes (writeBytes).
+void writeTextAtomically(const std::string& path, const std::string& text);
+
 } // namespace sfae
