@@ -42,7 +42,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonComputationalGeometry FiltersCore FiltersGeneral FiltersSources FiltersModeling
   IOLegacy IOXML IOPLY IOImage IOGeometry
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle InteractionWidgets RenderingLabel TestingRendering)
+  InteractionStyle InteractionWidgets RenderingLabel RenderingUI TestingRendering)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm CONFIG REQUIRED)

@@ -10,7 +10,7 @@ packages=(
   libvtk9-dev python3-vtk9 python3-numpy
   libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth x11-utils
+  xvfb xauth x11-utils libx11-dev
   libtinygltf-dev
   clang-14 libclang-rt-14-dev llvm-14 util-linux
 )

@@ -34,13 +34,15 @@ if(sfae_gui_sources)
     SFAE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   vtk_module_autoinit(TARGETS sfae_gui_tests MODULES ${VTK_LIBRARIES})
   add_dependencies(sfae_gui_tests sfae)
-  # One process (and one Xvfb server) per test: VTK 9.1's X interactor keeps global state, so
-  # a window's event loop after another window was destroyed is not safe in one process.
+  # One process per test: a test's windows, X state and timing stay its own. (All of them also
+  # pass in one process since the viewer has its own event loop, sfaeViewerInteractor.h.)
   set_target_properties(sfae_gui_tests PROPERTIES CROSSCOMPILING_EMULATOR
     "${SFAE_WITH_DISPLAY}")
   gtest_discover_tests(sfae_gui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 300 LABELS gui)
 endif()
 if(TARGET sfae_gui_tests)
-  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets PkgConfig::OIIO)
+  # X11: the `sfae view` tests send real X events to the viewer's window.
+  find_package(X11 REQUIRED)
+  target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets PkgConfig::OIIO X11::X11)
 endif()

@@ -3,6 +3,7 @@
 #include "sfaeFacePipeline.h"
 #include "sfaeFapFile.h"
 #include "sfaeOverlays.h"
+#include "sfaeViewerInteractor.h"
 #include "vtkSFAEFapDeformFilter.h"
 #include "vtkSFAEFapSliderPanel.h"
 
@@ -115,7 +116,8 @@ struct FaceViewer::Internals
   ViewerOptions Options;
   FaceScene Scene;
   vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderWindowInteractor> Interactor;
+  // Not VTK's own X interactor, which crashed a later viewer: see sfaeViewerInteractor.h.
+  vtkSmartPointer<vtkRenderWindowInteractor> Interactor = newViewerInteractor();
   vtkNew<ViewerStyle> Style;
   vtkNew<vtkSFAEFapSliderPanel> Panel;
   vtkNew<vtkTextActor> Status;
@@ -483,8 +485,9 @@ void FaceViewer::run()
   Internals& d = *Impl;
   d.LastTick = std::chrono::steady_clock::now();
   // 100 Hz tick: playback picks the frame from elapsed time, so it keeps the file's rate.
-  d.Interactor->CreateRepeatingTimer(10);
+  const int tick = d.Interactor->CreateRepeatingTimer(10);
   d.Interactor->Start();
+  d.Interactor->DestroyTimer(tick); // a later run() starts its own
 }
 
 void FaceViewer::toggleOverlay(Overlay o)

@@ -224,6 +224,38 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
   EXPECT_NEAR(double(watch.frameAtLast), elapsed * 10, 2.5);
 }
 
+// Viewers that are built, rendered and destroyed without running their event loops (a program
+// that exports only) must not break the event loop of a later viewer in the same process, and a
+// viewer's loop must run again after it ended. VTK 9.1's X interactor kept destroyed interactors
+// on its list of live ones (the next loop crashed on them) and dropped a finished one from it
+// (its second loop returned at once). Two viewers are destroyed so that at least one freed
+// interactor is not reused at the same address.
+TEST(Viewer, EventLoopRunsAfterOtherViewersWereDestroyedAndRunsTwice)
+{
+  {
+    FacePipeline pipelineA, pipelineB;
+    FaceViewer a(pipelineA, testOptions()), b(pipelineB, testOptions());
+    a.window()->Render();
+    b.window()->Render();
+  }
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions());
+  int ticks = 0;
+  vtkNew<vtkCallbackCommand> stop;
+  stop->SetClientData(&ticks);
+  stop->SetCallback(
+      [](vtkObject* caller, unsigned long, void* cd, void*)
+      {
+        if (++*static_cast<int*>(cd) % 3 == 0)
+          static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
+      });
+  viewer.interactor()->AddObserver(vtkCommand::TimerEvent, stop, -1.0);
+  viewer.run();
+  EXPECT_EQ(ticks, 3) << "the viewer's event loop ran its timer and ended";
+  viewer.run();
+  EXPECT_EQ(ticks, 6) << "the same viewer's event loop ran a second time";
+}
+
 TEST(Viewer, ExportedFilesReadBackEqual)
 {
   FacePipeline pipeline;
