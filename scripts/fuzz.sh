@@ -56,11 +56,18 @@ export SFAE_MODEL_READ_TIMEOUT=1
 work=${SFAE_FUZZ_WORK:-$root/$build/fuzz}
 mkdir -p "$work/artifacts" "$work/logs"
 
-# Inputs are cut at max_len: text formats stay small, models need room for a few hundred vertices.
+# Inputs are cut at max_len: models need room for a few hundred vertices; a data file's format
+# gets twice the size of the project's own file (at least 4 KiB), room for every section with
+# longer values, without spending the run on parsing inputs many times longer than any real file
+# (libFuzzer's executions per second fall as its inputs grow toward the limit).
 max_len_of() {
   case "$1" in
     fuzz_model_*) echo 65536 ;;
-    fuzz_fap_reader) echo 16384 ;;
+    fuzz_fap_reader | fuzz_obj_reader | fuzz_feature_points_json) echo 16384 ;;
+    fuzz_*_json)
+      local size
+      size=$(stat -c %s "$root/data/$(echo "$1" | sed 's/^fuzz_//; s/_json$//').json")
+      echo $(((2 * size + 1023) / 1024 * 1024 > 4096 ? (2 * size + 1023) / 1024 * 1024 : 4096)) ;;
     *) echo 16384 ;;
   esac
 }
