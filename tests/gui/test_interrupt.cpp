@@ -101,22 +101,9 @@ Killed runAndKill(const Command& c, const fs::path& dir, const fs::path& fap, in
                   int filesBefore)
 {
   const fs::path out = dir / "frames", err = dir / "stderr.txt";
-  std::vector<std::string> args = {SFAE_EXE, c.name, "--fap", fap.string(), "--out", out.string()};
+  std::vector<std::string> args = {c.name, "--fap", fap.string(), "--out", out.string()};
   args.insert(args.end(), c.extraArgs.begin(), c.extraArgs.end());
-  std::vector<char*> argv;
-  for (auto& a : args)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0)
-  {
-    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 2);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::execv(SFAE_EXE, argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = sfae::test::spawnSfae(args, err);
   // A file is new when it is no longer the old content.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   for (;;)

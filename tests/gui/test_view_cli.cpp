@@ -12,7 +12,6 @@
 
 #include <chrono>
 #include <csignal>
-#include <fcntl.h>
 #include <fstream>
 #include <sys/wait.h>
 #include <thread>
@@ -98,16 +97,8 @@ template <class Act> ViewRun runView(const std::string& tag, Act act)
                        << mask << "\n1 200\n";
   }
   const fs::path errFile = dir / "stderr.txt";
-  const pid_t pid = ::fork();
-  if (pid == 0)
-  {
-    const int fd = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 2);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::execl(SFAE_EXE, SFAE_EXE, "view", "--fap", fap.c_str(), "--size", "640x360", nullptr);
-    ::_exit(127);
-  }
+  const pid_t pid =
+      sfae::test::spawnSfae({"view", "--fap", fap.string(), "--size", "640x360"}, errFile);
   ViewRun run;
   Display* display = XOpenDisplay(nullptr);
   if (!display)

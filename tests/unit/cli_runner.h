@@ -2,12 +2,14 @@
 #pragma once
 
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace sfae::test
 {
@@ -60,6 +62,28 @@ inline CliRun runSfae(const std::string& args)
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// Starts `sfae <args>` in a child process without waiting for it (for tests that signal it or
+/// talk to its window): stderr goes to `errFile`, stdout to /dev/null. Returns the child's pid.
+inline pid_t spawnSfae(std::vector<std::string> args, const std::filesystem::path& errFile)
+{
+  args.insert(args.begin(), SFAE_EXE);
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0)
+  {
+    const int fd = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::execv(SFAE_EXE, argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 } // namespace sfae::test
