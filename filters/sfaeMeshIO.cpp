@@ -3,11 +3,13 @@
 #include "sfaeDiagnostics.h"
 #include "sfaeMeshTransfer.h"
 #include "sfaeModelCheck.h"
+#include "sfaePlyHeader.h"
 #include "sfaeVtkMessages.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -41,75 +43,6 @@ std::string meshExtension(const std::string& path)
 bool isWritableMeshExtension(const std::string& ext)
 {
   return ext == ".vtp" || ext == ".vtk" || ext == ".ply";
-}
-
-namespace
-{
-int plyTypeSize(const std::string& type)
-{
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-      type == "float32")
-    return 4;
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-} // namespace
-
-bool plyFileIsComplete(const std::string& path, vtkPolyData* mesh)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line, element;
-  std::uintmax_t headerBytes = 0, expected = 0, stride = 0;
-  long long count = 0;
-  bool binary = false, ended = false;
-  while (!ended && std::getline(in, line))
-  {
-    headerBytes += line.size() + 1;
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "format")
-    {
-      std::string f;
-      words >> f;
-      binary = f == "binary_little_endian" || f == "binary_big_endian";
-    }
-    else if (key == "element" || key == "end_header")
-    {
-      expected += stride * std::uintmax_t(count); // the element before
-      stride = 0;
-      count = 0;
-      if (key == "element") words >> element >> count;
-      ended = key == "end_header";
-    }
-    else if (key == "property")
-    {
-      std::string type;
-      words >> type;
-      if (type == "list")
-      {
-        // Lists are per cell: their lengths are the polygon sizes of the mesh written.
-        std::string countType, itemType;
-        words >> countType >> itemType;
-        if (element != "face" || !plyTypeSize(countType) || !plyTypeSize(itemType)) return false;
-        vtkIdType npts = 0;
-        const vtkIdType* ids = nullptr;
-        vtkCellArray* polys = mesh->GetPolys();
-        for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-          expected += plyTypeSize(countType) + std::uintmax_t(npts) * plyTypeSize(itemType);
-      }
-      else if (!plyTypeSize(type))
-        return false;
-      else
-        stride += plyTypeSize(type);
-    }
-  }
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ended || ec) return false;
-  return binary ? size == headerBytes + expected : size > headerBytes;
 }
 
 void writeMesh(vtkPolyData* mesh, const std::string& path)
@@ -209,6 +142,15 @@ vtkSmartPointer<vtkPolyData> readDirect(const std::string& path, const std::stri
     }
     return runReader(r.Get(), path, "VTK XML PolyData");
   }
+  if (ext == ".ply")
+  {
+    vtkNew<vtkPLYReader> r;
+    {
+      VtkErrorCapture capture;
+      if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a PLY file");
+    }
+    return runReader(r.Get(), path, "PLY");
+  }
   vtkNew<vtkPolyDataReader> r;
   {
     VtkErrorCapture capture;
@@ -307,7 +249,8 @@ vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const s
                      "could not be read: VTK's reader failed on it (" +
                          (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                               : "exit " + std::to_string(WEXITSTATUS(status))) +
-                         "): the file is damaged or not a VTK file");
+                         "): the file is damaged or not a " +
+                         std::string(ext == ".ply" ? "PLY" : "VTK") + " file");
   if (reply[0] == 'E') throw InputError(path, 0, reply.substr(1));
   vtkSmartPointer<vtkPolyData> mesh = unpackMesh(reply.substr(1));
   if (!mesh) throw InputError(path, 0, "could not be read (the reader's result did not arrive)");
@@ -317,10 +260,11 @@ vtkSmartPointer<vtkPolyData> readInChildProcess(const std::string& path, const s
 
 vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path)
 {
-  checkReadableFile(path, "a mesh file (.vtp or .vtk)");
+  checkReadableFile(path, "a mesh file (.vtp, .vtk or .ply)");
   const std::string ext = meshExtension(path);
-  if (ext != ".vtp" && ext != ".vtk")
-    throw InputError(path, 0, "unknown mesh format '" + ext + "' (expected .vtp or .vtk)");
+  if (ext != ".vtp" && ext != ".vtk" && ext != ".ply")
+    throw InputError(path, 0, "unknown mesh format '" + ext + "' (expected .vtp, .vtk or .ply)");
+  if (ext == ".ply") checkPlyBodyLength(path); // before VTK believes the header's counts
   return readInChildProcess(path, ext);
 }
 

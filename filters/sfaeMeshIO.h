@@ -26,14 +26,10 @@ SFAEFILTERS_EXPORT bool isWritableMeshExtension(const std::string& ext);
 /// as a full disk); an existing file at `path` is left as it was on failure.
 SFAEFILTERS_EXPORT void writeMesh(vtkPolyData* mesh, const std::string& path);
 
-/// Whether the binary PLY file at `path` is as long as its header says it must be for `mesh`
-/// (the one it was written from). VTK 9.1's PLY writer does not check its writes, so a full disk
-/// leaves a short file and a success code; the writers check before the temporary replaces the
-/// old file.
-SFAEFILTERS_EXPORT bool plyFileIsComplete(const std::string& path, vtkPolyData* mesh);
-
-/// Reads a .vtp or .vtk mesh as it is (no model check: a user's mesh that a feature-point file
-/// will turn into a model), in a child process so a reader crash or hang is an error, not ours.
+/// Reads a .vtp, .vtk or .ply mesh as it is (no model check: a user's mesh that a feature-point
+/// file will turn into a model; sfae::checkMeshGeometry is the check it needs), in a child
+/// process so a reader crash or hang is an error, not ours. A PLY whose header declares more
+/// than the file holds is refused before VTK's reader sees it (sfaePlyHeader.h).
 SFAEFILTERS_EXPORT vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path);
 
 /// Reads a .vtp or .vtk face model and checks it (sfaeModelCheck.h). Throws sfae::InputError

@@ -102,27 +102,36 @@ void checkPoints(vtkPolyData* mesh, const std::string& file)
   }
 }
 
-/// Returns the number of non-manifold edges and one of them.
-long long checkTriangles(vtkPolyData* mesh, const std::string& file, vtkIdType& edgeA,
-                         vtkIdType& edgeB)
+/// Every cell of `cells` (the mesh's `what`: "polygon", "triangle strip", ...) names vertices
+/// 0..n-1, and at least `minSize` of them.
+void checkCellIds(vtkCellArray* cells, vtkIdType n, const std::string& file, const char* what,
+                  vtkIdType minSize)
 {
-  vtkCellArray* polys = mesh->GetPolys();
-  if (!polys || polys->GetNumberOfCells() == 0) fail(file, "the mesh has no triangles");
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  std::unordered_map<unsigned long long, int> edges;
+  if (!cells) return;
   vtkIdType npts = 0;
   const vtkIdType* ids = nullptr;
   vtkIdType cell = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  for (cells->InitTraversal(); cells->GetNextCell(npts, ids); ++cell)
   {
-    if (npts < 3)
-      fail(file, "polygon " + std::to_string(cell) + " has " + count(npts, "vertex", "vertices") +
-                     ", expected at least 3");
+    if (npts < minSize)
+      fail(file, std::string(what) + " " + std::to_string(cell) + " has " +
+                     count(npts, "vertex", "vertices") + ", expected at least " +
+                     std::to_string(minSize));
     for (vtkIdType k = 0; k < npts; ++k)
       if (ids[k] < 0 || ids[k] >= n)
-        fail(file, "polygon " + std::to_string(cell) + " names vertex " + std::to_string(ids[k]) +
-                       ", but the mesh has " + count(n, "vertex", "vertices") + " (0.." +
-                       std::to_string(n - 1) + ")");
+        fail(file, std::string(what) + " " + std::to_string(cell) + " names vertex " +
+                       std::to_string(ids[k]) + ", but the mesh has " +
+                       count(n, "vertex", "vertices") + " (0.." + std::to_string(n - 1) + ")");
+  }
+}
+
+/// Returns the number of non-manifold edges among the polygons and one of them.
+long long countNonManifoldEdges(vtkCellArray* polys, vtkIdType& edgeA, vtkIdType& edgeB)
+{
+  std::unordered_map<unsigned long long, int> edges;
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
     for (vtkIdType k = 0; k < npts; ++k)
     {
       auto a = static_cast<unsigned long long>(ids[k]);
@@ -130,7 +139,6 @@ long long checkTriangles(vtkPolyData* mesh, const std::string& file, vtkIdType& 
       if (a > b) std::swap(a, b);
       ++edges[(a << 32) ^ b];
     }
-  }
   long long nonManifold = 0;
   for (const auto& [key, uses] : edges)
     if (uses > 2)
@@ -142,6 +150,11 @@ long long checkTriangles(vtkPolyData* mesh, const std::string& file, vtkIdType& 
       }
     }
   return nonManifold;
+}
+
+bool hasCells(vtkCellArray* cells)
+{
+  return cells && cells->GetNumberOfCells() > 0;
 }
 
 void checkFeaturePoints(vtkPolyData* mesh, const std::string& file)
@@ -231,18 +244,38 @@ void checkEyes(vtkPolyData* mesh, const std::string& file)
 
 } // namespace
 
-void checkFaceModel(vtkPolyData* mesh, const std::string& file, std::vector<Warning>* warnings)
+void checkMeshGeometry(vtkPolyData* mesh, const std::string& file, std::vector<Warning>* warnings)
 {
   if (!mesh) fail(file, "no mesh");
   checkPoints(mesh, file);
+  if (!hasCells(mesh->GetPolys()) && !hasCells(mesh->GetStrips()))
+    fail(file, "the mesh has no triangles");
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  checkCellIds(mesh->GetPolys(), n, file, "polygon", 3);
+  checkCellIds(mesh->GetStrips(), n, file, "triangle strip", 3);
+  checkCellIds(mesh->GetLines(), n, file, "line", 1);
+  checkCellIds(mesh->GetVerts(), n, file, "vertex cell", 1);
   vtkIdType a = 0, b = 0;
-  const long long nonManifold = checkTriangles(mesh, file, a, b);
+  const long long nonManifold =
+      mesh->GetPolys() ? countNonManifoldEdges(mesh->GetPolys(), a, b) : 0;
+  if (vtkDataArray* part = pointArray(mesh, "Part", file, false))
+    integers(part, file, "point array Part", -1, double(nameCount(mesh, "PartNames", file) - 1));
+  if (nonManifold > 0 && warnings)
+    warnings->push_back({file, 0,
+                         count(nonManifold, "non-manifold edge", "non-manifold edges") +
+                             " (edges of more than two triangles, e.g. between vertices " +
+                             std::to_string(a) + " and " + std::to_string(b) +
+                             "): the shading may crease there"});
+}
 
+void checkFaceModel(vtkPolyData* mesh, const std::string& file, std::vector<Warning>* warnings)
+{
+  checkMeshGeometry(mesh, file, warnings);
+  // The filters deform and shade polygons: a model's surface is its polygons alone.
+  if (!hasCells(mesh->GetPolys())) fail(file, "the mesh has no triangles");
   const vtkIdType areas = nameCount(mesh, "SpecificAreaNames", file);
   integers(pointArray(mesh, "SpecificArea", file, true), file, "point array SpecificArea", -1,
            double(areas - 1));
-  if (vtkDataArray* part = pointArray(mesh, "Part", file, false))
-    integers(part, file, "point array Part", -1, double(nameCount(mesh, "PartNames", file) - 1));
   // The forehead grid of the wrinkle filter, when the model has one (rows are cast to int).
   if (vtkDataArray* rows = pointArray(mesh, "ForeheadRow", file, false))
     integers(rows, file, "point array ForeheadRow", -1, 1e6);
@@ -253,13 +286,6 @@ void checkFaceModel(vtkPolyData* mesh, const std::string& file, std::vector<Warn
   checkFeaturePoints(mesh, file);
   checkFapu(mesh, file);
   checkEyes(mesh, file);
-
-  if (nonManifold > 0 && warnings)
-    warnings->push_back({file, 0,
-                         count(nonManifold, "non-manifold edge", "non-manifold edges") +
-                             " (edges of more than two triangles, e.g. between vertices " +
-                             std::to_string(a) + " and " + std::to_string(b) +
-                             "): the shading may crease there"});
 }
 
 } // namespace sfae

@@ -26,4 +26,12 @@ namespace sfae
 SFAEFILTERS_EXPORT void checkFaceModel(vtkPolyData* mesh, const std::string& file,
                                        std::vector<Warning>* warnings = nullptr);
 
+/// The part of checkFaceModel any mesh must pass before SFAE computes with it (a user's mesh that
+/// a feature-point file turns into a model): points, finite coordinates within +-1e6 cm,
+/// polygons or triangle strips, every cell naming vertices that exist (polygons and strips 3 or
+/// more), and, when the mesh has a Part point array, one integer per vertex naming an entry of
+/// PartNames (or -1). Non-manifold edges are a warning.
+SFAEFILTERS_EXPORT void checkMeshGeometry(vtkPolyData* mesh, const std::string& file,
+                                          std::vector<Warning>* warnings = nullptr);
+
 } // namespace sfae

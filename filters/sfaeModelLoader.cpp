@@ -4,13 +4,13 @@
 #include "sfaeDerivedRig.h"
 #include "sfaeFeaturePointFile.h"
 #include "sfaeMeshIO.h"
+#include "sfaeModelCheck.h"
 #include "sfaeObjReader.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -25,18 +25,6 @@ namespace sfae
 namespace
 {
 namespace fs = std::filesystem;
-
-vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
-{
-  vtkNew<vtkPLYReader> r;
-  if (!r->CanReadFile(path.c_str())) throw InputError(path, 0, "not a PLY file");
-  r->SetFileName(path.c_str());
-  r->Update();
-  if (r->GetErrorCode() != 0 || !r->GetOutput() || r->GetOutput()->GetNumberOfPolys() == 0)
-    throw InputError(path, 0, "could not be read as a PLY mesh with faces");
-  vtkSmartPointer<vtkPolyData> m = r->GetOutput();
-  return m;
-}
 
 // Polygons to triangles; vtkTriangleFilter keeps the point ids.
 vtkSmartPointer<vtkPolyData> triangulated(vtkPolyData* mesh)
@@ -96,6 +84,7 @@ LoadedModel loadModel(const ModelLoadOptions& o)
 
   vtkSmartPointer<vtkPolyData> mesh;
   MeshGroups groups;
+  std::vector<Warning> meshWarnings;
   if (ext == ".obj")
   {
     ObjMesh obj = readObj(o.meshPath);
@@ -106,8 +95,10 @@ LoadedModel loadModel(const ModelLoadOptions& o)
   }
   else
   {
-    vtkSmartPointer<vtkPolyData> raw =
-        ext == ".ply" ? readPly(o.meshPath) : readMeshFile(o.meshPath);
+    vtkSmartPointer<vtkPolyData> raw = readMeshFile(o.meshPath);
+    // VTK's readers take ids and arrays as the file gives them: a polygon naming a vertex the
+    // file does not have, or a Part value outside PartNames, must not reach the rig.
+    checkMeshGeometry(raw, o.meshPath, &meshWarnings);
     groups = groupsOf(raw);
     mesh = triangulated(raw);
   }
@@ -115,7 +106,8 @@ LoadedModel loadModel(const ModelLoadOptions& o)
 
   DerivedRig rig = deriveRig(mesh, groups, fp);
   out.model = rig.model;
-  out.warnings = rig.warnings;
+  out.warnings = meshWarnings;
+  out.warnings.insert(out.warnings.end(), rig.warnings.begin(), rig.warnings.end());
   out.notes = rig.notes;
   if (!rig.influenceOverrides.empty() || rig.areaSmoothingIterations >= 0)
   {

@@ -23,7 +23,7 @@ build=${SFAE_ASAN_BUILD_DIR:-build-asan}
 targets=(fuzz_fap_reader
   fuzz_face_json fuzz_influence_json fuzz_rigid_json fuzz_visemes_json fuzz_expressions_json
   fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
-  fuzz_model_vtp fuzz_model_vtk fuzz_obj_reader fuzz_feature_points_json)
+  fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
 
@@ -62,7 +62,7 @@ mkdir -p "$work/artifacts" "$work/logs"
 # (libFuzzer's executions per second fall as its inputs grow toward the limit).
 max_len_of() {
   case "$1" in
-    fuzz_model_*) echo 65536 ;;
+    fuzz_model_* | fuzz_head_mesh) echo 65536 ;;
     fuzz_fap_reader | fuzz_obj_reader | fuzz_feature_points_json) echo 16384 ;;
     fuzz_*_json)
       local size
@@ -76,6 +76,7 @@ dict_of() {
     fuzz_fap_reader) echo "$root/tests/fuzz/dict/fap.dict" ;;
     fuzz_model_vtp) echo "$root/tests/fuzz/dict/vtp.dict" ;;
     fuzz_model_vtk) echo "$root/tests/fuzz/dict/vtk.dict" ;;
+    fuzz_head_mesh) echo "$root/tests/fuzz/dict/head.dict" ;;
     fuzz_obj_reader) echo "$root/tests/fuzz/dict/obj.dict" ;;
     *) echo "$root/tests/fuzz/dict/json.dict" ;;
   esac

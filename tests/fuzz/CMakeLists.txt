@@ -25,3 +25,9 @@ foreach(ext vtp vtk)
   target_compile_definitions(fuzz_model_${ext} PRIVATE SFAE_FUZZ_EXTENSION=".${ext}")
   vtk_module_autoinit(TARGETS fuzz_model_${ext} MODULES ${VTK_LIBRARIES})
 endforeach()
+
+# A user's head mesh (.ply, .vtk, .vtp) with a feature-point file: the bring-your-own-head loader.
+sfae_add_fuzzer(fuzz_head_mesh fuzz_head_mesh.cpp SFAE::Filters ${VTK_LIBRARIES})
+target_compile_definitions(fuzz_head_mesh PRIVATE
+  SFAE_FUZZ_HEAD_FP="${CMAKE_CURRENT_SOURCE_DIR}/head.fp.json")
+vtk_module_autoinit(TARGETS fuzz_head_mesh MODULES ${VTK_LIBRARIES})

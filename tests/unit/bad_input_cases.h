@@ -142,6 +142,31 @@ inline BadInputCommand renderModel(const fs::path& dir, const std::string& text,
   return renderWith("", name);
 }
 
+/// `sfae export` of a user's head mesh `name` (with this text) and a minimal feature-point file.
+inline BadInputCommand exportHead(const fs::path& dir, const std::string& text,
+                                  const std::string& name)
+{
+  writeText(dir / name, text);
+  writeText(dir / "head.fp.json",
+            R"({"format": "sfae-feature-points", "version": 1, "feature_points": {"2.1": 0}})");
+  BadInputCommand c;
+  c.args = "export --model " + name + " --fp head.fp.json --out head.vtp";
+  c.check = [](const fs::path& d, const CliRun&)
+  { EXPECT_FALSE(fs::exists(d / "head.vtp")) << "no output from a bad head"; };
+  return c;
+}
+
+/// A PLY header of `vertices` vertices (x y z floats) and one triangle list, `format` ascii or
+/// binary_little_endian, followed by `body`.
+inline std::string plyText(const std::string& format, const std::string& vertices,
+                           const std::string& body)
+{
+  return "ply\nformat " + format + " 1.0\nelement vertex " + vertices +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+         "property list uchar int vertex_indices\nend_header\n" +
+         body;
+}
+
 inline BadInputCommand simple(const std::string& args)
 {
   BadInputCommand c;
@@ -509,6 +534,56 @@ inline const std::vector<BadInputCase>& badInputCases()
         "model.vtk: warning: 1 non-manifold edge (edges of more than two triangles, e.g. between "
         "vertices 2 and 8): the shading may crease there",
         0);
+
+    // ---- a user's head mesh (--model with --fp): VTK's readers believe what the file says ----
+    add(
+        "head-ply-huge-count", "head mesh: PLY header declaring more vertices than the file holds",
+        [](const fs::path& d)
+        { return exportHead(d, plyText("ascii", "1000000000", "0 0 0\n"), "head.ply"); },
+        "sfae: error: head.ply:3: the header declares 1000000000 vertex elements, but the file "
+        "holds 6 bytes after its header, too few for them (truncated, or a wrong count)",
+        1);
+    add(
+        "head-ply-truncated", "head mesh: binary PLY cut short",
+        [](const fs::path& d) {
+          return exportHead(d, plyText("binary_little_endian", "3", std::string(14, '\0')),
+                            "head.ply");
+        },
+        "sfae: error: head.ply:3: the header declares 3 vertex elements, but the file holds 14 "
+        "bytes after its header",
+        1);
+    add(
+        "head-reader-crash",
+        "head mesh: a PLY that crashes VTK's reader (a face naming vertex 10^8)",
+        [](const fs::path& d)
+        {
+          return exportHead(d, plyText("ascii", "3", "0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999\n"),
+                            "head.ply");
+        },
+        "sfae: error: head.ply: could not be read: VTK's reader failed on it", 1);
+    add(
+        "head-out-of-range", "head mesh: a polygon naming a vertex that does not exist",
+        [](const fs::path& d)
+        {
+          return exportHead(d,
+                            "# vtk DataFile Version 4.2\nhead\nASCII\nDATASET POLYDATA\n"
+                            "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 99999\n",
+                            "head.vtk");
+        },
+        "sfae: error: head.vtk: polygon 0 names vertex 99999, but the mesh has 3 vertices (0..2)",
+        1);
+    add(
+        "head-bad-group", "head mesh: a Part group id outside PartNames",
+        [](const fs::path& d)
+        {
+          return exportHead(d,
+                            "# vtk DataFile Version 4.2\nhead\nASCII\nDATASET POLYDATA\n"
+                            "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n"
+                            "FIELD FieldData 1\nPartNames 1 2 string\nskin\neyes\n"
+                            "POINT_DATA 3\nSCALARS Part int 1\nLOOKUP_TABLE default\n0 7 1\n",
+                            "head.vtk");
+        },
+        "sfae: error: head.vtk: point array Part entry 1 is 7, expected an integer in -1..1", 1);
 
     // ---- command-line arguments (status 2: the command line itself is wrong) ----
     add(
