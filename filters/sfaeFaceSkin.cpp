@@ -15,16 +15,33 @@ namespace sfae::face
 namespace
 {
 // Sorted knots (duplicates merged) subdivided into equal steps of about spacing(midpoint).
+// A head is about 25 cm tall and 60 cm round: a parameter file asking for more grid lines than
+// these is a typo (crown_y 1e6), which would otherwise build for hours or overflow the counts.
+constexpr double kMaxGridLines = 20000;
+constexpr double kMaxGridVertices = 4e6;
+
+/// How many grid cells of `spacing` fill `len`, at least 1; throws for an absurd count.
+int cellCount(double len, double spacing, const char* what)
+{
+  const double n = std::round(len / spacing);
+  if (!std::isfinite(n))
+    throw std::runtime_error(std::string("face builder: the ") + what +
+                             " cannot be laid out: their length is not a number (a head section "
+                             "of zero size?)");
+  if (n > kMaxGridLines)
+    throw std::runtime_error(std::string("face builder: the ") + what + " ask for " +
+                             std::to_string(static_cast<long long>(std::min(n, 1e18))) +
+                             " grid lines (at most " + std::to_string(int(kMaxGridLines)) +
+                             "): check the head's extent against the mesh spacing");
+  return std::max(1, static_cast<int>(n));
+}
+
 std::vector<int> intervalCounts(const std::vector<double>& knots,
-                                const std::function<double(double)>& spacing)
+                                const std::function<double(double)>& spacing, const char* what)
 {
   std::vector<int> n;
   for (size_t i = 0; i + 1 < knots.size(); ++i)
-  {
-    const double len = knots[i + 1] - knots[i];
-    n.push_back(
-        std::max(1, static_cast<int>(std::lround(len / spacing(0.5 * (knots[i] + knots[i + 1]))))));
-  }
+    n.push_back(cellCount(knots[i + 1] - knots[i], spacing(0.5 * (knots[i] + knots[i + 1])), what));
   return n;
 }
 
@@ -99,7 +116,7 @@ void Builder::buildSkin()
     if (s < P.sideLimitS || std::abs(s - P.earS) < earHalf + 1.0) return P.colSide;
     return P.colBack;
   };
-  std::vector<int> cn = intervalCounts(ck, colSpacing);
+  std::vector<int> cn = intervalCounts(ck, colSpacing, "columns (chart_scale, column_spacing)");
   // half the columns a multiple of 4, so the crown rows can halve the count three times
   int half = 0;
   for (int n : cn)
@@ -128,7 +145,8 @@ void Builder::buildSkin()
     if (y < P.eyeBlock[3]) return P.rowFace;
     return P.rowForehead;
   };
-  const std::vector<double> rowY = subdivide(rk, intervalCounts(rk, rowSpacing));
+  const std::vector<double> rowY =
+      subdivide(rk, intervalCounts(rk, rowSpacing, "rows (neck_bottom_y .. dome_start_y)"));
   const int Js = static_cast<int>(rowY.size());
 
   // dome rows: equal arc length along the front midline, fine up to the hairline
@@ -151,8 +169,15 @@ void Builder::buildSkin()
     double lenHair = 0;
     for (int k = 0; k <= n; ++k)
       if (S.dome(0, 0.5 * M_PI * k / n).y <= P.hairlineY) lenHair = arc[k];
-    const int n1 = std::max(1, static_cast<int>(std::lround(lenHair / P.rowForehead)));
-    const int n2 = std::max(2, static_cast<int>(std::lround((arc[n] - lenHair) / P.rowScalp)));
+    const int n1 = cellCount(lenHair, P.rowForehead, "dome rows (dome_start_y .. hairline_y)");
+    const int n2 =
+        std::max(2, cellCount(arc[n] - lenHair, P.rowScalp, "dome rows (hairline_y .. crown_y)"));
+    const double vertices = double(Nc) * double(Js + n1 + n2);
+    if (vertices > kMaxGridVertices)
+      throw std::runtime_error("face builder: the parameters ask for a grid of " +
+                               std::to_string(Nc) + " columns and " + std::to_string(Js + n1 + n2) +
+                               " rows (at most " + std::to_string(int(kMaxGridVertices)) +
+                               " vertices): check the head's extent against the mesh spacing");
     for (int k = 1; k <= n1; ++k)
       domePhi.push_back(phiAt(lenHair * k / n1));
     for (int k = 1; k < n2; ++k)

@@ -56,7 +56,18 @@ int vtkSFAEFaceSource::RequestData(vtkInformation*, vtkInformationVector**,
   sfae::face::FaceMesh m;
   try
   {
-    m = sfae::face::buildFace(sfae::face::loadParams(file));
+    const sfae::face::Params params = sfae::face::loadParams(file);
+    try
+    {
+      m = sfae::face::buildFace(params);
+    }
+    catch (const std::exception& e)
+    {
+      // The builder's reasons name no file; the parameters are the user's to change.
+      std::string why = e.what();
+      if (why.rfind("face builder: ", 0) == 0) why.erase(0, 14);
+      throw sfae::InputError(file, 0, "the face cannot be built from it: " + why);
+    }
   }
   catch (const std::exception& e)
   {

@@ -359,6 +359,22 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "face.json: key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm", 1);
     add(
+        "data-huge-extent", "data file: a head 10 km tall (a million grid rows)",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("face.json"), "\"crown_y\": 14.5", "\"crown_y\": 1e6");
+          auto c = simple("export --out face.vtp");
+          c.env.push_back(dataDirWith(d, "face.json", &text));
+          c.check = [](const fs::path& dir, const CliRun&)
+          { EXPECT_FALSE(fs::exists(dir / "face.vtp")); };
+          return c;
+        },
+        "face.json: the face cannot be built from it: the dome rows (hairline_y .. crown_y) ask "
+        "for "
+        "999993 grid lines (at most 20000): check the head's extent against the mesh spacing",
+        1);
+    add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",
         [](const fs::path& d)
         {
