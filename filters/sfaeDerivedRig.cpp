@@ -414,7 +414,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     }
     catch (const std::exception& e)
     {
-      throw InputError(file, 0, std::string("cannot measure the FAPU: ") + e.what());
+      // measureFapu's message already says what it could not do and which points are missing.
+      throw InputError(file, 0, e.what());
     }
   }
   if (!fapu.valid())

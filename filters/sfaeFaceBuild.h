@@ -40,7 +40,7 @@ struct RingBlock
 
 struct Builder
 {
-  Builder(const Params& p, FaceMesh& m) : P(p), S(p), M(m) {}
+  Builder(const Params& p, const BuildLimits& limits, FaceMesh& m) : P(p), L(limits), S(p), M(m) {}
 
   int vertex(const glm::dvec3& x, int part, const VertexTag& tag);
   void triangle(int a, int b, int c);
@@ -55,6 +55,7 @@ struct Builder
   void label();
 
   const Params& P;
+  const BuildLimits L;
   Shape S;
   FaceMesh& M;
   std::vector<VertexTag> tags;

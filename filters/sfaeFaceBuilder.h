@@ -89,8 +89,18 @@ struct FaceMesh
   Fapu fapu;
 };
 
-/// Throws std::runtime_error if the parameters cannot make a valid face (e.g. a ring block that
-/// does not fit its grid cells).
-FaceMesh buildFace(const Params& p);
+/// How large a face the builder agrees to make. A head is about 25 cm tall and 60 cm round, so
+/// the default allows spacings far finer than any useful mesh while refusing a parameter typo
+/// (crown_y 1e6) that would otherwise build for hours; a fuzzer sets a smaller budget so that
+/// every input builds within its time limit.
+struct BuildLimits
+{
+  double maxGridVertices = 4e6;
+};
+
+/// Throws std::runtime_error (its message starting "face builder: ") if the parameters cannot
+/// make a valid face (e.g. a ring block that does not fit its grid cells) or ask for a grid
+/// beyond `limits`.
+FaceMesh buildFace(const Params& p, const BuildLimits& limits = {});
 
 } // namespace sfae::face

@@ -470,20 +470,31 @@ void Builder::label()
   }
 
   // ---- FAPU from the feature points
-  M.fapu = measureFapu(
-      [&](int code) -> std::optional<Vec3>
-      {
-        for (size_t i = 0; i < M.fpCodes.size(); ++i)
-          if (M.fpCodes[i] == code)
-            return Vec3{M.fpPositions[i].x, M.fpPositions[i].y, M.fpPositions[i].z};
-        return std::nullopt;
-      });
+  try
+  {
+    M.fapu = measureFapu(
+        [&](int code) -> std::optional<Vec3>
+        {
+          for (size_t i = 0; i < M.fpCodes.size(); ++i)
+            if (M.fpCodes[i] == code)
+              return Vec3{M.fpPositions[i].x, M.fpPositions[i].y, M.fpPositions[i].z};
+          return std::nullopt;
+        });
+  }
+  catch (const std::runtime_error& e)
+  {
+    // Parameters can place the feature points so that a FAPU is not positive (a mouth raised
+    // above the nose tip): the face.json's to change, not a fault of the builder.
+    throw std::runtime_error(std::string("face builder: ") + e.what() +
+                             ": the eyes must lie apart and above the nose tip, the mouth below "
+                             "it (eyes.centre, nose, mouth.centre_y)");
+  }
 }
 
-FaceMesh buildFace(const Params& p)
+FaceMesh buildFace(const Params& p, const BuildLimits& limits)
 {
   FaceMesh m;
-  Builder b(p, m);
+  Builder b(p, limits, m);
   b.buildSkin();
   b.buildEyeballs();
   b.buildTeeth();

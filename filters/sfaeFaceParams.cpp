@@ -224,6 +224,9 @@ Params loadParams(const std::string& file)
   p.domeExponent = r.positive("head.dome_exponent");
   if (!(p.neckBottomY < p.faceBottomY && p.faceBottomY < p.mouthY && p.skullStartY < p.crownY))
     r.fail("head", "expected neck_bottom_y < face rows < dome_start_y < crown_y");
+  // The dome's rows are split at the hairline; a hairline at or above the crown splits nothing
+  // and left the scalp's arc with no length (NaN azimuths).
+  if (!(p.hairlineY < p.crownY)) r.fail("head.hairline_y", "must lie below crown_y");
 
   p.eyeS = r.positive("eyes.centre.0");
   p.eyeY = r.num("eyes.centre.1");
@@ -247,6 +250,10 @@ Params loadParams(const std::string& file)
   p.lidRings = r.integer("eyes.lid_rings", 1, static_cast<int>(p.eyeRings.size()));
   p.eyeballSegments = r.integer("eyes.eyeball_segments", 12, 96);
   if (p.irisRadius >= p.eyeballRadius) r.fail("eyes.iris_radius", "must be below eyeball_radius");
+  // The eyeball's rings run pupil edge, iris edge, sclera: a pupil as wide as the iris or
+  // wider has no iris ring to lie inside (and beyond the eyeball the ring has no angle at all).
+  if (p.pupilRatio >= 1)
+    r.fail("eyes.pupil_to_iris", "must be below 1 (the pupil lies inside the iris)");
   if (p.eyeHalfWidth > p.eyeballRadius + p.lidGap)
     r.fail("eyes.half_width", "the eye corners must lie on the lid sphere (<= radius + lid_gap)");
 

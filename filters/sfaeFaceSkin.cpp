@@ -16,9 +16,9 @@ namespace
 {
 // Sorted knots (duplicates merged) subdivided into equal steps of about spacing(midpoint).
 // A head is about 25 cm tall and 60 cm round: a parameter file asking for more grid lines than
-// these is a typo (crown_y 1e6), which would otherwise build for hours or overflow the counts.
+// this in one interval is a typo (crown_y 1e6), which would otherwise overflow the counts. The
+// whole grid's budget is BuildLimits::maxGridVertices.
 constexpr double kMaxGridLines = 20000;
-constexpr double kMaxGridVertices = 4e6;
 
 /// How many grid cells of `spacing` fill `len`, at least 1; throws for an absurd count.
 int cellCount(double len, double spacing, const char* what)
@@ -173,10 +173,11 @@ void Builder::buildSkin()
     const int n2 =
         std::max(2, cellCount(arc[n] - lenHair, P.rowScalp, "dome rows (hairline_y .. crown_y)"));
     const double vertices = double(Nc) * double(Js + n1 + n2);
-    if (vertices > kMaxGridVertices)
+    if (vertices > L.maxGridVertices)
       throw std::runtime_error("face builder: the parameters ask for a grid of " +
                                std::to_string(Nc) + " columns and " + std::to_string(Js + n1 + n2) +
-                               " rows (at most " + std::to_string(int(kMaxGridVertices)) +
+                               " rows (at most " +
+                               std::to_string(static_cast<long long>(L.maxGridVertices)) +
                                " vertices): check the head's extent against the mesh spacing");
     for (int k = 1; k <= n1; ++k)
       domePhi.push_back(phiAt(lenHair * k / n1));
@@ -228,6 +229,17 @@ void Builder::buildSkin()
   for (const Block& b : blocks)
     if (b.i1 - b.i0 < 2 || b.j1 - b.j0 < 2)
       throw std::runtime_error("face builder: a feature block is narrower than two grid cells");
+  // A ring block is stitched to the grid vertices round its rectangle; where two rectangles
+  // share cells, one's border runs through the other's removed cells (no vertices there).
+  const char* blockNames[] = {"mouth block (mouth.block)", "left eye block (eyes.block)",
+                              "right eye block (eyes.block)", "left ear block (ears.block)",
+                              "right ear block (ears.block)"};
+  for (size_t a = 0; a < blocks.size(); ++a)
+    for (size_t b = a + 1; b < blocks.size(); ++b)
+      if (blocks[a].i0 < blocks[b].i1 && blocks[b].i0 < blocks[a].i1 &&
+          blocks[a].j0 < blocks[b].j1 && blocks[b].j0 < blocks[a].j1)
+        throw std::runtime_error(std::string("face builder: the ") + blockNames[a] + " and the " +
+                                 blockNames[b] + " overlap: shrink or move one of them");
   auto insideBlock = [&](int j, int i)
   {
     for (const Block& b : blocks)

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace sfae
 {
@@ -133,6 +134,7 @@ FeaturePointFile readFeaturePointFile(const std::string& path)
     else if (k == "feature_points")
     {
       if (!v.is_object()) rigjson::fail(path, k, "expected an object keyed by FP (\"2.1\")");
+      std::map<int, std::string> keyOfCode; // "2.1" and "2.01" are two keys, one point
       for (auto p = v.begin(); p != v.end(); ++p)
       {
         const std::string key = k + "." + p.key();
@@ -160,7 +162,11 @@ FeaturePointFile readFeaturePointFile(const std::string& path)
         else
           rigjson::fail(path, key,
                         "expected a vertex id, a position [x, y, z] or {vertex, position}");
-        if (f.points.count(code)) rigjson::fail(path, key, "feature point given twice");
+        const auto [first, fresh] = keyOfCode.emplace(code, p.key());
+        if (!fresh)
+          rigjson::fail(path, key,
+                        "feature point " + featurePointName(code) + " is given twice (as '" +
+                            first->second + "' and '" + p.key() + "')");
         f.points[code] = e;
       }
     }

@@ -22,6 +22,8 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 vtkStandardNewMacro(vtkSFAEFaceSource);
 
@@ -63,10 +65,14 @@ int vtkSFAEFaceSource::RequestData(vtkInformation*, vtkInformationVector**,
     }
     catch (const std::exception& e)
     {
-      // The builder's reasons name no file; the parameters are the user's to change.
+      // The builder refuses parameters with its own "face builder: " reasons, which name no
+      // file: the parameters are the user's to change. Anything else is a fault of SFAE's and
+      // must not read as the user's mistake.
       std::string why = e.what();
-      if (why.rfind("face builder: ", 0) == 0) why.erase(0, 14);
-      throw sfae::InputError(file, 0, "the face cannot be built from it: " + why);
+      if (why.rfind("face builder: ", 0) != 0)
+        throw std::runtime_error("internal error while building the face of " + file +
+                                 " (a bug in SFAE; please report it with this file): " + why);
+      throw sfae::InputError(file, 0, "the face cannot be built from it: " + why.erase(0, 14));
     }
   }
   catch (const std::exception& e)

@@ -20,9 +20,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 build=${SFAE_ASAN_BUILD_DIR:-build-asan}
-targets=(fuzz_fap_reader
-  fuzz_face_json fuzz_influence_json fuzz_rigid_json fuzz_visemes_json fuzz_expressions_json
-  fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
+targets=(fuzz_fap_reader fuzz_json_parse
+  fuzz_face_json fuzz_face_build fuzz_influence_json fuzz_rigid_json fuzz_visemes_json
+  fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
@@ -60,13 +60,20 @@ mkdir -p "$work/artifacts" "$work/logs"
 # gets twice the size of the project's own file (at least 4 KiB), room for every section with
 # longer values, without spending the run on parsing inputs many times longer than any real file
 # (libFuzzer's executions per second fall as its inputs grow toward the limit).
+# The project's data file a target reads (fuzz_face_build builds from face.json).
+data_file_of() {
+  case "$1" in
+    fuzz_face_build) echo "$root/data/face.json" ;;
+    *) echo "$root/data/$(echo "$1" | sed 's/^fuzz_//; s/_json$//').json" ;;
+  esac
+}
 max_len_of() {
   case "$1" in
     fuzz_model_* | fuzz_head_mesh) echo 65536 ;;
     fuzz_fap_reader | fuzz_obj_reader | fuzz_feature_points_json) echo 16384 ;;
-    fuzz_*_json)
+    fuzz_*_json | fuzz_face_build)
       local size
-      size=$(stat -c %s "$root/data/$(echo "$1" | sed 's/^fuzz_//; s/_json$//').json")
+      size=$(stat -c %s "$(data_file_of "$1")")
       echo $(((2 * size + 1023) / 1024 * 1024 > 4096 ? (2 * size + 1023) / 1024 * 1024 : 4096)) ;;
     *) echo 16384 ;;
   esac
@@ -91,7 +98,7 @@ run_target() {
   # The current data file is a seed too (the committed copy may be older).
   case "$t" in
     fuzz_feature_points_json) ;;
-    fuzz_*_json) cp "$root/data/$(echo "$t" | sed 's/^fuzz_//; s/_json$//').json" "$corpus/current.json" ;;
+    fuzz_*_json | fuzz_face_build) cp "$(data_file_of "$t")" "$corpus/current.json" ;;
   esac
   local start=$SECONDS status=0
   "$root/$build/bin/$t" "$corpus" "$root/tests/fuzz/corpus/$t" \
@@ -109,7 +116,7 @@ run_target() {
     return 1
   fi
 }
-export -f run_target max_len_of dict_of
+export -f run_target data_file_of max_len_of dict_of
 export root build work
 
 if [ "$mode" = one ]; then

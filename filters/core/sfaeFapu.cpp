@@ -57,7 +57,7 @@ Fapu measureFapu(const FeaturePointLookup& lookup)
     std::string list;
     for (const auto& m : missing)
       list += (list.empty() ? "" : ", ") + m;
-    throw std::runtime_error("cannot measure FAPU: missing feature point(s) " + list);
+    throw std::runtime_error("cannot measure the FAPU: missing feature point(s) " + list);
   }
   Fapu f;
   f.IRISD0 = p31.y - p33.y;

@@ -22,7 +22,12 @@ constexpr int kMaxJsonDepth = 64;
 /// level deeper than kMaxJsonDepth.
 void checkJsonDepth(const std::string& text, const std::string& file);
 
-/// checkJsonDepth, then nlohmann::json::parse; every failure is an InputError with the line.
+/// Throws InputError(file, LINE, ...) at the second of two equal keys in one object, naming the
+/// key's path ("faps.open_jaw.radii") and the first one's line. `text` must be valid JSON.
+void checkJsonUniqueKeys(const std::string& text, const std::string& file);
+
+/// checkJsonDepth, nlohmann::json::parse, then checkJsonUniqueKeys; every failure is an
+/// InputError with the line.
 nlohmann::json parseJsonText(const std::string& text, const std::string& file);
 
 } // namespace sfae

@@ -11,10 +11,16 @@ endfunction()
 
 sfae_add_fuzzer(fuzz_fap_reader fuzz_fap_reader.cpp)
 
+# The JSON layer under every data file, against nlohmann's SAX events as a reference.
+sfae_add_fuzzer(fuzz_json_parse fuzz_json_parse.cpp nlohmann_json::nlohmann_json)
+
 foreach(format face influence rigid visemes expressions furrows wrinkles auxiliary)
   sfae_add_fuzzer(fuzz_${format}_json fuzz_data_file.cpp SFAE::Filters nlohmann_json::nlohmann_json)
   target_compile_definitions(fuzz_${format}_json PRIVATE SFAE_FUZZ_FORMAT="${format}")
 endforeach()
+
+# The face builder, from a face.json that loads (the loader alone is fuzz_face_json).
+sfae_add_fuzzer(fuzz_face_build fuzz_face_build.cpp SFAE::Filters)
 
 # The project's own readers of loaded heads (issue 8): OBJ and the feature-point file.
 sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIES})

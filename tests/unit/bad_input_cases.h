@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -156,6 +157,30 @@ inline BadInputCommand exportHead(const fs::path& dir, const std::string& text,
   return c;
 }
 
+/// `sfae export` of the OBJ head `obj` (as head.obj) with the feature-point file `fp` (as
+/// head.fp.json): the rows of a user's OBJ mesh and of the feature-point file itself.
+inline BadInputCommand exportObjHead(const fs::path& dir, const std::string& obj,
+                                     const std::string& fp)
+{
+  writeText(dir / "head.obj", obj);
+  writeText(dir / "head.fp.json", fp);
+  BadInputCommand c;
+  c.args = "export --model head.obj --fp head.fp.json --out head.vtp";
+  c.check = [](const fs::path& d, const CliRun&)
+  { EXPECT_FALSE(fs::exists(d / "head.vtp")) << "no output from a bad head"; };
+  return c;
+}
+
+/// One triangle, a valid OBJ mesh.
+inline const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+/// A feature-point file whose "feature_points" object holds `points` (lines of its own).
+inline std::string fpFileWith(const std::string& points)
+{
+  return "{\"format\": \"sfae-feature-points\", \"version\": 1,\n \"feature_points\": {\n" +
+         points + "\n }\n}\n";
+}
+
 /// A PLY header of `vertices` vertices (x y z floats) and one triangle list, `format` ascii or
 /// binary_little_endian, followed by `body`.
 inline std::string plyText(const std::string& format, const std::string& vertices,
@@ -171,6 +196,16 @@ inline BadInputCommand simple(const std::string& args)
 {
   BadInputCommand c;
   c.args = args;
+  return c;
+}
+
+/// `sfae export` of the built-in face built from a copy of data/ whose face.json is `text`: the
+/// export must fail before it writes anything.
+inline BadInputCommand exportFaceWith(const fs::path& dir, const std::string& text)
+{
+  auto c = simple("export --out face.vtp");
+  c.env.push_back(dataDirWith(dir, "face.json", &text));
+  c.check = [](const fs::path& d, const CliRun&) { EXPECT_FALSE(fs::exists(d / "face.vtp")); };
   return c;
 }
 
@@ -322,9 +357,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         {
           const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
                                           "\"eyeball_segments\": \"24\"");
-          auto c = simple("export --out face.vtp");
-          c.env.push_back(dataDirWith(d, "face.json", &text));
-          return c;
+          return exportFaceWith(d, text);
         },
         "face.json: key 'eyes.eyeball_segments': expected an integer", 1);
     add(
@@ -333,9 +366,7 @@ inline const std::vector<BadInputCase>& badInputCases()
         {
           const std::string text = edited(dataText("face.json"), "\"eyeball_segments\": 24",
                                           "\"eyeball_segments\": 500");
-          auto c = simple("export --out face.vtp");
-          c.env.push_back(dataDirWith(d, "face.json", &text));
-          return c;
+          return exportFaceWith(d, text);
         },
         "face.json: key 'eyes.eyeball_segments': expected an integer in 12..96", 1);
     add(
@@ -353,9 +384,7 @@ inline const std::vector<BadInputCase>& badInputCases()
           const std::string text =
               edited(dataText("face.json"), "\"column_spacing\": {\"face\": 0.3",
                      "\"column_spacing\": {\"face\": 0.00001");
-          auto c = simple("export --out face.vtp");
-          c.env.push_back(dataDirWith(d, "face.json", &text));
-          return c;
+          return exportFaceWith(d, text);
         },
         "face.json: key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm", 1);
     add(
@@ -364,15 +393,56 @@ inline const std::vector<BadInputCase>& badInputCases()
         {
           const std::string text =
               edited(dataText("face.json"), "\"crown_y\": 14.5", "\"crown_y\": 1e6");
-          auto c = simple("export --out face.vtp");
-          c.env.push_back(dataDirWith(d, "face.json", &text));
-          c.check = [](const fs::path& dir, const CliRun&)
-          { EXPECT_FALSE(fs::exists(dir / "face.vtp")); };
-          return c;
+          return exportFaceWith(d, text);
         },
         "face.json: the face cannot be built from it: the dome rows (hairline_y .. crown_y) ask "
         "for "
         "999993 grid lines (at most 20000): check the head's extent against the mesh spacing",
+        1);
+    add(
+        "data-overlapping-blocks", "data file: two feature blocks of the face grid overlap",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("face.json"), "\"block\": [0.9, 5.4,", "\"block\": [0.9, 15.4,");
+          return exportFaceWith(d, text);
+        },
+        "face.json: the face cannot be built from it: the left eye block (eyes.block) and the "
+        "left ear block (ears.block) overlap: shrink or move one of them",
+        1);
+    add(
+        "data-hairline-above-crown", "data file: a hairline above the crown of the head",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("face.json"), "\"hairline_y\": 10.5", "\"hairline_y\": 20.5");
+          return renderWith(dataDirWith(d, "face.json", &text));
+        },
+        "face.json: key 'head.hairline_y': must lie below crown_y", 1);
+    add(
+        "data-mouth-above-nose", "data file: a mouth so high and narrow its corners pass the nose",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(edited(dataText("face.json"), "\"centre_y\": -3.05,", "\"centre_y\": -1.05,"),
+                     "\"half_width\": 1.95,", "\"half_width\": 0.95,");
+          return exportFaceWith(d, text);
+        },
+        "face.json: the face cannot be built from it: FAPU not positive (feature points out of "
+        "place): IRISD0=1.15 ES0=6.294 ENS0=4.56 MNS0=-0.02 MW0=3.319: the eyes must lie apart "
+        "and above the nose tip, the mouth below it (eyes.centre, nose, mouth.centre_y)",
+        1);
+    add(
+        "data-duplicate-key", "data file: a key given twice in one object (a copied block)",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("influence.json"), "\"raise_b_midlip\": {",
+                     "\"raise_b_midlip\": {\"radii\": [1, 1, 1]},\n    \"raise_b_midlip\": {");
+          return renderWith(dataDirWith(d, "influence.json", &text));
+        },
+        "influence.json:10: key 'faps.raise_b_midlip' is given twice in one object (also on line "
+        "9): only one of them could be used; remove or rename one",
         1);
     add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",
@@ -383,6 +453,22 @@ inline const std::vector<BadInputCase>& badInputCases()
           return renderWith(dataDirWith(d, "auxiliary.json", &text));
         },
         "auxiliary.json:2: invalid JSON: nested deeper than 64 levels (the data files need a few)",
+        1);
+    add(
+        "data-nul-byte", "data file: a NUL byte after the JSON (a binary file, a broken copy)",
+        [](const fs::path& d)
+        {
+          const std::string text = dataText("auxiliary.json") + std::string(1, '\0') + "{\"x\"";
+          return renderWith(dataDirWith(d, "auxiliary.json", &text));
+        },
+        []
+        {
+          const std::string text = dataText("auxiliary.json");
+          return "auxiliary.json:" +
+                 std::to_string(std::count(text.begin(), text.end(), '\n') + 1) +
+                 ": invalid JSON: a NUL byte at byte " + std::to_string(text.size() + 1) +
+                 " (a data file is UTF-8 text: is this a binary file?)";
+        }(),
         1);
 
     // ---- face models (--model FILE.vtp / FILE.vtk) ----
@@ -600,6 +686,93 @@ inline const std::vector<BadInputCase>& badInputCases()
                             "head.vtk");
         },
         "sfae: error: head.vtk: point array Part entry 1 is 7, expected an integer in -1..1", 1);
+
+    // ---- a user's OBJ head and its feature-point file (--model FILE.obj --fp FILE.fp.json) ----
+    add(
+        "head-obj-out-of-range", "head mesh: an OBJ face naming a vertex not read yet",
+        [](const fs::path& d) {
+          return exportObjHead(d, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+                               fpFileWith("  \"2.1\": 0"));
+        },
+        "sfae: error: head.obj:4: face corner 4 refers to no vertex read so far (3 vertices)", 1);
+    add(
+        "head-obj-wrong-type", "head mesh: an OBJ coordinate that is not a number",
+        [](const fs::path& d) {
+          return exportObjHead(d, "v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n",
+                               fpFileWith("  \"2.1\": 0"));
+        },
+        "sfae: error: head.obj:2: expected a number, found 'x'", 1);
+    add(
+        "head-obj-nan", "head mesh: an OBJ coordinate NaN",
+        [](const fs::path& d) {
+          return exportObjHead(d, "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n",
+                               fpFileWith("  \"2.1\": 0"));
+        },
+        "sfae: error: head.obj:2: expected a finite number, found 'nan'", 1);
+    add(
+        "head-obj-no-faces", "head mesh: an OBJ file of vertices only",
+        [](const fs::path& d)
+        { return exportObjHead(d, "v 0 0 0\nv 1 0 0\nv 0 1 0\n", fpFileWith("  \"2.1\": 0")); },
+        "sfae: error: head.obj: the OBJ file has no faces", 1);
+    add(
+        "fp-missing", "feature-point file: missing",
+        [](const fs::path& d)
+        {
+          auto c = exportObjHead(d, kTriangleObj, "");
+          c.args = "export --model head.obj --fp none.fp.json --out head.vtp";
+          return c;
+        },
+        "sfae: error: none.fp.json: no such file (expected a feature-point file (JSON))", 1);
+    add(
+        "fp-truncated", "feature-point file: truncated JSON",
+        [](const fs::path& d)
+        {
+          return exportObjHead(d, kTriangleObj,
+                               "{\"format\": \"sfae-feature-points\", \"version\": 1,\n"
+                               " \"feature_points\": {\n  \"2.1\": 0,");
+        },
+        "sfae: error: head.fp.json:3: invalid JSON: [json.exception.parse_error.101] parse error "
+        "at "
+        "line 3, column 12: syntax error while parsing object key - unexpected end of input; "
+        "expected string literal",
+        1);
+    add(
+        "fp-unknown-code", "feature-point file: a code that is not an MPEG-4 feature point",
+        [](const fs::path& d)
+        { return exportObjHead(d, kTriangleObj, fpFileWith("  \"12.1\": 0")); },
+        "sfae: error: head.fp.json: key 'feature_points.12.1': '12.1' is not an MPEG-4 feature "
+        "point (like \"2.1\")",
+        1);
+    add(
+        "fp-out-of-range", "feature-point file: a vertex id beyond the mesh",
+        [](const fs::path& d)
+        { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 99999999")); },
+        "sfae: error: head.fp.json: key 'feature_points.2.1': vertex 99999999 is beyond the mesh's "
+        "3 vertices",
+        1);
+    add(
+        "fp-duplicated-key", "feature-point file: a feature point given twice (the same key)",
+        [](const fs::path& d)
+        { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 0,\n  \"2.1\": 1")); },
+        "sfae: error: head.fp.json:4: key 'feature_points.2.1' is given twice in one object (also "
+        "on line 3): only one of them could be used; remove or rename one",
+        1);
+    add(
+        "fp-duplicated-code", "feature-point file: a feature point given twice (two spellings)",
+        [](const fs::path& d)
+        { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 0,\n  \"2.01\": 1")); },
+        "sfae: error: head.fp.json: key 'feature_points.2.1': feature point 2.1 is given twice (as "
+        "'2.01' and '2.1')",
+        1);
+    add(
+        "fp-missing-required",
+        "feature-point file: the points the FAPU are measured between missing",
+        [](const fs::path& d)
+        { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 0")); },
+        "sfae: error: head.fp.json: cannot measure the FAPU: missing feature point(s) 3.1, 3.3, "
+        "3.5, "
+        "3.6, 9.15, 2.2, 8.3, 8.4",
+        1);
 
     // ---- command-line arguments (status 2: the command line itself is wrong) ----
     add(

@@ -1,6 +1,8 @@
 // The built-in neutral face (vtkSFAEFaceSource): mesh quality, topology, labels, feature points
 // and FAPU, determinism, parameter errors.
 #include "sfaeDataPath.h"
+#include "sfaeFaceBuilder.h"
+#include "sfaeFaceParams.h"
 #include "sfaeMpeg4Tables.h"
 #include "vtkSFAEFaceSource.h"
 
@@ -689,5 +691,29 @@ TEST(FaceModelParameters, BadFilesAreReportedWithFileAndKey)
   // the shipped file works when named explicitly
   auto [ok4, err4] = runWith(sfae::dataFile("face.json"));
   EXPECT_TRUE(ok4) << err4;
+}
+
+// The builder's size budget (BuildLimits): a grid beyond it is refused with the counts, before
+// anything of that size is made; the built-in face fits the budget fuzz_face_build gives it.
+TEST(FaceBuilder, RefusesAGridBeyondItsBudget)
+{
+  const sfae::face::Params params = sfae::face::loadParams(sfae::dataFile("face.json"));
+  sfae::face::BuildLimits tiny;
+  tiny.maxGridVertices = 1000;
+  try
+  {
+    sfae::face::buildFace(params, tiny);
+    FAIL() << "a 1000-vertex budget built the face";
+  }
+  catch (const std::runtime_error& e)
+  {
+    const std::string why = e.what();
+    EXPECT_EQ(why.rfind("face builder: the parameters ask for a grid of ", 0), 0u) << why;
+    EXPECT_NE(why.find("(at most 1000 vertices)"), std::string::npos) << why;
+  }
+  sfae::face::BuildLimits fuzzBudget;
+  fuzzBudget.maxGridVertices = 40000;
+  const sfae::face::FaceMesh m = sfae::face::buildFace(params, fuzzBudget);
+  EXPECT_EQ(m.points.size(), sfae::face::buildFace(params).points.size());
 }
 } // namespace

@@ -2,6 +2,7 @@
 // each kept as a test of the behaviour that was fixed. The crashing inputs themselves are also in
 // the seed corpora (tests/fuzz/corpus/<target>/regression_*), so every fuzz run replays them.
 #include "sfaeDataPath.h"
+#include "sfaeFaceBuilder.h"
 #include "sfaeFaceParams.h"
 #include "sfaeFapFile.h"
 #include "sfaeFxCalibration.h"
@@ -134,6 +135,32 @@ TEST(FuzzRegression, DeeplyNestedJsonIsRefusedBeforeParsing)
                 ":2: invalid JSON: nested deeper than 64 levels (the data files need a few)");
 }
 
+// fuzz_face_json, fuzz_influence_json, fuzz_auxiliary_json, fuzz_face_build: nlohmann ends its
+// input at a NUL byte outside a string, so "8\0{..." parsed as the number 8 and the scan for
+// duplicate keys then read the text after the NUL, met an invalid escape and let nlohmann's
+// parse_error escape (std::terminate). Every data file goes through parseJsonText.
+TEST(FuzzRegression, NulByteInJsonIsAnInputError)
+{
+  const auto dir = sfae::test::scratchDir("fuzzreg");
+  const auto path = (dir / "nul.json").string();
+  std::ofstream(path, std::ios::binary) << std::string("{\"a\": 1}\n\0{\"b\\$\": 2}", 20);
+  EXPECT_EQ(inputError([&] { sfae::loadRigConfig(path); }),
+            path + ":2: invalid JSON: a NUL byte at byte 10 (a data file is UTF-8 text: is this a "
+                   "binary file?)");
+  for (const char* target : {"fuzz_face_json", "fuzz_influence_json", "fuzz_auxiliary_json"})
+  {
+    const std::string seed =
+        std::string(SFAE_TEST_DATA) + "/../fuzz/corpus/" + target + "/regression_nul_byte.json";
+    const std::string why = inputError([&] { sfae::loadRigConfig(seed); });
+    EXPECT_NE(why.find(": invalid JSON: a NUL byte at byte "), std::string::npos) << why;
+  }
+  const std::string face =
+      std::string(SFAE_TEST_DATA) + "/../fuzz/corpus/fuzz_face_build/regression_nul_byte.json";
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(face); }),
+            face + ":1: invalid JSON: a NUL byte at byte 2 (a data file is UTF-8 text: is this a "
+                   "binary file?)");
+}
+
 // fuzz_model_vtk: VTK 9.1's legacy reader dereferences null on a file that ends right after
 // "FIELD" (vtkDataReader::ReadString). VTK's readers now run in a child process; its crash is
 // the file's error.
@@ -193,4 +220,67 @@ TEST(FuzzRegression, ObjCoordinatesMustBeFiniteFloats)
     const std::string error = inputError([&] { sfae::readObj(path); });
     EXPECT_EQ(error.rfind(path + ":3: ", 0), 0u) << bad << error;
   }
+}
+
+/// What the face builder says when it refuses the face a fuzz_face_build seed describes (a test
+/// failure, and "", when the face builds).
+static std::string builderRefusal(const std::string& seed)
+{
+  const sfae::face::Params params = sfae::face::loadParams(
+      std::string(SFAE_TEST_DATA) + "/../fuzz/corpus/fuzz_face_build/" + seed);
+  try
+  {
+    sfae::face::buildFace(params);
+  }
+  catch (const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  ADD_FAILURE() << seed << " built a face";
+  return "";
+}
+
+// fuzz_face_build: an eye block stretched over the ear block. The eye's ring was stitched to grid
+// vertices inside the ear's rectangle, which the ear had removed: an index of -1 read out of
+// bounds, and `sfae export` crashed. Overlapping blocks are now refused by name.
+TEST(FuzzRegression, OverlappingFeatureBlocksAreRefused)
+{
+  EXPECT_EQ(builderRefusal("regression_overlapping_blocks.json"),
+            "face builder: the left eye block (eyes.block) and the left ear block (ears.block) "
+            "overlap: shrink or move one of them");
+}
+
+// fuzz_face_build: a pupil 5.3 times the iris (wider than the eyeball) gave the eyeball's pupil
+// ring the angle asin(2.5): NaN points in a face that built. The loader now refuses a pupil that
+// is not smaller than the iris.
+TEST(FuzzRegression, PupilWiderThanTheIrisIsRefused)
+{
+  const std::string path = std::string(SFAE_TEST_DATA) +
+                           "/../fuzz/corpus/fuzz_face_build/regression_pupil_wider_than_iris.json";
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
+            path + ": key 'eyes.pupil_to_iris': must be below 1 (the pupil lies inside the iris)");
+}
+
+// fuzz_face_build: a mouth raised and narrowed until its feature points pass the nose's gave a
+// negative MNS0, and measureFapu's plain runtime_error left the builder as if it were a fault
+// of SFAE's (sfae said "internal error"). The builder now refuses such parameters itself.
+TEST(FuzzRegression, FeaturePointsOutOfPlaceAreTheParametersFault)
+{
+  const std::string why = builderRefusal("regression_mouth_above_nose_tip.json");
+  EXPECT_EQ(why.rfind("face builder: FAPU not positive (feature points out of place): ", 0), 0u)
+      << why;
+  EXPECT_NE(why.find("MNS0=-0.02"), std::string::npos) << why;
+}
+
+// fuzz_face_build: a hairline at or above the crown left the scalp's part of the dome without
+// length, and the hairline distance cast a NaN azimuth to int (UBSan). The loader refuses it.
+TEST(FuzzRegression, HairlineAboveTheCrownIsRefused)
+{
+  const std::string path = std::string(SFAE_TEST_DATA) +
+                           "/../fuzz/corpus/fuzz_face_build/regression_hairline_above_crown.json";
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
+            path + ": key 'head.hairline_y': must lie below crown_y");
+  const auto atCrown = editedDataFile("face.json", "\"hairline_y\": 10.5", "\"hairline_y\": 14.5");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(atCrown); }),
+            atCrown + ": key 'head.hairline_y': must lie below crown_y");
 }
