@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sfae::face
@@ -259,6 +260,15 @@ void Builder::label()
       if (pred(rb.cn[k], rb.sn[k])) return rb.ring[r][k];
     throw std::runtime_error("face builder: a feature point vertex is missing from its ring");
   };
+  // A search below that finds no vertex means the parameters moved the part it searches out
+  // of reach; say which feature point, before a -1 indexes anything.
+  auto found = [](int v, int code, const char* where)
+  {
+    if (v < 0)
+      throw std::runtime_error("face builder: no vertex for feature point " +
+                               featurePointName(code) + ": " + where);
+    return v;
+  };
   auto isUp = [](double c, double s) { return c == 0 && s > 0; };
   auto isDown = [](double c, double s) { return c == 0 && s < 0; };
   auto isPlus = [](double c, double s) { return c == 1 && s == 0; };
@@ -276,7 +286,7 @@ void Builder::label()
   auto closestOnRing = [&](int r, bool upper, double targetX)
   {
     int best = -1;
-    double bd = 1e30;
+    double bd = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < mouth.cn.size(); ++k)
     {
       if (upper ? mouth.sn[k] <= 0 : mouth.sn[k] >= 0) continue;
@@ -291,14 +301,15 @@ void Builder::label()
     return best;
   };
   const double x24 = M.points[fpVertex[204]].x, x83 = M.points[fpVertex[803]].x;
-  fpVertex[206] = closestOnRing(0, true, 0.5 * x24);
-  fpVertex[207] = closestOnRing(0, true, -0.5 * x24);
-  fpVertex[208] = closestOnRing(0, false, 0.5 * x24);
-  fpVertex[209] = closestOnRing(0, false, -0.5 * x24);
-  fpVertex[805] = closestOnRing(Rv, true, 0.5 * x83);
-  fpVertex[806] = closestOnRing(Rv, true, -0.5 * x83);
-  fpVertex[807] = closestOnRing(Rv, false, 0.5 * x83);
-  fpVertex[808] = closestOnRing(Rv, false, -0.5 * x83);
+  const char* contour = "the mouth ring has no vertex on that lip";
+  fpVertex[206] = found(closestOnRing(0, true, 0.5 * x24), 206, contour);
+  fpVertex[207] = found(closestOnRing(0, true, -0.5 * x24), 207, contour);
+  fpVertex[208] = found(closestOnRing(0, false, 0.5 * x24), 208, contour);
+  fpVertex[209] = found(closestOnRing(0, false, -0.5 * x24), 209, contour);
+  fpVertex[805] = found(closestOnRing(Rv, true, 0.5 * x83), 805, contour);
+  fpVertex[806] = found(closestOnRing(Rv, true, -0.5 * x83), 806, contour);
+  fpVertex[807] = found(closestOnRing(Rv, false, 0.5 * x83), 807, contour);
+  fpVertex[808] = found(closestOnRing(Rv, false, -0.5 * x83), 808, contour);
   {
     // Cupid's bow peaks: highest vertex of the upper vermilion border on each side
     for (int sgn : {1, -1})
@@ -310,7 +321,10 @@ void Builder::label()
         if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > 1.5) continue;
         if (best < 0 || M.points[v].y > M.points[best].y) best = v;
       }
-      fpVertex[sgn > 0 ? 810 : 809] = best;
+      const int code = sgn > 0 ? 810 : 809;
+      fpVertex[code] = found(best, code,
+                             "no upper vermilion vertex within 1.5 cm of the midline on its side "
+                             "(mouth.half_width, mouth.ring_heights)");
     }
   }
   for (int e = 0; e < 2; ++e)
@@ -353,7 +367,7 @@ void Builder::label()
     for (size_t v = 0; v < n; ++v)
       if (M.part[v] == PartSkin && tags[v].s == 0 && (tip < 0 || M.points[v].z > M.points[tip].z))
         tip = int(v);
-    fpVertex[903] = tip;
+    fpVertex[903] = found(tip, 903, "no skin vertex on the midline");
   }
 
   // ---- feature points from chart targets: the nearest free skin vertex of the chart
@@ -368,7 +382,7 @@ void Builder::label()
   auto nearest = [&](double s, double y)
   {
     int best = -1;
-    double bd = 1e30;
+    double bd = std::numeric_limits<double>::infinity();
     for (size_t v = 0; v < n; ++v)
     {
       if (M.part[v] != PartSkin || owner[v] >= 0 || tags[v].region == RegionEar) continue;
@@ -392,7 +406,8 @@ void Builder::label()
     for (int code : {t.code, mirrorFeaturePoint(t.code)})
     {
       if (fpVertex.count(code)) continue;
-      const int v = nearest(code == t.code ? s : -s, t.y);
+      const int v = found(nearest(code == t.code ? s : -s, t.y), code,
+                          "every free skin vertex of the chart is taken by another feature point");
       fpVertex[code] = v;
       owner[v] = code;
     }

@@ -366,6 +366,14 @@ Params loadParams(const std::string& file)
       t.s = a[0];
       t.y = a[1];
     }
+    // A target off the head has no nearest vertex worth the name (and one 1e122 cm away has
+    // none the search could rank): keep it on the chart, the azimuth within a half turn.
+    if (!(t.y >= p.neckBottomY && t.y <= p.crownY))
+      r.fail(k, "y must lie between head.neck_bottom_y and head.crown_y");
+    const double halfTurn = t.azimuth ? 180.0 : M_PI * p.scaleS;
+    if (!(std::abs(t.s) <= halfTurn))
+      r.fail(k, t.azimuth ? "azimuth must lie within -180..180 degrees"
+                          : "s must lie within a half turn of the chart (pi x head.chart_scale)");
     p.targets.push_back(t);
   }
   p.hairOverCrown = r.positive("feature_points.hair_thickness");

@@ -420,6 +420,17 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "face.json: key 'head.hairline_y': must lie below crown_y", 1);
     add(
+        "data-feature-point-off-head", "data file: a feature point's target below the neck",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("face.json"), "\"9.15\": [0, -1.05]", "\"9.15\": [0, -40]");
+          return renderWith(dataDirWith(d, "face.json", &text));
+        },
+        "face.json: key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y and "
+        "head.crown_y",
+        1);
+    add(
         "data-mouth-above-nose", "data file: a mouth so high and narrow its corners pass the nose",
         [](const fs::path& d)
         {

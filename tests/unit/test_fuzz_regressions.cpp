@@ -284,3 +284,25 @@ TEST(FuzzRegression, HairlineAboveTheCrownIsRefused)
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(atCrown); }),
             atCrown + ": key 'head.hairline_y': must lie below crown_y");
 }
+
+// fuzz_face_build: the target of feature point 9.15 moved to y = -1.4e122 cm. Every skin vertex
+// then lay further from it than the search's starting distance (1e30), the search found none,
+// and its -1 indexed the feature-point owners (UBSan). The loader now keeps targets on the head;
+// and every vertex search of the labelling refuses by feature point when it finds nothing.
+TEST(FuzzRegression, FeaturePointTargetOffTheHeadIsRefused)
+{
+  const std::string path =
+      std::string(SFAE_TEST_DATA) +
+      "/../fuzz/corpus/fuzz_face_build/regression_feature_point_off_the_head.json";
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
+            path + ": key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y "
+                   "and head.crown_y");
+  const auto farAzimuth = editedDataFile("face.json", "\"azimuth\": 58", "\"azimuth\": 181");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(farAzimuth); }),
+            farAzimuth + ": key 'feature_points.targets.2.13': azimuth must lie within -180..180 "
+                         "degrees");
+  const auto farS = editedDataFile("face.json", "\"9.1\": [1.4, -0.55]", "\"9.1\": [30, -0.55]");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(farS); }),
+            farS + ": key 'feature_points.targets.9.1': s must lie within a half turn of the "
+                   "chart (pi x head.chart_scale)");
+}
