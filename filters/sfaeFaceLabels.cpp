@@ -516,6 +516,17 @@ FaceMesh buildFace(const Params& p, const BuildLimits& limits)
   b.buildTongue();
   b.buildCavity();
   b.label();
+  // The loader refuses every parameter known to make a point non-finite; should one slip past,
+  // say where instead of handing a NaN face down the pipeline. (fuzz_face_build counts this
+  // refusal as a find: the loader is the place for the check that names the key.)
+  for (size_t v = 0; v < m.points.size(); ++v)
+  {
+    const glm::dvec3& x = m.points[v];
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      throw std::runtime_error("face builder: non-finite point at vertex " + std::to_string(v) +
+                               " (" + std::string(partName(m.part[v])) +
+                               "): a size or curve in the parameters is out of its range");
+  }
   return m;
 }
 

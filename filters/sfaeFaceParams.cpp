@@ -171,6 +171,15 @@ public:
       if (!(c.x[i] > c.x[i - 1])) fail(path, "expected the x values in ascending order");
     return c;
   }
+  /// A curve of sizes or exponents: every y above zero. (Between its knots the curve stays
+  /// within their range, so positive knots keep it positive everywhere.)
+  Curve positiveCurve(const std::string& path) const
+  {
+    Curve c = curve(path);
+    for (double y : c.y)
+      if (!(y > 0)) fail(path, "expected every y value above zero");
+    return c;
+  }
   Rgb colour(const std::string& path) const
   {
     const auto v = fixed<3>(path);
@@ -211,13 +220,13 @@ Params loadParams(const std::string& file)
   p.skullStartY = r.num("head.dome_start_y");
   p.crownY = r.num("head.crown_y");
   p.hairlineY = r.num("head.hairline_y");
-  p.halfWidth = r.curve("head.sections.half_width");
-  p.frontDepth = r.curve("head.sections.front_depth");
-  p.backDepth = r.curve("head.sections.back_depth");
-  p.frontExponent = r.curve("head.sections.front_exponent");
-  p.backExponent = r.curve("head.sections.back_exponent");
-  p.neckHalfWidth = r.curve("head.neck.half_width");
-  p.neckDepth = r.curve("head.neck.half_depth");
+  p.halfWidth = r.positiveCurve("head.sections.half_width");
+  p.frontDepth = r.positiveCurve("head.sections.front_depth");
+  p.backDepth = r.positiveCurve("head.sections.back_depth");
+  p.frontExponent = r.positiveCurve("head.sections.front_exponent");
+  p.backExponent = r.positiveCurve("head.sections.back_exponent");
+  p.neckHalfWidth = r.positiveCurve("head.neck.half_width");
+  p.neckDepth = r.positiveCurve("head.neck.half_depth");
   p.neckCentreZ = r.curve("head.neck.centre_z");
   p.jawLine = r.curve("head.jaw_line.y_by_azimuth");
   p.jawSoftness = r.positive("head.jaw_line.softness");
@@ -283,8 +292,8 @@ Params loadParams(const std::string& file)
   p.nasolabialBottom = r.num("nasolabial.to_degrees");
 
   p.noseHeight = r.curve("nose.height_by_y");
-  p.noseHalfWidth = r.curve("nose.half_width_by_y");
-  p.noseRoundness = r.curve("nose.roundness_by_y");
+  p.noseHalfWidth = r.positiveCurve("nose.half_width_by_y");
+  p.noseRoundness = r.positiveCurve("nose.roundness_by_y");
 
   p.earS = r.positive("ears.centre.0");
   p.earY = r.num("ears.centre.1");

@@ -95,8 +95,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   catch (const std::runtime_error& e)
   {
-    require(std::string(e.what()).rfind("face builder: ", 0) == 0,
+    const std::string why = e.what();
+    require(why.rfind("face builder: ", 0) == 0,
             "the builder refused with an error that is not its own");
+    // the builder's last-resort check: parameters the loader should have refused by key
+    require(why.rfind("face builder: non-finite point", 0) != 0,
+            "the builder made a non-finite point from parameters that loaded");
     return 0;
   }
   checkMesh(mesh);

@@ -431,6 +431,15 @@ inline const std::vector<BadInputCase>& badInputCases()
         "head.crown_y",
         1);
     add(
+        "data-negative-size-curve", "data file: a head width curve that goes below zero",
+        [](const fs::path& d)
+        {
+          const std::string text = edited(dataText("face.json"), "[[-8.4, 4.0], [-7.0, 4.35]",
+                                          "[[-8.4, -4.0], [-7.0, 4.35]");
+          return renderWith(dataDirWith(d, "face.json", &text));
+        },
+        "face.json: key 'head.sections.half_width': expected every y value above zero", 1);
+    add(
         "data-mouth-above-nose", "data file: a mouth so high and narrow its corners pass the nose",
         [](const fs::path& d)
         {

@@ -306,3 +306,20 @@ TEST(FuzzRegression, FeaturePointTargetOffTheHeadIsRefused)
             farS + ": key 'feature_points.targets.9.1': s must lie within a half turn of the "
                    "chart (pi x head.chart_scale)");
 }
+
+// Found by sweeping every number of face.json (0, negated, shifted) through fuzz_face_build: a
+// head width, depth or exponent curve, a neck size or a nose width or roundness at or below zero
+// built NaN points (a negative base to a fractional power, a division by zero). The loader now
+// refuses such a curve by key, and the builder refuses a non-finite point it would hand on.
+TEST(FuzzRegression, SizeAndExponentCurvesMustBePositive)
+{
+  const std::string expected = ": expected every y value above zero";
+  const auto width =
+      editedDataFile("face.json", "[[-8.4, 4.0], [-7.0, 4.35]", "[[-8.4, -4.0], [-7.0, 4.35]");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(width); }),
+            width + ": key 'head.sections.half_width'" + expected);
+  const auto roundness =
+      editedDataFile("face.json", "[[-1.3, 0.6], [0.3, 0.55]", "[[-1.3, 0.6], [0.3, 0]");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(roundness); }),
+            roundness + ": key 'nose.roundness_by_y'" + expected);
+}
