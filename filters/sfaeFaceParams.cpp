@@ -47,6 +47,11 @@ namespace
 {
 using json = nlohmann::json;
 
+// The head's superellipse and dome exponents: below 0.25 the sections pinch to a star, above
+// 16 they are boxes, and far beyond, the powers of the section radius under- or overflow (an
+// exponent of 10^6 built NaN points).
+constexpr double kMinExponent = 0.25, kMaxExponent = 16;
+
 // Looks keys up by dotted path and reports problems as "FILE: key 'a.b': ...".
 class Reader
 {
@@ -109,6 +114,12 @@ public:
   {
     const double d = num(path);
     if (d <= 0) fail(path, "expected a positive number");
+    return d;
+  }
+  double within(const std::string& path, double lo, double hi) const
+  {
+    const double d = num(path);
+    if (!(d >= lo && d <= hi)) fail(path, "expected a number within " + range(lo, hi));
     return d;
   }
   int integer(const std::string& path, int lo, int hi) const
@@ -180,6 +191,14 @@ public:
       if (!(y > 0)) fail(path, "expected every y value above zero");
     return c;
   }
+  /// A curve of exponents: every y within lo..hi (beyond, the powers under- or overflow).
+  Curve curveWithin(const std::string& path, double lo, double hi) const
+  {
+    Curve c = curve(path);
+    for (double y : c.y)
+      if (!(y >= lo && y <= hi)) fail(path, "expected every y value within " + range(lo, hi));
+    return c;
+  }
   Rgb colour(const std::string& path) const
   {
     const auto v = fixed<3>(path);
@@ -189,6 +208,12 @@ public:
   }
 
 private:
+  static std::string range(double lo, double hi)
+  {
+    std::ostringstream o;
+    o << lo << ".." << hi;
+    return o.str();
+  }
   const json& Root;
   std::string File;
 };
@@ -223,14 +248,14 @@ Params loadParams(const std::string& file)
   p.halfWidth = r.positiveCurve("head.sections.half_width");
   p.frontDepth = r.positiveCurve("head.sections.front_depth");
   p.backDepth = r.positiveCurve("head.sections.back_depth");
-  p.frontExponent = r.positiveCurve("head.sections.front_exponent");
-  p.backExponent = r.positiveCurve("head.sections.back_exponent");
+  p.frontExponent = r.curveWithin("head.sections.front_exponent", kMinExponent, kMaxExponent);
+  p.backExponent = r.curveWithin("head.sections.back_exponent", kMinExponent, kMaxExponent);
   p.neckHalfWidth = r.positiveCurve("head.neck.half_width");
   p.neckDepth = r.positiveCurve("head.neck.half_depth");
   p.neckCentreZ = r.curve("head.neck.centre_z");
   p.jawLine = r.curve("head.jaw_line.y_by_azimuth");
   p.jawSoftness = r.positive("head.jaw_line.softness");
-  p.domeExponent = r.positive("head.dome_exponent");
+  p.domeExponent = r.within("head.dome_exponent", kMinExponent, kMaxExponent);
   if (!(p.neckBottomY < p.faceBottomY && p.faceBottomY < p.mouthY && p.skullStartY < p.crownY))
     r.fail("head", "expected neck_bottom_y < face rows < dome_start_y < crown_y");
   // The dome's rows are split at the hairline; a hairline at or above the crown splits nothing

@@ -136,7 +136,9 @@ double Shape::sectionRadius(double alpha, double y) const
   const double W = P.halfWidth(y);
   const double D = ca >= 0 ? P.frontDepth(y) : P.backDepth(y);
   const double n = ca >= 0 ? P.frontExponent(y) : P.backExponent(y);
-  const double rf = std::pow(std::pow(sa / W, n) + std::pow(std::abs(ca) / D, n), -1.0 / n);
+  // (a^n + b^n)^(-1/n), scaled by the larger term so neither power under- or overflows
+  const double a = sa / W, b = std::abs(ca) / D, big = std::max(a, b);
+  const double rf = 1.0 / (big * std::pow(std::pow(a / big, n) + std::pow(b / big, n), 1.0 / n));
   // neck: ellipse centred at z = zc; intersect the ray from the head axis
   const double Wn = P.neckHalfWidth(y), Dn = P.neckDepth(y), zc = P.neckCentreZ(y);
   const double A = sa * sa / (Wn * Wn) + ca * ca / (Dn * Dn);

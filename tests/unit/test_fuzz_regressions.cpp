@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -322,4 +323,22 @@ TEST(FuzzRegression, SizeAndExponentCurvesMustBePositive)
       editedDataFile("face.json", "[[-1.3, 0.6], [0.3, 0.55]", "[[-1.3, 0.6], [0.3, 0]");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(roundness); }),
             roundness + ": key 'nose.roundness_by_y'" + expected);
+}
+
+// The same sweep with far values (10^6, 10^-6): a head exponent of 10^6 under- or overflowed the
+// superellipse's powers into NaN points. The exponents are kept within 0.25..16 (and the section
+// radius is computed scaled by its larger term); the limit itself builds a finite head.
+TEST(FuzzRegression, HeadExponentsStayWithinTheirRange)
+{
+  const auto dome = editedDataFile("face.json", "\"dome_exponent\": 1.0", "\"dome_exponent\": 1e6");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(dome); }),
+            dome + ": key 'head.dome_exponent': expected a number within 0.25..16");
+  const auto back = editedDataFile("face.json", "[[-9, 2.0], [7, 2.3]]", "[[-9, 2.0], [7, 1e-6]]");
+  EXPECT_EQ(inputError([&] { sfae::face::loadParams(back); }),
+            back + ": key 'head.sections.back_exponent': expected every y value within 0.25..16");
+  const auto deep = editedDataFile("face.json", "\"back_exponent\": [[-9, 2.0], [7, 2.3]]",
+                                   "\"back_exponent\": [[-9, 16], [7, 16]]");
+  const auto mesh = sfae::face::buildFace(sfae::face::loadParams(deep));
+  for (const auto& p : mesh.points)
+    ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
