@@ -254,11 +254,20 @@ void Builder::label()
   }
 
   // ---- feature points fixed by the construction
-  auto ringVertex = [&](const RingBlock& rb, int r, auto pred)
+  // The block's boundary has a vertex on each axis of its frame when the block is centred on
+  // the frame; parameters that shift one against the other leave a feature point without one.
+  auto setFromRing = [&](int code, const RingBlock& rb, int r, auto pred)
   {
     for (size_t k = 0; k < rb.cn.size(); ++k)
-      if (pred(rb.cn[k], rb.sn[k])) return rb.ring[r][k];
-    throw std::runtime_error("face builder: a feature point vertex is missing from its ring");
+      if (pred(rb.cn[k], rb.sn[k]))
+      {
+        fpVertex[code] = rb.ring[r][k];
+        return;
+      }
+    throw std::runtime_error("face builder: no vertex for feature point " + featurePointName(code) +
+                             " on ring " + std::to_string(r) +
+                             " of its block: the block's boundary has no vertex on that axis "
+                             "of the block's frame");
   };
   // A search below that finds no vertex means the parameters moved the part it searches out
   // of reach; say which feature point, before a -1 indexes anything.
@@ -274,14 +283,14 @@ void Builder::label()
   auto isPlus = [](double c, double s) { return c == 1 && s == 0; };
   auto isMinus = [](double c, double s) { return c == -1 && s == 0; };
   const int Rv = P.vermilionRing;
-  fpVertex[202] = ringVertex(mouth, 0, isUp);
-  fpVertex[203] = ringVertex(mouth, 0, isDown);
-  fpVertex[204] = ringVertex(mouth, 0, isPlus);
-  fpVertex[205] = ringVertex(mouth, 0, isMinus);
-  fpVertex[801] = ringVertex(mouth, Rv, isUp);
-  fpVertex[802] = ringVertex(mouth, Rv, isDown);
-  fpVertex[803] = ringVertex(mouth, Rv, isPlus);
-  fpVertex[804] = ringVertex(mouth, Rv, isMinus);
+  setFromRing(202, mouth, 0, isUp);
+  setFromRing(203, mouth, 0, isDown);
+  setFromRing(204, mouth, 0, isPlus);
+  setFromRing(205, mouth, 0, isMinus);
+  setFromRing(801, mouth, Rv, isUp);
+  setFromRing(802, mouth, Rv, isDown);
+  setFromRing(803, mouth, Rv, isPlus);
+  setFromRing(804, mouth, Rv, isMinus);
   // midpoints along the contours: the ring vertex closest to half the corner's x
   auto closestOnRing = [&](int r, bool upper, double targetX)
   {
@@ -311,31 +320,35 @@ void Builder::label()
   fpVertex[807] = found(closestOnRing(Rv, false, 0.5 * x83), 807, contour);
   fpVertex[808] = found(closestOnRing(Rv, false, -0.5 * x83), 808, contour);
   {
-    // Cupid's bow peaks: highest vertex of the upper vermilion border on each side
+    // Cupid's bow peaks: highest vertex of the upper vermilion border on each side, looked for
+    // where the shape raises the border (three widths of its bell beyond the peak)
+    const double reach = P.bowPeakS + 3 * P.bowWidth;
     for (int sgn : {1, -1})
     {
       int best = -1;
       for (size_t k = 0; k < mouth.cn.size(); ++k)
       {
         const int v = mouth.ring[Rv][k];
-        if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > 1.5) continue;
+        if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > reach)
+          continue;
         if (best < 0 || M.points[v].y > M.points[best].y) best = v;
       }
       const int code = sgn > 0 ? 810 : 809;
       fpVertex[code] = found(best, code,
-                             "no upper vermilion vertex within 1.5 cm of the midline on its side "
-                             "(mouth.half_width, mouth.ring_heights)");
+                             "no upper vermilion vertex near the Cupid's bow on its side "
+                             "(mouth.cupids_bow.peak_s + 3 x width from the midline; "
+                             "mouth.half_width, mouth.ring_heights)");
     }
   }
   for (int e = 0; e < 2; ++e)
   {
     const bool L = e == 0;
-    fpVertex[L ? 301 : 302] = ringVertex(eye[e], 0, isUp);
-    fpVertex[L ? 303 : 304] = ringVertex(eye[e], 0, isDown);
-    fpVertex[L ? 307 : 312] = ringVertex(eye[e], 0, isPlus);  // lateral canthus
-    fpVertex[L ? 311 : 308] = ringVertex(eye[e], 0, isMinus); // medial canthus
-    fpVertex[L ? 313 : 314] = ringVertex(eye[e], P.lidRings, isUp);
-    fpVertex[L ? 309 : 310] = ringVertex(eye[e], P.lidRings, isDown);
+    setFromRing(L ? 301 : 302, eye[e], 0, isUp);
+    setFromRing(L ? 303 : 304, eye[e], 0, isDown);
+    setFromRing(L ? 307 : 312, eye[e], 0, isPlus);  // lateral canthus
+    setFromRing(L ? 311 : 308, eye[e], 0, isMinus); // medial canthus
+    setFromRing(L ? 313 : 314, eye[e], P.lidRings, isUp);
+    setFromRing(L ? 309 : 310, eye[e], P.lidRings, isDown);
     // ears: rim extremes and the contact points on the outermost ear ring
     const RingBlock& er = ear[e];
     int top = er.ring[0][0], bottom = top, backmost = top;
@@ -349,8 +362,8 @@ void Builder::label()
     fpVertex[L ? 1003 : 1004] = backmost;
     fpVertex[L ? 1005 : 1006] = bottom;
     const int outer = static_cast<int>(er.ring.size()) - 2;
-    fpVertex[L ? 1007 : 1008] = ringVertex(er, outer, isMinus);
-    fpVertex[L ? 1009 : 1010] = ringVertex(er, outer, isPlus);
+    setFromRing(L ? 1007 : 1008, er, outer, isMinus);
+    setFromRing(L ? 1009 : 1010, er, outer, isPlus);
   }
   fpVertex[1104] = crownVertex;
   fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairOverCrown, 0);
@@ -447,6 +460,10 @@ void Builder::label()
         (firstRow < 0 || t.row < firstRow))
       firstRow = t.row;
   }
+  // without a row above the brows the wrinkle rows would start wherever the grid does
+  if (firstRow < 0)
+    throw std::runtime_error("face builder: no grid row at or above the brows for the forehead "
+                             "rows (areas.brow.y - areas.brow.half_height lies above the grid)");
   for (size_t v = 0; v < n; ++v)
   {
     const VertexTag& t = tags[v];

@@ -342,3 +342,21 @@ TEST(FuzzRegression, HeadExponentsStayWithinTheirRange)
   for (const auto& p : mesh.points)
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
+
+// Found reading the labelling's searches after the 9.15 find: brows placed above the whole grid
+// left the forehead rows counted from -1, so the wrinkle rows silently started at the bottom of
+// the grid. The labelling now refuses, naming the keys.
+TEST(FuzzRegression, BrowsAboveTheGridAreRefused)
+{
+  const auto high = editedDataFile("face.json", "\"brow\": {\"y\": 5.9", "\"brow\": {\"y\": 30");
+  try
+  {
+    sfae::face::buildFace(sfae::face::loadParams(high));
+    FAIL() << "brows at y = 30 built a face";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_STREQ(e.what(), "face builder: no grid row at or above the brows for the forehead rows "
+                           "(areas.brow.y - areas.brow.half_height lies above the grid)");
+  }
+}
