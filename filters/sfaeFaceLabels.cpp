@@ -254,8 +254,9 @@ void Builder::label()
   }
 
   // ---- feature points fixed by the construction
-  // The block's boundary has a vertex on each axis of its frame when the block is centred on
-  // the frame; parameters that shift one against the other leave a feature point without one.
+  // The corners and midpoints of a part (mouth, eye, ear) are the ring vertices on its frame's
+  // axes; they exist where the block's border crosses a grid line through the part's centre
+  // beyond the part's foci. A block narrower than its part, or off its centre, has none.
   auto setFromRing = [&](int code, const RingBlock& rb, int r, auto pred)
   {
     for (size_t k = 0; k < rb.cn.size(); ++k)
@@ -266,8 +267,9 @@ void Builder::label()
       }
     throw std::runtime_error("face builder: no vertex for feature point " + featurePointName(code) +
                              " on ring " + std::to_string(r) +
-                             " of its block: the block's boundary has no vertex on that axis "
-                             "of the block's frame");
+                             " of its block: the block's border must cross the row and the column "
+                             "through the part's centre, beyond the part's corners (widen the "
+                             "block or move the part)");
   };
   // A search below that finds no vertex means the parameters moved the part it searches out
   // of reach; say which feature point, before a -1 indexes anything.

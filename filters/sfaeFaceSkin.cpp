@@ -205,41 +205,43 @@ void Builder::buildSkin()
     }
   }
 
-  // Blocks of removed cells: [i0, i1] x [j0, j1] grid lines.
+  // Blocks of removed cells: [i0, i1] x [j0, j1] grid lines; the name says which keys place it.
   struct Block
   {
     int i0, i1, j0, j1;
+    const char* name;
   };
-  const Block mouthB{
-      indexOf(colS, P.mouthBlock[0], "mouth block"), indexOf(colS, P.mouthBlock[1], "mouth block"),
-      indexOf(rowY, P.mouthBlock[2], "mouth block"), indexOf(rowY, P.mouthBlock[3], "mouth block")};
+  const Block mouthB{indexOf(colS, P.mouthBlock[0], "mouth block"),
+                     indexOf(colS, P.mouthBlock[1], "mouth block"),
+                     indexOf(rowY, P.mouthBlock[2], "mouth block"),
+                     indexOf(rowY, P.mouthBlock[3], "mouth block"), "mouth block (mouth.block)"};
   const int ej0 = indexOf(rowY, P.eyeBlock[2], "eye block"),
             ej1 = indexOf(rowY, P.eyeBlock[3], "eye block");
-  const Block eyeB[2] = {{indexOf(colS, P.eyeBlock[0], "eye block"),
-                          indexOf(colS, P.eyeBlock[1], "eye block"), ej0, ej1},
-                         {indexOf(colS, -P.eyeBlock[1], "eye block"),
-                          indexOf(colS, -P.eyeBlock[0], "eye block"), ej0, ej1}};
+  const Block eyeB[2] = {
+      {indexOf(colS, P.eyeBlock[0], "eye block"), indexOf(colS, P.eyeBlock[1], "eye block"), ej0,
+       ej1, "left eye block (eyes.block)"},
+      {indexOf(colS, -P.eyeBlock[1], "eye block"), indexOf(colS, -P.eyeBlock[0], "eye block"), ej0,
+       ej1, "right eye block (eyes.block)"}};
   const int aj0 = indexOf(rowY, P.earBlock[2], "ear block"),
             aj1 = indexOf(rowY, P.earBlock[3], "ear block");
-  const Block earB[2] = {{indexOf(colS, P.earS - earHalf, "ear block"),
-                          indexOf(colS, P.earS + earHalf, "ear block"), aj0, aj1},
-                         {indexOf(colS, -P.earS - earHalf, "ear block"),
-                          indexOf(colS, -P.earS + earHalf, "ear block"), aj0, aj1}};
+  const Block earB[2] = {
+      {indexOf(colS, P.earS - earHalf, "ear block"), indexOf(colS, P.earS + earHalf, "ear block"),
+       aj0, aj1, "left ear block (ears.block)"},
+      {indexOf(colS, -P.earS - earHalf, "ear block"), indexOf(colS, -P.earS + earHalf, "ear block"),
+       aj0, aj1, "right ear block (ears.block)"}};
   const std::vector<Block> blocks{mouthB, eyeB[0], eyeB[1], earB[0], earB[1]};
   for (const Block& b : blocks)
     if (b.i1 - b.i0 < 2 || b.j1 - b.j0 < 2)
-      throw std::runtime_error("face builder: a feature block is narrower than two grid cells");
+      throw std::runtime_error(std::string("face builder: the ") + b.name +
+                               " is narrower than two grid cells");
   // A ring block is stitched to the grid vertices round its rectangle; where two rectangles
   // share cells, one's border runs through the other's removed cells (no vertices there).
-  const char* blockNames[] = {"mouth block (mouth.block)", "left eye block (eyes.block)",
-                              "right eye block (eyes.block)", "left ear block (ears.block)",
-                              "right ear block (ears.block)"};
   for (size_t a = 0; a < blocks.size(); ++a)
     for (size_t b = a + 1; b < blocks.size(); ++b)
       if (blocks[a].i0 < blocks[b].i1 && blocks[b].i0 < blocks[a].i1 &&
           blocks[a].j0 < blocks[b].j1 && blocks[b].j0 < blocks[a].j1)
-        throw std::runtime_error(std::string("face builder: the ") + blockNames[a] + " and the " +
-                                 blockNames[b] + " overlap: shrink or move one of them");
+        throw std::runtime_error(std::string("face builder: the ") + blocks[a].name + " and the " +
+                                 blocks[b].name + " overlap: shrink or move one of them");
   auto insideBlock = [&](int j, int i)
   {
     for (const Block& b : blocks)

@@ -360,3 +360,23 @@ TEST(FuzzRegression, BrowsAboveTheGridAreRefused)
                            "(areas.brow.y - areas.brow.half_height lies above the grid)");
   }
 }
+
+// A mouth block narrower than the mouth has no border vertex beyond the lip corners: the
+// builder names the corner it cannot place and what to change, not just "missing from its ring".
+TEST(FuzzRegression, MouthBlockNarrowerThanTheMouthNamesTheCorner)
+{
+  const auto narrow = editedDataFile("face.json", "\"block\": [-4.3, 4.3, -5.8, -0.3]",
+                                     "\"block\": [-0.1, 0.1, -5.8, -0.3]");
+  try
+  {
+    sfae::face::buildFace(sfae::face::loadParams(narrow));
+    FAIL() << "a mouth block 2 mm wide built a face";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_STREQ(e.what(),
+                 "face builder: no vertex for feature point 2.4 on ring 0 of its block: the "
+                 "block's border must cross the row and the column through the part's centre, "
+                 "beyond the part's corners (widen the block or move the part)");
+  }
+}
