@@ -9,6 +9,25 @@
 namespace sfae
 {
 
+std::string printable(const std::string& text)
+{
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7f)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", u);
+      out += escaped;
+    }
+    else
+      out += c;
+  }
+  return out;
+}
+
 namespace
 {
 std::string location(const std::string& file, int line)
@@ -18,14 +37,14 @@ std::string location(const std::string& file, int line)
 } // namespace
 
 InputError::InputError(std::string file, int line, std::string message)
-    : std::runtime_error(location(file, line) + ": " + message), File(std::move(file)), Line(line),
-      Message(std::move(message))
+    : std::runtime_error(location(printable(file), line) + ": " + printable(message)),
+      File(printable(file)), Line(line), Message(printable(message))
 {
 }
 
 std::string Warning::text() const
 {
-  return location(file, line) + ": warning: " + message;
+  return printable(location(file, line) + ": warning: " + message);
 }
 
 void checkReadableFile(const std::string& path, const std::string& expected)

@@ -9,8 +9,14 @@
 namespace sfae
 {
 
+/// `text` as a message can show it: control characters other than newline and tab become
+/// \u00XX, as JSON writes them. A NUL decoded from a JSON "\u0000" would otherwise end what()
+/// and cut the message short; other control characters would garble the terminal.
+std::string printable(const std::string& text);
+
 /// Bad input: names the file, the line (0 when the problem is not tied to a line) and what was
 /// expected. what() reads "FILE:LINE: MESSAGE", the form compilers use, so editors can jump there.
+/// The file name and the message are kept printable().
 class InputError : public std::runtime_error
 {
 public:

@@ -141,7 +141,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     require(ref.hasDuplicate, "a key refused as given twice where the reference saw none");
     const auto from = at + 7, to = refused.rfind("' is given twice in one object");
     require(to != std::string::npos && to >= from, "a duplicate-key message without its path");
-    require(refused.substr(from, to - from) == ref.firstDuplicate,
+    // the message shows control characters in a key as \u00XX (sfae::printable)
+    require(refused.substr(from, to - from) == sfae::printable(ref.firstDuplicate),
             "the duplicate key's path differs from the reference's");
   }
   return 0;

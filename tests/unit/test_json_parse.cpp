@@ -54,4 +54,26 @@ TEST(JsonParse, EqualKeysInDifferentObjectsAndValuesLikeKeysAreFine)
   EXPECT_EQ(errorOf("{\"A\": 1, \"a\": 2}"), "");
 }
 
+// fuzz_json_parse: a key holding "\u0000" decodes to a NUL, which ended what() inside the
+// duplicate-key message ("key 'key" and nothing more). Messages show control characters as JSON
+// escapes, so the key and the rest of the message survive.
+TEST(JsonParse, AKeyWithAnEscapedNulIsShownWhole)
+{
+  EXPECT_EQ(errorOf("{\"key\\u0000tail\": 1,\n \"key\\u0000tail\": 2}"),
+            "t.json:2: key 'key\\u0000tail' is given twice in one object (also on line 1): only "
+            "one of them could be used; remove or rename one");
+  // distinct keys that differ after the NUL are distinct
+  EXPECT_EQ(errorOf("{\"k\\u0000a\": 1, \"k\\u0000b\": 2}"), "");
+}
+
+TEST(Diagnostics, MessagesShowControlCharactersAsEscapes)
+{
+  const std::string raw = std::string("a") + '\0' + "b" + '\x01' + "c" + '\x7f' + '\r' + "d";
+  EXPECT_EQ(sfae::printable(raw), "a\\u0000b\\u0001c\\u007f\\u000dd");
+  EXPECT_EQ(sfae::printable("line one\n\tline two"), "line one\n\tline two");
+  const sfae::InputError e("f\x1b.json", 3, std::string("bad '") + '\0' + "'");
+  EXPECT_STREQ(e.what(), "f\\u001b.json:3: bad '\\u0000'");
+  EXPECT_EQ(e.message(), "bad '\\u0000'");
+}
+
 } // namespace
