@@ -175,9 +175,10 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
   const auto file = JsonFile::load(path);
   const JsonNode root = file->root();
   checkFormat(root, "sfae-auxiliary");
-  root.allowOnly({"format", "version", "deformations"});
+  root.allowOnly({"format", "version", "deformations", "feature_point_pin"});
   AuxiliaryCalibration cal;
   cal.file = path;
+  if (root.has("feature_point_pin")) cal.featurePointPin = readLength(root["feature_point_pin"]);
   const JsonNode list = root["deformations"];
   for (size_t i = 0; i < list.size(); ++i)
   {

@@ -118,6 +118,10 @@ struct AuxiliaryCalibration
 {
   std::string file;
   std::vector<AuxiliarySpec> deformations;
+  /// Each deformation fades out to 0 at the feature points of the FAPs that drive it, over this
+  /// radius (a smoothstep of the distance; 0 = no fade), so a FAP still moves its own feature
+  /// point by exactly value x FAPU when its auxiliary deformations are on.
+  Length featurePointPin{0.0, "cm"};
 };
 
 FurrowCalibration loadFurrowCalibration(const std::string& path);

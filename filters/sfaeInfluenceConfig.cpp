@@ -70,6 +70,32 @@ InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bo
   if (auto it = root.find("area_smoothing_iterations"); it != root.end())
     cfg.smoothingIterations =
         static_cast<int>(rigjson::number(*it, path, "area_smoothing_iterations", 0, 100));
+  if (auto it = root.find("limits"); it != root.end())
+  {
+    if (!it->is_object()) rigjson::fail(path, "limits", "expected {FAP name: [lo, hi]}");
+    for (auto l = it->begin(); l != it->end(); ++l)
+    {
+      if (l.key() == "_doc") continue;
+      const std::string key = "limits." + l.key();
+      const int n = rigjson::fapNumber(l.key(), path, key);
+      if (!l->is_array() || l->size() != 2) rigjson::fail(path, key, "expected [lo, hi]");
+      const double lo = rigjson::number((*l)[0], path, key + "[0]", -1e7, 0);
+      const double hi = rigjson::number((*l)[1], path, key + "[1]", 0, 1e7);
+      cfg.limits[n] = {lo, hi};
+    }
+  }
+  if (auto it = root.find("fp_area_blend"); it != root.end())
+    cfg.fpAreaBlend = rigjson::number(*it, path, "fp_area_blend", 0, 64);
+  if (auto it = root.find("limit_knee"); it != root.end())
+    cfg.limitKnee = rigjson::number(*it, path, "limit_knee", 0.1, 1);
+  if (auto it = root.find("flow"); it != root.end())
+  {
+    if (!it->is_object()) rigjson::fail(path, "flow", "expected {max_step, max_steps}");
+    cfg.flowStep = rigjson::number(rigjson::member(*it, "max_step", path, "flow"), path,
+                                   "flow.max_step", 0, 10);
+    cfg.flowMaxSteps = static_cast<int>(rigjson::number(
+        rigjson::member(*it, "max_steps", path, "flow"), path, "flow.max_steps", 1, 256));
+  }
 
   InfluenceSpec defaults;
   defaults.radii = {1, 1, 1};

@@ -25,6 +25,19 @@ struct InfluenceConfig
 {
   std::string file;
   int smoothingIterations = 0;       ///< passes of W'k smoothing across area borders (0 = none)
+  /// Large values as a flow of eq.-3 steps: no step moves further than flowStep times the
+  /// smallest semi-axis of its ellipsoid (0 = always one step, plain eq. 3), at most
+  /// flowMaxSteps steps.
+  double flowStep = 0;
+  int flowMaxSteps = 1;
+  /// Anatomical limits [lo, hi] of FAP values (FAP units, by FAP number): beyond knee * limit
+  /// a value saturates smoothly towards the limit, so values past what the face can do (the
+  /// quantiser ranges of the standard reach a 3 cm lip corner stretch) do not fold it.
+  std::map<int, std::array<double, 2>> limits;
+  double limitKnee = 0.8;
+  /// Near its feature point an area of influence moves every area alike: W'k is drawn towards
+  /// 1 as W'k + (1 - W'k) W(d)^fpAreaBlend (0 = W'k as given; areas of weight 0 stay still).
+  double fpAreaBlend = 0;
   std::map<int, InfluenceSpec> faps; ///< by FAP number
 };
 

@@ -100,6 +100,18 @@ void readJaw(RigConfig& cfg, const json& j)
       rigjson::fail(file, key, "expected a weight or {weight, fade_y, fade_z}");
     jaw.areas[it.key()] = a;
   }
+  if (auto it = j.find("neutral_relative_faps"); it != j.end())
+  {
+    if (!it->is_array()) rigjson::fail(file, "jaw.neutral_relative_faps", "expected FAP names");
+    for (size_t i = 0; i < it->size(); ++i)
+    {
+      const std::string key = "jaw.neutral_relative_faps[" + std::to_string(i) + "]";
+      const int n = rigjson::fapNumber((*it)[i], file, key);
+      if (fap(n).kind != FapKind::Translation || cfg.rigidFaps[n - 1])
+        rigjson::fail(file, key, "expected a translational FAP of influence.json");
+      jaw.neutralRelative[n - 1] = true;
+    }
+  }
 }
 
 /// The "unit" of an object's lengths: cm or a neutral-face distance (so they scale with a head).
@@ -165,6 +177,31 @@ void readLips(RigConfig& cfg, const json& l)
   cfg.lips.cell =
       rigjson::number(rigjson::member(l, "cell", file, "lips"), file, "lips.cell", 0.001, 1);
   cfg.lips.unit = lengthUnitOf(l, file, "lips");
+  if (auto it = l.find("contact_pairs"); it != l.end())
+  {
+    if (!it->is_array()) rigjson::fail(file, "lips.contact_pairs", "expected [top, bottom] pairs");
+    for (size_t i = 0; i < it->size(); ++i)
+    {
+      const std::string key = "lips.contact_pairs[" + std::to_string(i) + "]";
+      const json& p = (*it)[i];
+      if (!p.is_array() || p.size() != 2) rigjson::fail(file, key, "expected [top, bottom]");
+      std::array<int, 2> pair{};
+      for (int k = 0; k < 2; ++k)
+      {
+        pair[k] = rigjson::fapNumber(p[k], file, key + "[" + std::to_string(k) + "]");
+        // top moves its point down for positive values, bottom up: top + bottom > 0 closes.
+        const double y = fap(pair[k]).direction.y;
+        if (fap(pair[k]).kind != FapKind::Translation || (k == 0 ? y >= 0 : y <= 0))
+          rigjson::fail(file, key,
+                        k == 0 ? "expected a FAP that moves the upper lip down"
+                               : "expected a FAP that moves the lower lip up");
+      }
+      // Both must measure along y in the same unit, so top + bottom is the change of the gap.
+      if (fap(pair[0]).unit != fap(pair[1]).unit)
+        rigjson::fail(file, key, "the two FAPs must share a unit");
+      cfg.lips.contactPairs.push_back(pair);
+    }
+  }
 }
 
 void readTongue(RigConfig& cfg, const json& t)
@@ -194,6 +231,22 @@ RigConfig loadRigConfig(const std::string& path)
   readEyes(cfg, rigjson::member(root, "eyes", path, ""));
   readLips(cfg, rigjson::member(root, "lips", path, ""));
   readTongue(cfg, rigjson::member(root, "tongue", path, ""));
+  if (auto it = root.find("relaxation"); it != root.end())
+  {
+    const json& r = *it;
+    cfg.relaxation.enabled = true;
+    cfg.relaxation.maxTurnDegrees =
+        rigjson::number(rigjson::member(r, "max_turn_deg", path, "relaxation"), path,
+                        "relaxation.max_turn_deg", 1, 179);
+    cfg.relaxation.rings = static_cast<int>(rigjson::number(
+        rigjson::member(r, "rings", path, "relaxation"), path, "relaxation.rings", 0, 20));
+    cfg.relaxation.maxIterations = static_cast<int>(
+        rigjson::number(rigjson::member(r, "max_iterations", path, "relaxation"), path,
+                        "relaxation.max_iterations", 0, 10000));
+    cfg.relaxation.pinFraction =
+        rigjson::number(rigjson::member(r, "pin_fraction", path, "relaxation"), path,
+                        "relaxation.pin_fraction", 0, 1);
+  }
   // The rotation FAPs of the eyes must really be the rotations the code applies.
   for (const RigEye& e : cfg.eyes)
   {

@@ -39,6 +39,11 @@ struct RigJaw
   std::array<double, 3> axis{1, 0, 0}; ///< hinge direction (normalised on load)
   int smoothingIterations = 0;
   std::map<std::string, RigJawArea> areas; ///< by specific-area name; others do not move
+  /// FAPs that place their points relative to the neutral face whatever the jaw does (the lip
+  /// FAPs: open_jaw "does not affect mouth opening"). On a point the jaw carries with weight w
+  /// their eq.-3 displacement counts (1 - w) times, so a lip the jaw does not carry moves by
+  /// exactly value x FAPU and the skin towards the chin blends into the jaw's motion.
+  std::array<bool, 68> neutralRelative{};
 };
 
 struct RigEye
@@ -58,6 +63,9 @@ struct RigLips
   double clearance = 0.02; ///< in `unit`
   double cell = 0.1;       ///< in `unit`, resolution of the teeth depth map
   std::string unit = "cm"; ///< cm or a neutral-face distance (MNS0, ...)
+  /// Lip FAP pairs (top, bottom) of points in contact at rest: when top + bottom > 0 the lips
+  /// would pass through each other; the lips then meet instead (see rigid.json).
+  std::vector<std::array<int, 2>> contactPairs;
 };
 
 struct RigTongue
@@ -65,6 +73,18 @@ struct RigTongue
   int rollFap = 47;
   std::string area = "tongue";
   int axisFp = 602, leftFp = 603, rightFp = 604;
+};
+
+/// The last step of a frame: where skin triangles turned over, the displacement field is
+/// relaxed (each free vertex moves towards the mean of its neighbours' displacements, feature
+/// points pinned) until no skin triangle turns more than maxTurnDegrees from its neutral normal.
+struct RigRelaxation
+{
+  double maxTurnDegrees = 80; ///< relax beyond this turn (below the fold detector's 90)
+  int rings = 2;              ///< neighbours around a turned triangle that relax with it
+  int maxIterations = 80;     ///< smoothing passes at most per frame
+  double pinFraction = 0.1;   ///< a sent FAP pins this fraction of its smallest semi-axis
+  bool enabled = false;
 };
 
 struct RigConfig
@@ -77,6 +97,7 @@ struct RigConfig
   double pupilMinFraction = 0.15, pupilMaxFraction = 0.85; ///< of the iris radius
   RigLips lips;
   RigTongue tongue;
+  RigRelaxation relaxation;
   /// FAPs handled here rather than by influence.json (jaw, eyeball rotation/thrust/dilation).
   std::array<bool, 68> rigidFaps{};
 };

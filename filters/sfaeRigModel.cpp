@@ -6,6 +6,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -234,6 +236,41 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       nb.insert(nb.end(), l.begin(), l.end());
     }
   }
+  // Kept for the relaxation of folds (step 7 of a frame).
+  RepCount = numReps;
+  RepOf = rep;
+  RepNbOffsets = nbOffsets;
+  RepNb = nb;
+  RepPointStart.assign(numReps + 1, 0);
+  for (int i = 0; i < n; ++i)
+    ++RepPointStart[rep[i] + 1];
+  for (int r = 0; r < numReps; ++r)
+    RepPointStart[r + 1] += RepPointStart[r];
+  RepPoint.assign(n, 0);
+  {
+    std::vector<int> fill(RepPointStart.begin(), RepPointStart.end() - 1);
+    for (int i = 0; i < n; ++i)
+      RepPoint[fill[rep[i]]++] = i;
+  }
+  Relax = rig.relaxation.enabled ? rig.relaxation : RigRelaxation{};
+  if (!rig.relaxation.enabled) Relax.maxIterations = 0;
+  {
+    const int skin = indexOf(in.partNames, "skin");
+    for (const auto& t : in.triangles)
+    {
+      if (skin < 0 || in.part[t[0]] != skin || in.part[t[1]] != skin || in.part[t[2]] != skin)
+        continue;
+      const std::array<int, 3> tri{static_cast<int>(t[0]), static_cast<int>(t[1]),
+                                   static_cast<int>(t[2])};
+      const V3 nrm = cross(sub(in.points[tri[1]], in.points[tri[0]]),
+                           sub(in.points[tri[2]], in.points[tri[0]]));
+      const double l = norm(nrm);
+      if (!(l > 1e-14)) continue; // degenerate at rest: no normal to keep
+      SkinTriangles.push_back(tri);
+      SkinNormal0.push_back(scale(nrm, 1.0 / l));
+    }
+  }
+
   auto requireArea = [&](const std::string& name, const std::string& file, const std::string& key)
   {
     const int id = indexOf(in.areaNames, name);
@@ -242,7 +279,22 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   };
 
   // ---- eq. 3: one slot per FAP with an area of influence.
-  std::vector<std::vector<std::pair<int, float>>> perSample(NumSamples);
+  struct Entry
+  {
+    int slot;
+    float weight, area;
+  };
+  std::vector<std::vector<Entry>> perSample(NumSamples);
+  WeightKind = weightKind;
+  SlotOfFap.fill(-1);
+  FpAreaBlend = influence.fpAreaBlend;
+  for (auto& l : Limit)
+    l = {0.0, 0.0};
+  for (const auto& [fapNumber, l] : influence.limits)
+    Limit[fapNumber - 1] = l;
+  LimitKnee = influence.limitKnee;
+  FlowStep = influence.flowStep;
+  FlowMaxSteps = influence.flowMaxSteps;
   for (const auto& [fapNumber, spec] : influence.faps)
   {
     const FapInfo& info = fap(fapNumber);
@@ -272,18 +324,32 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       const double a = area[i] >= 0 ? areaW[area[i]] : spec.otherAreas;
       raw[rep[i]] = std::min(raw[rep[i]], a);
     }
+    // The ellipsoid in its own normalised frame: q = M (x - centre), inside when |q| < 1.
+    M3 toUnit{};
+    for (int a = 0; a < 3; ++a)
+      toUnit[a] = scale(inf.axes[a], 1.0 / inf.radii[a]);
+    // A large value moves the area of influence with its feature point (the flow below), so the
+    // points it can reach lie within the ellipsoid swept along the FAP's direction over the
+    // largest value of its typical range.
+    const V3 dirUnit = scale(V3{info.direction.x, info.direction.y, info.direction.z},
+                             Units.unitSize(info.unit));
+    const double reach = std::max(std::abs(info.minValue), std::abs(info.maxValue));
+    const V3 sweep = mul(toUnit, scale(dirUnit, reach));
+    const double sweep2 = dot(sweep, sweep);
     std::vector<int> cand;
-    std::vector<std::pair<int, double>> inside; // sample, d
+    std::vector<std::pair<int, double>> inside; // sample, d at rest (>= 1: reached by the sweep)
     for (int s = 0; s < NumSamples; ++s)
     {
-      const V3 q = sub(Neutral[s], inf.centre);
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a)
+      const V3 q = mul(toUnit, sub(Neutral[s], inf.centre));
+      const double d2 = dot(q, q);
+      double far2 = d2;
+      if (d2 >= 1 && sweep2 > 0)
       {
-        const double t = dot(q, inf.axes[a]) / inf.radii[a];
-        d2 += t * t;
+        const double t = std::max(-1.0, std::min(1.0, dot(q, sweep) / sweep2));
+        const V3 r = sub(q, scale(sweep, t));
+        far2 = dot(r, r);
       }
-      if (d2 >= 1) continue;
+      if (far2 >= 1) continue;
       inside.emplace_back(s, std::sqrt(d2));
       if (s < n) cand.push_back(rep[s]);
     }
@@ -302,18 +368,38 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       // larger of 1 and the area's table weight keeps the FP the peak of its area.
       const double a =
           r >= 0 ? std::min(smooth[r] / normaliser, std::max(1.0, raw[r])) : spec.otherAreas;
-      const double w = s == fpS ? 1.0 : influenceWeight(weightKind, d) * a;
-      if (!(w > 1e-7)) continue;
-      perSample[s].emplace_back(slot, static_cast<float>(w));
-      if (s < n)
+      const double w = s == fpS ? 1.0 : blendedWeight(influenceWeight(weightKind, d), a);
+      if (s != fpS && !(a > 1e-7)) continue;
+      // The feature point's own entry has area factor -1: weight 1 whatever the flow does.
+      perSample[s].push_back({slot, static_cast<float>(w), s == fpS ? -1.0f : static_cast<float>(a)});
+      if (s < n && w > 1e-7)
       {
         inf.pointIds.push_back(s);
         inf.weights.push_back(static_cast<float>(w));
       }
     }
+    EqCentre.push_back(inf.centre);
+    EqFpSample.push_back(fpS);
+    {
+      const double pinRadius =
+          rig.relaxation.pinFraction * std::min({inf.radii[0], inf.radii[1], inf.radii[2]});
+      std::vector<int> pins;
+      for (const auto& [ps, d] : inside)
+        if (ps < n && (ps == fpS || norm(sub(Neutral[ps], inf.centre)) < pinRadius))
+          pins.push_back(rep[ps]);
+      std::sort(pins.begin(), pins.end());
+      pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+      if (EqPinStart.empty()) EqPinStart.push_back(0);
+      EqPin.insert(EqPin.end(), pins.begin(), pins.end());
+      EqPinStart.push_back(static_cast<int>(EqPin.size()));
+    }
+    EqToUnit.push_back(toUnit);
+    EqMinRadius.push_back(std::min({inf.radii[0], inf.radii[1], inf.radii[2]}));
+    SlotOfFap[fapNumber - 1] = static_cast<int>(EqFaps.size());
     EqFaps.push_back(fapNumber);
     EqDir.push_back(
         scale(V3{info.direction.x, info.direction.y, info.direction.z}, Units.unitSize(info.unit)));
+    EqNeutralRelative.push_back(rig.jaw.neutralRelative[fapNumber - 1] ? 1 : 0);
     Influences.push_back(std::move(inf));
   }
   Offsets.assign(NumSamples + 1, 0);
@@ -321,12 +407,32 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     Offsets[s + 1] = Offsets[s] + static_cast<int>(perSample[s].size());
   Slot.resize(Offsets.back());
   Weight.resize(Offsets.back());
+  AreaFactor.resize(Offsets.back());
   for (int s = 0; s < NumSamples; ++s)
     for (size_t k = 0; k < perSample[s].size(); ++k)
     {
-      Slot[Offsets[s] + k] = perSample[s][k].first;
-      Weight[Offsets[s] + k] = perSample[s][k].second;
+      Slot[Offsets[s] + k] = perSample[s][k].slot;
+      Weight[Offsets[s] + k] = perSample[s][k].weight;
+      AreaFactor[Offsets[s] + k] = perSample[s][k].area;
     }
+
+  // Coupling[f][g]: how far slot g's unit amplitude moves slot f's feature point along f's
+  // own direction, in f's FAP units (1 on the diagonal).
+  {
+    const size_t m = EqFaps.size();
+    Coupling.assign(m * m, 0.0);
+    for (size_t f = 0; f < m; ++f)
+    {
+      const int fpS = EqFpSample[f];
+      const double lenF = norm(EqDir[f]);
+      for (int e = Offsets[fpS]; e < Offsets[fpS + 1]; ++e)
+      {
+        const int g = Slot[e];
+        Coupling[f * m + g] =
+            static_cast<size_t>(g) == f ? 1.0 : Weight[e] * dot(EqDir[g], EqDir[f]) / (lenF * lenF);
+      }
+    }
+  }
 
   // ---- jaw
   {
@@ -336,6 +442,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     ShiftFap = jaw.shiftFap;
     const int refS = fpSampleOf(jaw.referenceFp);
     JawReference = Neutral[refS];
+    JawReferenceSample = refS;
     V3 h{0, 0, 0};
     for (int code : jaw.hingeFps)
       h = add(h, Neutral[fpSampleOf(code)]);
@@ -388,6 +495,9 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         JawWeight.push_back(static_cast<float>(w));
       }
     }
+    SampleJawWeight.assign(NumSamples, 0.0f);
+    for (size_t k = 0; k < JawSamples.size(); ++k)
+      SampleJawWeight[JawSamples[k]] = JawWeight[k];
     std::vector<float> distinct = JawWeight;
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -449,8 +559,11 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         if (s < n && std::find(lidIds.begin(), lidIds.end(), area[s]) != lidIds.end())
         {
           eye.lids.push_back(s);
+          // A lid keeps the clearance, or its own neutral distance when that is smaller: a
+          // loaded head's lids may lie inside the fitted sphere at rest, and pushing them out
+          // would move them with every FAP at zero (neutral in, neutral out).
           const double neutralGap = norm(sub(Neutral[s], eye.centre)) - eye.radius;
-          eye.lidRadius.push_back(eye.radius + std::min(LidClearance, std::max(0.0, neutralGap)));
+          eye.lidRadius.push_back(std::max(0.0, eye.radius + std::min(LidClearance, neutralGap)));
         }
       }
       Eyes.push_back(std::move(eye));
@@ -499,6 +612,14 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   };
   buildTeeth(UpperTeeth, rig.lips.upperTeethPart, rig.lips.upperAreas, "lips.upper_areas");
   buildTeeth(LowerTeeth, rig.lips.lowerTeethPart, rig.lips.lowerAreas, "lips.lower_areas");
+  // The room each pair has at rest (lips in contact: about 0), in the FAPs' own unit.
+  LipContactPairs.clear();
+  for (const auto& [top, bottom] : rig.lips.contactPairs)
+  {
+    const double gap = Neutral[fpSampleOf(fap(top).featurePoint)][1] -
+                       Neutral[fpSampleOf(fap(bottom).featurePoint)][1];
+    LipContactPairs.push_back({top, bottom, std::max(0.0, gap) / Units.unitSize(fap(top).unit)});
+  }
 
   // ---- tongue roll
   {
@@ -538,39 +659,222 @@ double RigModel::jawAngleOf(const FapVector& faps) const
   return std::isfinite(open) ? jawAngleFor(open) : 0.0;
 }
 
-void RigModel::deform(const FapVector& faps, float* points, float* displacement,
+double RigModel::softLimit(double v, double lo, double hi, double knee)
+{
+  const double limit = v > 0 ? hi : lo;
+  if (!(std::abs(limit) > 0) || !std::isfinite(limit) || !std::isfinite(v)) return v;
+  const double u = v / limit; // > 0
+  if (u <= knee) return v;
+  // Slope 1 at the knee, towards the limit beyond it.
+  return limit * (knee + (1 - knee) * std::tanh((u - knee) / (1 - knee)));
+}
+
+FapVector RigModel::withLipContact(const FapVector& in) const
+{
+  FapVector faps = in;
+  if (ApplyLimits)
+    for (int i = 0; i < kNumFaps; ++i)
+      if (Limit[i][0] != 0 || Limit[i][1] != 0)
+        faps[i] = softLimit(faps[i], Limit[i][0], Limit[i][1], LimitKnee);
+  // The contact rule works on where the lip feature points go, which the neighbouring lip
+  // FAPs move too (an outer-lip FAP lowers the inner lip): the predicted motion of each pair's
+  // points through the overlap coupling. A pair whose points would cross is then sent with
+  // the adjusted values, and the overlap solve makes them exact.
+  std::vector<double> amp;
+  auto predicted = [&](int fapNumber)
+  {
+    const int slot = SlotOfFap[fapNumber - 1];
+    if (slot < 0) return faps[fapNumber - 1];
+    const size_t m = EqFaps.size();
+    double sum = 0;
+    for (size_t g = 0; g < m; ++g)
+      sum += Coupling[slot * m + g] * amp[g];
+    return sum;
+  };
+  if (!LipContactPairs.empty()) amp = overlapAmplitudes(faps);
+  for (const LipPair& pair : LipContactPairs)
+  {
+    double& t = faps[pair.top - 1];
+    double& b = faps[pair.bottom - 1];
+    if (std::isfinite(t) && std::isfinite(b) && predicted(pair.top) + predicted(pair.bottom) > pair.room)
+    {
+      t = predicted(pair.top);
+      b = predicted(pair.bottom);
+    }
+    const double room = pair.room;
+    if (!std::isfinite(t) || !std::isfinite(b) || t + b <= room) continue;
+    // t moves the upper lip down, b the lower lip up: t + b beyond the room between them at
+    // rest would pass one through the other. A lip that moves alone pushes the other ahead of
+    // it (its own FP stays exact); two that press together meet halfway.
+    if (t > 0.5 * room && b > 0.5 * room)
+    {
+      const double meet = 0.5 * (t - b);
+      t = meet + 0.5 * room;
+      b = -meet + 0.5 * room;
+    }
+    else if (t > b)
+      b = room - t;
+    else
+      t = room - b;
+  }
+  return faps;
+}
+
+std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps) const
+{
+  const int m = static_cast<int>(EqFaps.size());
+  std::vector<double> c(m, 0.0);
+  std::vector<int> active;
+  for (int k = 0; k < m; ++k)
+  {
+    const double v = faps[EqFaps[k] - 1];
+    if (v != 0 && std::isfinite(v))
+    {
+      c[k] = v;
+      active.push_back(k);
+    }
+  }
+  // Areas of influence overlap (inner and outer lip, the three points of a brow): summed as
+  // they are, three lower-lip FAPs at -870 would move 2.3 by far more than -870 x MNS. The sent
+  // FAPs' amplitudes solve  sum_g Coupling[f][g] c_g = v_f  over the sent FAPs, so every sent
+  // feature point moves by exactly its own value; a FAP sent alone keeps c = v (eq. 3 itself).
+  const int k = static_cast<int>(active.size());
+  if (k < 2) return c;
+  bool coupled = false;
+  std::vector<double> a(static_cast<size_t>(k) * k), b(k);
+  for (int i = 0; i < k; ++i)
+  {
+    b[i] = c[active[i]];
+    for (int j = 0; j < k; ++j)
+    {
+      a[i * k + j] = Coupling[static_cast<size_t>(active[i]) * m + active[j]];
+      if (i != j && a[i * k + j] != 0) coupled = true;
+    }
+  }
+  if (!coupled) return c;
+  // Gaussian elimination with partial pivoting (k is a handful of FAPs).
+  std::vector<double> x = b;
+  bool ok = true;
+  for (int col = 0; col < k && ok; ++col)
+  {
+    int piv = col;
+    for (int r = col + 1; r < k; ++r)
+      if (std::abs(a[r * k + col]) > std::abs(a[piv * k + col])) piv = r;
+    if (!(std::abs(a[piv * k + col]) > 0.05))
+    {
+      ok = false;
+      break;
+    }
+    if (piv != col)
+    {
+      for (int j = 0; j < k; ++j)
+        std::swap(a[col * k + j], a[piv * k + j]);
+      std::swap(x[col], x[piv]);
+    }
+    for (int r = col + 1; r < k; ++r)
+    {
+      const double f = a[r * k + col] / a[col * k + col];
+      if (f == 0) continue;
+      for (int j = col; j < k; ++j)
+        a[r * k + j] -= f * a[col * k + j];
+      x[r] -= f * x[col];
+    }
+  }
+  double largest = 0;
+  for (double v : b)
+    largest = std::max(largest, std::abs(v));
+  if (ok)
+    for (int r = k - 1; r >= 0; --r)
+    {
+      double sum = x[r];
+      for (int j = r + 1; j < k; ++j)
+        sum -= a[r * k + j] * x[j];
+      x[r] = sum / a[r * k + r];
+      // An ill-conditioned set (two feature points almost on top of each other with different
+      // values) would swing the skin between them: keep the plain sum then.
+      if (!std::isfinite(x[r]) || std::abs(x[r]) > 2 * largest) ok = false;
+    }
+  if (!ok) return c;
+  for (int i = 0; i < k; ++i)
+    c[active[i]] = x[i];
+  return c;
+}
+
+void RigModel::deform(const FapVector& sent, float* points, float* displacement,
                       float* fpPositions) const
 {
+  const FapVector faps = withLipContact(sent);
   const int S = NumSamples;
   Pos.resize(S);
   SlotVec.resize(EqFaps.size());
   std::vector<V3>& pos = Pos;
+  SlotCentreVec.resize(EqFaps.size());
   const std::vector<V3>& slotVec = SlotVec;
-  for (size_t k = 0; k < EqFaps.size(); ++k)
+  const std::vector<V3>& centreVec = SlotCentreVec;
   {
-    const double v = faps[EqFaps[k] - 1];
-    SlotVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+    const std::vector<double> amplitude = overlapAmplitudes(faps);
+    for (size_t k = 0; k < EqFaps.size(); ++k)
+    {
+      const double v = faps[EqFaps[k] - 1];
+      SlotVec[k] = scale(EqDir[k], amplitude[k]);
+      SlotCentreVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+    }
   }
 
-  // 1. eq. 3 gathered per sample: no write conflicts. The displacement output is final here.
+  // 1. eq. 3. A value small against its area of influence is one step of eq. 3 from the neutral
+  // face (the paper's formula exactly). A larger one is applied as a flow: `steps` increments of
+  // eq. 3, each evaluated where the points are and with the area of influence moved along with
+  // its feature point, so the displacement field never folds the skin over itself (a smooth
+  // flow is one-to-one) while every feature point still moves by exactly value x FAPU (its own
+  // weight stays 1). Each sample follows its own path: no write conflicts.
+  int steps = 1;
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+    if (FlowStep > 0)
+      steps = std::max(steps, static_cast<int>(std::ceil(
+                                  std::max(norm(SlotVec[k]), norm(SlotCentreVec[k])) /
+                                  (FlowStep * EqMinRadius[k]))));
+  steps = std::min(steps, std::max(1, FlowMaxSteps));
+  const double inv = 1.0 / steps;
   vtkSMPTools::For(0, S,
                    [&](int begin, int end)
                    {
                      for (int s = begin; s < end; ++s)
                      {
-                       V3 d{0, 0, 0};
-                       for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
+                       const double free = 1.0 - SampleJawWeight[s];
+                       V3 p = Neutral[s];
+                       for (int step = 0; step < steps; ++step)
                        {
-                         const V3& v = slotVec[Slot[k]];
-                         const double w = Weight[k];
-                         d[0] += w * v[0];
-                         d[1] += w * v[1];
-                         d[2] += w * v[2];
+                         V3 d{0, 0, 0};
+                         for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
+                         {
+                           const int slot = Slot[k];
+                           const V3& v = slotVec[slot];
+                           if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;
+                           double w = Weight[k];
+                           if (step > 0 && AreaFactor[k] >= 0)
+                           {
+                             // The area of influence has moved with its feature point.
+                             const double t = step * inv;
+                             const V3& c = EqCentre[slot];
+                             const V3& m = centreVec[slot];
+                             const V3 rel{p[0] - c[0] - t * m[0], p[1] - c[1] - t * m[1],
+                                          p[2] - c[2] - t * m[2]};
+                             const V3 q = mul(EqToUnit[slot], rel);
+                             w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))),
+                                               AreaFactor[k]);
+                           }
+                           if (EqNeutralRelative[slot]) w *= free;
+                           d[0] += w * v[0];
+                           d[1] += w * v[1];
+                           d[2] += w * v[2];
+                         }
+                         for (int c = 0; c < 3; ++c)
+                           p[c] += d[c] * inv;
                        }
                        if (s < NumPoints)
                          for (int c = 0; c < 3; ++c)
-                           displacement[3 * s + c] = static_cast<float>(d[c]);
-                       pos[s] = add(Neutral[s], d);
+                           displacement[3 * s + c] = static_cast<float>(p[c] - Neutral[s][c]);
+                       pos[s] = p;
                      }
                    });
 
@@ -590,18 +894,23 @@ void RigModel::deform(const FapVector& faps, float* points, float* displacement,
     }
   }
 
-  // 3. lips stay in front of their teeth (by the neutral gap, at most the clearance).
-  for (const TeethMap* map : {&UpperTeeth, &LowerTeeth})
-    for (size_t k = 0; k < map->lipSamples.size(); ++k)
+  // 3. the upper lip stays in front of the upper teeth (by the neutral gap, at most the
+  // clearance).
+  auto upperLipContact = [&]()
+  {
+    for (size_t k = 0; k < UpperTeeth.lipSamples.size(); ++k)
     {
-      V3& p = pos[map->lipSamples[k]];
-      const double z = map->depthAt(p[0], p[1]);
+      V3& p = pos[UpperTeeth.lipSamples[k]];
+      const double z = UpperTeeth.depthAt(p[0], p[1]);
       if (!std::isfinite(z)) continue;
-      const double gap = map->lipGap[k];
+      const double gap = UpperTeeth.lipGap[k];
       if (p[2] < z + gap) p[2] = z + gap;
     }
+  };
+  upperLipContact();
 
   // 4. eyes
+  std::array<V3, 2> eyeCentres{};
   const double irisdUnit = Units.unitSize(FapUnit::IRISD);
   for (const Eye& e : Eyes)
   {
@@ -647,19 +956,30 @@ void RigModel::deform(const FapVector& faps, float* points, float* displacement,
       for (int s : e.samples)
         pos[s] = add(add(e.centre, t), mul(R, sub(pos[s], e.centre)));
     }
-    // Lids slide over the eyeball: pushed forward (z only) out of the sphere.
-    const V3 c = add(e.centre, t);
-    for (size_t k = 0; k < e.lids.size(); ++k)
-    {
-      V3& p = pos[e.lids[k]];
-      const double rs = e.lidRadius[k];
-      const double dx = p[0] - c[0], dy = p[1] - c[1];
-      const double h2 = dx * dx + dy * dy;
-      if (h2 >= rs * rs || p[2] < c[2]) continue;
-      const double zs = c[2] + std::sqrt(rs * rs - h2);
-      if (p[2] < zs) p[2] = zs;
-    }
+    eyeCentres[&e - Eyes.data()] = add(e.centre, t);
   }
+  // Lids slide over the eyeball: pushed forward (z only) out of the (thrust-moved) sphere.
+  auto lidContact = [&]()
+  {
+    for (size_t i = 0; i < Eyes.size(); ++i)
+    {
+      const Eye& e = Eyes[i];
+      const V3& c = eyeCentres[i];
+      for (size_t k = 0; k < e.lids.size(); ++k)
+      {
+        V3& p = pos[e.lids[k]];
+        const double rs = e.lidRadius[k];
+        const double dx = p[0] - c[0], dy = p[1] - c[1];
+        const double h2 = dx * dx + dy * dy;
+        if (h2 >= rs * rs || p[2] < c[2]) continue;
+        const double zs = c[2] + std::sqrt(rs * rs - h2);
+        // The tolerance keeps a lid at rest exactly where it is (zs is its own z, up to
+        // rounding).
+        if (p[2] < zs - 1e-9 * rs) p[2] = zs;
+      }
+    }
+  };
+  lidContact();
 
   // 5. jaw
   const double theta = jawAngleOf(faps);
@@ -691,6 +1011,33 @@ void RigModel::deform(const FapVector& faps, float* points, float* displacement,
                      });
   }
 
+  // 6. the lower lip stays in front of the lower teeth where the jaw has taken them: tested in
+  // the teeth's own frame (the jaw's motion undone), pushed forward there, moved back.
+  const double jc = std::cos(theta), js = std::sin(theta);
+  auto lowerLipContact = [&]()
+  {
+    for (size_t k = 0; k < LowerTeeth.lipSamples.size(); ++k)
+    {
+      V3& p = pos[LowerTeeth.lipSamples[k]];
+      V3 q = add(Hinge, rotateAbout(sub(sub(p, jawT), Hinge), HingeAxis, jc, -js));
+      const double z = LowerTeeth.depthAt(q[0], q[1]);
+      if (!std::isfinite(z)) continue;
+      const double gap = LowerTeeth.lipGap[k];
+      if (q[2] >= z + gap) continue;
+      q[2] = z + gap;
+      p = add(add(Hinge, rotateAbout(sub(q, Hinge), HingeAxis, jc, js)), jawT);
+    }
+  };
+  lowerLipContact();
+
+  // 7. skin about to fold is relaxed, then the contact rules hold again.
+  if (relaxFolds(pos))
+  {
+    upperLipContact();
+    lidContact();
+    lowerLipContact();
+  }
+
   vtkSMPTools::For(0, NumPoints,
                    [&](int begin, int end)
                    {
@@ -701,6 +1048,139 @@ void RigModel::deform(const FapVector& faps, float* points, float* displacement,
   for (size_t k = 0; k < FpSample.size(); ++k)
     for (int c = 0; c < 3; ++c)
       fpPositions[3 * k + c] = static_cast<float>(pos[FpSample[k]][c]);
+}
+
+bool RigModel::relaxFolds(std::vector<V3>& pos) const
+{
+  if (Relax.maxIterations <= 0 || SkinTriangles.empty()) return false;
+  const double cosLimit = std::cos(Relax.maxTurnDegrees * kDegree);
+  auto turned = [&](size_t t)
+  {
+    const auto& tri = SkinTriangles[t];
+    const V3& a = pos[tri[0]];
+    const V3 nrm = cross(sub(pos[tri[1]], a), sub(pos[tri[2]], a));
+    const double l = norm(nrm);
+    return !(l > 0) || dot(nrm, SkinNormal0[t]) < cosLimit * l;
+  };
+  auto moved = [&](int i) { return pos[i] != Neutral[i]; };
+  // Turned triangles, found where something moved.
+  std::vector<char> inRegion(RepCount, 0);
+  std::vector<int> region;
+  auto addTurned = [&]()
+  {
+    std::vector<char> hit(SkinTriangles.size(), 0);
+    vtkSMPTools::For(0, static_cast<int>(SkinTriangles.size()),
+                     [&](int begin, int end)
+                     {
+                       for (int t = begin; t < end; ++t)
+                       {
+                         const auto& tri = SkinTriangles[t];
+                         if ((moved(tri[0]) || moved(tri[1]) || moved(tri[2])) && turned(t))
+                           hit[t] = 1;
+                       }
+                     });
+    bool any = false;
+    std::vector<int> fresh;
+    for (size_t t = 0; t < hit.size(); ++t)
+      if (hit[t])
+      {
+        any = true;
+        for (int c = 0; c < 3; ++c)
+        {
+          const int r = RepOf[SkinTriangles[t][c]];
+          if (!inRegion[r]) inRegion[r] = 1, region.push_back(r), fresh.push_back(r);
+        }
+      }
+    // Grow by `rings` rings around what was added.
+    for (int ring = 0; ring < Relax.rings; ++ring)
+    {
+      std::vector<int> next;
+      for (int r : fresh)
+        for (int j = RepNbOffsets[r]; j < RepNbOffsets[r + 1]; ++j)
+        {
+          const int q = RepNb[j];
+          if (!inRegion[q]) inRegion[q] = 1, region.push_back(q), next.push_back(q);
+        }
+      fresh.swap(next);
+    }
+    return any;
+  };
+  if (!addTurned()) return false;
+  auto countTurned = [&]()
+  {
+    int count = 0;
+    for (size_t t = 0; t < SkinTriangles.size(); ++t)
+      if (turned(t)) ++count;
+    return count;
+  };
+  const int turnedBefore = countTurned();
+  const std::vector<V3> before = pos; // a relaxation that does not help is taken back
+  // Pinned: the feature points of the FAPs this frame sends (they must move exactly); the
+  // others may give way.
+  // A feature point is pinned with the small disc around it where eq. 3 is nearly a
+  // translation: a single pinned vertex would pull a spike out of the relaxed skin.
+  std::vector<char> pinned(RepCount, 0);
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+    if (SlotCentreVec[k][0] != 0 || SlotCentreVec[k][1] != 0 || SlotCentreVec[k][2] != 0)
+      for (int j = EqPinStart[k]; j < EqPinStart[k + 1]; ++j)
+        pinned[EqPin[j]] = 1;
+  if (JawReferenceSample >= 0 && JawReferenceSample < NumPoints)
+    pinned[RepOf[JawReferenceSample]] = 1;
+
+  std::vector<V3> disp(RepCount), next;
+  for (int r = 0; r < RepCount; ++r)
+    disp[r] = sub(pos[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
+  int iterations = 0;
+  while (iterations < Relax.maxIterations)
+  {
+    // Jacobi passes over the region: each free vertex halfway to its neighbours' mean.
+    for (int pass = 0; pass < 4 && iterations < Relax.maxIterations; ++pass, ++iterations)
+    {
+      next.assign(region.size(), V3{0, 0, 0});
+      for (size_t k = 0; k < region.size(); ++k)
+      {
+        const int r = region[k];
+        if (pinned[r] || RepNbOffsets[r] == RepNbOffsets[r + 1])
+        {
+          next[k] = disp[r];
+          continue;
+        }
+        V3 m{0, 0, 0};
+        for (int j = RepNbOffsets[r]; j < RepNbOffsets[r + 1]; ++j)
+          m = add(m, disp[RepNb[j]]);
+        m = scale(m, 1.0 / (RepNbOffsets[r + 1] - RepNbOffsets[r]));
+        next[k] = scale(add(disp[r], m), 0.5);
+      }
+      for (size_t k = 0; k < region.size(); ++k)
+        disp[region[k]] = next[k];
+    }
+    for (int r : region)
+      for (int j = RepPointStart[r]; j < RepPointStart[r + 1]; ++j)
+        pos[RepPoint[j]] = add(Neutral[RepPoint[j]], disp[r]);
+    const bool more = addTurned();
+    if (more && static_cast<int>(region.size()) > 4 * RepCount / 5) break; // nothing local left
+    if (more)
+    {
+      // Still folded: the fold reaches further than the region; let one more ring give way.
+      const size_t before = region.size();
+      for (size_t k = 0; k < before; ++k)
+        for (int j = RepNbOffsets[region[k]]; j < RepNbOffsets[region[k] + 1]; ++j)
+        {
+          const int q = RepNb[j];
+          if (!inRegion[q]) inRegion[q] = 1, region.push_back(q);
+        }
+    }
+    if (std::getenv("SFAE_DEBUG_RELAX"))
+      std::fprintf(stderr, "relax: %d iterations, region %zu, turned %d\n", iterations,
+                   region.size(), more ? 1 : 0);
+    if (!more) break;
+  }
+  if (countTurned() >= turnedBefore)
+  {
+    pos = before;
+    return false;
+  }
+  return true;
 }
 
 const RigInfluence* RigModel::influence(int fapNumber) const

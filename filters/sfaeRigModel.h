@@ -9,15 +9,23 @@
 //
 // Order of a frame (each step in the frame of the previous one):
 //   1. eq. 3: x += sum_f W(d_f) W'k,f * FAP_f * FAPU_f * direction_f   (this sum is the
-//      "Displacement" output: the local part, before any rigid motion)
+//      "Displacement" output: the local part, before any rigid motion). Large values are applied
+//      as a flow of small eq.-3 steps with the areas of influence moving along with their
+//      feature points (influence.json "flow"), which cannot fold the skin.
 //   2. tongue roll about the tongue's long axis (through 6.2, along z)
-//   3. lips kept in front of their teeth (upper lip: upper teeth; lower lip: lower teeth, both
-//      still in the jaw's own frame)
+//   3. the upper lip kept in front of the upper teeth
 //   4. eyes: pupil dilation, then eyeball rotation (R = Ry(yaw) Rx(pitch), about the centre)
 //      and thrust; the lids are then pushed forward (along z only, so their vertical FAP motion
 //      stays exact) to stay clearance outside the (thrust-moved) eyeball sphere
 //   5. jaw: blended rotation about the hinge by w * theta plus translation w * t, where theta
 //      makes the reference point 2.1 move down by exactly open_jaw * MNS.
+//   6. the lower lip kept in front of the lower teeth where the jaw has taken them.
+//   7. where skin triangles turned over, the displacement is relaxed (rigid.json "relaxation"),
+//      feature points pinned; then steps 3, 4's lid rule and 6 are applied again.
+// The lip FAPs place the lips relative to the neutral face whatever the jaw does (the standard:
+// open_jaw "does not affect mouth opening"): the jaw does not carry the lips (rigid.json), and
+// on the skin it carries with weight w a lip FAP's eq.-3 displacement counts (1 - w) times. Lip
+// FAP pairs that would push the lips through each other are first reduced so the lips meet.
 // Feature points that are no vertex of the mesh (7.1, maybe 6.x) are carried as extra
 // "virtual" samples after the mesh points, taking the specific area and part of the nearest
 // vertex, so their moved positions are known too.
@@ -30,6 +38,7 @@
 #include "sfaeRigConfig.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,6 +90,20 @@ public:
   /// positions are kept between frames to spare the allocation).
   void deform(const FapVector& faps, float* points, float* displacement, float* fpPositions) const;
 
+  /// `faps` with the anatomical limits of influence.json and the lip contact pairs of
+  /// rigid.json applied: values past what the face can do saturate, lips that would pass
+  /// through each other meet instead (what deform uses).
+  FapVector withLipContact(const FapVector& faps) const;
+  /// The soft limit: v itself up to knee * limit, then smoothly towards the limit.
+  static double softLimit(double v, double lo, double hi, double knee);
+  /// Off: values are used as sent, past the limits too (to measure the limits).
+  void setApplyLimits(bool on) { ApplyLimits = on; }
+
+  /// The amplitude of every eq.-3 slot for these values: the value itself, except where the
+  /// areas of influence of several sent FAPs overlap (then solved so each sent feature point
+  /// moves by exactly its own value).
+  std::vector<double> overlapAmplitudes(const FapVector& faps) const;
+
   const RigInfluence* influence(int fap) const;
   /// Jaw weight of every mesh point (0 = still, 1 = moves with the jaw).
   std::vector<float> jawWeights() const;
@@ -119,32 +142,76 @@ private:
 
   // eq. 3, per sample: entries [Offsets[i], Offsets[i+1]) of (FapSlot, Weight).
   std::vector<int> EqFaps;                  ///< FAP number per slot
+  std::array<int, kNumFaps> SlotOfFap{};    ///< slot per FAP (index n-1), -1 = none
   std::vector<std::array<double, 3>> EqDir; ///< unit size * direction per slot
+  std::vector<char> EqNeutralRelative;      ///< per slot: counts (1 - jaw weight) times
   std::vector<int> Offsets, Slot;
-  std::vector<float> Weight;
+  std::vector<float> Weight;     ///< W(d) W'k at rest
+  std::vector<float> AreaFactor; ///< W'k (smoothed), -1 for the feature point's own entry
+  std::vector<std::array<double, 3>> EqCentre; ///< per slot: the neutral feature point
+  std::vector<std::array<std::array<double, 3>, 3>> EqToUnit; ///< per slot: x -> ellipsoid frame
+  std::vector<double> EqMinRadius;                            ///< per slot: smallest semi-axis
+  std::vector<int> EqFpSample;                                ///< per slot: its feature point
+  std::vector<int> EqPinStart, EqPin; ///< per slot: the classes pinned when it is sent
+  std::vector<double> Coupling; ///< slots x slots, see overlapAmplitudes
+  InfluenceWeight WeightKind = InfluenceWeight::RaisedCosine;
+  double FpAreaBlend = 0; ///< influence.json fp_area_blend (0: W'k as given)
+  /// W(d) * W'k, with W'k drawn towards 1 near the feature point: W'k + (1 - W'k) W^p. The
+  /// skin right around a feature point then moves with it whatever its area, so a corner
+  /// stretched far does not run into the slower area beside it; areas of weight 0 stay still.
+  double blendedWeight(double w, double a) const
+  {
+    if (!(a > 0) || FpAreaBlend <= 0 || a >= 1) return w * a;
+    return w * (a + (1 - a) * std::pow(w, FpAreaBlend));
+  }
+  double FlowStep = 0; ///< largest step, as a fraction of the smallest semi-axis (0: one step)
+  int FlowMaxSteps = 1;
   std::vector<RigInfluence> Influences; ///< per slot
 
   // jaw
   std::vector<int> JawSamples;
   std::vector<float> JawWeight;
+  std::vector<float> SampleJawWeight; ///< per sample (0 for the points the jaw leaves)
   // Many jaw samples share a weight (the rigid chin and teeth all have 1), so a frame evaluates
   // cos and sin of w * theta once per distinct weight: JawDistinct[JawWeightIndex[k]] = weight k.
   std::vector<int> JawWeightIndex;
   std::vector<double> JawDistinct;
   std::array<double, 3> Hinge{}, HingeAxis{}, JawReference{};
+  int JawReferenceSample = -1;
   int OpenFap = 0, ThrustFap = 0, ShiftFap = 0;
 
   std::vector<Eye> Eyes;
   TeethMap UpperTeeth, LowerTeeth;
+  struct LipPair
+  {
+    int top, bottom; ///< FAP numbers
+    double room;     ///< top + bottom may reach this before the lips touch (FAP units)
+  };
+  std::vector<LipPair> LipContactPairs;
 
   // tongue roll
   std::vector<int> TongueSamples;
   int TongueRollFap = 0, TongueAxisSample = -1;
   double TongueHalfWidth = 0;
 
+  std::array<std::array<double, 2>, kNumFaps> Limit{}; ///< [lo, hi] per FAP; 0, 0 = none
+  double LimitKnee = 0.8;
+  bool ApplyLimits = true;
+
+  // relaxation of folds
+  bool relaxFolds(std::vector<std::array<double, 3>>& pos) const;
+  RigRelaxation Relax;
+  int RepCount = 0;
+  std::vector<int> RepOf;                     ///< per mesh point: its coincidence class
+  std::vector<int> RepPointStart, RepPoint;   ///< per class: its mesh points
+  std::vector<int> RepNbOffsets, RepNb;       ///< per class: neighbouring classes
+  std::vector<std::array<int, 3>> SkinTriangles;
+  std::vector<std::array<double, 3>> SkinNormal0; ///< unit neutral normal per skin triangle
+
   // Per-frame scratch, kept so a frame allocates nothing.
   mutable std::vector<std::array<double, 3>> Pos;     ///< samples, in the frame's steps
-  mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: FAP * unit * direction
+  mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: amplitude * unit * dir
+  mutable std::vector<std::array<double, 3>> SlotCentreVec; ///< per slot: its FP's motion
   mutable std::vector<std::array<double, 2>> JawCosSin;
 };
 

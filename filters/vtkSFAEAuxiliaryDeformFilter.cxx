@@ -26,6 +26,10 @@ vtkStandardNewMacro(vtkSFAEAuxiliaryDeformFilter);
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
+double sq(double x)
+{
+  return x * x;
+}
 
 // One entry applied to one model: the vertices it reaches, each with its static weight
 // (falloff * area weight) and direction.
@@ -145,6 +149,18 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
           vtkWarningMacro(<< spec.source << ": deformation '" << spec.name
                           << "': the model has no area " << name);
 
+      // The feature points this entry must leave where their FAPs put them.
+      std::vector<std::array<double, 3>> pins;
+      const double pinRadius = st.slot.calibration->featurePointPin.cm(*fapu);
+      if (pinRadius > 0)
+        for (const auto& term : spec.intensity.terms)
+        {
+          const sfae::FapInfo& info = sfae::fap(term.fap);
+          if (info.kind != sfae::FapKind::Translation) continue;
+          if (const auto p = sfae::fx::neutralFeaturePoint(input, info.featurePoint, neutral))
+            pins.push_back(*p);
+        }
+
       EntryVertices ev;
       ev.spec = &spec;
       for (vtkIdType i = 0; i < n; ++i)
@@ -172,6 +188,15 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
             falloff *= t * t * (3 - 2 * t);
           }
         }
+        for (const auto& pin : pins)
+        {
+          const double t = std::min(1.0, std::sqrt(sq(neutral[i][0] - pin[0]) +
+                                                   sq(neutral[i][1] - pin[1]) +
+                                                   sq(neutral[i][2] - pin[2])) /
+                                             pinRadius);
+          falloff *= t * t * (3 - 2 * t);
+        }
+        if (falloff <= 0) continue;
         ev.ids.push_back(i);
         ev.weight.push_back(static_cast<float>(w * falloff));
         for (int k = 0; k < 3; ++k)

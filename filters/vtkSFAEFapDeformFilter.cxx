@@ -363,6 +363,7 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   fps->SetName("FeaturePointPositions");
   fps->SetNumberOfComponents(3);
   fps->SetNumberOfTuples(I.Model.numberOfFeaturePoints());
+  I.Model.setApplyLimits(this->ApplyLimits != 0);
   I.Model.deform(I.Effective, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0),
                  displacement->GetPointer(0), fps->GetPointer(0));
 
@@ -389,6 +390,7 @@ void vtkSFAEFapDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   static const char* weightNames[] = {"RaisedCosine", "SmoothStep", "Wendland"};
   os << indent << "WeightFunction: " << weightNames[this->WeightFunction] << "\n";
+  os << indent << "ApplyLimits: " << (this->ApplyLimits ? "on" : "off") << "\n";
   os << indent
      << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(default)")
      << "\n";

@@ -46,6 +46,12 @@ public:
   vtkSetClampMacro(WeightFunction, int, RaisedCosine, Wendland);
   vtkGetMacro(WeightFunction, int);
 
+  /// The anatomical limits of influence.json (on by default): values past what the face can
+  /// do saturate smoothly. Off: every value is used as sent (to measure the limits).
+  vtkSetMacro(ApplyLimits, vtkTypeBool);
+  vtkGetMacro(ApplyLimits, vtkTypeBool);
+  vtkBooleanMacro(ApplyLimits, vtkTypeBool);
+
   /// data/influence.json by default (empty = sfae::dataFile("influence.json")).
   vtkSetStringMacro(CalibrationFile);
   vtkGetStringMacro(CalibrationFile);
@@ -97,6 +103,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int WeightFunction = RaisedCosine;
+  vtkTypeBool ApplyLimits = 1;
   char* CalibrationFile = nullptr;
   char* RigidFile = nullptr;
   char* VisemeFile = nullptr;

@@ -115,11 +115,55 @@ TEST(FapDeform, JawOpensSoThatChinMovesDownByValueTimesMns)
     const double dy = featurePointPosition(out, 201)[1] - featurePointPosition(face(), 201)[1];
     EXPECT_NEAR(dy, -v * mns, 0.01 * v * mns) << "open_jaw " << v;
     EXPECT_GT(filter->GetJawAngle(), 0.0) << "a right-hand rotation about +x opens the jaw";
-    // The upper lip and the upper teeth stay, the lower lip follows the jaw.
-    const P3 upper = featurePointPosition(out, 202), upper0 = featurePointPosition(face(), 202);
-    EXPECT_LT(distance(upper, upper0), 1e-5);
-    EXPECT_LT(featurePointPosition(out, 203)[1],
-              featurePointPosition(face(), 203)[1] - 0.3 * v * mns);
+    // open_jaw "does not affect mouth opening": with the lip FAPs at 0 both lips stay where
+    // the neutral face has them, in contact, while the chin goes down.
+    for (int lip : {202, 203, 801, 802, 204, 205})
+      EXPECT_LT(distance(featurePointPosition(out, lip), featurePointPosition(face(), lip)), 1e-4)
+          << "open_jaw " << v << " moved lip point " << lip;
+    EXPECT_LT(featurePointPosition(out, 210)[1], featurePointPosition(face(), 210)[1] - 0.5 * v * mns)
+        << "the chin follows the jaw";
+  }
+}
+
+// The lip FAPs place the lips relative to the neutral face whatever the jaw does: a fear frame
+// of a real stream (jaw 700, bottom lip -870 on every lower-lip FAP) puts 2.3 at -870 x MNS,
+// not at the jaw's drop plus the lip's.
+TEST(FapDeform, BottomLipFapsAreRelativeToTheNeutralFaceWhateverTheJaw)
+{
+  const double mns = unitOf(face(), sfae::FapUnit::MNS);
+  vtkNew<vtkSFAEFapDeformFilter> filter;
+  auto out = deform(filter, face(),
+                    {{3, 700}, {5, -870}, {10, -870}, {11, -870}, {52, -870}, {57, -870}, {58, -870}});
+  const double dy = featurePointPosition(out, 203)[1] - featurePointPosition(face(), 203)[1];
+  EXPECT_NEAR(dy, -870 * mns, 0.01 * 870 * mns);
+  const double dyo = featurePointPosition(out, 802)[1] - featurePointPosition(face(), 802)[1];
+  EXPECT_NEAR(dyo, -870 * mns, 0.01 * 870 * mns);
+  // The lower lip stays above the chin (it used to drop 2.9 cm, below it).
+  EXPECT_GT(featurePointPosition(out, 802)[1], featurePointPosition(out, 210)[1] + 0.5 * mns * 1024 * 0.5);
+}
+
+// Lips that would pass through each other meet instead: the one that moves alone keeps its
+// exact motion and pushes the other ahead of it; two that press together meet halfway.
+TEST(FapDeform, LipsThatPressTogetherMeetInsteadOfCrossing)
+{
+  const double mns = unitOf(face(), sfae::FapUnit::MNS);
+  const double gap0 = featurePointPosition(face(), 202)[1] - featurePointPosition(face(), 203)[1];
+  vtkNew<vtkSFAEFapDeformFilter> filter;
+  {
+    auto out = deform(filter, face(), {{4, 300}});
+    const double dy = featurePointPosition(out, 202)[1] - featurePointPosition(face(), 202)[1];
+    EXPECT_NEAR(dy, -300 * mns, 0.01 * 300 * mns);
+    const double gap = featurePointPosition(out, 202)[1] - featurePointPosition(out, 203)[1];
+    EXPECT_GE(gap, -0.01 * 300 * mns) << "the upper lip pushed the lower one down";
+    EXPECT_LT(featurePointPosition(out, 203)[1], featurePointPosition(face(), 203)[1] - 0.5 * 300 * mns);
+  }
+  {
+    auto out = deform(filter, face(), {{4, 300}, {5, 300}});
+    const double dTop = featurePointPosition(out, 202)[1] - featurePointPosition(face(), 202)[1];
+    const double dBottom = featurePointPosition(out, 203)[1] - featurePointPosition(face(), 203)[1];
+    // They meet halfway across the small room between them at rest.
+    EXPECT_NEAR(dTop, -0.5 * gap0, 0.01 * 300 * mns);
+    EXPECT_NEAR(dBottom, 0.5 * gap0, 0.01 * 300 * mns);
   }
 }
 
@@ -238,6 +282,8 @@ TEST(FapDeform, EyebrowFapsLeaveTheEyelidsStill)
   }
 }
 
+// Area isolation, tested in the opening direction (upper lip up, lower lip down): moved towards
+// each other the lips meet and push (LipsThatPressTogetherMeetInsteadOfCrossing).
 TEST(FapDeform, UpperLipFapsLeaveTheLowerLipStillAndViceVersa)
 {
   vtkNew<vtkSFAEFapDeformFilter> filter;
@@ -245,14 +291,18 @@ TEST(FapDeform, UpperLipFapsLeaveTheLowerLipStillAndViceVersa)
                            "lower_t_midlip_o", "lower_t_lip_lm_o", "lower_t_lip_rm_o"})
   {
     const int n = *sfae::fapByName(name);
-    auto out = deform(filter, face(), {{n, 0.5 * sfae::fap(n).maxValue}});
+    const double v = std::string(name).rfind("push", 0) == 0 ? 0.5 * sfae::fap(n).maxValue
+                                                             : 0.5 * sfae::fap(n).minValue;
+    auto out = deform(filter, face(), {{n, v}});
     EXPECT_LT(maxMotionInAreas(face(), out, {"lower_lip"}), 1e-6) << name;
   }
   for (const char* name : {"raise_b_midlip", "raise_b_lip_lm", "raise_b_lip_rm", "push_b_lip",
                            "raise_b_midlip_o", "raise_b_lip_lm_o", "raise_b_lip_rm_o"})
   {
     const int n = *sfae::fapByName(name);
-    auto out = deform(filter, face(), {{n, 0.3 * sfae::fap(n).maxValue}});
+    const double v = std::string(name).rfind("push", 0) == 0 ? 0.3 * sfae::fap(n).maxValue
+                                                             : 0.3 * sfae::fap(n).minValue;
+    auto out = deform(filter, face(), {{n, v}});
     EXPECT_LT(maxMotionInAreas(face(), out, {"upper_lip"}), 1e-6) << name;
   }
   // Eyelid FAPs move their own lid only.

@@ -1,0 +1,305 @@
+#include "sfaeFoldCheck.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkMath.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace sfae
+{
+namespace
+{
+using V3 = std::array<double, 3>;
+
+V3 sub(const V3& a, const V3& b)
+{
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(const V3& a, const V3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+V3 cross(const V3& a, const V3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm(const V3& a)
+{
+  return std::sqrt(dot(a, a));
+}
+
+int nameId(vtkPolyData* pd, const char* table, const std::string& name)
+{
+  auto* names = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(table));
+  for (vtkIdType i = 0; names && i < names->GetNumberOfValues(); ++i)
+    if (names->GetValue(i) == name) return static_cast<int>(i);
+  return -1;
+}
+
+vtkDataArray* requireArray(vtkPolyData* pd, const char* name)
+{
+  vtkDataArray* a = pd->GetPointData()->GetArray(name);
+  if (!a) throw std::runtime_error(std::string("fold check: the neutral model has no ") + name);
+  return a;
+}
+
+// The rigid motion (R, t) with deformed ~ R * neutral + t over `ids` (Kabsch, by SVD), so the
+// comparison happens in the head's own frame.
+struct Pose
+{
+  double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  V3 c0{}, c1{}; ///< centroids, neutral and deformed
+  /// Deformed point back into the neutral head frame: R^T (p - c1) + c0.
+  V3 undo(const V3& p) const
+  {
+    const V3 q = sub(p, c1);
+    return {R[0][0] * q[0] + R[1][0] * q[1] + R[2][0] * q[2] + c0[0],
+            R[0][1] * q[0] + R[1][1] * q[1] + R[2][1] * q[2] + c0[1],
+            R[0][2] * q[0] + R[1][2] * q[1] + R[2][2] * q[2] + c0[2]};
+  }
+};
+
+Pose fitPose(const std::vector<V3>& a, const std::vector<V3>& b, const std::vector<vtkIdType>& ids)
+{
+  Pose pose;
+  if (ids.size() < 4) return pose;
+  for (vtkIdType i : ids)
+    for (int c = 0; c < 3; ++c)
+    {
+      pose.c0[c] += a[i][c] / ids.size();
+      pose.c1[c] += b[i][c] / ids.size();
+    }
+  double H[3][3] = {};
+  for (vtkIdType i : ids)
+  {
+    const V3 p = sub(a[i], pose.c0), q = sub(b[i], pose.c1);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        H[r][c] += p[r] * q[c];
+  }
+  double U[3][3], w[3], VT[3][3];
+  vtkMath::SingularValueDecomposition3x3(H, U, w, VT);
+  // R = V U^T, with the sign fixed so R is a rotation.
+  double V[3][3], UT[3][3];
+  vtkMath::Transpose3x3(VT, V);
+  vtkMath::Transpose3x3(U, UT);
+  vtkMath::Multiply3x3(V, UT, pose.R);
+  if (vtkMath::Determinant3x3(pose.R) < 0)
+  {
+    for (int r = 0; r < 3; ++r)
+      V[r][2] = -V[r][2];
+    vtkMath::Multiply3x3(V, UT, pose.R);
+  }
+  return pose;
+}
+
+// Largest z of the points of one part per (x, y) cell, looked up over the 3x3 block around a
+// position (conservative, like the rig's own teeth map).
+struct DepthMap
+{
+  double x0 = 0, y0 = 0, cell = 1;
+  std::unordered_map<long long, double> zmax;
+  long long key(int i, int j) const { return (static_cast<long long>(i) << 32) ^ (j & 0xffffffff); }
+  void add(const V3& p)
+  {
+    const int i = static_cast<int>(std::floor((p[0] - x0) / cell));
+    const int j = static_cast<int>(std::floor((p[1] - y0) / cell));
+    auto [it, fresh] = zmax.emplace(key(i, j), p[2]);
+    if (!fresh) it->second = std::max(it->second, p[2]);
+  }
+  double at(const V3& p) const
+  {
+    const int i = static_cast<int>(std::floor((p[0] - x0) / cell));
+    const int j = static_cast<int>(std::floor((p[1] - y0) / cell));
+    double z = -std::numeric_limits<double>::infinity();
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if (auto it = zmax.find(key(i + di, j + dj)); it != zmax.end()) z = std::max(z, it->second);
+    return z;
+  }
+};
+
+std::vector<V3> pointsOf(vtkPolyData* pd)
+{
+  std::vector<V3> p(pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    pd->GetPoint(i, p[i].data());
+  return p;
+}
+
+bool fpPosition(vtkPolyData* pd, int code, V3& out)
+{
+  vtkDataArray* codes = pd->GetFieldData()->GetArray("FeaturePointCodes");
+  vtkDataArray* pos = pd->GetFieldData()->GetArray("FeaturePointPositions");
+  if (!codes || !pos) return false;
+  for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+    if (static_cast<int>(codes->GetComponent(k, 0)) == code)
+    {
+      pos->GetTuple(k, out.data());
+      return true;
+    }
+  return false;
+}
+} // namespace
+
+std::string FoldReport::summary() const
+{
+  if (total() == 0) return "0 folds";
+  std::ostringstream s;
+  s << total() << " folds: " << flippedTriangles << " flipped skin triangles (worst "
+    << std::lround(worstTurnDegrees) << " deg), " << crossedLipPairs << " crossed lip pairs, "
+    << lipVerticesInTeeth << " lip vertices in the teeth, " << lidVerticesInEyeballs
+    << " lid vertices in the eyeballs";
+  return s.str();
+}
+
+FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldCheckOptions& options)
+{
+  if (!neutral || !deformed || neutral->GetNumberOfPoints() != deformed->GetNumberOfPoints() ||
+      neutral->GetNumberOfPolys() != deformed->GetNumberOfPolys())
+    throw std::runtime_error("fold check: the deformed mesh does not match its neutral model");
+  vtkDataArray* areaArray = requireArray(neutral, "SpecificArea");
+  vtkDataArray* partArray = requireArray(neutral, "Part");
+  vtkDataArray* fapuArray = neutral->GetFieldData()->GetArray("FAPU");
+  if (!fapuArray || fapuArray->GetNumberOfTuples() < 5)
+    throw std::runtime_error("fold check: the neutral model has no FAPU");
+  // FAPU field: IRISD0, ES0, ENS0, MNS0, MW0 (neutral distances).
+  const double irisd0 = fapuArray->GetComponent(0, 0), mns0 = fapuArray->GetComponent(3, 0);
+
+  const vtkIdType n = neutral->GetNumberOfPoints();
+  const std::vector<V3> p0 = pointsOf(neutral), p1raw = pointsOf(deformed);
+  std::vector<int> area(n), part(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    area[i] = static_cast<int>(areaArray->GetComponent(i, 0));
+    part[i] = static_cast<int>(partArray->GetComponent(i, 0));
+  }
+
+  // The head's own frame: the scalp moves only with the head pose.
+  const int scalp = nameId(neutral, "SpecificAreaNames", "scalp");
+  std::vector<vtkIdType> rigidIds;
+  for (vtkIdType i = 0; i < n; ++i)
+    if (area[i] == scalp) rigidIds.push_back(i);
+  const Pose pose = fitPose(p0, p1raw, rigidIds);
+  std::vector<V3> p1(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    p1[i] = pose.undo(p1raw[i]);
+
+  FoldReport report;
+  // ---- flipped skin triangles
+  const int skin = nameId(neutral, "PartNames", "skin");
+  const double cosMax = std::cos(options.maxTurnDegrees * vtkMath::Pi() / 180.0);
+  vtkCellArray* polys = neutral->GetPolys();
+  vtkIdType cellId = neutral->GetNumberOfVerts() + neutral->GetNumberOfLines();
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
+  {
+    if (npts != 3 || part[ids[0]] != skin || part[ids[1]] != skin || part[ids[2]] != skin)
+      continue;
+    const V3 a = cross(sub(p0[ids[1]], p0[ids[0]]), sub(p0[ids[2]], p0[ids[0]]));
+    const V3 b = cross(sub(p1[ids[1]], p1[ids[0]]), sub(p1[ids[2]], p1[ids[0]]));
+    const double la = norm(a), lb = norm(b);
+    if (!(la > 1e-14)) continue; // degenerate at rest: no normal to compare with
+    const double c = lb > 1e-14 ? dot(a, b) / (la * lb) : -1.0; // collapsed counts as folded
+    const double turn = std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / vtkMath::Pi();
+    report.worstTurnDegrees = std::max(report.worstTurnDegrees, turn);
+    if (c < cosMax)
+    {
+      ++report.flippedTriangles;
+      report.flippedIds.push_back(cellId);
+    }
+  }
+
+  // ---- crossed lips, along the neutral face's up axis (+y) in the head frame
+  for (const auto& [upper, lower] : {std::pair{202, 203}, {206, 208}, {207, 209}})
+  {
+    V3 u, l;
+    if (!fpPosition(deformed, upper, u) || !fpPosition(deformed, lower, l)) continue;
+    V3 u0, l0;
+    if (!fpPosition(neutral, upper, u0) || !fpPosition(neutral, lower, l0)) continue;
+    const double gap = pose.undo(u)[1] - pose.undo(l)[1];
+    const double gap0 = u0[1] - l0[1];
+    if (gap < std::min(0.0, gap0) - options.lipTolerance * mns0) ++report.crossedLipPairs;
+  }
+
+  // ---- lips through the teeth
+  const double cell = 0.05 * mns0;
+  for (const auto& [lipName, teethName] : {std::pair<std::string, std::string>{"upper_lip", "teeth_upper"},
+                                           {"lower_lip", "teeth_lower"}})
+  {
+    const int lip = nameId(neutral, "SpecificAreaNames", lipName);
+    const int teeth = nameId(neutral, "PartNames", teethName);
+    if (lip < 0 || teeth < 0) continue;
+    DepthMap rest, now;
+    rest.cell = now.cell = cell;
+    for (vtkIdType i = 0; i < n; ++i)
+      if (part[i] == teeth)
+      {
+        rest.add(p0[i]);
+        now.add(p1[i]);
+      }
+    if (rest.zmax.empty()) continue;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (area[i] != lip) continue;
+      const double z0 = rest.at(p0[i]);
+      if (!std::isfinite(z0) || p0[i][2] < z0) continue; // behind the teeth at rest
+      const double z1 = now.at(p1[i]);
+      if (std::isfinite(z1) && p1[i][2] < z1 - options.lipTolerance * mns0)
+        ++report.lipVerticesInTeeth;
+    }
+  }
+
+  // ---- lids through the eyeballs
+  vtkDataArray* centres = neutral->GetFieldData()->GetArray("EyeballCenters");
+  vtkDataArray* radius = neutral->GetFieldData()->GetArray("EyeballRadius");
+  if (centres && radius && centres->GetNumberOfTuples() >= 2)
+  {
+    const double r = radius->GetComponent(0, 0);
+    const char* sides[2][3] = {{"eyeball_l", "upper_lid_l", "lower_lid_l"},
+                               {"eyeball_r", "upper_lid_r", "lower_lid_r"}};
+    for (int e = 0; e < 2; ++e)
+    {
+      const int eyePart = nameId(neutral, "PartNames", sides[e][0]);
+      const int lidA = nameId(neutral, "SpecificAreaNames", sides[e][1]);
+      const int lidB = nameId(neutral, "SpecificAreaNames", sides[e][2]);
+      V3 c0;
+      centres->GetTuple(e, c0.data());
+      // The centre goes where the eyeball's rigid motion takes it (a turn leaves it, a thrust
+      // moves it): fitted over the eyeball's own points, in the head frame.
+      std::vector<vtkIdType> eyeIds;
+      for (vtkIdType i = 0; i < n; ++i)
+        if (part[i] == eyePart) eyeIds.push_back(i);
+      const Pose eye = fitPose(p0, p1, eyeIds);
+      const V3 q = sub(c0, eye.c0);
+      V3 c1 = c0;
+      if (eyeIds.size() >= 4)
+        for (int r = 0; r < 3; ++r)
+          c1[r] = eye.R[r][0] * q[0] + eye.R[r][1] * q[1] + eye.R[r][2] * q[2] + eye.c1[r];
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (area[i] != lidA && area[i] != lidB) continue;
+        const double d0 = norm(sub(p0[i], c0)), d1 = norm(sub(p1[i], c1));
+        // Never deeper inside than at rest (a loaded head's lids may dip into its fitted
+        // sphere at rest) and never inside the sphere when they were outside.
+        if (d1 < std::min(r, d0) - options.lidTolerance * irisd0) ++report.lidVerticesInEyeballs;
+      }
+    }
+  }
+  return report;
+}
+
+} // namespace sfae

@@ -1,0 +1,218 @@
+// The face holds together under real streams: the fold detector (sfaeFoldCheck.h) over every
+// FAP's range and over the corpus of streams in tests/data/streams (magnitudes of published
+// .fap files), on the built-in face and on the ICT-FaceKit head when ../shared/reference is
+// there; neutral in, neutral out on every head; conformance with every filter on.
+#include "reference_head.h"
+#include "sfaeFapFile.h"
+#include "sfaeFacePipeline.h"
+#include "sfaeFoldCheck.h"
+#include "sfaeFapu.h"
+#include "sfaeModelLoader.h"
+#include "sfaeMpeg4Tables.h"
+#include "vtkSFAEFapDeformFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkTrivialProducer.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+struct Head
+{
+  std::string name;
+  std::unique_ptr<sfae::FacePipeline> pipeline;
+  vtkSmartPointer<vtkPolyData> neutral;
+};
+
+Head builtInHead()
+{
+  Head h{"built-in face", std::make_unique<sfae::FacePipeline>(), nullptr};
+  h.neutral = vtkSmartPointer<vtkPolyData>::New();
+  h.neutral->DeepCopy(h.pipeline->neutral());
+  return h;
+}
+
+Head loadedHead(const sfae::test::ReferenceHead& ref)
+{
+  sfae::ModelLoadOptions o;
+  o.meshPath = ref.mesh;
+  o.featurePointPath = ref.featurePoints;
+  o.influenceOutput = (fs::temp_directory_path() / "sfae-folds-ict.infl.json").string();
+  sfae::LoadedModel loaded = sfae::loadModel(o);
+  vtkNew<vtkTrivialProducer> producer;
+  producer->SetOutput(loaded.model);
+  Head h{"ICT head", std::make_unique<sfae::FacePipeline>(producer->GetOutputPort()), nullptr};
+  if (!loaded.influenceFile.empty())
+    h.pipeline->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
+  h.neutral = vtkSmartPointer<vtkPolyData>::New();
+  h.neutral->DeepCopy(h.pipeline->neutral());
+  return h;
+}
+
+// The heads of these tests, built once: the pipeline keeps its per-model precomputation.
+std::vector<Head>& heads()
+{
+  static std::vector<Head> all = []
+  {
+    std::vector<Head> v;
+    v.push_back(builtInHead());
+    if (const auto ref = sfae::test::referenceHead()) v.push_back(loadedHead(*ref));
+    return v;
+  }();
+  return all;
+}
+
+sfae::FoldReport foldsOf(Head& h, const sfae::FapFrame& frame)
+{
+  h.pipeline->setFrame(frame);
+  return sfae::checkFolds(h.neutral, h.pipeline->update());
+}
+
+sfae::FapFrame frameOf(const std::map<int, double>& faps)
+{
+  sfae::FapFrame f;
+  for (const auto& [n, v] : faps)
+    f.set(n, v);
+  return f;
+}
+
+double fapuUnit(vtkPolyData* model, sfae::FapUnit unit)
+{
+  vtkDataArray* a = model->GetFieldData()->GetArray("FAPU");
+  sfae::Fapu f;
+  f.IRISD0 = a->GetComponent(0, 0);
+  f.ES0 = a->GetComponent(1, 0);
+  f.ENS0 = a->GetComponent(2, 0);
+  f.MNS0 = a->GetComponent(3, 0);
+  f.MW0 = a->GetComponent(4, 0);
+  return f.unitSize(unit);
+}
+
+// The vertex of a feature point (its mesh vertex, where the effect filters move it too).
+vtkIdType fpVertex(vtkPolyData* model, int code)
+{
+  vtkDataArray* fp = model->GetPointData()->GetArray("FeaturePoint");
+  for (vtkIdType i = 0; fp && i < model->GetNumberOfPoints(); ++i)
+    if (static_cast<int>(fp->GetComponent(i, 0)) == code) return i;
+  return -1;
+}
+} // namespace
+
+TEST(Folds, NeutralInNeutralOutOnEveryHead)
+{
+  for (Head& h : heads())
+  {
+    h.pipeline->reset();
+    vtkPolyData* out = h.pipeline->update();
+    ASSERT_EQ(out->GetNumberOfPoints(), h.neutral->GetNumberOfPoints());
+    double worst = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double a[3], b[3];
+      out->GetPoint(i, a);
+      h.neutral->GetPoint(i, b);
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(a[c] - b[c]));
+    }
+    EXPECT_EQ(worst, 0.0) << h.name << ": every FAP at zero moved a vertex";
+    EXPECT_EQ(sfae::checkFolds(h.neutral, out).total(), 0) << h.name;
+  }
+}
+
+// Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables), at its ends and
+// halfway, on every head.
+TEST(Folds, EveryFapOverItsRangeHoldsTogether)
+{
+  for (Head& h : heads())
+  {
+    int checked = 0;
+    for (const sfae::FapInfo& f : sfae::fapTable())
+    {
+      if (f.kind == sfae::FapKind::HighLevel) continue;
+      for (double v : {f.minValue, 0.5 * f.minValue, 0.5 * f.maxValue, f.maxValue})
+      {
+        if (v == 0) continue;
+        const sfae::FoldReport r = foldsOf(h, frameOf({{f.number, v}}));
+        EXPECT_EQ(r.total(), 0) << h.name << ": " << f.name << " = " << v << ": " << r.summary();
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 200) << h.name;
+  }
+}
+
+// Every frame of every stream of the corpus.
+TEST(Folds, TheStreamCorpusHoldsTogether)
+{
+  const fs::path dir = fs::path(SFAE_TEST_DATA) / "streams";
+  int streams = 0;
+  for (Head& h : heads())
+    for (const auto& entry : fs::directory_iterator(dir))
+    {
+      if (entry.path().extension() != ".fap") continue;
+      const sfae::FapReadResult read = sfae::readFapFile(entry.path().string());
+      int bad = 0, frames = 0;
+      std::string first;
+      for (const sfae::FapFrame& frame : read.sequence.frames)
+      {
+        const sfae::FoldReport r = foldsOf(h, frame);
+        ++frames;
+        if (r.total() == 0) continue;
+        if (bad++ == 0)
+          first = "frame " + std::to_string(frame.frameNumber) + ": " + r.summary();
+      }
+      EXPECT_EQ(bad, 0) << h.name << ", " << entry.path().filename().string() << ": " << bad
+                        << " of " << frames << " frames fold; first " << first;
+      ++streams;
+    }
+  EXPECT_GE(streams, 6);
+}
+
+// With every filter on (auxiliary deformations, furrows, wrinkles, head pose), each
+// translational FAP alone still moves its feature point's vertex by value x FAPU within 1 %.
+TEST(Folds, ConformanceWithEveryFilterOn)
+{
+  Head& h = heads().front();
+  int checked = 0;
+  for (const sfae::FapInfo& f : sfae::fapTable())
+  {
+    if (f.kind != sfae::FapKind::Translation) continue;
+    const vtkIdType v = fpVertex(h.neutral, f.featurePoint);
+    if (v < 0) continue; // a feature point that is no vertex (checked by the filter's own tests)
+    for (double value : {0.25 * f.maxValue, 0.25 * f.minValue})
+    {
+      if (value == 0) continue;
+      // Backwards into the teeth the lips stop at the teeth (the collision rule).
+      if ((f.name == "push_b_lip" || f.name == "push_t_lip") && value < 0) continue;
+      h.pipeline->setFrame(frameOf({{f.number, value}}));
+      vtkPolyData* out = h.pipeline->update();
+      double a[3], b[3];
+      out->GetPoint(v, a);
+      h.neutral->GetPoint(v, b);
+      const double amount = value * fapuUnit(h.neutral, f.unit);
+      const double expected[3] = {amount * f.direction.x, amount * f.direction.y,
+                                  amount * f.direction.z};
+      const bool lid = f.featurePoint / 100 == 3;
+      const bool jaw = f.number == 3;
+      for (int c = 0; c < 3; ++c)
+      {
+        if ((lid && c == 2) || (jaw && c != 1)) continue; // lids slide over the eyeball
+        EXPECT_NEAR(a[c] - b[c], jaw ? -amount * (c == 1) : expected[c], 0.01 * std::abs(amount))
+            << f.name << " = " << value << ", axis " << c;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 80);
+}
