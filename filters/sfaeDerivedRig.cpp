@@ -70,6 +70,66 @@ V3 lerp(const V3& a, const V3& b, double t)
 constexpr double kSpineBelowEarsEns = 0.587;
 constexpr double kSpineBehindEarsEs = 0.180;
 
+// The ear contact points 10.7-10.10 (the jaw hinge) when the file does not give them, as offsets
+// in ES0 measured on the built-in face (data/face.json): from the mean of the same side's ear
+// points 10.1/10.3/10.5 when those are known, else from the head's proportions (x out from the
+// midline, y above the chin 2.1, z behind the nose base 9.15). x is outward (left points +x);
+// the right twins 10.8/10.10 mirror. Checked on the ICT head: the hinge of the ear rule lies
+// 0.1 cm from the one of its full file, the proportions' 0.8 cm (the ICT ears sit lower).
+struct EarContactFactors
+{
+  int code;
+  V3 fromEar, fromProportions;
+};
+constexpr std::array<EarContactFactors, 2> kEarContact = {
+    {{fpCode(10, 7), {-0.106, -0.448, 0.227}, {1.127, 1.189, -1.891}},
+     {fpCode(10, 9), {-0.085, 0.443, 0.223}, {1.148, 2.080, -1.895}}}};
+
+// Points MPEG-4 defines as the midpoint of two others along a lip contour: estimated as the
+// middle of the shortest path over the skin between them (the contour, not the chord, which
+// cuts through the mouth).
+constexpr std::array<std::array<int, 3>, 8> kContourMidpoints = {
+    {{fpCode(2, 6), fpCode(2, 2), fpCode(2, 4)},
+     {fpCode(2, 7), fpCode(2, 2), fpCode(2, 5)},
+     {fpCode(2, 8), fpCode(2, 3), fpCode(2, 4)},
+     {fpCode(2, 9), fpCode(2, 3), fpCode(2, 5)},
+     {fpCode(8, 5), fpCode(8, 1), fpCode(8, 3)},
+     {fpCode(8, 6), fpCode(8, 1), fpCode(8, 4)},
+     {fpCode(8, 7), fpCode(8, 2), fpCode(8, 3)},
+     {fpCode(8, 8), fpCode(8, 2), fpCode(8, 4)}}};
+
+// Shortest path along the edges of `adj` from a to b (both included); empty when b cannot be
+// reached.
+std::vector<int> shortestPath(const std::vector<std::vector<int>>& adj, const std::vector<V3>& pos,
+                              int a, int b)
+{
+  if (a < 0 || b < 0) return {};
+  std::vector<double> d(adj.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> from(adj.size(), -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  d[a] = 0;
+  heap.emplace(0.0, a);
+  while (!heap.empty())
+  {
+    const auto [dk, k] = heap.top();
+    heap.pop();
+    if (dk > d[k]) continue;
+    if (k == b) break;
+    for (int m : adj[k])
+    {
+      const double dm = dk + dist(pos[k], pos[m]);
+      if (dm < d[m]) d[m] = dm, from[m] = k, heap.emplace(dm, m);
+    }
+  }
+  if (a != b && from[b] < 0) return {};
+  std::vector<int> path;
+  for (int k = b; k >= 0; k = from[k])
+    path.push_back(k);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
 // The contract's names, in the built-in face's order (data/influence.json and rigid.json refer
 // to these names; keeping the order keeps area ids comparable with the built-in face).
 const std::vector<std::string>& areaNames()
@@ -170,10 +230,17 @@ bool fitSphere(const std::vector<V3>& pts, V3& centre, double& radius)
 struct AreaSeeds
 {
   std::string area;
-  std::vector<V3> seeds;
+  /// Seed lines (a point is a line of one), followed over the surface between their points.
+  std::vector<std::vector<V3>> lines;
   double cap = std::numeric_limits<double>::infinity();
   std::function<bool(const V3&)> allowed; ///< where it may grow (empty: anywhere)
+  /// The area of a point it reached, when it grows two areas at once (empty: `area`).
+  std::function<std::string(const V3&)> split;
 };
+
+// Passes of the mode filter over the derived skin labels: enough to straighten the zig-zag of
+// growth along mesh edges, few enough not to erode a band a few edges wide (the lids).
+constexpr int kLabelSmoothingPasses = 3;
 } // namespace
 
 std::string mergeInfluence(const std::string& baseInfluenceFile, const std::string& overrides,
@@ -396,6 +463,89 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     return it->second;
   };
 
+  // ---- feature points the file lacks, estimated from their neighbours where that is well
+  // defined (examples/models/README.md, "Sparse feature-point files"): a side's point mirrored
+  // from its twin across the midline, lip-contour midpoints along the contour; the ear contact
+  // points once the FAPU are known (below). Each estimate is a vertex of its part and a warning.
+  auto place = [&](int code, long long v, const std::string& how)
+  {
+    fpVertex[code] = v;
+    fpPos[code] = P[v];
+    std::ostringstream msg;
+    msg << "feature point " << featurePointName(code) << " (" << featurePoint(code)->description
+        << ") estimated " << how << ": vertex " << v << " at (" << P[v][0] << ", " << P[v][1]
+        << ", " << P[v][2] << ")";
+    warn(msg.str());
+  };
+  // The midline: mean x of the midline points and of the middles of the pairs given.
+  double midX = centre[0];
+  {
+    double sum = 0;
+    int count = 0;
+    for (const auto& [code, p] : fpPos)
+    {
+      const FeaturePointInfo* info = featurePoint(code);
+      if (!info || code == fpCode(7, 1) || code == fpCode(11, 5)) continue;
+      if (info->side == 'M')
+        sum += p[0], ++count;
+      else if (info->side == 'L' && has(mirrorFeaturePoint(code)))
+        sum += 0.5 * (p[0] + fpPos[mirrorFeaturePoint(code)][0]), ++count;
+    }
+    if (count > 0) midX = sum / count;
+  }
+  {
+    std::vector<std::vector<int>> skinAdj(n);
+    for (const auto& t : tris)
+      for (int e = 0; e < 3; ++e)
+      {
+        const vtkIdType a = t[e], b = t[(e + 1) % 3];
+        if (part[a] == Skin && part[b] == Skin)
+          skinAdj[a].push_back(static_cast<int>(b)), skinAdj[b].push_back(static_cast<int>(a));
+      }
+    auto contourMidpoint = [&](int a, int b)
+    {
+      const std::vector<int> path =
+          shortestPath(skinAdj, P, static_cast<int>(fpVertex[a]), static_cast<int>(fpVertex[b]));
+      if (path.size() < 2) return nearestVertex(lerp(fpPos[a], fpPos[b], 0.5), Skin);
+      double total = 0;
+      for (size_t k = 1; k < path.size(); ++k)
+        total += dist(P[path[k - 1]], P[path[k]]);
+      double walked = 0;
+      size_t k = 1;
+      for (; k < path.size() && walked + dist(P[path[k - 1]], P[path[k]]) < 0.5 * total; ++k)
+        walked += dist(P[path[k - 1]], P[path[k]]);
+      return static_cast<long long>(path[k - 1]);
+    };
+    // Repeated: a mirrored point can complete a midpoint's pair and the other way round.
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      for (const FeaturePointInfo& info : featurePointTable())
+      {
+        const int code = info.code;
+        if (has(code) || code == fpCode(7, 1) || code == fpCode(11, 5)) continue;
+        const int twin = mirrorFeaturePoint(code);
+        if (info.side != 'M' && fpVertex.count(twin))
+        {
+          const V3 t = fpPos[twin];
+          std::ostringstream how;
+          how << "by mirroring " << featurePointName(twin) << " across the midline x = " << midX;
+          place(code, nearestVertex({2 * midX - t[0], t[1], t[2]}, partOfFp(code)), how.str());
+          changed = true;
+          continue;
+        }
+        for (const auto& [c, a, b] : kContourMidpoints)
+          if (c == code && fpVertex.count(a) && fpVertex.count(b))
+          {
+            place(code, contourMidpoint(a, b),
+                  "as the midpoint of " + featurePointName(a) + " and " + featurePointName(b) +
+                      " along the lip contour");
+            changed = true;
+          }
+      }
+    }
+  }
+
   // ---- FAPU
   Fapu fapu;
   if (fp.fapu)
@@ -424,6 +574,39 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
                          "): check the frame (+x = the face's left, +y up)");
   out.calibration.fapu = fapu;
 
+  // ---- the ear contact points 10.7-10.10, which place the jaw hinge: from the ear points, else
+  // from the head's proportions (kEarContact)
+  for (int side = 0; side < 2; ++side)
+    for (const EarContactFactors& f : kEarContact)
+    {
+      const int code = side == 0 ? f.code : mirrorFeaturePoint(f.code);
+      if (has(code)) continue;
+      const double out = side == 0 ? 1 : -1, es = fapu.ES0;
+      const int top = fpCode(10, 1 + side), back = fpCode(10, 3 + side),
+                lobe = fpCode(10, 5 + side);
+      V3 p;
+      std::string how;
+      if (has(top) && has(back) && has(lobe))
+      {
+        const V3 ear = mul(add(add(fpPos[top], fpPos[back]), fpPos[lobe]), 1.0 / 3);
+        p = {ear[0] + out * f.fromEar[0] * es, ear[1] + f.fromEar[1] * es,
+             ear[2] + f.fromEar[2] * es};
+        how = "from the ear points " + featurePointName(top) + ", " + featurePointName(back) +
+              ", " + featurePointName(lobe);
+      }
+      else if (has(fpCode(2, 1)) && has(fpCode(9, 15)))
+      {
+        p = {midX + out * f.fromProportions[0] * es,
+             fpPos[fpCode(2, 1)][1] + f.fromProportions[1] * es,
+             fpPos[fpCode(9, 15)][2] + f.fromProportions[2] * es};
+        how = "from the head's proportions (no ear points 10.1-10.6: from 2.1, 9.15 and ES0, as on "
+              "the built-in face)";
+      }
+      else
+        continue;
+      place(code, nearestVertex(p, Skin), how);
+    }
+
   // ---- feature points the rig cannot do without; 7.1 estimated; the others switch FAPs off
   const RigConfig rig = loadRigConfig(dataFile("rigid.json"));
   std::set<int> hard = {rig.jaw.referenceFp};
@@ -440,7 +623,10 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       throw InputError(file, 0,
                        "missing feature points " + missing +
                            ": the jaw (open_jaw, thrust_jaw, shift_jaw) cannot work without "
-                           "them (rigid.json: reference point, hinge, fades)");
+                           "them (rigid.json: reference point, hinge, fades) and nothing "
+                           "estimates them: give 2.1 (bottom of the chin) and an inner lip "
+                           "corner 2.4 or 2.5 (the other is mirrored); the ear contact points "
+                           "10.7-10.10 follow from the ear points 10.1-10.6 or from 2.1 and 9.15");
   }
   std::vector<int> virtualFps; // positions only, no vertex
   const int spine = fpCode(7, 1);
@@ -643,16 +829,14 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       return best;
     };
 
-    const double es = fapu.ES0, mw = fapu.MW0, ens = fapu.ENS0;
-    std::vector<AreaSeeds> seeds;
-    auto seedsOf = [&](const std::string& a, std::initializer_list<int> codes, double cap)
+    for (auto& a : adj)
     {
-      AreaSeeds s{a, {}, cap, {}};
-      for (int c : codes)
-        if (has(c) && std::find(virtualFps.begin(), virtualFps.end(), c) == virtualFps.end())
-          s.seeds.push_back(P3(c));
-      return s;
-    };
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+    }
+
+    const double es = fapu.ES0, mw = fapu.MW0, mns = fapu.MNS0, ens = fapu.ENS0;
+    const double inf = std::numeric_limits<double>::infinity();
     auto ok = [&](std::initializer_list<int> codes)
     {
       for (int c : codes)
@@ -660,96 +844,181 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
           return false;
       return true;
     };
-    const double inf = std::numeric_limits<double>::infinity();
+    // A seed line through the known points of `codes` (missing ones are skipped).
+    auto lineOf = [&](std::initializer_list<int> codes)
+    {
+      std::vector<V3> l;
+      for (int c : codes)
+        if (ok({c})) l.push_back(P3(c));
+      return l;
+    };
+    std::vector<AreaSeeds> seeds;
+    seeds.reserve(64); // addArea() hands out pointers into it
+    auto addArea = [&](const std::string& a, double cap, std::vector<std::vector<V3>> lines)
+    {
+      seeds.push_back({a, std::move(lines), cap, {}, {}});
+      return &seeds.back();
+    };
     for (int side = 0; side < 2; ++side)
     {
       const int L = side == 0 ? 1 : 0; // FP index offset: odd = left, even = right
       const std::string s = side == 0 ? "_l" : "_r";
+      const double out = side == 0 ? 1 : -1; // +x is the face's left
       auto c = [&](int g, int leftIndex) { return fpCode(g, leftIndex + (L ? 0 : 1)); };
-      seeds.push_back(seedsOf("brow" + s, {c(4, 1), c(4, 3), c(4, 5)}, 0.14 * es));
-      seeds.push_back(seedsOf("upper_lid" + s, {c(3, 1), c(3, 13)}, 0.18 * es));
-      seeds.push_back(seedsOf("lower_lid" + s, {c(3, 3), c(3, 9)}, 0.18 * es));
-      // More lid seeds along the lid margins, halfway to the eye corners (inner 3.11/3.8,
-      // outer 3.7/3.12), so the lids reach the corners before nose and cheek do.
+      // Brows: a band along the brow ridge through inner, top and outer point.
+      addArea("brow" + s, 0.08 * es, {lineOf({c(4, 1), c(4, 3), c(4, 5)})});
+      // Lids: along the lid margin from corner to corner (3.11/3.8 inner, 3.7/3.12 outer) through
+      // the margin's centre, and the outer lid centre; kept between the corners (plus a little):
+      // beyond them is cheek and temple.
       const int inner = side == 0 ? fpCode(3, 11) : fpCode(3, 8);
       const int outer = side == 0 ? fpCode(3, 7) : fpCode(3, 12);
-      for (size_t k = seeds.size() - 2; k < seeds.size(); ++k)
+      for (const auto& [lid, margin, fold] :
+           {std::tuple{"upper_lid", c(3, 1), c(3, 13)}, std::tuple{"lower_lid", c(3, 3), c(3, 9)}})
       {
-        // Lids stay between the eye corners (plus a little): beyond them is cheek and temple.
+        AreaSeeds* a =
+            addArea(lid + s, 0.18 * es, {lineOf({inner, margin, outer}), lineOf({fold})});
         if (ok({inner, outer}))
         {
           const double x0 = std::min(P3(inner)[0], P3(outer)[0]) - 0.03 * es;
           const double x1 = std::max(P3(inner)[0], P3(outer)[0]) + 0.03 * es;
-          seeds[k].allowed = [x0, x1](const V3& p) { return p[0] >= x0 && p[0] <= x1; };
+          a->allowed = [x0, x1](const V3& p) { return p[0] >= x0 && p[0] <= x1; };
         }
-        const int mid = k == seeds.size() - 2 ? c(3, 1) : c(3, 3);
-        for (int corner : {inner, outer})
-          if (ok({mid, corner})) seeds[k].seeds.push_back(lerp(P3(mid), P3(corner), 0.6));
       }
-      seeds.push_back(seedsOf("lip_corner" + s, {c(2, 4), c(8, 3)}, 0.14 * mw));
-      seeds.push_back(seedsOf("cheek" + s, {c(5, 1), c(5, 3)}, inf));
-      seeds.push_back(seedsOf("jaw" + s, {c(2, 13)}, inf));
-      if (ok({c(2, 11), c(2, 13)}))
-        seeds.back().seeds.push_back(lerp(P3(c(2, 11)), P3(c(2, 13)), 0.5));
-      // Below the cheek centre, halfway down to the chin corner: the jaw's front.
-      if (ok({c(5, 1), c(2, 11)}))
-        seeds.back().seeds.push_back(lerp(P3(c(5, 1)), P3(c(2, 11)), 0.5));
-      seeds.push_back(seedsOf("ear" + s, {c(10, 1), c(10, 3), c(10, 5)}, 0.45 * es));
-      // The nasolabial fold: from the nose wing to just outside the lip corner; its inner
-      // strip lies on the mouth's side, the outer strip on the cheek's.
-      if (ok({c(9, 1), c(8, 3), c(2, 4)}))
+      addArea("lip_corner" + s, 0.14 * mw, {lineOf({c(2, 4)}), lineOf({c(8, 3)})});
       {
-        const V3 top = P3(c(9, 1));
-        const V3 bottom = add(P3(c(8, 3)), mul(sub(P3(c(8, 3)), P3(c(2, 4))), 1.5));
-        const V3 along = sub(bottom, top);
-        V3 outward{along[1], -along[0], 0}; // perpendicular in the frontal plane
-        if ((outward[0] > 0) != (side == 0)) outward = mul(outward, -1);
-        outward = mul(outward, 1 / std::sqrt(dot(outward, outward)));
-        AreaSeeds in{"nasolabial_inner" + s, {}, 0.08 * mw, {}},
-            outS{"nasolabial_outer" + s, {}, 0.08 * mw, {}};
-        for (double t : {0.3, 0.55, 0.8})
+        // The cheek stops at the brow's tail: the temple above it is scalp, as on the built-in
+        // face.
+        AreaSeeds* a = addArea("cheek" + s, inf, {lineOf({c(5, 3), c(5, 1)})});
+        if (ok({c(4, 5)}))
         {
-          in.seeds.push_back(add(lerp(top, bottom, t), mul(outward, -0.04 * mw)));
-          outS.seeds.push_back(add(lerp(top, bottom, t), mul(outward, 0.07 * mw)));
+          const double top = P3(c(4, 5))[1];
+          a->allowed = [top](const V3& p) { return p[1] <= top; };
         }
-        seeds.push_back(in);
-        seeds.push_back(outS);
+      }
+      {
+        // The jaw: its corner 2.13 and towards the chin's corner; below the cheek centre, halfway
+        // down to the chin corner, its front.
+        std::vector<V3> l;
+        if (ok({c(5, 1), c(2, 11)})) l.push_back(lerp(P3(c(5, 1)), P3(c(2, 11)), 0.5));
+        if (ok({c(2, 11), c(2, 13)})) l.push_back(lerp(P3(c(2, 11)), P3(c(2, 13)), 0.5));
+        if (ok({c(2, 13)})) l.push_back(P3(c(2, 13)));
+        // Below the mouth's height (plus a little, as on the built-in face): above it, the
+        // side of the face is cheek.
+        AreaSeeds* a = addArea("jaw" + s, inf, {l});
+        if (ok({c(2, 4)}))
+        {
+          const double top = P3(c(2, 4))[1] + 0.42 * mns;
+          a->allowed = [top](const V3& p) { return p[1] <= top; };
+        }
+      }
+      addArea("ear" + s, 0.45 * es, {lineOf({c(10, 1), c(10, 3), c(10, 5)})});
+      // The nasolabial fold: a line from the nose wing (9.1) down past the outer lip corner
+      // (8.3), outside it; a band around that line, its part on the mouth's side the inner area,
+      // on the cheek's side the outer one.
+      if (ok({c(9, 1), c(8, 3)}) && ok({fpCode(8, 1), fpCode(8, 2)}))
+      {
+        const V3 corner = P3(c(8, 3));
+        const std::vector<V3> fold = {add(P3(c(9, 1)), V3{out * 0.04 * mw, 0, 0}),
+                                      add(corner, V3{out * 0.12 * mw, 0.35 * mns, 0}),
+                                      add(corner, V3{out * 0.10 * mw, -0.7 * mns, 0})};
+        const V3 mouth = lerp(P3(fpCode(8, 1)), P3(fpCode(8, 2)), 0.5);
+        // Side of a point relative to the fold, in the frontal plane: the side of the nearest
+        // segment.
+        auto sideOf = [fold](const V3& p)
+        {
+          double best = std::numeric_limits<double>::infinity(), sign = 0;
+          for (size_t k = 0; k + 1 < fold.size(); ++k)
+          {
+            const double ux = fold[k + 1][0] - fold[k][0], uy = fold[k + 1][1] - fold[k][1];
+            const double px = p[0] - fold[k][0], py = p[1] - fold[k][1];
+            const double t = std::clamp((px * ux + py * uy) / (ux * ux + uy * uy), 0.0, 1.0);
+            const double d = std::hypot(px - t * ux, py - t * uy);
+            if (d < best) best = d, sign = ux * py - uy * px;
+          }
+          return sign;
+        };
+        const bool mouthPositive = sideOf(mouth) > 0;
+        AreaSeeds* a = addArea("nasolabial_outer" + s, 0.16 * mw, {fold});
+        const std::string innerName = "nasolabial_inner" + s, outerName = "nasolabial_outer" + s;
+        a->split = [sideOf, mouthPositive, innerName, outerName](const V3& p)
+        { return (sideOf(p) > 0) == mouthPositive ? innerName : outerName; };
       }
     }
-    seeds.push_back(seedsOf("upper_lip",
-                            {fpCode(2, 2), fpCode(8, 1), fpCode(2, 6), fpCode(2, 7), fpCode(8, 5),
-                             fpCode(8, 6), fpCode(8, 9), fpCode(8, 10)},
-                            0.3 * mw));
-    seeds.push_back(seedsOf(
-        "lower_lip",
-        {fpCode(2, 3), fpCode(8, 2), fpCode(2, 8), fpCode(2, 9), fpCode(8, 7), fpCode(8, 8)},
-        0.3 * mw));
-    seeds.push_back(seedsOf("nose",
-                            {fpCode(9, 3), fpCode(9, 12), fpCode(9, 13), fpCode(9, 14),
-                             fpCode(9, 6), fpCode(9, 7), fpCode(9, 15), fpCode(9, 4), fpCode(9, 5),
-                             fpCode(9, 1), fpCode(9, 2)},
-                            0.16 * es));
-    seeds.push_back(
-        seedsOf("chin", {fpCode(2, 1), fpCode(2, 10), fpCode(2, 11), fpCode(2, 12)}, inf));
+    addArea("upper_lip", 0.3 * mw,
+            {lineOf({fpCode(8, 6), fpCode(8, 9), fpCode(8, 1), fpCode(8, 10), fpCode(8, 5)}),
+             lineOf({fpCode(2, 7), fpCode(2, 2), fpCode(2, 6)})});
+    addArea("lower_lip", 0.3 * mw,
+            {lineOf({fpCode(8, 8), fpCode(8, 2), fpCode(8, 7)}),
+             lineOf({fpCode(2, 9), fpCode(2, 3), fpCode(2, 8)})});
+    addArea("nose", 0.16 * es,
+            {lineOf({fpCode(9, 7), fpCode(9, 12), fpCode(9, 6)}),
+             lineOf({fpCode(9, 12), fpCode(9, 3), fpCode(9, 15)}),
+             lineOf({fpCode(9, 7), fpCode(9, 13), fpCode(9, 1)}),
+             lineOf({fpCode(9, 6), fpCode(9, 14), fpCode(9, 2)}),
+             lineOf({fpCode(9, 1), fpCode(9, 5), fpCode(9, 15), fpCode(9, 4), fpCode(9, 2)})});
+    addArea("chin", inf,
+            {lineOf({fpCode(2, 11), fpCode(2, 1), fpCode(2, 12)}),
+             lineOf({fpCode(2, 10), fpCode(2, 1)})});
     {
-      // Forehead: halfway between the brows and the hairline (11.x), or one ENS0 above the
-      // brows when the hairline is not given. Scalp: beyond the hairline and the skull's top.
-      AreaSeeds fh{"forehead", {}, inf, {}}, scalp{"scalp", {}, inf, {}};
+      // Forehead: from the brows up to the hairline (11.3, 11.1, 11.2; without them 1.2 ENS0
+      // above the brows), seeded along two lines between them, and never above the hairline,
+      // beyond its corners or behind it: that is the scalp, seeded just above the hairline and
+      // at the skull's top and back.
+      std::vector<V3> brows, hair;
       const std::array<std::pair<int, int>, 3> pairs = {std::pair{fpCode(4, 3), fpCode(11, 3)},
-                                                        std::pair{fpCode(4, 4), fpCode(11, 2)},
-                                                        std::pair{fpCode(4, 1), fpCode(11, 1)}};
-      for (const auto& [brow, hair] : pairs)
+                                                        std::pair{fpCode(4, 1), fpCode(11, 1)},
+                                                        std::pair{fpCode(4, 4), fpCode(11, 2)}};
+      for (const auto& [brow, h] : pairs)
         if (ok({brow}))
         {
           V3 b = P3(brow);
           if (brow == fpCode(4, 1) && ok({fpCode(4, 2)})) b = lerp(b, P3(fpCode(4, 2)), 0.5);
-          const V3 h = ok({hair}) ? P3(hair) : add(b, V3{0, 2 * ens, 0});
-          fh.seeds.push_back(lerp(b, h, 0.5));
-          fh.seeds.push_back(lerp(b, h, 0.85));
-          scalp.seeds.push_back(add(h, mul(sub(h, b), 1.0)));
+          brows.push_back(b);
+          hair.push_back(ok({h}) ? P3(h) : add(b, V3{0, 1.2 * ens, 0}));
         }
+      AreaSeeds* fh = addArea("forehead", inf, {});
+      AreaSeeds* scalp = addArea("scalp", inf, {});
+      if (!hair.empty())
+      {
+        for (double t : {0.4, 0.75})
+        {
+          std::vector<V3> l;
+          for (size_t k = 0; k < hair.size(); ++k)
+            l.push_back(lerp(brows[k], hair[k], t));
+          fh->lines.push_back(l);
+        }
+        std::vector<V3> above;
+        for (size_t k = 0; k < hair.size(); ++k)
+          above.push_back(lerp(brows[k], hair[k], 1.3));
+        scalp->lines.push_back(above);
+        // The hairline's height by x (flat beyond its ends), its back and its width.
+        std::vector<V3> h = hair;
+        std::sort(h.begin(), h.end(), [](const V3& a, const V3& b) { return a[0] < b[0]; });
+        double zBack = inf, halfWidth = 0;
+        for (const V3& p : h)
+          zBack = std::min(zBack, p[2]), halfWidth = std::max(halfWidth, std::abs(p[0] - midX));
+        zBack -= 0.1 * es;
+        halfWidth += 0.1 * es;
+        const double x0 = midX, margin = 0.03 * es;
+        // Its sides: above the brows' tails or the hairline's ends, whichever lies further out
+        // (the temples beyond are scalp).
+        for (int tail : {fpCode(4, 5), fpCode(4, 6)})
+          if (ok({tail})) halfWidth = std::max(halfWidth, std::abs(P3(tail)[0] - midX) + 0.1 * es);
+        fh->allowed = [h, zBack, halfWidth, x0, margin](const V3& p)
+        {
+          double y = h.front()[1];
+          if (p[0] >= h.back()[0])
+            y = h.back()[1];
+          else
+            for (size_t k = 0; k + 1 < h.size(); ++k)
+              if (p[0] >= h[k][0] && p[0] <= h[k + 1][0])
+                y = h[k][1] + (h[k + 1][1] - h[k][1]) * (p[0] - h[k][0]) /
+                                  std::max(h[k + 1][0] - h[k][0], 1e-12);
+          return p[1] <= y + margin && p[2] >= zBack && std::abs(p[0] - x0) <= halfWidth;
+        };
+      }
       for (int c : {fpCode(11, 4), fpCode(11, 6)})
-        if (ok({c})) scalp.seeds.push_back(P3(c));
+        if (ok({c})) scalp->lines.push_back({P3(c)});
       // The skin's top and back always seed the scalp, so a head without 11.x is covered.
       V3 top = centre, back = centre;
       for (int k = 0; k < numNodes; ++k)
@@ -757,29 +1026,30 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         if (nodePos[k][1] > top[1]) top = nodePos[k];
         if (nodePos[k][2] < back[2] && nodePos[k][1] > P3(fpCode(3, 5))[1]) back = nodePos[k];
       }
-      scalp.seeds.push_back(top);
-      scalp.seeds.push_back(back);
-      seeds.push_back(fh);
-      seeds.push_back(scalp);
+      scalp->lines.push_back({top});
+      scalp->lines.push_back({back});
     }
     {
       // Neck: under the chin and below the ear lobes (snapped onto the skin there).
-      AreaSeeds neck{"neck", {}, inf, {}};
       const V3 chin = P3(fpCode(2, 1));
-      neck.seeds.push_back(add(chin, V3{0, -0.8 * ens, -0.7 * es}));
+      std::vector<std::vector<V3>> l = {{add(chin, V3{0, -0.8 * ens, -0.7 * es})}};
       for (int c : {fpCode(10, 7), fpCode(10, 8)})
-        neck.seeds.push_back(add(P3(c), V3{0, -1.2 * ens, -0.2 * es}));
-      seeds.push_back(neck);
+        l.push_back({add(P3(c), V3{0, -1.2 * ens, -0.2 * es})});
+      addArea("neck", inf, l);
     }
 
-    // Competitive Dijkstra: the first area to reach a node owns it; capped areas stop growing
-    // at their cap. Already-labelled skin (from the file) seeds its own area.
+    // Competitive Dijkstra from the seed lines: the first area to reach a node owns it;
+    // capped areas stop growing at their cap. Already-labelled skin (from the file) seeds its
+    // own area and keeps it.
     using Item = std::tuple<double, int, int>; // distance, node, seed-set index
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
     std::vector<int> owner(numNodes, -1);
     std::vector<double> cap;
     std::vector<int> setArea;
     std::vector<std::function<bool(const V3&)>> allowed;
+    std::vector<std::function<std::string(const V3&)>> split;
+    std::vector<int> seededBy(numNodes, -1); // area whose seed line runs through the node
+    std::vector<char> fixedNode(numNodes, 0);
     for (const AreaSeeds& s : seeds)
     {
       const int a = areaId(s.area);
@@ -787,10 +1057,23 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       setArea.push_back(a);
       cap.push_back(s.cap);
       allowed.push_back(s.allowed);
-      for (const V3& p : s.seeds)
+      split.push_back(s.split);
+      for (const std::vector<V3>& l : s.lines)
       {
-        const int k = nearestNode(p);
-        if (k >= 0) heap.emplace(0.0, k, idx);
+        // Sampled densely (much closer than any cap) and each sample snapped onto the skin:
+        // straight in the face's view, where edge paths zig-zag with the mesh's grid.
+        for (size_t j = 0; j < l.size(); ++j)
+        {
+          const V3 from = l[j], to = j + 1 < l.size() ? l[j + 1] : l[j];
+          const int steps = std::max(1, static_cast<int>(std::ceil(dist(from, to) / (0.02 * es))));
+          for (int t = 0; t <= steps; ++t)
+          {
+            const int k = nearestNode(lerp(from, to, static_cast<double>(t) / steps));
+            if (k < 0) continue;
+            heap.emplace(0.0, k, idx);
+            if (seededBy[k] < 0) seededBy[k] = a;
+          }
+        }
       }
     }
     for (vtkIdType i = 0; i < n; ++i)
@@ -799,7 +1082,9 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         setArea.push_back(area[i]);
         cap.push_back(inf);
         allowed.emplace_back();
+        split.emplace_back();
         heap.emplace(0.0, node[i], static_cast<int>(setArea.size()) - 1);
+        fixedNode[node[i]] = 1;
       }
     while (!heap.empty())
     {
@@ -874,29 +1159,113 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       if (enclosedNode[k] && dist(nodePos[k], mouthCentre) < mw)
         owner[k] = -2 - (nodePos[k][1] >= mouthCentre[1] ? areaId("cavity_upper")
                                                          : areaId("cavity_lower"));
-    for (vtkIdType i = 0; i < n; ++i)
-      if (node[i] >= 0 && area[i] < 0 && owner[node[i]] <= -2)
-        area[i] = -2 - owner[node[i]];
-      else if (node[i] >= 0 && area[i] < 0 && owner[node[i]] >= 0)
-        area[i] = setArea[owner[node[i]]];
-  }
-
-  // ---- upper and lower lids meet at the line through the eye corners (growth alone lets one
-  // lid creep round a corner into the other)
-  for (int side = 0; side < 2; ++side)
-  {
-    const int inner = side == 0 ? fpCode(3, 11) : fpCode(3, 8);
-    const int outer = side == 0 ? fpCode(3, 7) : fpCode(3, 12);
-    if (!has(inner) || !has(outer)) continue;
-    const int up = areaId(side == 0 ? "upper_lid_l" : "upper_lid_r");
-    const int down = areaId(side == 0 ? "lower_lid_l" : "lower_lid_r");
-    const V3 a = P3(inner), b = P3(outer);
-    for (vtkIdType i = 0; i < n; ++i)
+    // Node labels: the owner's area (split where its seed set splits) or a cavity area.
+    std::vector<int> label(numNodes, -1);
+    for (int k = 0; k < numNodes; ++k)
+      if (owner[k] <= -2)
+        label[k] = -2 - owner[k];
+      else if (owner[k] >= 0)
+        label[k] = split[owner[k]] ? areaId(split[owner[k]](nodePos[k])) : setArea[owner[k]];
+    // Upper and lower lids meet at the line through the eye corners (growth alone lets one lid
+    // creep round a corner into the other).
+    for (int side = 0; side < 2 && fp.areas.empty(); ++side)
     {
-      if (part[i] != Skin || (area[i] != up && area[i] != down) || fp.areas.size()) continue;
-      const double t = std::clamp((P[i][0] - a[0]) / (b[0] - a[0]), 0.0, 1.0);
-      area[i] = P[i][1] >= a[1] + t * (b[1] - a[1]) ? up : down;
+      const int inner = side == 0 ? fpCode(3, 11) : fpCode(3, 8);
+      const int outer = side == 0 ? fpCode(3, 7) : fpCode(3, 12);
+      if (!has(inner) || !has(outer)) continue;
+      const int up = areaId(side == 0 ? "upper_lid_l" : "upper_lid_r");
+      const int down = areaId(side == 0 ? "lower_lid_l" : "lower_lid_r");
+      const V3 a = P3(inner), b = P3(outer);
+      for (int k = 0; k < numNodes; ++k)
+        if (label[k] == up || label[k] == down)
+        {
+          const double t = std::clamp((nodePos[k][0] - a[0]) / (b[0] - a[0]), 0.0, 1.0);
+          label[k] = nodePos[k][1] >= a[1] + t * (b[1] - a[1]) ? up : down;
+        }
     }
+    // Growth along the edges leaves ragged borders: a mode filter smooths them (a node takes the
+    // label most frequent among itself and its neighbours when that beats its own).
+    for (int pass = 0; pass < kLabelSmoothingPasses; ++pass)
+    {
+      std::vector<int> next = label;
+      for (int k = 0; k < numNodes; ++k)
+      {
+        if (fixedNode[k]) continue;
+        std::map<int, int> count;
+        ++count[label[k]];
+        for (int m : adj[k])
+          ++count[label[m]];
+        for (const auto& [l, c] : count)
+          if (c > count.at(next[k])) next[k] = l;
+      }
+      label.swap(next);
+    }
+    // Each area one connected piece: a piece other than the one holding most of the area's seed
+    // line (the largest, when none holds any) joins the area it shares most edges with.
+    int strays = 0;
+    for (int pass = 0; pass < 8; ++pass)
+    {
+      std::vector<int> comp(numNodes, -1);
+      std::vector<std::vector<int>> members;
+      std::vector<int> compSeeds;
+      std::vector<char> compFixed;
+      for (int k0 = 0; k0 < numNodes; ++k0)
+      {
+        if (comp[k0] >= 0) continue;
+        const int c = static_cast<int>(members.size());
+        members.emplace_back();
+        compSeeds.push_back(0);
+        compFixed.push_back(0);
+        std::vector<int> stack = {k0};
+        comp[k0] = c;
+        while (!stack.empty())
+        {
+          const int k = stack.back();
+          stack.pop_back();
+          members[c].push_back(k);
+          compSeeds[c] += seededBy[k] == label[k];
+          compFixed[c] |= fixedNode[k];
+          for (int m : adj[k])
+            if (comp[m] < 0 && label[m] == label[k]) comp[m] = c, stack.push_back(m);
+        }
+      }
+      std::map<int, int> keep; // label -> its piece
+      for (int c = 0; c < static_cast<int>(members.size()); ++c)
+      {
+        const int l = label[members[c][0]];
+        auto it = keep.find(l);
+        if (it == keep.end() || std::pair(compSeeds[c], members[c].size()) >
+                                    std::pair(compSeeds[it->second], members[it->second].size()))
+          keep[l] = c;
+      }
+      std::vector<int> next = label;
+      bool changed = false;
+      for (int c = 0; c < static_cast<int>(members.size()); ++c)
+      {
+        const int l = label[members[c][0]];
+        if (keep[l] == c || compFixed[c]) continue;
+        std::map<int, int> border;
+        for (int k : members[c])
+          for (int m : adj[k])
+            if (label[m] != l) ++border[label[m]];
+        if (border.empty()) continue;
+        const int target =
+            std::max_element(border.begin(), border.end(),
+                             [](const auto& a, const auto& b) { return a.second < b.second; })
+                ->first;
+        for (int k : members[c])
+          next[k] = target;
+        strays += static_cast<int>(members[c].size());
+        changed = true;
+      }
+      label.swap(next);
+      if (!changed) break;
+    }
+    if (strays > 0)
+      out.notes.push_back(std::to_string(strays) +
+                          " skin points in stray pieces of areas joined the area around them");
+    for (vtkIdType i = 0; i < n; ++i)
+      if (node[i] >= 0 && area[i] < 0) area[i] = label[node[i]];
   }
 
   // ---- the model contract

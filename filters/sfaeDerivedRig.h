@@ -11,12 +11,17 @@
 //  - parts from mesh groups; eyeball pivots and radius by a least-squares sphere fit of each
 //    eyeball part; iris and pupil areas by the angle about the centre-to-pupil axis (IRISD0);
 //  - specific areas of the skin, when the file does not label them, by geodesic growth over
-//    the skin's edges from seeds placed at (blends of) feature points: regions follow the
+//    the skin's edges from seed lines through (blends of) feature points: regions follow the
 //    surface, so they cannot leak across an open mouth seam or through the eyelid openings;
-//  - top of spine 7.1 (head pivot) estimated behind the ear contact points when not given; the
-//    jaw hinge follows from the ear points through rigid.json;
-//  - feature points a FAP needs but the file lacks are reported by name with the FAPs that
-//    cannot work without them; those FAPs are switched off through the merged influence file.
+//    then smoothed (mode filter) and made one connected piece each;
+//  - feature points the file lacks estimated where that is well defined (a side's point
+//    mirrored from its twin, lip-contour midpoints along the contour, the ear contact points
+//    10.7-10.10 from the ear points or the head's proportions), each with a warning; top of
+//    spine 7.1 (head pivot) estimated behind the ear contact points when not given; the jaw
+//    hinge follows from the ear contact points through rigid.json;
+//  - feature points a FAP needs that cannot be estimated are reported by name with the FAPs
+//    that cannot work without them; those FAPs are switched off through the merged influence
+//    file. Only the jaw's 2.1 and 2.4/2.5 are required.
 #pragma once
 
 #include "SFAEFiltersModule.h"
