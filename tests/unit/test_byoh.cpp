@@ -601,7 +601,9 @@ TEST(Byoh, MissingFeaturePointsAreReportedWithTheirFaps)
 {
   const Fixture& f = shuffled();
   auto j = nlohmann::json::parse(sfae::test::slurpFile(f.fp));
+  // Both brow tops: with one of them the other would be mirrored from it (estimated).
   j["feature_points"].erase("4.3");
+  j["feature_points"].erase("4.4");
   const fs::path fp = f.dir / "no43.fp.json";
   writeJson(j, fp);
   const sfae::LoadedModel m = load(f.obj, fp);
@@ -610,15 +612,15 @@ TEST(Byoh, MissingFeaturePointsAreReportedWithTheirFaps)
     named = named || (w.message.find("4.3") != std::string::npos &&
                       w.message.find("raise_l_m_eyebrow") != std::string::npos);
   EXPECT_TRUE(named);
-  // That FAP moves nothing; its right twin still works.
+  // That FAP moves nothing; the brow's outer point still works.
   auto out = deform(m.model, {{*sfae::fapByName("raise_l_m_eyebrow"), 300}}, m.influenceFile);
   double moved = 0;
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
     moved = std::max(moved, norm(sub(pointOf(out, i), pointOf(m.model, i))));
   EXPECT_LT(moved, 1e-6);
-  auto right = deform(m.model, {{*sfae::fapByName("raise_r_m_eyebrow"), 300}}, m.influenceFile);
+  auto outer = deform(m.model, {{*sfae::fapByName("raise_l_o_eyebrow"), 300}}, m.influenceFile);
   EXPECT_GT(
-      norm(sub(fpPosition(right, sfae::fpCode(4, 4)), fpPosition(m.model, sfae::fpCode(4, 4)))),
+      norm(sub(fpPosition(outer, sfae::fpCode(4, 5)), fpPosition(m.model, sfae::fpCode(4, 5)))),
       1e-3);
 
   // The jaw's points cannot be missing: an error naming the point and the FAPs.
