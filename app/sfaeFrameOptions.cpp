@@ -90,7 +90,7 @@ void applyOverrides(const FrameOptions& o, FapFrame& f)
     f.viseme.select1 = codeOrName(parts[0], visemeTable(), "--viseme");
     f.viseme.select2 = parts.size() == 3 ? codeOrName(parts[1], visemeTable(), "--viseme") : 0;
     f.viseme.blend = parts.size() == 3 ? parseInt(parts[2], "--viseme blend", 0, 63) : 63;
-    f.mask[0] = true;
+    f.markSent(1);
   }
   if (!o.expression.empty())
   {
@@ -107,7 +107,7 @@ void applyOverrides(const FrameOptions& o, FapFrame& f)
       f.expression.select2 = codeOrName(parts[2], expressionTable(), "--expression");
       f.expression.intensity2 = parseInt(parts[3], "--expression intensity", 0, 63);
     }
-    f.mask[1] = true;
+    f.markSent(2);
   }
 }
 } // namespace

@@ -88,13 +88,13 @@ FapVector expressionBlend(const ExpressionRecord& r, const HighLevelLibrary& lib
 FapVector effectiveFaps(const FapFrame& frame, const HighLevelLibrary& lib)
 {
   FapVector high{};
-  if (frame.mask[0])
+  if (frame.defined[0])
   {
     const FapVector v = visemeBlend(frame.viseme, lib);
     for (int i = 0; i < kNumFaps; ++i)
       high[i] += v[i];
   }
-  if (frame.mask[1])
+  if (frame.defined[1])
   {
     const FapVector e = expressionBlend(frame.expression, lib);
     for (int i = 0; i < kNumFaps; ++i)
@@ -102,7 +102,7 @@ FapVector effectiveFaps(const FapFrame& frame, const HighLevelLibrary& lib)
   }
   FapVector out{};
   for (int i = 2; i < kNumFaps; ++i)
-    out[i] = frame.mask[i] ? frame.value[i] : high[i];
+    out[i] = frame.defined[i] ? frame.value[i] : high[i];
   return out;
 }
 

@@ -2,15 +2,17 @@
 // data/expressions.json, and the rule that turns one frame into effective low-level values.
 //
 // Blending (fact sheet §5):
-//   viseme part     = V[select1] * blend/63 + V[select2] * (1 - blend/63)      (when FAP 1 is sent)
-//   expression part = E[select1] * intensity1/63 + E[select2] * intensity2/63  (when FAP 2 is sent)
+//   viseme part     = V[select1] * blend/63 + V[select2] * (1 - blend/63)     (FAP 1 defined)
+//   expression part = E[select1] * intensity1/63 + E[select2] * intensity2/63 (FAP 2 defined)
 //   high-level      = viseme part + expression part
 // Combination with the low-level FAPs of the same frame (our rule, the standard leaves it to
-// the renderer): a low-level FAP SENT in the frame (mask bit set) OVERRIDES the high-level
-// value of that FAP; a FAP not sent takes the high-level value (0 without FAP 1/2). So a
-// stream that carries both a viseme and its own jaw value gets exactly the jaw value it sent,
-// and a stream with only FAP 1/2 is driven entirely by the tables. The def and init_face bits
-// do not change the animation (visage: "used only for encoding purposes").
+// the renderer): a low-level FAP DEFINED in the frame (FapFrame::defined: sent, held by
+// --unmasked hold, or filled in by an interpolation option) OVERRIDES the high-level value of
+// that FAP; an undefined one takes the high-level value (0 without FAP 1/2). "Defined", not
+// "sent": the decoding options must show on the face, so a held jaw value stays and a held
+// viseme keeps playing. A stream that carries both a viseme and its own jaw value gets exactly
+// the jaw value it sent, and a stream with only FAP 1/2 is driven entirely by the tables. The def
+// and init_face bits do not change the animation (visage: "used only for encoding purposes").
 #pragma once
 
 #include "sfaeFapFrame.h"

@@ -188,7 +188,8 @@ void vtkSFAEFapDeformFilter::SetFap(int n, double value)
                      "SetExpression for FAPs 1 and 2");
     return;
   }
-  if (this->Frame.value[n - 1] == value && this->Frame.mask[n - 1]) return;
+  if (this->Frame.value[n - 1] == value && this->Frame.mask[n - 1] && this->Frame.defined[n - 1])
+    return;
   this->Frame.set(n, value);
   this->Modified();
 }
@@ -206,40 +207,42 @@ double vtkSFAEFapDeformFilter::GetEffectiveFap(int n) const
 void vtkSFAEFapDeformFilter::SetViseme(int select1, int select2, int blend)
 {
   sfae::VisemeRecord& r = this->Frame.viseme;
-  if (this->Frame.mask[0] && r.select1 == select1 && r.select2 == select2 && r.blend == blend)
+  if (this->Frame.mask[0] && this->Frame.defined[0] && r.select1 == select1 &&
+      r.select2 == select2 && r.blend == blend)
     return;
   r.select1 = select1;
   r.select2 = select2;
   r.blend = blend;
-  this->Frame.mask[0] = true;
+  this->Frame.markSent(1);
   this->Modified();
 }
 
 void vtkSFAEFapDeformFilter::SetExpression(int select1, int intensity1, int select2, int intensity2)
 {
   sfae::ExpressionRecord& r = this->Frame.expression;
-  if (this->Frame.mask[1] && r.select1 == select1 && r.intensity1 == intensity1 &&
-      r.select2 == select2 && r.intensity2 == intensity2)
+  if (this->Frame.mask[1] && this->Frame.defined[1] && r.select1 == select1 &&
+      r.intensity1 == intensity1 && r.select2 == select2 && r.intensity2 == intensity2)
     return;
   r.select1 = select1;
   r.intensity1 = intensity1;
   r.select2 = select2;
   r.intensity2 = intensity2;
-  this->Frame.mask[1] = true;
+  this->Frame.markSent(2);
   this->Modified();
 }
 
 void vtkSFAEFapDeformFilter::SetFrame(const sfae::FapFrame& f)
 {
   const sfae::FapFrame& c = this->Frame;
-  const bool same =
-      c.value == f.value && c.mask == f.mask && c.viseme.select1 == f.viseme.select1 &&
-      c.viseme.select2 == f.viseme.select2 && c.viseme.blend == f.viseme.blend &&
-      c.viseme.def == f.viseme.def && c.expression.select1 == f.expression.select1 &&
-      c.expression.intensity1 == f.expression.intensity1 &&
-      c.expression.select2 == f.expression.select2 &&
-      c.expression.intensity2 == f.expression.intensity2 &&
-      c.expression.initFace == f.expression.initFace && c.expression.def == f.expression.def;
+  const bool same = c.value == f.value && c.mask == f.mask && c.defined == f.defined &&
+                    c.viseme.select1 == f.viseme.select1 && c.viseme.select2 == f.viseme.select2 &&
+                    c.viseme.blend == f.viseme.blend && c.viseme.def == f.viseme.def &&
+                    c.expression.select1 == f.expression.select1 &&
+                    c.expression.intensity1 == f.expression.intensity1 &&
+                    c.expression.select2 == f.expression.select2 &&
+                    c.expression.intensity2 == f.expression.intensity2 &&
+                    c.expression.initFace == f.expression.initFace &&
+                    c.expression.def == f.expression.def;
   if (same) return; // frameNumber alone does not change the face
   this->Frame = f;
   this->Modified();
@@ -396,21 +399,25 @@ void vtkSFAEFapDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VisemeFile: " << (this->VisemeFile ? this->VisemeFile : "(default)") << "\n";
   os << indent << "ExpressionFile: " << (this->ExpressionFile ? this->ExpressionFile : "(default)")
      << "\n";
-  int sent = 0;
+  int sent = 0, defined = 0;
   for (int i = 2; i < sfae::kNumFaps; ++i)
+  {
     sent += this->Frame.mask[i] ? 1 : 0;
-  os << indent << "Low-level FAPs sent: " << sent << "\n";
+    defined += this->Frame.defined[i] ? 1 : 0;
+  }
+  os << indent << "Low-level FAPs sent: " << sent
+     << ", defined (sent, held, filled in): " << defined << "\n";
   os << indent << "Viseme: "
-     << (this->Frame.mask[0] ? std::to_string(this->Frame.viseme.select1) + "/" +
-                                   std::to_string(this->Frame.viseme.select2) + " blend " +
-                                   std::to_string(this->Frame.viseme.blend)
-                             : std::string("not sent"))
+     << (this->Frame.defined[0] ? std::to_string(this->Frame.viseme.select1) + "/" +
+                                      std::to_string(this->Frame.viseme.select2) + " blend " +
+                                      std::to_string(this->Frame.viseme.blend)
+                                : std::string("not defined"))
      << "\n";
   os << indent << "Expression: "
-     << (this->Frame.mask[1] ? std::to_string(this->Frame.expression.select1) + "@" +
-                                   std::to_string(this->Frame.expression.intensity1) + " + " +
-                                   std::to_string(this->Frame.expression.select2) + "@" +
-                                   std::to_string(this->Frame.expression.intensity2)
-                             : std::string("not sent"))
+     << (this->Frame.defined[1] ? std::to_string(this->Frame.expression.select1) + "@" +
+                                      std::to_string(this->Frame.expression.intensity1) + " + " +
+                                      std::to_string(this->Frame.expression.select2) + "@" +
+                                      std::to_string(this->Frame.expression.intensity2)
+                                : std::string("not defined"))
      << "\n";
 }

@@ -4,8 +4,9 @@
 // fall-off of the normalised ellipsoidal distance d (WeightFunction) and W'k a per-FAP weight
 // of each specific area (data/influence.json); the jaw, eyeballs, pupils and tongue roll move
 // as blended rigid parts (data/rigid.json); FAP 1 and 2 are expanded from data/visemes.json
-// and data/expressions.json (rule in sfaeHighLevelFaps.h: low-level FAPs sent in the frame
-// override the high-level contribution of the same FAP). Step order: sfaeRigModel.h.
+// and data/expressions.json (rule in sfaeHighLevelFaps.h: low-level FAPs defined in the frame,
+// i.e. sent, held or filled in by the decoder, override the high-level contribution of the same
+// FAP). Step order: sfaeRigModel.h.
 //
 // Input: the face model contract (FeaturePoint, SpecificArea(+Names), Part(+Names) point
 // arrays; FeaturePointCodes/Positions, FAPU, EyeballCenters, EyeballRadius field data).
@@ -57,7 +58,8 @@ public:
   vtkSetStringMacro(ExpressionFile);
   vtkGetStringMacro(ExpressionFile);
 
-  /// Low-level FAP n (3..68), marked as sent in the frame. Modified() only on change.
+  /// Low-level FAP n (3..68), marked as sent (and so defined) in the frame. Modified() only on
+  /// change.
   void SetFap(int n, double value);
   /// The value set for FAP n (not the effective one; see GetEffectiveFap).
   double GetFap(int n) const;
@@ -65,10 +67,11 @@ public:
   void SetViseme(int select1, int select2, int blend);
   /// FAP 2: expressions select1/2 (0..6) with their intensities (0..63). Marks FAP 2 sent.
   void SetExpression(int select1, int intensity1, int select2, int intensity2);
-  /// A whole decoded frame (values, mask, FAP 1/2 records).
+  /// A whole decoded frame (values, mask, defined, FAP 1/2 records). The face shows what the
+  /// frame defines (FapFrame::defined), which is what the decoding options say.
   void SetFrame(const sfae::FapFrame& frame);
   const sfae::FapFrame& GetFrame() const { return this->Frame; }
-  /// Everything back to neutral: no FAP sent.
+  /// Everything back to neutral: no FAP sent or defined.
   void ResetFaps();
   /// Effective value of FAP n after the last update (after FAP 1/2 blending).
   double GetEffectiveFap(int n) const;

@@ -194,6 +194,17 @@ bool vtkSFAEFapSequence::IsSent(vtkIdType index, int fap) const
   return this->Sequence->frames[index].mask[fap - 1];
 }
 
+bool vtkSFAEFapSequence::IsDefined(vtkIdType index, int fap) const
+{
+  if (!this->CheckFrame(index, "IsDefined")) return false;
+  if (fap < 1 || fap > sfae::kNumFaps)
+  {
+    this->Fail("IsDefined: FAP " + std::to_string(fap) + " is not one of 1..68");
+    return false;
+  }
+  return this->Sequence->frames[index].defined[fap - 1];
+}
+
 void vtkSFAEFapSequence::GetViseme(vtkIdType index, int record[4]) const
 {
   record[0] = record[1] = record[2] = record[3] = 0;
@@ -269,7 +280,7 @@ void vtkSFAEFapSequence::SetViseme(vtkIdType index, int select1, int select2, in
   }
   sfae::FapFrame& f = this->Sequence->frames[index];
   f.viseme.select1 = select1, f.viseme.select2 = select2, f.viseme.blend = blend;
-  f.mask[0] = true;
+  f.markSent(1);
   this->Modified();
 }
 
@@ -288,7 +299,7 @@ void vtkSFAEFapSequence::SetExpression(vtkIdType index, int select1, int intensi
   sfae::FapFrame& f = this->Sequence->frames[index];
   f.expression.select1 = select1, f.expression.intensity1 = intensity1;
   f.expression.select2 = select2, f.expression.intensity2 = intensity2;
-  f.mask[1] = true;
+  f.markSent(2);
   this->Modified();
 }
 

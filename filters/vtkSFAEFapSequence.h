@@ -77,8 +77,11 @@ public:
   /// Value of FAP n (3..68) in frame `index` (after the unmasked policy); 0 for a bad argument
   /// (with an error).
   double GetValue(vtkIdType index, int fap) const;
-  /// Whether frame `index` sent FAP n (1..68).
+  /// Whether frame `index` sent FAP n (1..68): what the file carried.
   bool IsSent(vtkIdType index, int fap) const;
+  /// Whether frame `index` defines FAP n (1..68): sent, held by UnmaskedHold, or filled in by an
+  /// interpolation option. What ApplyFrame poses the face with.
+  bool IsDefined(vtkIdType index, int fap) const;
   /// FAP 1 of frame `index`: {select1, select2, blend, def}.
   void GetViseme(vtkIdType index, int record[4]) const;
   /// FAP 2 of frame `index`: {select1, intensity1, select2, intensity2, init_face, def}.
@@ -87,7 +90,8 @@ public:
   /// Appends a frame numbered `frameNumber` (must be above the last one; -1 = last + 1) with
   /// nothing sent. Returns its index, or -1 (with an error) for a bad number.
   vtkIdType AddFrame(int frameNumber);
-  /// Sets FAP n (3..68) of frame `index` and marks it sent.
+  /// Sets FAP n (3..68) of frame `index` and marks it sent (and defined). Later frames that held
+  /// the old value keep it: the unmasked policy ran when the file was read.
   void SetValue(vtkIdType index, int fap, double value);
   /// Sets FAP 1 (visemes 0..14, blend 0..63) / FAP 2 (expressions 0..6, intensities 0..63) of a
   /// frame and marks it sent. Out-of-range fields are an error (nothing changes).

@@ -116,7 +116,7 @@ struct vtkSFAEFapSliderPanel::Internals
       break;
     }
     const bool visemeField = f <= HighLevelField::VisemeBlend;
-    Frame.mask[visemeField ? 0 : 1] = true;
+    Frame.markSent(visemeField ? 1 : 2);
   }
 
   double value(const Binding& b) const { return b.fap <= 2 ? record(b.field) : Frame[b.fap]; }

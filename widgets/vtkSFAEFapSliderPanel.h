@@ -43,7 +43,8 @@ public:
   /// Horizontal extent of the panel in normalized viewport coordinates (default 0.01..0.27).
   void SetPanelExtent(double x0, double x1);
 
-  /// The values the sliders hold (set ones are masked).
+  /// The values the sliders hold (a slider moved marks its FAP sent and defined; a frame shown
+  /// keeps its own mask and defined flags).
   const sfae::FapFrame& GetFrame() const;
   /// Shows another frame's values (playback, reset) without invoking FapChangedEvent.
   void SetFrame(const sfae::FapFrame& frame);

@@ -329,6 +329,7 @@ private:
     }
 
     f.mask = mask.sent;
+    f.defined = mask.sent; // the unmasked policy adds what it holds
     std::size_t k = 1;
     if (mask.sent[0])
     {

@@ -26,12 +26,14 @@
 //    viseme_select1 (resp. expression_select1) at full weight: blend 63 (resp. intensity1 63),
 //    the second select 0, def/init_face 0. A value outside the select range is an error.
 //  - Unmasked FAPs: see UnmaskedPolicy (default Zero, what text-file players do). The mask of
-//    every frame records what the file sent, whatever the policy.
+//    every frame records what the file sent, whatever the policy; FapFrame::defined what the
+//    decoder holds after the policy and the fill-ins (what the deformation uses).
 //  - Optional fill-ins (both off by default, applied after the policy, never changing the mask):
 //    left/right (visage FAPs::interpolateLR): a FAP of one side that is 0 takes the value of its
 //    mirror (sfae::mirrorFap); inner/outer lip (Xface FapFile::adjustFAPs): of the pairs
 //    4<->51 ... 11<->58 the zero one takes the other's value, and 12->59, 13->60 one-way.
-//    Lips run first, then left/right. Held values (Hold) are the sent ones, never fill-ins.
+//    Lips run first, then left/right. Held values (Hold) are the sent ones, never fill-ins. A
+//    filled-in value becomes defined, never sent.
 //
 // Every malformed input throws sfae::InputError naming the file, the line and what was expected.
 #pragma once
@@ -67,11 +69,13 @@ FapReadResult readFap(std::istream& in, const std::string& fileName,
                       const FapReadOptions& options = {});
 
 /// Writes `seq` as a version 2.1 file through writeFileAtomically. Only the sent (masked) values
-/// are written, so reading the file back with the policy the sequence was decoded with gives the
-/// same sequence. An empty name is written as "untitled" (the header needs a name token).
-/// Throws std::invalid_argument, before anything is written, when the sequence cannot be written
-/// faithfully: fps not finite and > 0, frame numbers not increasing or negative, a non-finite
-/// value or one beyond the reader's limit, a record field out of range, a name with a line break.
+/// are written, never the held or filled-in ones (those are the decoder's, not the file's), so
+/// reading the file back with the options the sequence was decoded with gives the same sequence.
+/// To save what a player shows instead, write frames made with FapFrame::definedAsSent. An empty
+/// name is written as "untitled" (the header needs a name token). Throws std::invalid_argument,
+/// before anything is written, when the sequence cannot be written faithfully: fps not finite
+/// and positive, frame numbers not increasing or negative, a non-finite value or one beyond the
+/// reader's limit, a record field out of range, a name with a line break.
 void writeFapFile(const std::string& path, const FapSequence& seq);
 /// Same, to a stream (validates first, then writes).
 void writeFap(std::ostream& out, const FapSequence& seq);

@@ -45,12 +45,20 @@ std::size_t FapSequence::frameAtTime(double t) const
 
 void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy)
 {
-  FapFrame previous; // all zero: the neutral face every stream starts from (§9.2)
+  FapFrame previous; // all zero, nothing defined: the neutral face every stream starts from (§9.2)
   for (FapFrame& f : seq.frames)
   {
     const FapFrame& fill = policy == UnmaskedPolicy::Hold ? previous : FapFrame{};
-    for (int i = 2; i < kNumFaps; ++i)
-      if (!f.mask[i]) f.value[i] = fill.value[i];
+    // An unsent value is what `fill` holds, and defined only if it was there: Hold carries a
+    // value (and a record) on from the last frame that had it, Zero drops it.
+    for (int i = 0; i < kNumFaps; ++i)
+      if (!f.mask[i])
+      {
+        f.value[i] = fill.value[i];
+        f.defined[i] = fill.defined[i];
+      }
+      else
+        f.defined[i] = true;
     if (!f.mask[0]) f.viseme = fill.viseme;
     if (!f.mask[1]) f.expression = fill.expression;
     f.value[0] = f.value[1] = 0.0; // records carry FAPs 1/2
@@ -58,16 +66,33 @@ void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy)
   }
 }
 
+namespace
+{
+// One fill-in: `to` takes `from`'s value and so becomes defined (what the player shows). Only a
+// defined, non-zero value is copied; a zero target is filled whether it was sent or not, as the
+// rules of visage and Xface work on values.
+void fillIn(FapFrame& frame, int to, int from)
+{
+  frame[to] = frame[from];
+  frame.defined[to - 1] = true;
+}
+
+bool gives(const FapFrame& frame, int n)
+{
+  return frame.defined[n - 1] && frame[n] != 0.0;
+}
+} // namespace
+
 void interpolateLeftRight(FapFrame& frame)
 {
   for (int n = 3; n <= kNumFaps; ++n)
   {
     const int m = mirrorFap(n);
     if (m <= n) continue; // each pair once
-    if (frame[n] == 0.0 && frame[m] != 0.0)
-      frame[n] = frame[m];
-    else if (frame[m] == 0.0 && frame[n] != 0.0)
-      frame[m] = frame[n];
+    if (frame[n] == 0.0 && gives(frame, m))
+      fillIn(frame, n, m);
+    else if (frame[m] == 0.0 && gives(frame, n))
+      fillIn(frame, m, n);
   }
 }
 
@@ -79,10 +104,10 @@ void interpolateInnerOuterLip(FapFrame& frame)
   {
     const int outer = inner + 47;
     const bool bothWays = inner <= 11;
-    if (frame[outer] == 0.0 && frame[inner] != 0.0)
-      frame[outer] = frame[inner];
-    else if (bothWays && frame[inner] == 0.0 && frame[outer] != 0.0)
-      frame[inner] = frame[outer];
+    if (frame[outer] == 0.0 && gives(frame, inner))
+      fillIn(frame, outer, inner);
+    else if (bothWays && frame[inner] == 0.0 && gives(frame, outer))
+      fillIn(frame, inner, outer);
   }
 }
 

@@ -55,14 +55,17 @@ struct FapSequence
 };
 
 /// Fills every unsent value and record of `seq` by `policy` (Hold: from the previous frame, 0
-/// before the first). The masks are left as they are. The .fap reader calls it; so can any other
-/// FAP source.
+/// before the first) and sets FapFrame::defined to match: with Hold a value held from a frame
+/// that had it defined is defined, with Zero only the sent ones are. The masks (what was sent)
+/// are left as they are. The .fap reader calls it; so can any other FAP source.
 void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy);
 /// visage's left/right rule (FAPs::interpolateLR, fact sheet §9.3): a FAP of one side that is 0
-/// takes its mirror's value (sfae::mirrorFap) when that is not 0. Masks unchanged.
+/// takes its mirror's value (sfae::mirrorFap) when that is defined and not 0, and becomes
+/// defined. Masks unchanged: a fill-in is never "sent".
 void interpolateLeftRight(FapFrame& frame);
 /// Xface's lip rule (FapFile::adjustFAPs, §9.3): of the inner/outer pairs 4<->51 ... 11<->58 the
-/// one that is 0 takes the other's value; 12 -> 59 and 13 -> 60 one way only. Masks unchanged.
+/// one that is 0 takes the other's (defined, non-zero) value and becomes defined; 12 -> 59 and
+/// 13 -> 60 one way only. Masks unchanged.
 void interpolateInnerOuterLip(FapFrame& frame);
 
 } // namespace sfae

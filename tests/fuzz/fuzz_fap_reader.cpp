@@ -34,13 +34,15 @@ bool sameFrames(const sfae::FapSequence& a, const sfae::FapSequence& b)
   {
     const sfae::FapFrame& x = a.frames[i];
     const sfae::FapFrame& y = b.frames[i];
-    if (x.frameNumber != y.frameNumber || x.mask != y.mask || x.value != y.value) return false;
+    if (x.frameNumber != y.frameNumber || x.mask != y.mask || x.defined != y.defined ||
+        x.value != y.value)
+      return false;
     const sfae::VisemeRecord &v = x.viseme, &w = y.viseme;
-    if (x.mask[0] &&
+    if (x.defined[0] &&
         (v.select1 != w.select1 || v.select2 != w.select2 || v.blend != w.blend || v.def != w.def))
       return false;
     const sfae::ExpressionRecord &e = x.expression, &g = y.expression;
-    if (x.mask[1] &&
+    if (x.defined[1] &&
         (e.select1 != g.select1 || e.intensity1 != g.intensity1 || e.select2 != g.select2 ||
          e.intensity2 != g.intensity2 || e.initFace != g.initFace || e.def != g.def))
       return false;
@@ -72,10 +74,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     previous = f.frameNumber;
     for (double v : f.value)
       sfae::fuzz::require(std::isfinite(v), "a value is not finite");
+    for (int i = 0; i < sfae::kNumFaps; ++i)
+      sfae::fuzz::require(!f.mask[i] || f.defined[i], "a sent FAP is not defined");
   }
   sfae::fuzz::require(std::isfinite(r.sequence.duration()), "the duration is not finite");
 
-  // Fill-ins change values without changing the mask, so only plain decodes round-trip.
+  // Fill-ins can change a sent value (a sent 0 takes its twin's), which the writer then writes,
+  // so only plain decodes must round-trip exactly.
   if (options.interpolateLeftRight || options.interpolateInnerOuterLip) return 0;
   std::ostringstream out;
   sfae::writeFap(out, r.sequence); // throws (and so fails the run) if it refuses the sequence

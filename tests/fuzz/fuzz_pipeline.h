@@ -31,7 +31,8 @@ public:
       f.set(n, (n % 2 ? 1 : -1) * 200.0 * n);
     f.viseme = {3, 7, 40, 0};
     f.expression = {1, 50, 4, 20, 0, 0};
-    f.mask[0] = f.mask[1] = true;
+    f.markSent(1);
+    f.markSent(2);
     Faces.setFrame(f);
   }
 

@@ -99,6 +99,7 @@ TEST(SliderPanel, RecordedDragChangesTheValue)
   // Half-way along open_jaw's 0..1080 range, within a couple of pixels of travel.
   EXPECT_NEAR(panel->GetFrame()[3], 540, 25);
   EXPECT_TRUE(panel->GetFrame().mask[2]);
+  EXPECT_TRUE(panel->GetFrame().defined[2]);
   EXPECT_EQ(panel->GetFrame()[4], 0);
 }
 
@@ -109,7 +110,7 @@ TEST(SliderPanel, HighLevelPickersAndOutOfRangeValues)
   panel->SetInteractor(w.interactor);
   sfae::FapFrame f;
   f.viseme.select1 = 10;
-  f.mask[0] = true;
+  f.markSent(1);
   f.set(4, 5000); // far beyond lower_t_midlip's +-600
   panel->SetFrame(f);
   auto rep = [&](int row)

@@ -100,7 +100,8 @@ sfae::FapFrame frameAt(long k)
                   int((k / 3) % 64),
                   0,
                   0};
-  f.mask[0] = f.mask[1] = true;
+  f.markSent(1);
+  f.markSent(2);
   return f;
 }
 
@@ -168,7 +169,8 @@ TEST(ExtremeFaps, AllFapsAtOnceAtTheLimitGiveFiniteGeometry)
       f.set(n, pattern == 0 ? limit : pattern == 1 ? -limit : (n % 2 ? limit : -limit));
     f.viseme = {14, 1, 63, 1};
     f.expression = {6, 63, 3, 63, 1, 1};
-    f.mask[0] = f.mask[1] = true;
+    f.markSent(1);
+    f.markSent(2);
     pipeline.setFrame(f);
     vtkPolyData* out = pipeline.update();
     ASSERT_TRUE(out && out->GetNumberOfPoints() > 0);

@@ -247,6 +247,18 @@ TEST(FapReader, UnmaskedZeroVersusHold)
   EXPECT_EQ(h.value(3, 4), 60.0);
   EXPECT_EQ(h.frames[3].viseme.select1, 7);
   EXPECT_EQ(h.frames[3].viseme.blend, 63);
+  // What the decoder holds, kept apart from what was sent: held values and records are defined.
+  for (std::size_t i = 0; i < z.size(); ++i)
+    EXPECT_EQ(z.frames[i].defined, z.frames[i].mask) << "zero defines only what was sent";
+  EXPECT_FALSE(h.frames[1].mask[2]);
+  EXPECT_TRUE(h.frames[1].defined[2]) << "open_jaw held in frame 1";
+  EXPECT_FALSE(h.frames[0].defined[0]) << "no viseme before the first one sent";
+  EXPECT_FALSE(h.frames[1].defined[0]);
+  EXPECT_TRUE(h.frames[2].defined[0]);
+  EXPECT_FALSE(h.frames[3].mask[0]);
+  EXPECT_TRUE(h.frames[3].defined[0]) << "the FAP 1 record held in frame 3";
+  EXPECT_FALSE(h.frames[3].defined[1]) << "FAP 2 was never sent";
+  EXPECT_FALSE(h.frames[0].defined[4]) << "FAP 5 was never sent";
 }
 
 TEST(FapReader, FillInsAreOffByDefault)
@@ -267,6 +279,8 @@ TEST(FapReader, LeftRightFillIn)
   EXPECT_EQ(s.value(0, 56), 40.0);  // from 55
   EXPECT_EQ(s.value(0, 51), 0.0);   // no lip fill-in asked for
   EXPECT_FALSE(s.frames[0].mask[12]) << "fill-ins are not marked as sent";
+  EXPECT_TRUE(s.frames[0].defined[12]) << "but they are defined: the face shows them";
+  EXPECT_FALSE(s.frames[0].defined[50]) << "51 is not filled in";
   EXPECT_EQ(s.value(1, 12), 70.0);  // from 13
   EXPECT_EQ(s.value(1, 11), 50.0);  // from 10
   EXPECT_EQ(s.value(1, 60), 90.0);  // from 59
@@ -281,10 +295,12 @@ TEST(FapReader, InnerOuterLipFillIn)
   EXPECT_EQ(s.value(0, 51), -30.0); // inner 4 -> outer 51
   EXPECT_EQ(s.value(0, 59), 80.0);  // 12 -> 59
   EXPECT_EQ(s.value(0, 8), 40.0);   // outer 55 -> inner 8
-  EXPECT_EQ(s.value(0, 13), 0.0);   // no left/right asked for
-  EXPECT_EQ(s.value(1, 60), 70.0);  // 13 -> 60
-  EXPECT_EQ(s.value(1, 12), 0.0);   // 59 -> 12 is not a rule (one-way)
-  EXPECT_EQ(s.value(1, 10), 50.0);  // both of 10/57 sent: untouched
+  EXPECT_TRUE(s.frames[0].defined[50] && s.frames[0].defined[58] && s.frames[0].defined[7]);
+  EXPECT_FALSE(s.frames[0].mask[50] || s.frames[0].mask[58] || s.frames[0].mask[7]);
+  EXPECT_EQ(s.value(0, 13), 0.0);  // no left/right asked for
+  EXPECT_EQ(s.value(1, 60), 70.0); // 13 -> 60
+  EXPECT_EQ(s.value(1, 12), 0.0);  // 59 -> 12 is not a rule (one-way)
+  EXPECT_EQ(s.value(1, 10), 50.0); // both of 10/57 sent: untouched
   EXPECT_EQ(s.value(1, 57), -20.0);
 }
 
@@ -311,6 +327,23 @@ TEST(FapReader, HoldKeepsSentValuesNotFillIns)
   EXPECT_EQ(s.value(1, 31), 200.0);
   EXPECT_EQ(s.value(1, 32), 200.0);
   EXPECT_EQ(s.value(1, 12), 80.0); // sent in frame 0, held
+}
+
+TEST(FapSequence, FillInsCopyOnlyDefinedValues)
+{
+  // A value nothing defines is not the decoder's (effectiveFaps ignores it), so it is not copied.
+  FapFrame f;
+  f[12] = 80; // not defined
+  f.set(55, 40);
+  interpolateLeftRight(f);
+  interpolateInnerOuterLip(f);
+  EXPECT_EQ(f[13], 0.0);
+  EXPECT_FALSE(f.defined[12]);
+  EXPECT_EQ(f[56], 40.0);
+  EXPECT_TRUE(f.defined[55]);
+  EXPECT_FALSE(f.mask[55]);
+  EXPECT_EQ(f[8], 40.0);
+  EXPECT_TRUE(f.defined[7]);
 }
 
 TEST(FapReader, EveryMalformedFixtureNamesLineAndExpectation)
@@ -470,12 +503,18 @@ TEST(FapSequence, ApplyUnmaskedPolicyIsIdempotent)
   const FapSequence before = s;
   applyUnmaskedPolicy(s, UnmaskedPolicy::Hold);
   for (std::size_t i = 0; i < s.size(); ++i)
+  {
     EXPECT_EQ(s.frames[i].value, before.frames[i].value);
+    EXPECT_EQ(s.frames[i].defined, before.frames[i].defined);
+  }
   // And Zero undoes Hold's fill.
   applyUnmaskedPolicy(s, UnmaskedPolicy::Zero);
   const FapSequence z = read("unmasked_hold.fap").sequence;
   for (std::size_t i = 0; i < s.size(); ++i)
+  {
     EXPECT_EQ(s.frames[i].value, z.frames[i].value);
+    EXPECT_EQ(s.frames[i].defined, z.frames[i].defined);
+  }
 }
 
 namespace

@@ -42,6 +42,7 @@ void expectSame(const FapSequence& a, const FapSequence& b)
     SCOPED_TRACE("frame index " + std::to_string(i));
     EXPECT_EQ(x.frameNumber, y.frameNumber);
     EXPECT_EQ(x.mask, y.mask);
+    EXPECT_EQ(x.defined, y.defined);
     EXPECT_EQ(x.value, y.value);
     EXPECT_EQ(detailFields(x), detailFields(y));
   }
@@ -69,12 +70,12 @@ FapSequence sample()
     f.set(23, 153600.0 - i * 1e-7);
     if (i % 2 == 0)
     {
-      f.mask[0] = true;
+      f.markSent(1);
       f.viseme = {1, 14, 63, i == 0 ? 1 : 0};
     }
     if (i >= 2)
     {
-      f.mask[1] = true;
+      f.markSent(2);
       f.expression = {6, 63, 2, 1, 1, 0};
     }
     s.frames.push_back(f);
@@ -128,7 +129,7 @@ TEST(FapWriter, WritesTheDocumentedLayout)
   s.fps = 25;
   FapFrame f;
   f.frameNumber = 7;
-  f.mask[0] = true;
+  f.markSent(1);
   f.viseme = {1, 10, 40, 0};
   f.set(3, 120);
   f.set(49, -5000);
@@ -206,7 +207,7 @@ TEST(FapWriter, RefusesWhatCannotBeReadBackAndLeavesTheFileAlone)
 
   // An unsent FAP may hold anything (it is not written).
   s = sample();
-  s.frames[0].mask[2] = false;
+  s.frames[0].mask[2] = s.frames[0].defined[2] = false;
   s.frames[0].value[2] = std::nan("");
   s.frames[1].viseme.select1 = 99; // FAP 1 not sent in frame 1
   EXPECT_NO_THROW(writeFapFile(out.string(), s));
@@ -217,4 +218,32 @@ TEST(FapWriter, MissingDirectoryIsAnError)
   EXPECT_THROW(writeFapFile((tempDir() / "no_such_dir" / "x.fap").string(), sample()),
                std::runtime_error);
   EXPECT_FALSE(fs::exists(tempDir() / "no_such_dir"));
+}
+
+// The writer writes what the frames sent, not what the decoder held or filled in: a file decoded
+// with --unmasked hold writes back as the file it was. A player's pose is kept by writing
+// definedAsSent() frames, which read back the same under any policy.
+TEST(FapWriter, WritesWhatWasSentNotWhatWasHeld)
+{
+  const fs::path fixture = fs::path(SFAE_TEST_DATA) / "unmasked_hold.fap";
+  FapReadOptions hold;
+  hold.unmasked = UnmaskedPolicy::Hold;
+  const FapSequence held = readFapFile(fixture.string(), hold).sequence;
+  const FapSequence zero = readFapFile(fixture.string()).sequence;
+  const fs::path out = tempDir() / "held.fap";
+  writeFapFile(out.string(), held);
+  expectSame(readFapFile(out.string()).sequence, zero);
+
+  FapSequence shown = held;
+  for (FapFrame& f : shown.frames)
+    f = f.definedAsSent();
+  writeFapFile(out.string(), shown);
+  const FapSequence back = readFapFile(out.string()).sequence; // zero policy
+  ASSERT_EQ(back.size(), held.size());
+  for (std::size_t i = 0; i < back.size(); ++i)
+  {
+    EXPECT_EQ(back.frames[i].value, held.frames[i].value) << i;
+    EXPECT_EQ(back.frames[i].defined, held.frames[i].defined) << i;
+  }
+  EXPECT_EQ(back.frames[3].viseme.select1, 7) << "the held viseme is written in frame 3";
 }

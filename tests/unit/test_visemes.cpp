@@ -71,9 +71,9 @@ TEST(HighLevel, SentLowLevelFapsOverrideTheHighLevelPart)
 {
   const auto lib = library();
   sfae::FapFrame frame;
-  frame.mask[0] = true;
+  frame.markSent(1);
   frame.viseme = {10, 0, 63, 0}; // aa
-  frame.mask[1] = true;
+  frame.markSent(2);
   frame.expression = {1, 63, 0, 0, 0, 0}; // joy
   auto eff = sfae::effectiveFaps(frame, lib);
   const int jaw = F("open_jaw");
@@ -89,10 +89,35 @@ TEST(HighLevel, SentLowLevelFapsOverrideTheHighLevelPart)
   // Without FAP 1/2 only what was sent counts.
   sfae::FapFrame plain;
   plain.set(5, 40);
-  plain.value[6] = 99; // not sent: ignored
+  plain.value[6] = 99; // not defined: ignored
   eff = sfae::effectiveFaps(plain, lib);
   EXPECT_EQ(eff[4], 40);
   EXPECT_EQ(eff[6], 0);
+}
+
+// What the decoder holds counts, not only what the frame sent: a value held by --unmasked hold
+// or filled in by an interpolation option is "defined" and overrides like a sent one, and a held
+// FAP 1/2 record keeps its viseme / expression on.
+TEST(HighLevel, DefinedValuesAndRecordsCountLikeSentOnes)
+{
+  const auto lib = library();
+  const int jaw = F("open_jaw");
+  sfae::FapFrame held;
+  held.viseme = {10, 0, 63, 0}; // aa, held: defined, not sent
+  held.defined[0] = true;
+  held.value[jaw - 1] = 123; // held
+  held.defined[jaw - 1] = true;
+  auto eff = sfae::effectiveFaps(held, lib);
+  EXPECT_EQ(eff[jaw - 1], 123) << "a held low-level value overrides the viseme's";
+  const int corner = F("stretch_l_cornerlip");
+  ASSERT_NE(lib.visemes[10][corner - 1], 0.0);
+  EXPECT_NEAR(eff[corner - 1], lib.visemes[10][corner - 1], 1e-9) << "the held viseme is on";
+  // The same frame with nothing defined is neutral, whatever the records and values hold.
+  sfae::FapFrame undefined = held;
+  undefined.defined = {};
+  eff = sfae::effectiveFaps(undefined, lib);
+  for (double v : eff)
+    EXPECT_EQ(v, 0.0);
 }
 
 TEST(HighLevel, FilterWritesTheBlendedValues)
