@@ -44,7 +44,9 @@ Json codesUsed(const std::map<int, int>& counts, bool visemes)
 }
 
 /// The report. min/max are over the decoded value of every frame (unsent FAPs filled by the
-/// --unmasked policy), i.e. what a player shows; frames_sent counts the frames that sent it.
+/// --unmasked policy and the fill-ins), i.e. what a player shows; frames_sent counts the frames
+/// that sent it (what the file carried), frames_defined those whose decoded frame holds it (sent,
+/// held or filled in: what the face shows). A FAP is listed when some frame defines it.
 Json fapReport(const std::string& path, const sfae::FapReadResult& r, const InfoOptions& opt)
 {
   const sfae::FapSequence& seq = r.sequence;
@@ -64,37 +66,40 @@ Json fapReport(const std::string& path, const sfae::FapReadResult& r, const Info
   for (const sfae::FapInfo& info : sfae::fapTable())
   {
     const int i = info.number - 1;
-    int sent = 0;
+    int sent = 0, defined = 0;
     double lo = 0, hi = 0;
     bool first = true;
     for (const sfae::FapFrame& f : seq.frames)
     {
       sent += f.mask[i] ? 1 : 0;
+      defined += f.defined[i] ? 1 : 0;
       const double v = f.value[i];
       lo = first ? v : std::min(lo, v);
       hi = first ? v : std::max(hi, v);
       first = false;
     }
-    if (sent == 0) continue;
+    if (defined == 0) continue;
     const bool record = info.kind == sfae::FapKind::HighLevel;
     faps.push_back({{"number", info.number},
                     {"name", std::string(info.name)},
                     {"unit", std::string(sfae::unitName(info.unit))},
                     {"min", record ? Json() : Json(lo)},
                     {"max", record ? Json() : Json(hi)},
-                    {"frames_sent", sent}});
+                    {"frames_sent", sent},
+                    {"frames_defined", defined}});
   }
   j["faps"] = faps;
 
+  // Counted where the face shows them (a held record counts in every frame that holds it).
   std::map<int, int> visemes, expressions;
   for (const sfae::FapFrame& f : seq.frames)
   {
-    if (f.mask[0])
+    if (f.defined[0])
     {
       ++visemes[f.viseme.select1];
       if (f.viseme.select2 != f.viseme.select1) ++visemes[f.viseme.select2];
     }
-    if (f.mask[1])
+    if (f.defined[1])
     {
       ++expressions[f.expression.select1];
       if (f.expression.select2 != f.expression.select1) ++expressions[f.expression.select2];
@@ -156,7 +161,7 @@ void printText(std::ostream& os, const Json& j)
        << std::setw(22) << f["name"].get<std::string>() << std::setw(6)
        << f["unit"].get<std::string>() << "min " << std::right << std::setw(9) << num(f["min"])
        << "  max " << std::setw(9) << num(f["max"]) << "  sent in " << num(f["frames_sent"])
-       << " frames\n";
+       << " frames, defined in " << num(f["frames_defined"]) << "\n";
   row("visemes used", codeList(j["visemes_used"]));
   row("expressions used", codeList(j["expressions_used"]));
   row("warnings", std::to_string(j["warnings"].size()));
@@ -203,7 +208,7 @@ sfae::app::CommandRegistrar reg(
       cmd->add_flag("--json", opt->json, "Print the report as JSON (shape: see README)");
       cmd->add_option("--unmasked", opt->unmasked,
                       "Value of FAPs a frame does not send: zero (text players) or hold "
-                      "(bitstream decoders); affects min/max")
+                      "(bitstream decoders); affects min/max and frames_defined")
           ->check(CLI::IsMember({"zero", "hold"}))
           ->capture_default_str();
       cmd->add_flag("--interpolate-lr", opt->interpolateLeftRight,

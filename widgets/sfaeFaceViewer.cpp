@@ -616,7 +616,9 @@ void FaceViewer::saveFap(const std::string& path)
   FapSequence seq;
   seq.name = "sfae-view";
   seq.fps = Impl->HasSequence ? Impl->Sequence.fps : 25.0;
-  FapFrame f = Impl->Panel->GetFrame();
+  // What the face shows, held values and fill-ins included: the writer writes only what is
+  // marked sent, and the saved file must give back this pose whatever options read it.
+  FapFrame f = Impl->Panel->GetFrame().definedAsSent();
   f.frameNumber = 0;
   seq.frames.push_back(f);
   writeFapFile(path, seq);

@@ -108,6 +108,13 @@ def main(argv=None):
     parser.add_argument("--out", required=True, help="output directory")
     parser.add_argument("--every", type=int, default=1, help="keep every N-th frame of the file")
     parser.add_argument("--no-render", action="store_true", help="write meshes only (no X needed)")
+    # the .fap decoding options of the sfae command line
+    parser.add_argument("--unmasked", choices=("zero", "hold"), default="zero",
+                        help="FAPs a frame does not send: zero (default) or hold")
+    parser.add_argument("--interpolate-lr", action="store_true",
+                        help="copy a side's FAPs to the other side when 0")
+    parser.add_argument("--interpolate-lips", action="store_true",
+                        help="copy inner/outer lip FAPs when one is 0")
     args = parser.parse_args(argv)
     if args.every < 1:
         parser.error("--every must be at least 1")
@@ -146,7 +153,9 @@ def main(argv=None):
 
     # 3. a .fap file, frame by frame
     if args.fap:
-        seq = sfae.read_fap(args.fap)
+        seq = sfae.read_fap(args.fap, unmasked=args.unmasked,
+                            interpolate_left_right=args.interpolate_lr,
+                            interpolate_lip=args.interpolate_lips)
         for k in range(seq.GetNumberOfWarnings()):
             print(seq.GetWarning(k), file=sys.stderr)
         written = 0

@@ -306,6 +306,59 @@ TEST(Viewer, ExportedFilesReadBackEqual)
   EXPECT_EQ(pr->GetOutput()->GetNumberOfPolys(), mesh->GetNumberOfPolys());
 }
 
+namespace
+{
+/// Height of feature point `code` (group * 100 + index) in the pipeline's current output.
+double featurePointY(FacePipeline& pipeline, int code)
+{
+  vtkPolyData* mesh = pipeline.update();
+  vtkDataArray* fp = mesh->GetPointData()->GetArray("FeaturePoint");
+  for (vtkIdType i = 0; fp && i < fp->GetNumberOfTuples(); ++i)
+    if (int(fp->GetComponent(i, 0)) == code) return mesh->GetPoint(i)[1];
+  ADD_FAILURE() << "no feature point " << code;
+  return 0;
+}
+} // namespace
+
+// The viewer playing a file shows what the decoding options say (sfae view --unmasked hold): in
+// unmasked_hold.fap frame 1 leaves open_jaw unmasked, and frame 3 sends nothing after frame 2's
+// viseme. Its 's' key saves what it shows, held values included.
+TEST(Viewer, PlaysWhatTheDecodingOptionsSay)
+{
+  const std::string file = std::string(SFAE_TEST_DATA) + "/unmasked_hold.fap";
+  FapReadOptions hold;
+  hold.unmasked = UnmaskedPolicy::Hold;
+  double chin[2][2] = {}; // [zero, hold][frame 0, frame 1]
+  for (int held = 0; held < 2; ++held)
+  {
+    FacePipeline pipeline;
+    ViewerOptions o = testOptions();
+    FaceViewer viewer(pipeline, o);
+    viewer.setSequence(readFapFile(file, held ? hold : FapReadOptions{}).sequence, "hold");
+    viewer.pause();
+    for (int k = 0; k < 2; ++k)
+    {
+      viewer.setFrameIndex(std::size_t(k));
+      chin[held][k] = featurePointY(pipeline, 201);
+    }
+    if (held)
+    {
+      viewer.setFrameIndex(3);
+      const fs::path saved = fs::path(SFAE_BINARY_DIR) / "test_tmp" / "viewer_hold_pose.fap";
+      fs::create_directories(saved.parent_path());
+      viewer.saveFap(saved.string());
+      const FapSequence back = readFapFile(saved.string()).sequence; // read with zero
+      ASSERT_EQ(back.size(), 1u);
+      EXPECT_EQ(back.value(0, 3), 300.0) << "the held jaw is saved";
+      EXPECT_EQ(back.value(0, 4), 60.0);
+      EXPECT_TRUE(back.frames[0].mask[0]);
+      EXPECT_EQ(back.frames[0].viseme.select1, 7) << "the held viseme is saved";
+    }
+  }
+  EXPECT_LT(chin[0][0], chin[0][1] - 0.1) << "zero: the jaw closes in frame 1";
+  EXPECT_NEAR(chin[1][1], chin[1][0], 1e-3) << "hold: the jaw stays open in frame 1";
+}
+
 TEST(Viewer, NeutralFrameMatchesBaseline)
 {
   FacePipeline pipeline;

@@ -11,7 +11,7 @@ import unittest
 import sfae
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-from sfae_test_util import Face, feature_point, max_point_distance, norm, sub
+from sfae_test_util import TEST_DATA, Face, feature_point, max_point_distance, norm, sub
 
 T = sfae.vtkSFAEFapTable
 
@@ -106,6 +106,40 @@ class Deformation(unittest.TestCase):
         self.assertFalse(seq.IsSent(i, 1) or seq.IsSent(i, 2))
         by_hand = self.face.pose(values)
         self.assertEqual(max_point_distance(played, by_hand), 0.0)
+
+    def played(self, seq, i):
+        from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+        self.face.deform.ResetFaps()
+        self.assertTrue(seq.ApplyFrame(i, self.face.deform))
+        self.face.deform.Update()
+        out = vtkPolyData()
+        out.DeepCopy(self.face.deform.GetOutput())
+        return out
+
+    def test_the_decoding_options_pose_the_face(self):
+        # unmasked_hold.fap: frame 1 leaves open_jaw (100 in frame 0) unmasked; interpolation.fap
+        # frame 0 sends raise_l_cornerlip 80 and no right-side FAP.
+        path = os.path.join(TEST_DATA, "unmasked_hold.fap")
+        zero, hold = sfae.read_fap(path), sfae.read_fap(path, unmasked="hold")
+        self.assertFalse(hold.IsSent(1, 3))
+        self.assertTrue(hold.IsDefined(1, 3))
+        self.assertFalse(zero.IsDefined(1, 3))
+        held = self.played(hold, 1)
+        self.assertEqual(max_point_distance(held, self.face.pose({3: 100, 4: 60})), 0.0)
+        self.assertEqual(max_point_distance(self.played(zero, 1), self.face.pose({4: 60})), 0.0)
+        self.assertTrue(hold.IsDefined(3, 1), "the viseme of frame 2 is held in frame 3")
+        self.assertGreater(max_point_distance(self.played(hold, 3), self.played(zero, 3)), 0.3)
+
+        path = os.path.join(TEST_DATA, "interpolation.fap")
+        plain, lr = sfae.read_fap(path), sfae.read_fap(path, interpolate_left_right=True)
+        lips = sfae.read_fap(path, interpolate_lip=True)
+        self.assertTrue(lr.IsDefined(0, 13) and not lr.IsSent(0, 13))
+        base = self.played(plain, 0)
+        right = feature_point(self.played(lr, 0), 205)[1] - feature_point(base, 205)[1]
+        self.assertGreater(right, 0.05, "the right corner rises with the left one")
+        outer = feature_point(self.played(lips, 0), 803)[1] - feature_point(base, 803)[1]
+        self.assertGreater(outer, 0.05, "the outer corner follows the inner one")
 
 
 class Pipeline(unittest.TestCase):

@@ -75,6 +75,7 @@ void checkReport(const json& j, const fs::path& file)
       }
     }
     EXPECT_EQ(f.at("frames_sent").get<int>(), sent) << "FAP " << n;
+    EXPECT_EQ(f.at("frames_defined").get<int>(), sent) << "FAP " << n << ": zero defines the sent";
     if (n > 2)
     {
       EXPECT_EQ(f.at("min").get<double>(), lo) << "FAP " << n;
@@ -178,6 +179,54 @@ TEST(FapInfoCli, UnmaskedPolicyChangesWhatPlayersSee)
   EXPECT_EQ(fap4(h)["max"], 60.0);
   EXPECT_EQ(fap4(z)["frames_sent"], fap4(h)["frames_sent"]);
   EXPECT_EQ(runSfae("info --unmasked sometimes --fap " + file).status, 2); // usage error
+  // open_jaw: sent in frames 0 and 2; held, every frame defines it.
+  auto fap = [](const json& j, int n)
+  {
+    for (const json& f : j["faps"])
+      if (f["number"] == n) return f;
+    return json();
+  };
+  EXPECT_EQ(fap(z, 3)["frames_sent"], 2);
+  EXPECT_EQ(fap(z, 3)["frames_defined"], 2);
+  EXPECT_EQ(fap(h, 3)["frames_sent"], 2);
+  EXPECT_EQ(fap(h, 3)["frames_defined"], 4);
+  // Viseme 7 is sent in frame 2 and held in frame 3.
+  auto framesOfViseme = [](const json& j, int code)
+  {
+    for (const json& v : j["visemes_used"])
+      if (v["code"] == code) return v["frames"].get<int>();
+    return 0;
+  };
+  EXPECT_EQ(framesOfViseme(z, 7), 1);
+  EXPECT_EQ(framesOfViseme(h, 7), 2);
+  EXPECT_EQ(fap(h, 1)["frames_sent"], 1);
+  EXPECT_EQ(fap(h, 1)["frames_defined"], 2);
+  const CliRun text = runSfae("info --unmasked hold --fap " + file);
+  EXPECT_NE(text.out.find("sent in 2 frames, defined in 4"), std::string::npos) << text.out;
+}
+
+TEST(FapInfoCli, FillInsAreDefinedNotSent)
+{
+  const std::string file = quote(std::string(SFAE_TEST_DATA) + "/interpolation.fap");
+  const json plain = json::parse(runSfae("info --json --fap " + file).out);
+  const json lr = json::parse(runSfae("info --json --interpolate-lr --fap " + file).out);
+  auto fap = [](const json& j, int n)
+  {
+    for (const json& f : j["faps"])
+      if (f["number"] == n) return f;
+    return json();
+  };
+  EXPECT_TRUE(fap(plain, 32).is_null()) << "nothing sends or fills raise_r_i_eyebrow";
+  // Filled from 31 in both frames: listed, never sent.
+  EXPECT_EQ(fap(lr, 32)["frames_sent"], 0);
+  EXPECT_EQ(fap(lr, 32)["frames_defined"], 2);
+  EXPECT_EQ(fap(lr, 32)["max"], 200.0);
+  EXPECT_EQ(fap(lr, 13)["frames_sent"], 1);
+  EXPECT_EQ(fap(lr, 13)["frames_defined"], 2);
+  const json lips = json::parse(runSfae("info --json --interpolate-lips --fap " + file).out);
+  EXPECT_EQ(fap(lips, 51)["frames_sent"], 0);
+  EXPECT_EQ(fap(lips, 51)["frames_defined"], 1);
+  EXPECT_EQ(fap(lips, 51)["min"], -30.0);
 }
 
 TEST(FapInfoCli, MissingFileDirectoryAndNoInput)

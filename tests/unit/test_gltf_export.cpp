@@ -531,3 +531,55 @@ TEST(GltfExportCli, WritesValidBinaryAndRefusesBadInput)
   EXPECT_NE(run.err.find(".glb"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir / "face.obj"));
 }
+
+// The decoding options reach the animation: --unmasked hold keeps the jaw of frame 0 open in
+// frame 1 and the viseme of frame 2 playing in frame 3 (unmasked_hold.fap); --interpolate-lr
+// gives the right lip corner the left one's weight (interpolation.fap).
+TEST(GltfExportCli, DecodingOptionsReachTheAnimation)
+{
+  const fs::path dir = scratchDir("gltf_options");
+  auto exportWith = [&](const std::string& fixture, const std::string& options)
+  {
+    const fs::path out = dir / (fixture + std::to_string(options.size()) + ".glb");
+    const CliRun r =
+        runSfae("export --gltf " + shellQuote(out.string()) + " --fap " +
+                shellQuote(std::string(SFAE_TEST_DATA) + "/" + fixture) + " " + options);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return load(out);
+  };
+  auto jawAngle = [](const tinygltf::Model& m, int key)
+  {
+    const Evaluator eval(m);
+    const glm::dmat4 l = eval.local(nodeNamed(m, "jaw"), key);
+    return std::acos(std::clamp((l[0][0] + l[1][1] + l[2][2] - 1) / 2, -1.0, 1.0));
+  };
+  auto faceWeights = [](const tinygltf::Model& m, int key)
+  {
+    const int node = nodeNamed(m, "face");
+    const size_t count = targetNames(m.meshes[m.nodes[node].mesh]).size();
+    return Evaluator(m).weights(node, count, key);
+  };
+  auto anyWeight = [](const std::vector<float>& w)
+  { return std::any_of(w.begin(), w.end(), [](float x) { return x != 0; }); };
+
+  const tinygltf::Model zero = exportWith("unmasked_hold.fap", "");
+  const tinygltf::Model hold = exportWith("unmasked_hold.fap", "--unmasked hold");
+  EXPECT_GT(jawAngle(zero, 0), 1e-3) << "frame 0 sends open_jaw 100";
+  EXPECT_LT(jawAngle(zero, 1), 1e-6) << "zero: frame 1 does not send it, the jaw closes";
+  EXPECT_NEAR(jawAngle(hold, 1), jawAngle(hold, 0), 1e-6) << "hold: the jaw stays open";
+  EXPECT_FALSE(anyWeight(faceWeights(zero, 3))) << "zero: frame 3 sends nothing, neutral";
+  EXPECT_TRUE(anyWeight(faceWeights(hold, 3))) << "hold: the viseme of frame 2 goes on";
+  EXPECT_EQ(faceWeights(hold, 3), faceWeights(hold, 2));
+
+  const tinygltf::Model plain = exportWith("interpolation.fap", "");
+  const tinygltf::Model lr = exportWith("interpolation.fap", "--interpolate-lr");
+  const std::vector<std::string> names =
+      targetNames(plain.meshes[plain.nodes[nodeNamed(plain, "face")].mesh]);
+  auto index = [&](const char* name)
+  { return size_t(std::find(names.begin(), names.end(), name) - names.begin()); };
+  const size_t left = index("raise_l_cornerlip"), right = index("raise_r_cornerlip");
+  ASSERT_LT(right, names.size());
+  EXPECT_GT(faceWeights(plain, 0)[left], 0.0f);
+  EXPECT_EQ(faceWeights(plain, 0)[right], 0.0f) << "only the left corner is sent";
+  EXPECT_EQ(faceWeights(lr, 0)[right], faceWeights(lr, 0)[left]) << "filled in from the left";
+}
