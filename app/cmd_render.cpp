@@ -79,9 +79,12 @@ int run(const RenderOptions& o)
   for (const auto& wr : warnings)
     std::cerr << wr.text() << "\n";
 
-  // Where the pictures go: a directory for a file's frames, a file for one posed frame.
+  // Where the pictures go: a directory for a file's frames, a file for one posed frame. A file's
+  // run has one picture per frame time (1/fps) from the first selected frame to the last, named
+  // by frame number: a gap in the numbering repeats the picture of the frame before it, the
+  // frame in effect there (FapSequence::frameAtTime), so the pictures play at the file's rate.
   const bool many = !o.frame.fapFile.empty();
-  std::vector<std::string> paths;
+  std::string dirName;
   if (many)
   {
     const fs::path dir(o.out);
@@ -95,12 +98,7 @@ int run(const RenderOptions& o)
       if (!fs::create_directory(dir, ec) && !fs::is_directory(dir))
         throw std::runtime_error(o.out + ": cannot create the output directory: " + ec.message());
     }
-    for (const auto& f : seq.frames)
-    {
-      char name[64];
-      std::snprintf(name, sizeof name, "frame_%05d.%s", f.frameNumber, o.format.c_str());
-      paths.push_back((dir / name).string());
-    }
+    dirName = dir.string();
   }
   else
   {
@@ -108,8 +106,17 @@ int run(const RenderOptions& o)
     if (!isSupportedImageExtension(ext))
       throw std::runtime_error(o.out +
                                ": expected an image file name ending in .png, .tif or .exr");
-    paths.push_back(o.out);
   }
+  const auto pathOf = [&](int frameNumber)
+  {
+    if (!many) return o.out;
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%05d.%s", frameNumber, o.format.c_str());
+    return (fs::path(dirName) / name).string();
+  };
+  // Pictures in all: the frame-number span (in 64 bits: numbers reach INT_MAX).
+  const long long pictures =
+      many ? (long long)seq.frames.back().frameNumber - seq.frames.front().frameNumber + 1 : 1;
 
   // The model and the calibration are checked before the display: bad input gets its own
   // message even where there is no X.
@@ -144,16 +151,22 @@ int run(const RenderOptions& o)
   scene.setCamera(*preset);
 
   installInterruptHandlers();
-  ProgressBar bar("render", long(paths.size()));
+  ProgressBar bar("render", long(pictures));
   FrameWriter writer; // encodes frame k while frame k+1 renders
-  for (std::size_t i = 0; i < seq.frames.size(); ++i)
+  for (std::size_t i = 0; i < seq.frames.size() && !interrupted(); ++i)
   {
-    if (interrupted()) break;
     pipeline->setFrame(seq.frames[i]);
     overlays.update(overlay, o.selectFap, false);
     window->Render();
-    writer.submit(grabRenderedWindow(window), paths[i]);
-    bar.update(long(writer.written()));
+    RgbImage picture = grabRenderedWindow(window);
+    // This frame holds until the next stored one: its own picture, then one per missing number.
+    const int first = seq.frames[i].frameNumber;
+    const int last = i + 1 < seq.frames.size() ? seq.frames[i + 1].frameNumber - 1 : first;
+    for (long long k = first; k <= last && !interrupted(); ++k)
+    {
+      writer.submit(k == last ? std::move(picture) : picture, pathOf(int(k)));
+      bar.update(long(writer.written()));
+    }
   }
   writer.finish();
   const std::size_t done = writer.written();
@@ -162,11 +175,11 @@ int run(const RenderOptions& o)
   if (interrupted())
   {
     std::cerr << "sfae: interrupted (signal " << interruptSignal() << ") after " << done << " of "
-              << paths.size() << " frames; every written file is complete\n";
+              << pictures << " frames; every written file is complete\n";
     return 130;
   }
   std::cout << "wrote " << done << (done == 1 ? " image" : " images") << " (" << w << "x" << h
-            << ") to " << (many ? o.out : paths.front()) << "\n";
+            << ") to " << o.out << "\n";
   return 0;
 }
 

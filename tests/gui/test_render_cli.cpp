@@ -6,6 +6,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -60,6 +61,79 @@ TEST(RenderCli, OneImagePerFrameOfAFapFile)
   for (size_t i = 0; i < a.pixels.size(); ++i)
     diff += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
   EXPECT_GT(diff, 1000);
+}
+
+namespace
+{
+long difference(const Image& a, const Image& b)
+{
+  if (a.pixels.size() != b.pixels.size()) return -1;
+  long diff = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    diff += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+  return diff;
+}
+
+/// `sfae render --fap FIXTURE <options>` into a fresh directory; its path.
+fs::path renderFixture(const std::string& name, const std::string& fixture,
+                       const std::string& options)
+{
+  const fs::path dir = sfae::test::scratchDir(name) / "frames";
+  const auto r = runSfae("render --fap " + shellQuote(std::string(SFAE_TEST_DATA) + "/" + fixture) +
+                         " --size 320x240 --camera closeup --antialias off " + options + " --out " +
+                         shellQuote(dir.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir;
+}
+} // namespace
+
+// unmasked_hold.fap: frame 1 does not send open_jaw (frame 0 sent 100), frame 3 sends nothing
+// (frame 2 sent viseme 7 and open_jaw 300). With --unmasked hold the jaw stays open and the
+// viseme on; with the default (zero) the face closes: different pictures.
+TEST(RenderCli, UnmaskedHoldChangesThePicture)
+{
+  const fs::path zero = renderFixture("render_zero", "unmasked_hold.fap", "");
+  const fs::path hold = renderFixture("render_hold", "unmasked_hold.fap", "--unmasked hold");
+  EXPECT_EQ(difference(readImage(zero / "frame_00000.png"), readImage(hold / "frame_00000.png")), 0)
+      << "frame 0 sends everything it shows";
+  EXPECT_GT(difference(readImage(zero / "frame_00001.png"), readImage(hold / "frame_00001.png")),
+            1000)
+      << "the held jaw shows";
+  EXPECT_GT(difference(readImage(zero / "frame_00003.png"), readImage(hold / "frame_00003.png")),
+            1000)
+      << "the held viseme and jaw show";
+  EXPECT_EQ(difference(readImage(hold / "frame_00002.png"), readImage(hold / "frame_00003.png")), 0)
+      << "held, frame 3 is frame 2";
+}
+
+// gaps.fap stores frames 0, 1, 5, 6 and 10 (open_jaw 0, 10, 50, 60, 100). A gap holds the frame
+// before it (FapSequence::frameAtTime; Xface would show the neutral face there): one picture per
+// frame number, those of the gap equal to the frame before it.
+TEST(RenderCli, AGapInFrameNumbersHoldsThePreviousFrame)
+{
+  const fs::path dir = renderFixture("render_gaps", "gaps.fap", "");
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    count += e.path().extension() == ".png";
+  EXPECT_EQ(count, 11) << "frames 0..10, gaps included";
+  auto frame = [&](int n)
+  {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", n);
+    return readImage(dir / name);
+  };
+  for (int n : {2, 3, 4})
+    EXPECT_EQ(difference(frame(n), frame(1)), 0) << "frame " << n << " holds frame 1";
+  for (int n : {7, 8, 9})
+    EXPECT_EQ(difference(frame(n), frame(6)), 0) << "frame " << n << " holds frame 6";
+  EXPECT_GT(difference(frame(5), frame(4)), 0) << "frame 5 is stored: the jaw moves on";
+  EXPECT_GT(difference(frame(10), frame(9)), 0);
+  // A range of stored frames (indices 1..2 = frame numbers 1 and 5) covers the gap between them.
+  const fs::path part = renderFixture("render_gaps_part", "gaps.fap", "--frames 1:2");
+  count = 0;
+  for (const auto& e : fs::directory_iterator(part))
+    count += e.path().extension() == ".png";
+  EXPECT_EQ(count, 5) << "frame numbers 1..5";
 }
 
 TEST(RenderCli, PosedFrameAndFormats)
