@@ -227,7 +227,7 @@ std::vector<float> measureHeadWeights(FacePipeline& pipeline, vtkPolyData* rest,
 }
 
 // The FAP value a target is sampled at: the top of the typical range for distances, but for
-// angles (AU) the ranges are the quantiser's limits (up to 5.5 rad for tongue_roll), far beyond
+// angles (AU) the ranges are the quantiser's limits (3.16 rad for the head), far beyond
 // any pose; there a target is sampled at kAngleReference, where the linear approximation of a
 // rotation is still close.
 constexpr double kAngleReference = 0.2; // rad

@@ -14,7 +14,15 @@
 //     (eyeball yaw 1200 x 128 = 153600 AU, also greta's figure). Unidirectional FAPs (3, 14, 41,
 //     42, 47) range from 0. The decoder accepts any finite value; the range is for sliders and
 //     for flagging unusual values.
-//  D5 lift_l/r_cheek: visage's range (600) over greta's (900); tongue_roll: visage's (1080 x QP).
+//  D5 lift_l/r_cheek: visage's range (600) over greta's (900).
+//  D8 tongue_roll is an angle in AU (1e-5 rad) like the other rotations: visage's header says so
+//     ("the unit for rotation in 1e-5 rad"), and so do the fact sheet's §4 and §8. Its D4 range
+//     would be 1080 x QP 512 = 552960 AU, 5.5 rad: the quantiser's limit, not a pose (the
+//     tongue's borders would turn through 317 degrees, into the tongue). greta's editor gives
+//     +-300, but in its own tongue units ("it is not normalized"; 0.003 rad read in AU). So its
+//     typical range is 0..pi/2 (157080 AU): the borders turned up to vertical, the deepest U a
+//     tongue makes. A file may still send more (the decoder reads any finite value); the range
+//     is for the sliders, the out-of-range warning colour and the test poses.
 //  D6 10.7 is the face's left lower ear-lobe contact point and 10.8 the right one, following the
 //     odd = left pattern of every other pair (candide assigns them the other way round).
 //  D7 FP descriptions of 6.x, 9.8-9.11 and 10.1-10.6 are our wording (not checked against the
@@ -46,6 +54,15 @@ constexpr FapInfo make(int n, std::string_view name, std::string_view desc, int 
 }
 
 constexpr bool B = true, Un = false;
+
+// D8: tongue_roll's typical maximum, pi/2 rad in whole AU.
+constexpr double kTongueRollMax = 157080;
+constexpr FapInfo withMax(FapInfo f, double max)
+{
+  f.maxValue = max;
+  f.minValue = f.bidirectional ? -max : 0.0;
+  return f;
+}
 
 const std::array<FapInfo, kNumFaps> kFaps = {{
     {1, "viseme", "blend of two visemes (record: select1, select2, blend, def)", 1, U::None, false,
@@ -148,8 +165,9 @@ const std::array<FapInfo, kNumFaps> kFaps = {{
          kForward, K::Translation, 601, 0, 1, 1080, 420),
     make(46, "raise_tongue", "vertical displacement, tongue body", 6, U::MNS, B, "up", kUp,
          K::Translation, 602, 0, 1, 1080, 420),
-    make(47, "tongue_roll", "rolling of the tongue into a U shape", 6, U::AU, Un, "concave upward",
-         kAxisZ, K::TongueRoll, 603, 604, 512, 1080, 420),
+    withMax(make(47, "tongue_roll", "rolling of the tongue into a U shape", 6, U::AU, Un,
+                 "concave upward", kAxisZ, K::TongueRoll, 603, 604, 512, 1080, 420),
+            kTongueRollMax),
     make(48, "head_pitch", "head pitch angle about the top of the spine", 7, U::AU, B, "down",
          kAxisX, K::Rotation, 701, 0, 170, 1860, 600),
     make(49, "head_yaw", "head yaw angle about the top of the spine", 7, U::AU, B, "left", kAxisY,

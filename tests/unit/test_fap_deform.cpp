@@ -467,6 +467,38 @@ TEST(FapDeform, TongueRollCurlsTheSidesUp)
   EXPECT_GT(sides, 4);
 }
 
+// D8 (sfaeMpeg4Tables.cpp): tongue_roll is read in AU and its typical range ends at pi/2. At the
+// top of the range the borders stand upright, curled by a right angle about the long axis and
+// no further; the midline stays.
+TEST(FapDeform, TongueRollAtTheTopOfItsRangeTurnsTheBordersUpright)
+{
+  vtkNew<vtkSFAEFapDeformFilter> filter;
+  const double top = sfae::fap(47).maxValue;
+  auto out = deform(filter, face(), {{47, top}});
+  const int tongue = modelAreaId(face(), "tongue");
+  const P3 axis = featurePointPosition(face(), 602);
+  const double half =
+      0.5 * std::abs(featurePointPosition(face(), 603)[0] - featurePointPosition(face(), 604)[0]);
+  double largest = 0;
+  int upright = 0;
+  for (vtkIdType i = 0; i < face()->GetNumberOfPoints(); ++i)
+  {
+    if (areaOf(face(), i) != tongue) continue;
+    const P3 p0 = pointOf(face(), i), p = pointOf(out, i);
+    const double x0 = p0[0] - axis[0], y0 = p0[1] - axis[1];
+    const double x = p[0] - axis[0], y = p[1] - axis[1];
+    if (std::hypot(x0, y0) < 1e-3) continue;
+    // The turn of the point about the long axis (z), positive for either side curling up.
+    const double turn = std::abs(std::atan2(x0 * y - y0 * x, x0 * x + y0 * y));
+    largest = std::max(largest, turn);
+    upright += turn > 0.95 * M_PI / 2;
+    if (std::abs(x0) > 0.8 * half)
+      EXPECT_GE(x * x0, -1e-9) << "no border crosses the midline (point " << i << ")";
+  }
+  EXPECT_NEAR(largest, M_PI / 2, 0.02) << "the borders turn by the range's pi/2";
+  EXPECT_GT(upright, 4);
+}
+
 TEST(FapDeform, SettersModifyOnlyOnChange)
 {
   vtkNew<vtkSFAEFapDeformFilter> filter;

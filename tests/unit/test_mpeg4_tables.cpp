@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -165,6 +166,11 @@ TEST(Mpeg4Tables, UnidirectionalFapsAndRanges)
   EXPECT_EQ(fap(23).maxValue, 153600);     // eyeball yaw: 1200 x QP 128
   EXPECT_EQ(fap(48).maxValue, 1860 * 170); // head pitch: about 3.16 rad
   EXPECT_EQ(fap(41).maxValue, 600);        // D5: visage's range for lift_cheek
+  // D8: tongue_roll is in AU, its range pi/2 (the quantiser's 1080 x 512 AU would be 5.5 rad).
+  EXPECT_EQ(fap(47).unit, FapUnit::AU);
+  EXPECT_EQ(fap(47).minValue, 0.0);
+  EXPECT_NEAR(fap(47).maxValue * kAngleUnit, M_PI / 2, 1e-5);
+  EXPECT_EQ(fap(47).quantStep * fap(47).intraRange, 552960) << "the facts stay as they are";
 }
 
 TEST(Mpeg4Tables, LeftRightPairsMirrorEachOther)
