@@ -57,6 +57,35 @@ inline bool canDropPrivileges()
   return !runningAsRoot() || std::system("command -v setpriv >/dev/null 2>&1") == 0;
 }
 
+/// The command prefix that runs a program as "nobody" (uid/gid 65534, no groups).
+inline std::string asNobody()
+{
+  return "setpriv --reuid=65534 --regid=65534 --clear-groups";
+}
+
+/// Why "nobody" cannot run `exe` and read `data` here ("" when it can). A tree built by root
+/// under a folder others cannot enter (/root/...) keeps nobody from the executable, its
+/// libraries or the data folder; a row run as nobody would then fail on that ("Permission
+/// denied" on the executable), not on the missing permission it is about. Only meaningful as root.
+inline std::string whyNobodyCannotRun(const std::string& exe, const std::string& data)
+{
+  const std::string probe = asNobody() + " sh -c " +
+                            shellQuote("test -x " + shellQuote(exe) + " && test -r " +
+                                       shellQuote(data) + " && " + shellQuote(exe) + " --help") +
+                            " >/dev/null 2>&1 </dev/null";
+  if (std::system(probe.c_str()) == 0) return "";
+  return "user nobody cannot run " + exe + " or read " + data +
+         " (a folder on the way is closed to other users, e.g. a build under /root): cannot "
+         "test a missing permission as nobody";
+}
+
+/// whyNobodyCannotRun() for sfae and its data, asked once per test process.
+inline const std::string& whyNobodyCannotRunSfae()
+{
+  static const std::string why = whyNobodyCannotRun(SFAE_EXE, sfae::dataDirectory() + "/face.json");
+  return why;
+}
+
 /// Runs the command in `dir` (its working directory), stdout/stderr captured.
 inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
 {
@@ -69,8 +98,7 @@ inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
   if (!c.display) cmd += " -u DISPLAY";
   for (const auto& e : c.env)
     cmd += " " + shellQuote(e);
-  if (c.unprivileged && runningAsRoot())
-    cmd += " setpriv --reuid=65534 --regid=65534 --clear-groups";
+  if (c.unprivileged && runningAsRoot()) cmd += " " + asNobody();
   if (c.display) cmd += " " + shellQuote(std::string(SFAE_TEST_DATA) + "/../with-display.sh");
   cmd += " " + shellQuote(SFAE_EXE) + " " + c.args + " >" + shellQuote(out.string()) + " 2>" +
          shellQuote(err.string()) + " </dev/null";

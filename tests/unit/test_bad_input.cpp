@@ -4,8 +4,10 @@
 // so the table cannot drift from what the program does.
 //
 // Rows that need a permission to be missing run sfae as "nobody" when the tests run as root
-// (root reads and writes anything); a full disk is a file size limit (ulimit -f), which makes
-// write() fail with the same "no space"-class error a full disk gives, without mounting anything.
+// (root reads and writes anything), and are skipped, saying why, when nobody cannot reach the
+// executable or the data (a tree built by root under /root). A full disk is a file size limit
+// (ulimit -f), which makes write() fail with the same "no space"-class error a full disk gives,
+// without mounting anything.
 #include "bad_input_cases.h"
 
 #include "cli_runner.h"
@@ -37,6 +39,9 @@ TEST_P(BadInput, SaysWhatWasExpectedAndExitsWithItsStatus)
   const sfae::test::BadInputCommand cmd = c.setup(dir);
   if (cmd.unprivileged && !sfae::test::canDropPrivileges())
     GTEST_SKIP() << "running as root without setpriv: cannot test a missing permission";
+  if (cmd.unprivileged && sfae::test::runningAsRoot())
+    if (const std::string why = sfae::test::whyNobodyCannotRunSfae(); !why.empty())
+      GTEST_SKIP() << why;
   const sfae::test::CliRun r = sfae::test::runBadInput(cmd, dir);
   EXPECT_EQ(r.status, c.status) << "stderr: " << r.err << "\nstdout: " << r.out;
   const std::string& shown = cmd.reportOnStdout ? r.out : r.err;
@@ -121,3 +126,30 @@ TEST(BadInputTable, ReadmeListsEveryCaseWithItsMessageAndStatus)
 }
 
 } // namespace
+
+// The rows run as nobody skip, saying why, where nobody cannot reach the executable: here a copy
+// of a harmless program in a folder only root may enter (as /root is).
+TEST(BadInputTable, NobodyRowsSkipWhereNobodyCannotReachTheProgram)
+{
+  if (!sfae::test::runningAsRoot() || !sfae::test::canDropPrivileges())
+    GTEST_SKIP() << "needs root and setpriv";
+  // Under the system's temporary folder, which nobody may enter whatever the build tree is.
+  const fs::path closed =
+      fs::temp_directory_path() / ("sfae_nobody_" + std::to_string(::getpid())) / "closed";
+  fs::create_directories(closed);
+  fs::copy_file("/bin/true", closed / "prog", fs::copy_options::overwrite_existing);
+  sfae::test::writeText(closed / "data.json", "{}");
+  fs::permissions(closed, fs::perms::owner_all, fs::perm_options::replace);
+  const std::string why =
+      sfae::test::whyNobodyCannotRun((closed / "prog").string(), (closed / "data.json").string());
+  EXPECT_NE(why.find("user nobody cannot run"), std::string::npos) << why;
+  fs::permissions(closed,
+                  fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                      fs::perms::others_read | fs::perms::others_exec,
+                  fs::perm_options::replace);
+  EXPECT_EQ(
+      sfae::test::whyNobodyCannotRun((closed / "prog").string(), (closed / "data.json").string()),
+      "")
+      << "an open folder lets nobody run it";
+  fs::remove_all(closed.parent_path());
+}
