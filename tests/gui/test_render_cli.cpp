@@ -106,6 +106,20 @@ TEST(RenderCli, UnmaskedHoldChangesThePicture)
       << "held, frame 3 is frame 2";
 }
 
+// interpolation.fap frame 0 sends the left inner corner's raise and no right-side or outer FAP:
+// each fill-in option adds motion, so a different picture.
+TEST(RenderCli, FillInOptionsChangeThePicture)
+{
+  auto frame0 = [](const std::string& name, const std::string& options)
+  {
+    return readImage(renderFixture(name, "interpolation.fap", "--frames 0 " + options) /
+                     "frame_00000.png");
+  };
+  const Image plain = frame0("render_plain", "");
+  EXPECT_GT(difference(plain, frame0("render_lr", "--interpolate-lr")), 1000);
+  EXPECT_GT(difference(plain, frame0("render_lips", "--interpolate-lips")), 1000);
+}
+
 // gaps.fap stores frames 0, 1, 5, 6 and 10 (open_jaw 0, 10, 50, 60, 100). A gap holds the frame
 // before it (FapSequence::frameAtTime; Xface would show the neutral face there): one picture per
 // frame number, those of the gap equal to the frame before it.

@@ -534,7 +534,8 @@ TEST(GltfExportCli, WritesValidBinaryAndRefusesBadInput)
 
 // The decoding options reach the animation: --unmasked hold keeps the jaw of frame 0 open in
 // frame 1 and the viseme of frame 2 playing in frame 3 (unmasked_hold.fap); --interpolate-lr
-// gives the right lip corner the left one's weight (interpolation.fap).
+// gives the right lip corner the left one's weight, --interpolate-lips the outer corner the inner
+// one's (interpolation.fap).
 TEST(GltfExportCli, DecodingOptionsReachTheAnimation)
 {
   const fs::path dir = scratchDir("gltf_options");
@@ -582,4 +583,9 @@ TEST(GltfExportCli, DecodingOptionsReachTheAnimation)
   EXPECT_GT(faceWeights(plain, 0)[left], 0.0f);
   EXPECT_EQ(faceWeights(plain, 0)[right], 0.0f) << "only the left corner is sent";
   EXPECT_EQ(faceWeights(lr, 0)[right], faceWeights(lr, 0)[left]) << "filled in from the left";
+  const tinygltf::Model lips = exportWith("interpolation.fap", "--interpolate-lips");
+  const size_t outer = index("raise_l_cornerlip_o");
+  ASSERT_LT(outer, names.size());
+  EXPECT_EQ(faceWeights(plain, 0)[outer], 0.0f) << "only the inner corner is sent";
+  EXPECT_EQ(faceWeights(lips, 0)[outer], faceWeights(lips, 0)[left]) << "filled in from 12";
 }
