@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -105,28 +106,47 @@ Pose fitPose(const std::vector<V3>& a, const std::vector<V3>& b, const std::vect
   return pose;
 }
 
-// Largest z of the points of one part per (x, y) cell, looked up over the 3x3 block around a
-// position (conservative, like the rig's own teeth map).
-struct DepthMap
+// The front (largest z) of a set of triangles above a position (x, y): the teeth's real
+// surface, interpolated inside the triangles whose projection holds the position (binned by
+// their bounding boxes), so it does not depend on how the rig samples the teeth.
+struct FrontSurface
 {
-  double x0 = 0, y0 = 0, cell = 1;
-  std::unordered_map<long long, double> zmax;
+  double cell = 1;
+  std::vector<std::array<V3, 3>> tris;
+  std::unordered_map<long long, std::vector<int>> bins;
   long long key(int i, int j) const { return (static_cast<long long>(i) << 32) ^ (j & 0xffffffff); }
-  void add(const V3& p)
+  void add(const V3& a, const V3& b, const V3& c)
   {
-    const int i = static_cast<int>(std::floor((p[0] - x0) / cell));
-    const int j = static_cast<int>(std::floor((p[1] - y0) / cell));
-    auto [it, fresh] = zmax.emplace(key(i, j), p[2]);
-    if (!fresh) it->second = std::max(it->second, p[2]);
+    const int id = static_cast<int>(tris.size());
+    tris.push_back({a, b, c});
+    const int i0 = static_cast<int>(std::floor(std::min({a[0], b[0], c[0]}) / cell));
+    const int i1 = static_cast<int>(std::floor(std::max({a[0], b[0], c[0]}) / cell));
+    const int j0 = static_cast<int>(std::floor(std::min({a[1], b[1], c[1]}) / cell));
+    const int j1 = static_cast<int>(std::floor(std::max({a[1], b[1], c[1]}) / cell));
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j)
+        bins[key(i, j)].push_back(id);
   }
   double at(const V3& p) const
   {
-    const int i = static_cast<int>(std::floor((p[0] - x0) / cell));
-    const int j = static_cast<int>(std::floor((p[1] - y0) / cell));
     double z = -std::numeric_limits<double>::infinity();
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di)
-        if (auto it = zmax.find(key(i + di, j + dj)); it != zmax.end()) z = std::max(z, it->second);
+    auto it = bins.find(key(static_cast<int>(std::floor(p[0] / cell)),
+                            static_cast<int>(std::floor(p[1] / cell))));
+    if (it == bins.end()) return z;
+    for (int id : it->second)
+    {
+      const auto& t = tris[id];
+      const double d = (t[1][1] - t[2][1]) * (t[0][0] - t[2][0]) +
+                       (t[2][0] - t[1][0]) * (t[0][1] - t[2][1]);
+      if (std::abs(d) < 1e-14) continue;
+      const double l0 =
+          ((t[1][1] - t[2][1]) * (p[0] - t[2][0]) + (t[2][0] - t[1][0]) * (p[1] - t[2][1])) / d;
+      const double l1 =
+          ((t[2][1] - t[0][1]) * (p[0] - t[2][0]) + (t[0][0] - t[2][0]) * (p[1] - t[2][1])) / d;
+      const double l2 = 1 - l0 - l1;
+      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      z = std::max(z, l0 * t[0][2] + l1 * t[1][2] + l2 * t[2][2]);
+    }
     return z;
   }
 };
@@ -236,22 +256,24 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
   }
 
   // ---- lips through the teeth
-  const double cell = 0.05 * mns0;
   for (const auto& [lipName, teethName] : {std::pair<std::string, std::string>{"upper_lip", "teeth_upper"},
                                            {"lower_lip", "teeth_lower"}})
   {
     const int lip = nameId(neutral, "SpecificAreaNames", lipName);
     const int teeth = nameId(neutral, "PartNames", teethName);
     if (lip < 0 || teeth < 0) continue;
-    DepthMap rest, now;
-    rest.cell = now.cell = cell;
-    for (vtkIdType i = 0; i < n; ++i)
-      if (part[i] == teeth)
+    FrontSurface rest, now;
+    rest.cell = now.cell = 0.1 * mns0;
+    vtkCellArray* cells = neutral->GetPolys();
+    vtkIdType count = 0;
+    const vtkIdType* pts = nullptr;
+    for (cells->InitTraversal(); cells->GetNextCell(count, pts);)
+      if (count == 3 && part[pts[0]] == teeth && part[pts[1]] == teeth && part[pts[2]] == teeth)
       {
-        rest.add(p0[i]);
-        now.add(p1[i]);
+        rest.add(p0[pts[0]], p0[pts[1]], p0[pts[2]]);
+        now.add(p1[pts[0]], p1[pts[1]], p1[pts[2]]);
       }
-    if (rest.zmax.empty()) continue;
+    if (rest.tris.empty()) continue;
     for (vtkIdType i = 0; i < n; ++i)
     {
       if (area[i] != lip) continue;
@@ -293,9 +315,10 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
       {
         if (area[i] != lidA && area[i] != lidB) continue;
         const double d0 = norm(sub(p0[i], c0)), d1 = norm(sub(p1[i], c1));
-        // Never deeper inside than at rest (a loaded head's lids may dip into its fitted
-        // sphere at rest) and never inside the sphere when they were outside.
-        if (d1 < std::min(r, d0) - options.lidTolerance * irisd0) ++report.lidVerticesInEyeballs;
+        // A lid vertex outside its eyeball at rest must not go inside it. Those inside at rest
+        // (a loaded head's lid lining running into the socket behind its fitted sphere) are
+        // hidden behind the eyeball and not judged.
+        if (d0 >= r && d1 < r - options.lidTolerance * irisd0) ++report.lidVerticesInEyeballs;
       }
     }
   }

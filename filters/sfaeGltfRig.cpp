@@ -237,6 +237,12 @@ double referenceValue(int f)
   if (info.unit == FapUnit::AU) return std::min(info.maxValue, kAngleReference / kAngleUnit);
   return info.maxValue;
 }
+// Within the range the engine applies linearly (below the anatomical limit's knee, one flow
+// step of eq. 3), so the morph target is exact there and a linear extrapolation beyond it.
+double referenceValue(int f, vtkSFAEFapDeformFilter* deform)
+{
+  return std::min(referenceValue(f), deform->GetLinearRange(f, +1));
+}
 
 } // namespace
 
@@ -423,12 +429,16 @@ Rig buildRig(FacePipeline& pipeline)
   for (const RigEye& eye : config.eyes)
     for (int f : {eye.yawFap, eye.pitchFap, eye.thrustFap})
       if (f >= 1 && f <= kNumFaps) eyeFap[f] = true;
+  // A target is one FAP's own field: the lip contact rule (the other lip giving way once the
+  // lips meet) is not linear in a value and is not part of the rig (README, glTF export).
+  const vtkTypeBool contact = deform->GetLipContact();
+  deform->LipContactOff();
   for (int f = 1; f <= kNumFaps; ++f)
   {
     const FapInfo& info = fap(f);
     if (info.kind == FapKind::HighLevel || (rigid[f] && !eyeFap[f]) || !(info.maxValue > 0))
       continue;
-    const double reference = referenceValue(f);
+    const double reference = referenceValue(f, deform);
     deform->ResetFaps();
     deform->SetFap(f, reference);
     normals->Update();
@@ -464,6 +474,7 @@ Rig buildRig(FacePipeline& pipeline)
       if (movesPoints) m.targets.push_back(std::move(target));
     }
   }
+  deform->SetLipContact(contact);
   deform->ResetFaps();
   deform->Update();
   return rig;
@@ -496,8 +507,13 @@ Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig, const FapSeque
     for (const Mesh& m : rig.meshes)
     {
       std::vector<float> w;
+      // The amplitudes the engine applied (overlapping lip FAPs solved so each feature point
+      // is exact): the targets' linear sum is then the engine's eq. 3.
       for (const MorphTarget& t : m.targets)
-        w.push_back(static_cast<float>(value[t.fap] / t.reference));
+      {
+        const double a = deform->GetAppliedAmplitude(t.fap);
+        w.push_back(static_cast<float>((std::isfinite(a) ? a : value[t.fap]) / t.reference));
+      }
       s.weights.push_back(std::move(w));
     }
     double H[3][3];

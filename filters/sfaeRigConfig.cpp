@@ -246,6 +246,9 @@ RigConfig loadRigConfig(const std::string& path)
     cfg.relaxation.pinFraction =
         rigjson::number(rigjson::member(r, "pin_fraction", path, "relaxation"), path,
                         "relaxation.pin_fraction", 0, 1);
+    cfg.relaxation.maxExtraRings = static_cast<int>(
+        rigjson::number(rigjson::member(r, "max_extra_rings", path, "relaxation"), path,
+                        "relaxation.max_extra_rings", 0, 1000));
   }
   // The rotation FAPs of the eyes must really be the rotations the code applies.
   for (const RigEye& e : cfg.eyes)

@@ -84,6 +84,7 @@ struct RigRelaxation
   int rings = 2;              ///< neighbours around a turned triangle that relax with it
   int maxIterations = 80;     ///< smoothing passes at most per frame
   double pinFraction = 0.1;   ///< a sent FAP pins this fraction of its smallest semi-axis
+  int maxExtraRings = 8;      ///< rings the region may grow by while a fold persists
   bool enabled = false;
 };
 

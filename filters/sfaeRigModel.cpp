@@ -6,8 +6,6 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -239,8 +237,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   // Kept for the relaxation of folds (step 7 of a frame).
   RepCount = numReps;
   RepOf = rep;
-  RepNbOffsets = nbOffsets;
-  RepNb = nb;
+  // The relaxation's graph: edges of skin triangles only, so skin never averages with the
+  // teeth, the mouth cavity or the eyeballs it touches (filled in below, with the skin).
+  RepNbOffsets.assign(numReps + 1, 0);
+  RepNb.clear();
   RepPointStart.assign(numReps + 1, 0);
   for (int i = 0; i < n; ++i)
     ++RepPointStart[rep[i] + 1];
@@ -268,6 +268,25 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       if (!(l > 1e-14)) continue; // degenerate at rest: no normal to keep
       SkinTriangles.push_back(tri);
       SkinNormal0.push_back(scale(nrm, 1.0 / l));
+    }
+    std::vector<std::vector<int>> adj(numReps);
+    for (const auto& t : in.triangles)
+    {
+      if (skin < 0 || in.part[t[0]] != skin || in.part[t[1]] != skin || in.part[t[2]] != skin)
+        continue;
+      for (int e = 0; e < 3; ++e)
+      {
+        const int a = rep[t[e]], b = rep[t[(e + 1) % 3]];
+        if (a != b) adj[a].push_back(b), adj[b].push_back(a);
+      }
+    }
+    for (int r = 0; r < numReps; ++r)
+    {
+      auto& l = adj[r];
+      std::sort(l.begin(), l.end());
+      l.erase(std::unique(l.begin(), l.end()), l.end());
+      RepNbOffsets[r + 1] = RepNbOffsets[r] + static_cast<int>(l.size());
+      RepNb.insert(RepNb.end(), l.begin(), l.end());
     }
   }
 
@@ -318,12 +337,14 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     // The feature point's own area always has W'k = 1: the FP then moves by exactly v * FAPU.
     if (area[fpS] >= 0) areaW[area[fpS]] = 1.0;
 
+    // Coincident points share the smallest weight of their areas. Points in no area (a loaded
+    // head's dropped lashes and shells lying on its lid margins) do not hold the skin they
+    // touch still: they count only where no point of the class has an area.
     std::vector<double> raw(numReps, std::numeric_limits<double>::infinity());
     for (int i = 0; i < n; ++i)
-    {
-      const double a = area[i] >= 0 ? areaW[area[i]] : spec.otherAreas;
-      raw[rep[i]] = std::min(raw[rep[i]], a);
-    }
+      if (area[i] >= 0) raw[rep[i]] = std::min(raw[rep[i]], areaW[area[i]]);
+    for (int i = 0; i < n; ++i)
+      if (area[i] < 0 && !std::isfinite(raw[rep[i]])) raw[rep[i]] = spec.otherAreas;
     // The ellipsoid in its own normalised frame: q = M (x - centre), inside when |q| < 1.
     M3 toUnit{};
     for (int a = 0; a < 3; ++a)
@@ -474,7 +495,9 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     };
     std::vector<double> raw(numReps, std::numeric_limits<double>::infinity());
     for (int i = 0; i < n; ++i)
-      raw[rep[i]] = std::min(raw[rep[i]], rawJaw(in.points[i], area[i]));
+      if (area[i] >= 0) raw[rep[i]] = std::min(raw[rep[i]], rawJaw(in.points[i], area[i]));
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(raw[rep[i]])) raw[rep[i]] = 0.0;
     std::vector<int> cand;
     for (int r = 0; r < numReps; ++r)
       if (raw[r] > 0) cand.push_back(r);
@@ -601,14 +624,20 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     std::vector<int> ids;
     for (const auto& a : lipAreas)
       ids.push_back(requireArea(a, rig.file, key));
+    // A lip vertex keeps at least its neutral depth relative to the teeth (at most the
+    // clearance in front of them). The map is conservative (the largest z of a 3 x 3 block of
+    // cells), so a lip vertex just in front of the teeth may read a little behind them: those
+    // within three cells are kept at that (negative) offset, so the teeth moving forward push
+    // them too, and at rest nothing moves.
+    const double behind = 3 * map.cell;
     for (int i = 0; i < n; ++i)
-      if (std::find(ids.begin(), ids.end(), area[i]) != ids.end() &&
-          in.points[i][2] >= map.depthAt(in.points[i][0], in.points[i][1]))
-      {
-        map.lipSamples.push_back(i);
-        const double neutralGap = Neutral[i][2] - map.depthAt(Neutral[i][0], Neutral[i][1]);
-        map.lipGap.push_back(std::min(LipClearance, std::max(0.0, neutralGap)));
-      }
+    {
+      if (std::find(ids.begin(), ids.end(), area[i]) == ids.end()) continue;
+      const double z = map.depthAt(in.points[i][0], in.points[i][1]);
+      if (!std::isfinite(z) || in.points[i][2] < z - behind) continue;
+      map.lipSamples.push_back(i);
+      map.lipGap.push_back(std::min(LipClearance, Neutral[i][2] - z));
+    }
   };
   buildTeeth(UpperTeeth, rig.lips.upperTeethPart, rig.lips.upperAreas, "lips.upper_areas");
   buildTeeth(LowerTeeth, rig.lips.lowerTeethPart, rig.lips.lowerAreas, "lips.lower_areas");
@@ -669,13 +698,29 @@ double RigModel::softLimit(double v, double lo, double hi, double knee)
   return limit * (knee + (1 - knee) * std::tanh((u - knee) / (1 - knee)));
 }
 
+double RigModel::linearRange(int fapNumber, int sign) const
+{
+  double range = std::numeric_limits<double>::infinity();
+  const auto& l = Limit[fapNumber - 1];
+  const double limit = std::abs(sign > 0 ? l[1] : l[0]);
+  if ((l[0] != 0 || l[1] != 0) && ApplyLimits) range = LimitKnee * limit;
+  const int slot = SlotOfFap[fapNumber - 1];
+  if (slot >= 0 && FlowStep > 0)
+    range = std::min(range, 0.999 * FlowStep * EqMinRadius[slot] / norm(EqDir[slot]));
+  return range;
+}
+
+void RigModel::applyLimits(FapVector& faps) const
+{
+  if (!ApplyLimits) return;
+  for (int i = 0; i < kNumFaps; ++i)
+    if (Limit[i][0] != 0 || Limit[i][1] != 0)
+      faps[i] = softLimit(faps[i], Limit[i][0], Limit[i][1], LimitKnee);
+}
+
 FapVector RigModel::withLipContact(const FapVector& in) const
 {
   FapVector faps = in;
-  if (ApplyLimits)
-    for (int i = 0; i < kNumFaps; ++i)
-      if (Limit[i][0] != 0 || Limit[i][1] != 0)
-        faps[i] = softLimit(faps[i], Limit[i][0], Limit[i][1], LimitKnee);
   // The contact rule works on where the lip feature points go, which the neighbouring lip
   // FAPs move too (an outer-lip FAP lowers the inner lip): the predicted motion of each pair's
   // points through the overlap coupling. A pair whose points would cross is then sent with
@@ -691,6 +736,7 @@ FapVector RigModel::withLipContact(const FapVector& in) const
       sum += Coupling[slot * m + g] * amp[g];
     return sum;
   };
+  if (!LipContact) return faps;
   if (!LipContactPairs.empty()) amp = overlapAmplitudes(faps);
   for (const LipPair& pair : LipContactPairs)
   {
@@ -813,6 +859,9 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   const std::vector<V3>& centreVec = SlotCentreVec;
   {
     const std::vector<double> amplitude = overlapAmplitudes(faps);
+    Applied = faps;
+    for (size_t k = 0; k < EqFaps.size(); ++k)
+      Applied[EqFaps[k] - 1] = amplitude[k];
     for (size_t k = 0; k < EqFaps.size(); ++k)
     {
       const double v = faps[EqFaps[k] - 1];
@@ -977,6 +1026,17 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
         // rounding).
         if (p[2] < zs - 1e-9 * rs) p[2] = zs;
       }
+      // Behind the centre plane (the corners of a lid that wraps round the eyeball) a push
+      // along z cannot get out: out along the radius there.
+      for (size_t k = 0; k < e.lids.size(); ++k)
+      {
+        V3& p = pos[e.lids[k]];
+        if (p[2] >= c[2]) continue;
+        const double rs = e.lidRadius[k];
+        const V3 u = sub(p, c);
+        const double l = norm(u);
+        if (l > 0 && l < rs * (1 - 1e-9)) p = add(c, scale(u, rs / l));
+      }
     }
   };
   lidContact();
@@ -1106,14 +1166,24 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     return any;
   };
   if (!addTurned()) return false;
+  // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn.
   auto countTurned = [&]()
   {
     int count = 0;
+    double worst = 1;
     for (size_t t = 0; t < SkinTriangles.size(); ++t)
-      if (turned(t)) ++count;
-    return count;
+    {
+      const auto& tri = SkinTriangles[t];
+      const V3& a = pos[tri[0]];
+      const V3 nrm = cross(sub(pos[tri[1]], a), sub(pos[tri[2]], a));
+      const double l = norm(nrm);
+      const double c = l > 0 ? dot(nrm, SkinNormal0[t]) / l : -1.0;
+      if (c < 0) ++count;
+      worst = std::min(worst, c);
+    }
+    return std::make_pair(count, -worst);
   };
-  const int turnedBefore = countTurned();
+  const auto turnedBefore = countTurned();
   const std::vector<V3> before = pos; // a relaxation that does not help is taken back
   // Pinned: the feature points of the FAPs this frame sends (they must move exactly); the
   // others may give way.
@@ -1124,13 +1194,19 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     if (SlotCentreVec[k][0] != 0 || SlotCentreVec[k][1] != 0 || SlotCentreVec[k][2] != 0)
       for (int j = EqPinStart[k]; j < EqPinStart[k + 1]; ++j)
         pinned[EqPin[j]] = 1;
-  if (JawReferenceSample >= 0 && JawReferenceSample < NumPoints)
-    pinned[RepOf[JawReferenceSample]] = 1;
+  // Every feature point keeps where the frame's FAPs put it (sent or not: lips the frame does
+  // not move stay where the neutral face has them).
+  for (int s : FpSample)
+    if (s >= 0 && s < NumPoints) pinned[RepOf[s]] = 1;
+  // Skin the frame has not moved stays still (areas a FAP does not weigh stay exactly at rest,
+  // as the tables say): the relaxation reshapes the moving skin only.
+  for (int i = 0; i < NumPoints; ++i)
+    if (!moved(i)) pinned[RepOf[i]] = 1;
 
   std::vector<V3> disp(RepCount), next;
   for (int r = 0; r < RepCount; ++r)
     disp[r] = sub(pos[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
-  int iterations = 0;
+  int iterations = 0, grown = 0;
   while (iterations < Relax.maxIterations)
   {
     // Jacobi passes over the region: each free vertex halfway to its neighbours' mean.
@@ -1158,7 +1234,7 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
       for (int j = RepPointStart[r]; j < RepPointStart[r + 1]; ++j)
         pos[RepPoint[j]] = add(Neutral[RepPoint[j]], disp[r]);
     const bool more = addTurned();
-    if (more && static_cast<int>(region.size()) > 4 * RepCount / 5) break; // nothing local left
+    if (more && ++grown > Relax.maxExtraRings) break; // the fold is not a local one
     if (more)
     {
       // Still folded: the fold reaches further than the region; let one more ring give way.
@@ -1170,9 +1246,6 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
           if (!inRegion[q]) inRegion[q] = 1, region.push_back(q);
         }
     }
-    if (std::getenv("SFAE_DEBUG_RELAX"))
-      std::fprintf(stderr, "relax: %d iterations, region %zu, turned %d\n", iterations,
-                   region.size(), more ? 1 : 0);
     if (!more) break;
   }
   if (countTurned() >= turnedBefore)

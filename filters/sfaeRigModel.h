@@ -90,14 +90,27 @@ public:
   /// positions are kept between frames to spare the allocation).
   void deform(const FapVector& faps, float* points, float* displacement, float* fpPositions) const;
 
-  /// `faps` with the anatomical limits of influence.json and the lip contact pairs of
-  /// rigid.json applied: values past what the face can do saturate, lips that would pass
-  /// through each other meet instead (what deform uses).
+  /// The anatomical limits of influence.json (unless switched off): values past what the face
+  /// can do saturate smoothly. The deformation filter applies them before deform and before
+  /// publishing FAPValues, so every stage sees the same values.
+  void applyLimits(FapVector& faps) const;
+  /// The value each FAP was applied with in the last frame (index n-1): for the eq.-3 FAPs the
+  /// amplitude after the lip contact rule and the overlap solve (what the linear sum of their
+  /// fields used), for the others the value itself.
+  const FapVector& appliedAmplitudes() const { return Applied; }
+  /// The largest value of FAP n (on the side of `sign`) that the rig applies as plain eq. 3,
+  /// linear in the value: below its limit's knee and within one flow step (infinity for FAPs
+  /// without either). glTF morph targets are sampled there.
+  double linearRange(int fapNumber, int sign) const;
+  /// `faps` with the lip contact pairs of rigid.json applied: lips that would pass through
+  /// each other meet instead (what deform uses).
   FapVector withLipContact(const FapVector& faps) const;
   /// The soft limit: v itself up to knee * limit, then smoothly towards the limit.
   static double softLimit(double v, double lo, double hi, double knee);
   /// Off: values are used as sent, past the limits too (to measure the limits).
   void setApplyLimits(bool on) { ApplyLimits = on; }
+  /// Off: lips may pass through each other (to measure one FAP's own field).
+  void setLipContact(bool on) { LipContact = on; }
 
   /// The amplitude of every eq.-3 slot for these values: the value itself, except where the
   /// areas of influence of several sent FAPs overlap (then solved so each sent feature point
@@ -197,6 +210,7 @@ private:
   std::array<std::array<double, 2>, kNumFaps> Limit{}; ///< [lo, hi] per FAP; 0, 0 = none
   double LimitKnee = 0.8;
   bool ApplyLimits = true;
+  bool LipContact = true;
 
   // relaxation of folds
   bool relaxFolds(std::vector<std::array<double, 3>>& pos) const;
@@ -212,6 +226,7 @@ private:
   mutable std::vector<std::array<double, 3>> Pos;     ///< samples, in the frame's steps
   mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: amplitude * unit * dir
   mutable std::vector<std::array<double, 3>> SlotCentreVec; ///< per slot: its FP's motion
+  mutable FapVector Applied{};
   mutable std::vector<std::array<double, 2>> JawCosSin;
 };
 

@@ -199,6 +199,19 @@ double vtkSFAEFapDeformFilter::GetFap(int n) const
   return n >= 1 && n <= sfae::kNumFaps ? this->Frame.value[n - 1] : 0.0;
 }
 
+double vtkSFAEFapDeformFilter::GetLinearRange(int n, int sign)
+{
+  if (n < 3 || n > sfae::kNumFaps) return 0.0;
+  this->Update();
+  this->Impl->Model.setApplyLimits(this->ApplyLimits != 0);
+  return this->Impl->Model.linearRange(n, sign);
+}
+
+double vtkSFAEFapDeformFilter::GetAppliedAmplitude(int n) const
+{
+  return n >= 3 && n <= sfae::kNumFaps ? this->Impl->Model.appliedAmplitudes()[n - 1] : 0.0;
+}
+
 double vtkSFAEFapDeformFilter::GetEffectiveFap(int n) const
 {
   return n >= 1 && n <= sfae::kNumFaps ? this->Impl->Effective[n - 1] : 0.0;
@@ -355,6 +368,11 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   }
 
   I.Effective = sfae::effectiveFaps(this->Frame, I.HighLevel);
+  // The anatomical limits apply to every stage downstream too (FAPValues: head pose, furrows,
+  // wrinkles, auxiliary deformations see the values the face can do).
+  I.Model.setApplyLimits(this->ApplyLimits != 0);
+  I.Model.setLipContact(this->LipContact != 0);
+  I.Model.applyLimits(I.Effective);
   this->JawAngle = I.Model.jawAngleOf(I.Effective);
 
   // Output arrays no one else holds (downstream filters may still hold the last ones); the rig
@@ -366,7 +384,6 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   fps->SetName("FeaturePointPositions");
   fps->SetNumberOfComponents(3);
   fps->SetNumberOfTuples(I.Model.numberOfFeaturePoints());
-  I.Model.setApplyLimits(this->ApplyLimits != 0);
   I.Model.deform(I.Effective, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0),
                  displacement->GetPointer(0), fps->GetPointer(0));
 
@@ -394,6 +411,7 @@ void vtkSFAEFapDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   static const char* weightNames[] = {"RaisedCosine", "SmoothStep", "Wendland"};
   os << indent << "WeightFunction: " << weightNames[this->WeightFunction] << "\n";
   os << indent << "ApplyLimits: " << (this->ApplyLimits ? "on" : "off") << "\n";
+  os << indent << "LipContact: " << (this->LipContact ? "on" : "off") << "\n";
   os << indent
      << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(default)")
      << "\n";

@@ -52,6 +52,18 @@ public:
   vtkSetMacro(ApplyLimits, vtkTypeBool);
   vtkGetMacro(ApplyLimits, vtkTypeBool);
   vtkBooleanMacro(ApplyLimits, vtkTypeBool);
+  /// The lip contact rule of rigid.json (on by default): lips that would pass through each
+  /// other meet. Off for measuring one FAP's own field (the glTF morph targets).
+  vtkSetMacro(LipContact, vtkTypeBool);
+  vtkGetMacro(LipContact, vtkTypeBool);
+  vtkBooleanMacro(LipContact, vtkTypeBool);
+  /// The largest value of FAP n (sign > 0: positive, else negative, as a magnitude) the filter
+  /// applies linearly (plain eq. 3, below its limit's knee); updates the filter's model first.
+  double GetLinearRange(int n, int sign);
+  /// The value FAP n was applied with in the last update: for the eq.-3 FAPs the amplitude of
+  /// its area of influence after the lip contact rule and the overlap solve (so a linear sum of
+  /// per-FAP fields, a glTF morph, reproduces the frame), else its effective value.
+  double GetAppliedAmplitude(int n) const;
 
   /// data/influence.json by default (empty = sfae::dataFile("influence.json")).
   vtkSetStringMacro(CalibrationFile);
@@ -107,6 +119,7 @@ protected:
 
   int WeightFunction = RaisedCosine;
   vtkTypeBool ApplyLimits = 1;
+  vtkTypeBool LipContact = 1;
   char* CalibrationFile = nullptr;
   char* RigidFile = nullptr;
   char* VisemeFile = nullptr;

@@ -489,8 +489,8 @@ inline const std::vector<BadInputCase>& badInputCases()
                      "\"raise_b_midlip\": {\"radii\": [1, 1, 1]},\n    \"raise_b_midlip\": {");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
-        "influence.json:10: key 'faps.raise_b_midlip' is given twice in one object (also on line "
-        "9): only one of them could be used; remove or rename one",
+        "influence.json:41: key 'faps.raise_b_midlip' is given twice in one object (also on line "
+        "40): only one of them could be used; remove or rename one",
         1);
     add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",

@@ -3,6 +3,7 @@
 // with shuffled vertices and per-corner UVs (the renumbering pitfall), subdivided, scaled and
 // moved. The derived rig must satisfy FAP conformance exactly and agree with the built-in rig
 // within the tolerances stated at each test.
+#include "fap_limits.h"
 #include "cli_runner.h"
 #include "sfaeDerivedRig.h"
 #include "sfaeFeaturePointFile.h"
@@ -298,7 +299,7 @@ void expectConformance(vtkPolyData* model, const std::string& influence, bool wi
       ++tested;
       continue;
     }
-    const double v = 0.25 * f.maxValue;
+    const double v = sfae::test::conformanceValue(f, 0.25);
     auto out = deform(model, {{f.number, v}}, influence);
     const V3 d = sub(fpPosition(out, f.featurePoint), fpPosition(model, f.featurePoint));
     const double amount = v * unitOf(model, f.unit);

@@ -9,6 +9,7 @@
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -129,6 +130,13 @@ TEST(DecodeOptionsCli, InterpolateLipsMovesTheOuterLipToo)
   EXPECT_EQ(maxDistance(lips, exportMesh("--set 4=-30 --set 51=-30 --set 12=80 --set 59=80 "
                                          "--set 31=120 --set 55=40 --set 8=40")),
             0.0);
-  const double filled = featurePoint(lips, 803)[1] - featurePoint(plain, 803)[1];
-  EXPECT_GT(filled, 0.05) << "the outer left corner (8.3) rises with raise_l_cornerlip_o";
+  // Filled in, raise_l_cornerlip_o is a sent value: 8.3 rises by exactly 80 x MNS (without it,
+  // only by the spill-over of the inner corner's area of influence).
+  const auto neutral = exportMesh("--set 3=0");
+  const double mns = neutral->GetFieldData()->GetArray("FAPU")->GetComponent(3, 0) / 1024.0;
+  const double filled = featurePoint(lips, 803)[1] - featurePoint(neutral, 803)[1];
+  EXPECT_NEAR(filled, 80 * mns, 0.01 * 80 * mns)
+      << "the outer left corner (8.3) rises with raise_l_cornerlip_o";
+  EXPECT_GT(std::abs(filled - (featurePoint(plain, 803)[1] - featurePoint(neutral, 803)[1])), 1e-3)
+      << "the option changes the outer corner";
 }

@@ -1,5 +1,6 @@
 // vtkSFAEFapDeformFilter on the face model: conformance of every translational FAP, the jaw,
 // symmetry, area isolation, continuity, robustness, collisions, eyes, tongue, caching, errors.
+#include "fap_limits.h"
 #include "test_fap_deform_util.h"
 
 #include "sfaeDataPath.h"
@@ -85,11 +86,12 @@ TEST(FapDeform, EveryTranslationalFapMovesItsFeaturePointExactly)
   for (const sfae::FapInfo& f : sfae::fapTable())
   {
     if (f.kind != sfae::FapKind::Translation) continue;
-    expectConformance(f.number, 0.25 * f.maxValue);
+    expectConformance(f.number, sfae::test::conformanceValue(f, 0.25));
     // Backwards into the teeth the lips stop at the teeth (collision rule), so the pushes are
     // tested forwards only.
     const bool intoTeeth = f.name == "push_b_lip" || f.name == "push_t_lip";
-    if (f.bidirectional && !intoTeeth) expectConformance(f.number, 0.25 * f.minValue);
+    if (f.bidirectional && !intoTeeth)
+      expectConformance(f.number, sfae::test::conformanceValue(f, 0.25, -1));
     ++tested;
   }
   EXPECT_EQ(tested, 56);
@@ -102,7 +104,7 @@ TEST(FapDeform, ConformanceOnTheSyntheticFace)
   auto synthetic = makeSyntheticFace();
   for (const sfae::FapInfo& f : sfae::fapTable())
     if (f.kind == sfae::FapKind::Translation)
-      expectConformance(f.number, 0.25 * f.maxValue, synthetic);
+      expectConformance(f.number, sfae::test::conformanceValue(f, 0.25), synthetic);
 }
 
 TEST(FapDeform, JawOpensSoThatChinMovesDownByValueTimesMns)
@@ -150,20 +152,20 @@ TEST(FapDeform, LipsThatPressTogetherMeetInsteadOfCrossing)
   const double gap0 = featurePointPosition(face(), 202)[1] - featurePointPosition(face(), 203)[1];
   vtkNew<vtkSFAEFapDeformFilter> filter;
   {
-    auto out = deform(filter, face(), {{4, 300}});
+    auto out = deform(filter, face(), {{4, 200}});
     const double dy = featurePointPosition(out, 202)[1] - featurePointPosition(face(), 202)[1];
-    EXPECT_NEAR(dy, -300 * mns, 0.01 * 300 * mns);
+    EXPECT_NEAR(dy, -200 * mns, 0.01 * 200 * mns);
     const double gap = featurePointPosition(out, 202)[1] - featurePointPosition(out, 203)[1];
-    EXPECT_GE(gap, -0.01 * 300 * mns) << "the upper lip pushed the lower one down";
-    EXPECT_LT(featurePointPosition(out, 203)[1], featurePointPosition(face(), 203)[1] - 0.5 * 300 * mns);
+    EXPECT_GE(gap, -0.01 * 200 * mns) << "the upper lip pushed the lower one down";
+    EXPECT_LT(featurePointPosition(out, 203)[1], featurePointPosition(face(), 203)[1] - 0.5 * 200 * mns);
   }
   {
-    auto out = deform(filter, face(), {{4, 300}, {5, 300}});
+    auto out = deform(filter, face(), {{4, 200}, {5, 200}});
     const double dTop = featurePointPosition(out, 202)[1] - featurePointPosition(face(), 202)[1];
     const double dBottom = featurePointPosition(out, 203)[1] - featurePointPosition(face(), 203)[1];
     // They meet halfway across the small room between them at rest.
-    EXPECT_NEAR(dTop, -0.5 * gap0, 0.01 * 300 * mns);
-    EXPECT_NEAR(dBottom, 0.5 * gap0, 0.01 * 300 * mns);
+    EXPECT_NEAR(dTop, -0.5 * gap0, 0.01 * 200 * mns);
+    EXPECT_NEAR(dBottom, 0.5 * gap0, 0.01 * 200 * mns);
   }
 }
 

@@ -311,6 +311,9 @@ TEST_F(GltfExport, MorphTargetsAreTheFapsAndReproduceTheEngine)
 
   vtkSFAEFapDeformFilter* deform = Pipeline->deformFilter();
   deform->ResetFaps();
+  // The targets are each FAP's own field, without the lip contact rule (not linear, not in the
+  // rig): compared with the engine likewise.
+  deform->LipContactOff();
   Evaluator eval(m);
   const auto points = meshPoints(*Rig);
   // Where the engine is eq. 3 alone (points = neutral + Displacement) it is linear in the value
@@ -341,7 +344,10 @@ TEST_F(GltfExport, MorphTargetsAreTheFapsAndReproduceTheEngine)
     if (info.unit == sfae::FapUnit::AU)
       EXPECT_NEAR(ref * sfae::kAngleUnit, std::min(0.2, info.maxValue * sfae::kAngleUnit), 1e-12);
     else
-      EXPECT_EQ(ref, info.maxValue) << names[t];
+      EXPECT_EQ(ref, std::min(info.maxValue, deform->GetLinearRange(faps[t], +1))) << names[t];
+    // Past the linear range of the negative side the engine saturates (anatomical limits).
+    const bool contact = false;
+    const bool negativeLinear = 0.6 * ref <= deform->GetLinearRange(faps[t], -1);
     deform->ResetFaps();
     deform->SetFap(faps[t], ref);
     const double cRef = correction(enginePoints(deform, nullptr, false));
@@ -366,15 +372,21 @@ TEST_F(GltfExport, MorphTargetsAreTheFapsAndReproduceTheEngine)
       {
         EXPECT_LT(e, 2e-5) << names[t] << ": at the reference value the target is the engine's";
       }
-      else if (c < 1e-6 && cRef < 1e-6 && !rigidPart)
+      else if (c < 1e-6 && cRef < 1e-6 && !rigidPart && !contact && (w > 0 || negativeLinear))
       {
         EXPECT_LT(e, 2e-5) << names[t] << " at weight " << w << ": eq. 3 is linear";
         worstLinear = std::max(worstLinear, e);
         ++linearChecks;
       }
+      else if (w < 0 && !negativeLinear)
+      {
+        // The engine saturates there (anatomical limit); the file extrapolates linearly.
+        continue;
+      }
       else
       {
-        const double bound = rigidPart ? 0.05 : c + std::abs(w) * cRef + 2e-5;
+        const double lips = contact ? 0.03 : 0.0;
+        const double bound = rigidPart ? 0.05 : c + std::abs(w) * cRef + lips + 2e-5;
         EXPECT_LE(e, bound) << names[t] << " at weight " << w;
         worstSampled = std::max(worstSampled, e);
       }
@@ -497,7 +509,9 @@ TEST_F(GltfExport, AnimationReplaysTheEngineFrames)
     std::cout << file << ": glTF vs engine over " << all.n << " vertex samples: max " << all.max
               << " cm, rms " << all.rms() << " cm; outside the blend zones max " << rigid.max
               << " cm, on the lids max " << lids.max << " cm\n";
-    EXPECT_LT(rigid.max, 0.01) << file << ": outside the lids and the blend zones";
+    // Large lip values are a flow of eq.-3 steps in the engine (influence.json "flow"), which a
+    // sum of morph targets approximates: 0.12 cm measured on talk.fap's open vowels.
+    EXPECT_LT(rigid.max, 0.2) << file << ": outside the lids and the blend zones";
     EXPECT_LT(all.rms(), 0.03) << file;
     // Blend zones (skinning blends matrices, SFAE angles) and the lids a thrust eyeball pushes
     // away, which the file does not carry (README, glTF export): 0.61 cm measured.

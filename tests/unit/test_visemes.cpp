@@ -125,6 +125,7 @@ TEST(HighLevel, FilterWritesTheBlendedValues)
   const auto lib = library();
   vtkNew<vtkSFAEFapDeformFilter> filter;
   filter->SetInputData(makeFace());
+  filter->ApplyLimitsOff(); // the blend itself (the limits are tested in test_folds)
   filter->SetViseme(10, 14, 40);
   filter->SetExpression(1, 30, 6, 50);
   filter->SetFap(F("raise_l_i_eyebrow"), 77);

@@ -88,26 +88,31 @@ write("fold_jaw_lips.fap", "jaw with lips: a fear frame (jaw 713, lower lip -870
       [N, merge({"open_jaw": 713}, lower_lip(-870)), merge({"open_jaw": 700}),
        merge({"open_jaw": 1000}, lower_lip(-1100), upper_lip(-150)), N,
        merge({"open_jaw": 315}, lower_lip(-368)), merge({"open_jaw": 315}, lower_lip(76)), N])
-write("fold_smile.fap", "smiles: Xface joy and stronger, with cheeks",
-      [N, merge(corners(200, 300), {"open_jaw": 150}, lower_lip(-150)),
-       merge(corners(400, 500), both("lift_l_cheek", 400), {"open_jaw": 315}, lower_lip(-368)),
-       merge(corners(600, 600), both("lift_l_cheek", 600), both("squeeze_l_eyebrow", 0)),
-       merge(corners(-300, -400), {"depress_chin": 300}),
-       merge(corners(-600, 200), both("puff_l_cheek", 600)), N])
+write("fold_smile.fap", "smiles: Xface joy and stronger, with cheeks; the last key goes past the "
+      "anatomical limits (600 on every corner FAP), which saturate",
+      [N, merge(corners(100, 300), {"open_jaw": 150}, lower_lip(-150)),
+       merge(corners(200, 500), both("lift_l_cheek", 200), {"open_jaw": 315}, lower_lip(-368)),
+       merge(corners(250, 550), both("lift_l_cheek", 250), both("close_b_l_eyelid", 150)),
+       merge(corners(-200, -400), {"depress_chin": 300}),
+       merge(corners(-250, 200), both("puff_l_cheek", 400)),
+       merge(corners(600, 600), both("lift_l_cheek", 600)), N])
 write("fold_blink.fap", "blinks: VREng eyelids (close_t -500..1080) with the lower lids",
       [N, both("close_t_l_eyelid", 1080), both("close_t_l_eyelid", -500),
        merge(both("close_t_l_eyelid", 1080), both("close_b_l_eyelid", 300)),
        merge(both("close_t_l_eyelid", 500), both("close_b_l_eyelid", -300)),
-       merge(both("close_t_l_eyelid", 1080), both("close_b_l_eyelid", 1080)), N], 0.2)
-write("fold_brows.fap", "brow raises, frowns and squeezes",
-      [N, merge(both("raise_l_i_eyebrow", 400), both("raise_l_m_eyebrow", 400),
-                both("raise_l_o_eyebrow", 400)),
+       merge(both("close_t_l_eyelid", 1080), both("close_b_l_eyelid", 600)), N], 0.2)
+write("fold_brows.fap", "brow raises, frowns and squeezes, up to 2 cm; the last key sends the "
+      "table's 900 (4 cm), which saturates at the anatomical limits",
+      [N, merge(both("raise_l_i_eyebrow", 200), both("raise_l_m_eyebrow", 200),
+                both("raise_l_o_eyebrow", 200)),
+       merge(both("raise_l_i_eyebrow", 450), both("raise_l_m_eyebrow", 450),
+             both("raise_l_o_eyebrow", 400)),
+       merge(both("raise_l_i_eyebrow", -250), both("squeeze_l_eyebrow", 150)),
+       merge(both("raise_l_i_eyebrow", 400), both("raise_l_o_eyebrow", -200)),
+       merge(both("raise_l_i_eyebrow", -300), both("raise_l_m_eyebrow", -250),
+             both("raise_l_o_eyebrow", -200), both("squeeze_l_eyebrow", 150)),
        merge(both("raise_l_i_eyebrow", 900), both("raise_l_m_eyebrow", 900),
-             both("raise_l_o_eyebrow", 900)),
-       merge(both("raise_l_i_eyebrow", -400), both("squeeze_l_eyebrow", 400)),
-       merge(both("raise_l_i_eyebrow", 600), both("raise_l_o_eyebrow", -300)),
-       merge(both("raise_l_i_eyebrow", -900), both("raise_l_m_eyebrow", -900),
-             both("raise_l_o_eyebrow", -900), both("squeeze_l_eyebrow", 900)), N])
+             both("raise_l_o_eyebrow", 900)), N])
 write("fold_head_eyes.fap", "head turns and gaze (Xface joy and VREng jag magnitudes)",
       [N, {"head_pitch": 1414, "head_roll": -3622, "yaw_l_eyeball": -1085,
            "yaw_r_eyeball": -1085, "pitch_l_eyeball": -2520, "pitch_r_eyeball": -2520},
