@@ -130,14 +130,14 @@ struct FrontSurface
   double at(const V3& p) const
   {
     double z = -std::numeric_limits<double>::infinity();
-    auto it = bins.find(key(static_cast<int>(std::floor(p[0] / cell)),
-                            static_cast<int>(std::floor(p[1] / cell))));
+    auto it = bins.find(
+        key(static_cast<int>(std::floor(p[0] / cell)), static_cast<int>(std::floor(p[1] / cell))));
     if (it == bins.end()) return z;
     for (int id : it->second)
     {
       const auto& t = tris[id];
-      const double d = (t[1][1] - t[2][1]) * (t[0][0] - t[2][0]) +
-                       (t[2][0] - t[1][0]) * (t[0][1] - t[2][1]);
+      const double d =
+          (t[1][1] - t[2][1]) * (t[0][0] - t[2][0]) + (t[2][0] - t[1][0]) * (t[0][1] - t[2][1]);
       if (std::abs(d) < 1e-14) continue;
       const double l0 =
           ((t[1][1] - t[2][1]) * (p[0] - t[2][0]) + (t[2][0] - t[1][0]) * (p[1] - t[2][1])) / d;
@@ -227,8 +227,7 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
   const vtkIdType* ids = nullptr;
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cellId)
   {
-    if (npts != 3 || part[ids[0]] != skin || part[ids[1]] != skin || part[ids[2]] != skin)
-      continue;
+    if (npts != 3 || part[ids[0]] != skin || part[ids[1]] != skin || part[ids[2]] != skin) continue;
     const V3 a = cross(sub(p0[ids[1]], p0[ids[0]]), sub(p0[ids[2]], p0[ids[0]]));
     const V3 b = cross(sub(p1[ids[1]], p1[ids[0]]), sub(p1[ids[2]], p1[ids[0]]));
     const double la = norm(a), lb = norm(b);
@@ -256,8 +255,9 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
   }
 
   // ---- lips through the teeth
-  for (const auto& [lipName, teethName] : {std::pair<std::string, std::string>{"upper_lip", "teeth_upper"},
-                                           {"lower_lip", "teeth_lower"}})
+  for (const auto& [lipName, teethName] :
+       {std::pair<std::string, std::string>{"upper_lip", "teeth_upper"},
+        {"lower_lip", "teeth_lower"}})
   {
     const int lip = nameId(neutral, "SpecificAreaNames", lipName);
     const int teeth = nameId(neutral, "PartNames", teethName);

@@ -28,11 +28,11 @@ namespace sfae
 
 struct FoldReport
 {
-  int flippedTriangles = 0;      ///< skin triangles turned more than maxTurnDegrees
-  double worstTurnDegrees = 0;   ///< the largest turn of any skin triangle
-  int crossedLipPairs = 0;       ///< inner lip pairs whose upper point is below the lower
-  int lipVerticesInTeeth = 0;    ///< lip vertices behind the front of their teeth
-  int lidVerticesInEyeballs = 0; ///< lid vertices inside their eyeball
+  int flippedTriangles = 0;          ///< skin triangles turned more than maxTurnDegrees
+  double worstTurnDegrees = 0;       ///< the largest turn of any skin triangle
+  int crossedLipPairs = 0;           ///< inner lip pairs whose upper point is below the lower
+  int lipVerticesInTeeth = 0;        ///< lip vertices behind the front of their teeth
+  int lidVerticesInEyeballs = 0;     ///< lid vertices inside their eyeball
   std::vector<long long> flippedIds; ///< the flipped triangles (cell ids of triangles)
 
   int total() const

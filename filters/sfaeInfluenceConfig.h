@@ -24,7 +24,7 @@ struct InfluenceSpec
 struct InfluenceConfig
 {
   std::string file;
-  int smoothingIterations = 0;       ///< passes of W'k smoothing across area borders (0 = none)
+  int smoothingIterations = 0; ///< passes of W'k smoothing across area borders (0 = none)
   /// Large values as a flow of eq.-3 steps: no step moves further than flowStep times the
   /// smallest semi-axis of its ellipsoid (0 = always one step, plain eq. 3), at most
   /// flowMaxSteps steps.

@@ -240,15 +240,15 @@ RigConfig loadRigConfig(const std::string& path)
                         "relaxation.max_turn_deg", 1, 179);
     cfg.relaxation.rings = static_cast<int>(rigjson::number(
         rigjson::member(r, "rings", path, "relaxation"), path, "relaxation.rings", 0, 20));
-    cfg.relaxation.maxIterations = static_cast<int>(
-        rigjson::number(rigjson::member(r, "max_iterations", path, "relaxation"), path,
-                        "relaxation.max_iterations", 0, 10000));
+    cfg.relaxation.maxIterations =
+        static_cast<int>(rigjson::number(rigjson::member(r, "max_iterations", path, "relaxation"),
+                                         path, "relaxation.max_iterations", 0, 10000));
     cfg.relaxation.pinFraction =
         rigjson::number(rigjson::member(r, "pin_fraction", path, "relaxation"), path,
                         "relaxation.pin_fraction", 0, 1);
-    cfg.relaxation.maxExtraRings = static_cast<int>(
-        rigjson::number(rigjson::member(r, "max_extra_rings", path, "relaxation"), path,
-                        "relaxation.max_extra_rings", 0, 1000));
+    cfg.relaxation.maxExtraRings =
+        static_cast<int>(rigjson::number(rigjson::member(r, "max_extra_rings", path, "relaxation"),
+                                         path, "relaxation.max_extra_rings", 0, 1000));
   }
   // The rotation FAPs of the eyes must really be the rotations the code applies.
   for (const RigEye& e : cfg.eyes)

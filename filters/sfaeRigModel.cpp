@@ -352,8 +352,8 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     // A large value moves the area of influence with its feature point (the flow below), so the
     // points it can reach lie within the ellipsoid swept along the FAP's direction over the
     // largest value of its typical range.
-    const V3 dirUnit = scale(V3{info.direction.x, info.direction.y, info.direction.z},
-                             Units.unitSize(info.unit));
+    const V3 dirUnit =
+        scale(V3{info.direction.x, info.direction.y, info.direction.z}, Units.unitSize(info.unit));
     const double reach = std::max(std::abs(info.minValue), std::abs(info.maxValue));
     const V3 sweep = mul(toUnit, scale(dirUnit, reach));
     const double sweep2 = dot(sweep, sweep);
@@ -392,7 +392,8 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       const double w = s == fpS ? 1.0 : blendedWeight(influenceWeight(weightKind, d), a);
       if (s != fpS && !(a > 1e-7)) continue;
       // The feature point's own entry has area factor -1: weight 1 whatever the flow does.
-      perSample[s].push_back({slot, static_cast<float>(w), s == fpS ? -1.0f : static_cast<float>(a)});
+      perSample[s].push_back(
+          {slot, static_cast<float>(w), s == fpS ? -1.0f : static_cast<float>(a)});
       if (s < n && w > 1e-7)
       {
         inf.pointIds.push_back(s);
@@ -742,7 +743,8 @@ FapVector RigModel::withLipContact(const FapVector& in) const
   {
     double& t = faps[pair.top - 1];
     double& b = faps[pair.bottom - 1];
-    if (std::isfinite(t) && std::isfinite(b) && predicted(pair.top) + predicted(pair.bottom) > pair.room)
+    if (std::isfinite(t) && std::isfinite(b) &&
+        predicted(pair.top) + predicted(pair.bottom) > pair.room)
     {
       t = predicted(pair.top);
       b = predicted(pair.bottom);
@@ -879,9 +881,9 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   int steps = 1;
   for (size_t k = 0; k < EqFaps.size(); ++k)
     if (FlowStep > 0)
-      steps = std::max(steps, static_cast<int>(std::ceil(
-                                  std::max(norm(SlotVec[k]), norm(SlotCentreVec[k])) /
-                                  (FlowStep * EqMinRadius[k]))));
+      steps = std::max(
+          steps, static_cast<int>(std::ceil(std::max(norm(SlotVec[k]), norm(SlotCentreVec[k])) /
+                                            (FlowStep * EqMinRadius[k]))));
   steps = std::min(steps, std::max(1, FlowMaxSteps));
   const double inv = 1.0 / steps;
   vtkSMPTools::For(0, S,

@@ -166,7 +166,7 @@ private:
   std::vector<double> EqMinRadius;                            ///< per slot: smallest semi-axis
   std::vector<int> EqFpSample;                                ///< per slot: its feature point
   std::vector<int> EqPinStart, EqPin; ///< per slot: the classes pinned when it is sent
-  std::vector<double> Coupling; ///< slots x slots, see overlapAmplitudes
+  std::vector<double> Coupling;       ///< slots x slots, see overlapAmplitudes
   InfluenceWeight WeightKind = InfluenceWeight::RaisedCosine;
   double FpAreaBlend = 0; ///< influence.json fp_area_blend (0: W'k as given)
   /// W(d) * W'k, with W'k drawn towards 1 near the feature point: W'k + (1 - W'k) W^p. The
@@ -216,9 +216,9 @@ private:
   bool relaxFolds(std::vector<std::array<double, 3>>& pos) const;
   RigRelaxation Relax;
   int RepCount = 0;
-  std::vector<int> RepOf;                     ///< per mesh point: its coincidence class
-  std::vector<int> RepPointStart, RepPoint;   ///< per class: its mesh points
-  std::vector<int> RepNbOffsets, RepNb;       ///< per class: neighbouring classes
+  std::vector<int> RepOf;                   ///< per mesh point: its coincidence class
+  std::vector<int> RepPointStart, RepPoint; ///< per class: its mesh points
+  std::vector<int> RepNbOffsets, RepNb;     ///< per class: neighbouring classes
   std::vector<std::array<int, 3>> SkinTriangles;
   std::vector<std::array<double, 3>> SkinNormal0; ///< unit neutral normal per skin triangle
 

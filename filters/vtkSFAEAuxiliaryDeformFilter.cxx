@@ -190,10 +190,10 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
         }
         for (const auto& pin : pins)
         {
-          const double t = std::min(1.0, std::sqrt(sq(neutral[i][0] - pin[0]) +
-                                                   sq(neutral[i][1] - pin[1]) +
-                                                   sq(neutral[i][2] - pin[2])) /
-                                             pinRadius);
+          const double t =
+              std::min(1.0, std::sqrt(sq(neutral[i][0] - pin[0]) + sq(neutral[i][1] - pin[1]) +
+                                      sq(neutral[i][2] - pin[2])) /
+                                pinRadius);
           falloff *= t * t * (3 - 2 * t);
         }
         if (falloff <= 0) continue;

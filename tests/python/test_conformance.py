@@ -2,6 +2,7 @@
 tests (tests/unit/test_fap_deform.cpp, test_head_pose.cpp), run from Python, plus a comparison
 with the sfae executable's own output."""
 
+import json
 import math
 import os
 import subprocess
@@ -24,6 +25,9 @@ def is_eyelid(n):
         and T.GetFapUnitName(n) == "IRISD"
         and T.GetFapKind(n) == T.Translation
     )
+
+
+DATA_DIR = os.path.join(os.path.dirname(os.path.dirname(TEST_DATA)), "data")
 
 
 class Deformation(unittest.TestCase):
@@ -50,15 +54,27 @@ class Deformation(unittest.TestCase):
             )
 
     def test_every_translational_fap_moves_its_feature_point_exactly(self):
+        # A quarter of the typical range, kept inside the part of the anatomical limit
+        # (data/influence.json "limits") where values are used as sent.
+        with open(os.path.join(DATA_DIR, "influence.json")) as f:
+            influence = json.load(f)
+        limits, knee = influence.get("limits", {}), influence.get("limit_knee", 0.8)
+
+        def value(n, v, side):
+            name = sfae.fap_name(n)
+            if name in limits and abs(v) > 0.95 * knee * abs(limits[name][side]):
+                return 0.95 * knee * limits[name][side]
+            return v
+
         tested = 0
         for n in range(3, 69):
             if T.GetFapKind(n) != T.Translation:
                 continue
-            self.expect_conformance(n, 0.25 * T.GetFapMaxValue(n))
+            self.expect_conformance(n, value(n, 0.25 * T.GetFapMaxValue(n), 1))
             # backwards into the teeth the lips stop at the teeth (collision rule)
             into_teeth = sfae.fap_name(n) in ("push_b_lip", "push_t_lip")
             if T.IsFapBidirectional(n) and not into_teeth:
-                self.expect_conformance(n, 0.25 * T.GetFapMinValue(n))
+                self.expect_conformance(n, value(n, 0.25 * T.GetFapMinValue(n), 0))
             tested += 1
         self.assertEqual(tested, 56)
 
@@ -138,8 +154,13 @@ class Deformation(unittest.TestCase):
         base = self.played(plain, 0)
         right = feature_point(self.played(lr, 0), 205)[1] - feature_point(base, 205)[1]
         self.assertGreater(right, 0.05, "the right corner rises with the left one")
-        outer = feature_point(self.played(lips, 0), 803)[1] - feature_point(base, 803)[1]
-        self.assertGreater(outer, 0.05, "the outer corner follows the inner one")
+        # Filled in, raise_l_cornerlip_o is a defined value: 8.3 rises by exactly 80 x MNS.
+        neutral = self.face.pose({})
+        mns = neutral.GetFieldData().GetArray("FAPU").GetComponent(3, 0) / 1024.0
+        outer = feature_point(self.played(lips, 0), 803)[1] - feature_point(neutral, 803)[1]
+        self.assertAlmostEqual(outer, 80 * mns, delta=0.01 * 80 * mns, msg="the outer corner")
+        plain_outer = feature_point(base, 803)[1] - feature_point(neutral, 803)[1]
+        self.assertGreater(abs(outer - plain_outer), 1e-3, "the option moves the outer corner")
 
 
 class Pipeline(unittest.TestCase):

@@ -19,8 +19,8 @@ inline std::optional<ReferenceHead> referenceHead()
 {
   namespace fs = std::filesystem;
   const fs::path source = fs::path(SFAE_TEST_DATA).parent_path().parent_path();
-  const fs::path mesh = source.parent_path() / "shared" / "reference" / "ict-head" /
-                        "generic_neutral_mesh.obj";
+  const fs::path mesh =
+      source.parent_path() / "shared" / "reference" / "ict-head" / "generic_neutral_mesh.obj";
   const fs::path fp = source / "examples" / "models" / "ict-head.fp.json";
   if (!fs::exists(mesh) || !fs::exists(fp))
   {

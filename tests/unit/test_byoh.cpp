@@ -3,8 +3,8 @@
 // with shuffled vertices and per-corner UVs (the renumbering pitfall), subdivided, scaled and
 // moved. The derived rig must satisfy FAP conformance exactly and agree with the built-in rig
 // within the tolerances stated at each test.
-#include "fap_limits.h"
 #include "cli_runner.h"
+#include "fap_limits.h"
 #include "sfaeDerivedRig.h"
 #include "sfaeFeaturePointFile.h"
 #include "sfaeMeshIO.h"

@@ -122,7 +122,8 @@ TEST(FapDeform, JawOpensSoThatChinMovesDownByValueTimesMns)
     for (int lip : {202, 203, 801, 802, 204, 205})
       EXPECT_LT(distance(featurePointPosition(out, lip), featurePointPosition(face(), lip)), 1e-4)
           << "open_jaw " << v << " moved lip point " << lip;
-    EXPECT_LT(featurePointPosition(out, 210)[1], featurePointPosition(face(), 210)[1] - 0.5 * v * mns)
+    EXPECT_LT(featurePointPosition(out, 210)[1],
+              featurePointPosition(face(), 210)[1] - 0.5 * v * mns)
         << "the chin follows the jaw";
   }
 }
@@ -134,14 +135,16 @@ TEST(FapDeform, BottomLipFapsAreRelativeToTheNeutralFaceWhateverTheJaw)
 {
   const double mns = unitOf(face(), sfae::FapUnit::MNS);
   vtkNew<vtkSFAEFapDeformFilter> filter;
-  auto out = deform(filter, face(),
-                    {{3, 700}, {5, -870}, {10, -870}, {11, -870}, {52, -870}, {57, -870}, {58, -870}});
+  auto out =
+      deform(filter, face(),
+             {{3, 700}, {5, -870}, {10, -870}, {11, -870}, {52, -870}, {57, -870}, {58, -870}});
   const double dy = featurePointPosition(out, 203)[1] - featurePointPosition(face(), 203)[1];
   EXPECT_NEAR(dy, -870 * mns, 0.01 * 870 * mns);
   const double dyo = featurePointPosition(out, 802)[1] - featurePointPosition(face(), 802)[1];
   EXPECT_NEAR(dyo, -870 * mns, 0.01 * 870 * mns);
   // The lower lip stays above the chin (it used to drop 2.9 cm, below it).
-  EXPECT_GT(featurePointPosition(out, 802)[1], featurePointPosition(out, 210)[1] + 0.5 * mns * 1024 * 0.5);
+  EXPECT_GT(featurePointPosition(out, 802)[1],
+            featurePointPosition(out, 210)[1] + 0.5 * mns * 1024 * 0.5);
 }
 
 // Lips that would pass through each other meet instead: the one that moves alone keeps its
@@ -157,7 +160,8 @@ TEST(FapDeform, LipsThatPressTogetherMeetInsteadOfCrossing)
     EXPECT_NEAR(dy, -200 * mns, 0.01 * 200 * mns);
     const double gap = featurePointPosition(out, 202)[1] - featurePointPosition(out, 203)[1];
     EXPECT_GE(gap, -0.01 * 200 * mns) << "the upper lip pushed the lower one down";
-    EXPECT_LT(featurePointPosition(out, 203)[1], featurePointPosition(face(), 203)[1] - 0.5 * 200 * mns);
+    EXPECT_LT(featurePointPosition(out, 203)[1],
+              featurePointPosition(face(), 203)[1] - 0.5 * 200 * mns);
   }
   {
     auto out = deform(filter, face(), {{4, 200}, {5, 200}});

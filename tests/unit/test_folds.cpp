@@ -4,10 +4,10 @@
 // there; neutral in, neutral out on every head; conformance with every filter on.
 #include "fap_limits.h"
 #include "reference_head.h"
-#include "sfaeFapFile.h"
 #include "sfaeFacePipeline.h"
-#include "sfaeFoldCheck.h"
+#include "sfaeFapFile.h"
 #include "sfaeFapu.h"
+#include "sfaeFoldCheck.h"
 #include "sfaeModelLoader.h"
 #include "sfaeMpeg4Tables.h"
 #include "vtkSFAEFapDeformFilter.h"
@@ -21,8 +21,8 @@
 #include <vtkTrivialProducer.h>
 
 #include <cmath>
-#include <iostream>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 
@@ -137,15 +137,14 @@ TEST(Folds, NeutralInNeutralOutOnEveryHead)
 // a count is not zero the README says where the folds are.
 struct FoldBudget
 {
-  int sweepSamples;  ///< (FAP, value) samples of the range sweep that fold
-  int corpusFrames;  ///< frames of the stream corpus that fold
+  int sweepSamples; ///< (FAP, value) samples of the range sweep that fold
+  int corpusFrames; ///< frames of the stream corpus that fold
 };
 FoldBudget budgetOf(const std::string& head)
 {
   // Measured on this commit: sweep 70 of 254 samples (built-in face), 100 (ICT head); corpus
   // 80 of 317 frames, 128. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{77, 88}
-                                 : FoldBudget{110, 141};
+  return head == "built-in face" ? FoldBudget{77, 88} : FoldBudget{110, 141};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
@@ -194,8 +193,8 @@ TEST(Folds, TheStreamCorpus)
         ++frames;
         if (r.total() == 0) continue;
         if (bad++ == 0)
-          std::cout << h.name << ", " << entry.path().filename().string() << ": first fold at frame "
-                    << frame.frameNumber << ": " << r.summary() << "\n";
+          std::cout << h.name << ", " << entry.path().filename().string()
+                    << ": first fold at frame " << frame.frameNumber << ": " << r.summary() << "\n";
       }
       std::cout << h.name << ", " << entry.path().filename().string() << ": " << bad << " of "
                 << read.sequence.frames.size() << " frames fold\n";

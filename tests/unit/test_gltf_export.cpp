@@ -525,8 +525,8 @@ TEST(GltfExportCli, WritesValidBinaryAndRefusesBadInput)
   const fs::path dir = scratchDir("gltf_cli");
   const fs::path good = dir / "smile.glb";
   const fs::path fap = fs::path(SFAE_TEST_DATA) / ".." / ".." / "examples" / "fap" / "smile.fap";
-  CliRun run = runSfae("export --gltf " + shellQuote(good.string()) + " --fap " +
-                       shellQuote(fap.string()));
+  CliRun run =
+      runSfae("export --gltf " + shellQuote(good.string()) + " --fap " + shellQuote(fap.string()));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("morph targets"), std::string::npos) << run.out;
   const tinygltf::Model m = load(good);
@@ -601,5 +601,9 @@ TEST(GltfExportCli, DecodingOptionsReachTheAnimation)
   const size_t outer = index("raise_l_cornerlip_o");
   ASSERT_LT(outer, names.size());
   EXPECT_EQ(faceWeights(plain, 0)[outer], 0.0f) << "only the inner corner is sent";
-  EXPECT_EQ(faceWeights(lips, 0)[outer], faceWeights(lips, 0)[left]) << "filled in from 12";
+  // Filled in from 12; the weights are the amplitudes the engine applied, where the inner and
+  // outer corners' areas of influence overlap (solved so both corners are exact), not the
+  // values themselves.
+  EXPECT_GT(faceWeights(lips, 0)[outer], 0.0f) << "filled in from 12";
+  EXPECT_NE(faceWeights(lips, 0)[left], faceWeights(plain, 0)[left]) << "the overlap is solved";
 }
