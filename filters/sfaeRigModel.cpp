@@ -269,6 +269,19 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       SkinTriangles.push_back(tri);
       SkinNormal0.push_back(scale(nrm, 1.0 / l));
     }
+    RepTriStart.assign(numReps + 1, 0);
+    for (const auto& tri : SkinTriangles)
+      for (int c = 0; c < 3; ++c)
+        ++RepTriStart[rep[tri[c]] + 1];
+    for (int r = 0; r < numReps; ++r)
+      RepTriStart[r + 1] += RepTriStart[r];
+    RepTri.assign(RepTriStart.back(), 0);
+    {
+      std::vector<int> fill(RepTriStart.begin(), RepTriStart.end() - 1);
+      for (size_t t = 0; t < SkinTriangles.size(); ++t)
+        for (int c = 0; c < 3; ++c)
+          RepTri[fill[rep[SkinTriangles[t][c]]]++] = static_cast<int>(t);
+    }
     std::vector<std::vector<int>> adj(numReps);
     for (const auto& t : in.triangles)
     {
@@ -1128,31 +1141,52 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
   // Turned triangles, found where something moved.
   std::vector<char> inRegion(RepCount, 0);
   std::vector<int> region;
+  // The first search looks at every skin triangle where something moved; later ones only at
+  // the triangles of the region (nothing else moves while it relaxes).
+  std::vector<char> hit(SkinTriangles.size(), 0);
+  std::vector<int> candidates;
+  bool first = true;
   auto addTurned = [&]()
   {
-    std::vector<char> hit(SkinTriangles.size(), 0);
-    vtkSMPTools::For(0, static_cast<int>(SkinTriangles.size()),
-                     [&](int begin, int end)
-                     {
-                       for (int t = begin; t < end; ++t)
+    std::vector<int> found;
+    if (first)
+    {
+      vtkSMPTools::For(0, static_cast<int>(SkinTriangles.size()),
+                       [&](int begin, int end)
                        {
-                         const auto& tri = SkinTriangles[t];
-                         if ((moved(tri[0]) || moved(tri[1]) || moved(tri[2])) && turned(t))
-                           hit[t] = 1;
-                       }
-                     });
-    bool any = false;
-    std::vector<int> fresh;
-    for (size_t t = 0; t < hit.size(); ++t)
-      if (hit[t])
+                         for (int t = begin; t < end; ++t)
+                         {
+                           const auto& tri = SkinTriangles[t];
+                           hit[t] = (moved(tri[0]) || moved(tri[1]) || moved(tri[2])) && turned(t);
+                         }
+                       });
+      for (size_t t = 0; t < hit.size(); ++t)
+        if (hit[t]) found.push_back(static_cast<int>(t));
+      first = false;
+    }
+    else
+    {
+      candidates.clear();
+      for (int r : region)
+        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+      for (int t : candidates)
       {
-        any = true;
-        for (int c = 0; c < 3; ++c)
-        {
-          const int r = RepOf[SkinTriangles[t][c]];
-          if (!inRegion[r]) inRegion[r] = 1, region.push_back(r), fresh.push_back(r);
-        }
+        hit[t] = 0;
+        if (turned(t)) found.push_back(t);
       }
+    }
+    std::vector<int> fresh;
+    for (int t : found)
+      for (int c = 0; c < 3; ++c)
+      {
+        const int r = RepOf[SkinTriangles[t][c]];
+        if (!inRegion[r]) inRegion[r] = 1, region.push_back(r), fresh.push_back(r);
+      }
+    const bool any = !found.empty();
+    if (any)
+      for (int t : found)
+        hit[t] = 0;
     // Grow by `rings` rings around what was added.
     for (int ring = 0; ring < Relax.rings; ++ring)
     {

@@ -219,6 +219,7 @@ private:
   std::vector<int> RepOf;                   ///< per mesh point: its coincidence class
   std::vector<int> RepPointStart, RepPoint; ///< per class: its mesh points
   std::vector<int> RepNbOffsets, RepNb;     ///< per class: neighbouring classes
+  std::vector<int> RepTriStart, RepTri;     ///< per class: its skin triangles
   std::vector<std::array<int, 3>> SkinTriangles;
   std::vector<std::array<double, 3>> SkinNormal0; ///< unit neutral normal per skin triangle
 
