@@ -1,5 +1,7 @@
 #include "sfaeFoldCheck.h"
 
+#include "sfaeVec3.h"
+
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -22,24 +24,7 @@ namespace sfae
 {
 namespace
 {
-using V3 = std::array<double, 3>;
-
-V3 sub(const V3& a, const V3& b)
-{
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-double dot(const V3& a, const V3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-V3 cross(const V3& a, const V3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const V3& a)
-{
-  return std::sqrt(dot(a, a));
-}
+using namespace vec3;
 
 int nameId(vtkPolyData* pd, const char* table, const std::string& name)
 {

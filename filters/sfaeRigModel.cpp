@@ -2,6 +2,7 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeRigJson.h"
+#include "sfaeVec3.h"
 
 #include "vtkSMPTools.h"
 
@@ -16,33 +17,9 @@ namespace sfae
 {
 namespace
 {
-using V3 = std::array<double, 3>;
+using namespace vec3;
 using M3 = std::array<V3, 3>; // rows
 
-V3 sub(const V3& a, const V3& b)
-{
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-V3 add(const V3& a, const V3& b)
-{
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-V3 scale(const V3& a, double s)
-{
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-double dot(const V3& a, const V3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-V3 cross(const V3& a, const V3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double norm(const V3& a)
-{
-  return std::sqrt(dot(a, a));
-}
 V3 mul(const M3& m, const V3& v)
 {
   return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};

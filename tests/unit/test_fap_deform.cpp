@@ -549,7 +549,9 @@ TEST(FapDeform, TongueRollAtTheTopOfItsRangeTurnsTheBordersUpright)
     largest = std::max(largest, turn);
     upright += turn > 0.95 * M_PI / 2;
     if (std::abs(x0) > 0.8 * half)
+    {
       EXPECT_GE(x * x0, -1e-9) << "no border crosses the midline (point " << i << ")";
+    }
   }
   EXPECT_NEAR(largest, M_PI / 2, 0.02) << "the borders turn by the range's pi/2";
   EXPECT_GT(upright, 4);
