@@ -1180,15 +1180,22 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
   };
   if (!addTurned()) return false;
   // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn.
-  auto countTurned = [&]()
+  // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn,
+  // over the triangles of the region (only they can change), at the given positions.
+  auto countTurned = [&](const std::vector<V3>& at)
   {
     int count = 0;
     double worst = 1;
-    for (size_t t = 0; t < SkinTriangles.size(); ++t)
+    candidates.clear();
+    for (int r : region)
+      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+    for (int t : candidates)
     {
+      hit[t] = 0;
       const auto& tri = SkinTriangles[t];
-      const V3& a = pos[tri[0]];
-      const V3 nrm = cross(sub(pos[tri[1]], a), sub(pos[tri[2]], a));
+      const V3& a = at[tri[0]];
+      const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
       const double l = norm(nrm);
       const double c = l > 0 ? dot(nrm, SkinNormal0[t]) / l : -1.0;
       if (c < 0) ++count;
@@ -1196,7 +1203,6 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     }
     return std::make_pair(count, -worst);
   };
-  const auto turnedBefore = countTurned();
   const std::vector<V3> before = pos; // a relaxation that does not help is taken back
   // Pinned: the feature points of the FAPs this frame sends (they must move exactly); the
   // others may give way.
@@ -1261,7 +1267,7 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     }
     if (!more) break;
   }
-  if (countTurned() >= turnedBefore)
+  if (countTurned(pos) >= countTurned(before))
   {
     pos = before;
     return false;

@@ -175,7 +175,10 @@ private:
   double blendedWeight(double w, double a) const
   {
     if (!(a > 0) || FpAreaBlend <= 0 || a >= 1) return w * a;
-    return w * (a + (1 - a) * std::pow(w, FpAreaBlend));
+    const double p = FpAreaBlend == 0.5 ? std::sqrt(w)
+                     : FpAreaBlend == 1 ? w
+                                        : std::pow(w, FpAreaBlend);
+    return w * (a + (1 - a) * p);
   }
   double FlowStep = 0; ///< largest step, as a fraction of the smallest semi-axis (0: one step)
   int FlowMaxSteps = 1;
