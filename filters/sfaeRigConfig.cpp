@@ -249,6 +249,9 @@ RigConfig loadRigConfig(const std::string& path)
     cfg.relaxation.maxExtraRings =
         static_cast<int>(rigjson::number(rigjson::member(r, "max_extra_rings", path, "relaxation"),
                                          path, "relaxation.max_extra_rings", 0, 1000));
+    cfg.relaxation.maxTriangles =
+        static_cast<int>(rigjson::number(rigjson::member(r, "max_triangles", path, "relaxation"),
+                                         path, "relaxation.max_triangles", 0, 1e9));
   }
   // The rotation FAPs of the eyes must really be the rotations the code applies.
   for (const RigEye& e : cfg.eyes)

@@ -85,6 +85,7 @@ struct RigRelaxation
   int maxIterations = 80;     ///< smoothing passes at most per frame
   double pinFraction = 0.1;   ///< a sent FAP pins this fraction of its smallest semi-axis
   int maxExtraRings = 8;      ///< rings the region may grow by while a fold persists
+  int maxTriangles = 200;     ///< frames turning more skin triangles than this are left as they are
   bool enabled = false;
 };
 

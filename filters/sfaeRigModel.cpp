@@ -1123,6 +1123,7 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
   std::vector<char> hit(SkinTriangles.size(), 0);
   std::vector<int> candidates;
   bool first = true;
+  int lastFound = 0;
   auto addTurned = [&]()
   {
     std::vector<int> found;
@@ -1160,6 +1161,7 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
         const int r = RepOf[SkinTriangles[t][c]];
         if (!inRegion[r]) inRegion[r] = 1, region.push_back(r), fresh.push_back(r);
       }
+    lastFound = static_cast<int>(found.size());
     const bool any = !found.empty();
     if (any)
       for (int t : found)
@@ -1179,6 +1181,9 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     return any;
   };
   if (!addTurned()) return false;
+  // Relaxation mends local folds; a frame that turns skin everywhere (every FAP at the end of
+  // its range at once) is not one, and would only cost time.
+  if (lastFound > Relax.maxTriangles) return false;
   // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn.
   // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn,
   // over the triangles of the region (only they can change), at the given positions.
