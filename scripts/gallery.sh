@@ -14,4 +14,32 @@ x $sfae view --screenshot $out/viewer_weights.png --overlay ellipsoids,weights -
 x $sfae view --screenshot $out/viewer_areas.png --overlay areas,ellipsoids,group --select-fap 31 --page 4
 x $sfae view --screenshot $out/viewer_feature_points.png --overlay fps --camera three-quarter --page 8
 x $sfae view --screenshot $out/viewer_help.png --help-overlay --expression joy,40 --page 1
+# The fear frame of a real stream on the built-in face and, when ../shared/reference is there, on
+# the ICT-FaceKit head beside it (README, "Lips and jaw").
+fear=(--set open_jaw=713 --set raise_b_midlip=-866 --set raise_b_lip_lm=-870 --set raise_b_lip_rm=-870
+      --set raise_b_midlip_o=-870 --set raise_b_lip_lm_o=-870 --set raise_b_lip_rm_o=-870)
+ict=../shared/reference/ict-head/generic_neutral_mesh.obj
+if [ -f "$ict" ]; then
+  tmp=$(mktemp -d)
+  x $sfae render "${fear[@]}" --camera front --size 500x500 --out "$tmp/a.png"
+  x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json "${fear[@]}" \
+    --camera front --size 500x500 --out "$tmp/b.png" 2>/dev/null
+  /usr/bin/python3 - "$tmp/a.png" "$tmp/b.png" "$out/fear_frame_builtin_and_ict.png" <<'PY'
+import sys
+import vtk
+append = vtk.vtkImageAppend()
+append.SetAppendAxis(0)
+for name in sys.argv[1:3]:
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(name)
+    reader.Update()
+    append.AddInputData(reader.GetOutput())
+append.Update()
+writer = vtk.vtkPNGWriter()
+writer.SetFileName(sys.argv[3])
+writer.SetInputConnection(append.GetOutputPort())
+writer.Write()
+PY
+  rm -rf "$tmp"
+fi
 echo "gallery: pictures in $out"
