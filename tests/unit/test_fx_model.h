@@ -10,6 +10,8 @@
 // corner 8.3 at (2, -3.75), inside the inner area.
 #pragma once
 
+#include <unistd.h>
+
 #include "vtkSFAEPointNormals.h"
 
 #include "vtkCellArray.h"
@@ -25,9 +27,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include "contract_names.h"
 #include <array>
 #include <cmath>
-#include "contract_names.h"
 
 #include <fstream>
 #include <map>
@@ -37,7 +39,10 @@
 namespace fxtest
 {
 
-inline const std::vector<std::string>& areaNames() { return sfae::test::contractAreaNames(); }
+inline const std::vector<std::string>& areaNames()
+{
+  return sfae::test::contractAreaNames();
+}
 
 inline int area(const std::string& name)
 {
@@ -251,10 +256,13 @@ inline void applySmile(vtkPolyData* pd, double amount, double fapValue)
     setFap(pd, fap, fapValue);
 }
 
-/// Writes `text` to a file in the build tree and returns its path.
+/// Writes `text` to a file in the build tree and returns its path. The name carries the process
+/// id: CTest runs the tests of one fixture in parallel processes, and a shared file was read
+/// empty by one test while another rewrote it.
 inline std::string writeTemp(const std::string& name, const std::string& text)
 {
-  const std::string path = std::string(SFAE_BINARY_DIR) + "/" + name;
+  const std::string path =
+      std::string(SFAE_BINARY_DIR) + "/" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
