@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -98,8 +99,13 @@ struct FrontSurface
 {
   double cell = 1;
   std::vector<std::array<V3, 3>> tris;
-  std::unordered_map<long long, std::vector<int>> bins;
-  long long key(int i, int j) const { return (static_cast<long long>(i) << 32) ^ (j & 0xffffffff); }
+  std::unordered_map<std::uint64_t, std::vector<int>> bins;
+  // Both cell indices packed in one key; unsigned, since shifting a negative value is undefined.
+  static std::uint64_t key(int i, int j)
+  {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+           static_cast<std::uint32_t>(j);
+  }
   void add(const V3& a, const V3& b, const V3& c)
   {
     const int id = static_cast<int>(tris.size());
