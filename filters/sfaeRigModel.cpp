@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -63,6 +64,34 @@ int indexOf(const std::vector<std::string>& names, const std::string& name)
   for (size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<int>(i);
   return -1;
+}
+
+// The neighbours of every coincidence class over the edges of the triangles `keep` accepts, as
+// offsets into a sorted, duplicate-free list (the smoothing's graph, the relaxation's graph).
+void classGraph(const std::vector<std::array<int64_t, 3>>& triangles, const std::vector<int>& rep,
+                int numReps, const std::function<bool(const std::array<int64_t, 3>&)>& keep,
+                std::vector<int>& offsets, std::vector<int>& nb)
+{
+  std::vector<std::vector<int>> adj(numReps);
+  for (const auto& t : triangles)
+  {
+    if (!keep(t)) continue;
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = rep[t[e]], b = rep[t[(e + 1) % 3]];
+      if (a != b) adj[a].push_back(b), adj[b].push_back(a);
+    }
+  }
+  offsets.assign(numReps + 1, 0);
+  nb.clear();
+  for (int r = 0; r < numReps; ++r)
+  {
+    auto& l = adj[r];
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    offsets[r + 1] = offsets[r] + static_cast<int>(l.size());
+    nb.insert(nb.end(), l.begin(), l.end());
+  }
 }
 
 // Averages the values of the non-pinned candidates with their mesh neighbours, `iterations`
@@ -191,33 +220,13 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       rep[i] = it->second;
     }
   }
-  std::vector<int> nbOffsets(numReps + 1, 0), nb;
-  {
-    std::vector<std::vector<int>> adj(numReps);
-    for (const auto& t : in.triangles)
-      for (int e = 0; e < 3; ++e)
-      {
-        const int a = rep[t[e]], b = rep[t[(e + 1) % 3]];
-        if (a == b) continue;
-        adj[a].push_back(b);
-        adj[b].push_back(a);
-      }
-    for (int r = 0; r < numReps; ++r)
-    {
-      auto& l = adj[r];
-      std::sort(l.begin(), l.end());
-      l.erase(std::unique(l.begin(), l.end()), l.end());
-      nbOffsets[r + 1] = nbOffsets[r] + static_cast<int>(l.size());
-      nb.insert(nb.end(), l.begin(), l.end());
-    }
-  }
+  std::vector<int> nbOffsets, nb;
+  classGraph(
+      in.triangles, rep, numReps, [](const std::array<int64_t, 3>&) { return true; }, nbOffsets,
+      nb);
   // Kept for the relaxation of folds (step 7 of a frame).
   RepCount = numReps;
   RepOf = rep;
-  // The relaxation's graph: edges of skin triangles only, so skin never averages with the
-  // teeth, the mouth cavity or the eyeballs it touches (filled in below, with the skin).
-  RepNbOffsets.assign(numReps + 1, 0);
-  RepNb.clear();
   RepPointStart.assign(numReps + 1, 0);
   for (int i = 0; i < n; ++i)
     ++RepPointStart[rep[i] + 1];
@@ -259,25 +268,15 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         for (int c = 0; c < 3; ++c)
           RepTri[fill[rep[SkinTriangles[t][c]]]++] = static_cast<int>(t);
     }
-    std::vector<std::vector<int>> adj(numReps);
-    for (const auto& t : in.triangles)
-    {
-      if (skin < 0 || in.part[t[0]] != skin || in.part[t[1]] != skin || in.part[t[2]] != skin)
-        continue;
-      for (int e = 0; e < 3; ++e)
-      {
-        const int a = rep[t[e]], b = rep[t[(e + 1) % 3]];
-        if (a != b) adj[a].push_back(b), adj[b].push_back(a);
-      }
-    }
-    for (int r = 0; r < numReps; ++r)
-    {
-      auto& l = adj[r];
-      std::sort(l.begin(), l.end());
-      l.erase(std::unique(l.begin(), l.end()), l.end());
-      RepNbOffsets[r + 1] = RepNbOffsets[r] + static_cast<int>(l.size());
-      RepNb.insert(RepNb.end(), l.begin(), l.end());
-    }
+    // The relaxation's graph: edges of skin triangles only, so skin never averages with the
+    // teeth, the mouth cavity or the eyeballs it touches.
+    classGraph(
+        in.triangles, rep, numReps,
+        [&](const std::array<int64_t, 3>& t) {
+          return skin >= 0 && in.part[t[0]] == skin && in.part[t[1]] == skin &&
+                 in.part[t[2]] == skin;
+        },
+        RepNbOffsets, RepNb);
   }
 
   auto requireArea = [&](const std::string& name, const std::string& file, const std::string& key)
