@@ -621,29 +621,43 @@ TEST(FapDeform, InfluenceIsPrecomputedOnceAndExposed)
   ASSERT_EQ(static_cast<vtkIdType>(jaw.size()), face()->GetNumberOfPoints());
 }
 
-TEST(FapDeform, FrameTimeWithAllFapsActive)
+// Every low-level FAP active at once, random values over 30% of the range, frame after frame:
+// the geometry stays finite and every frame differs from the last. (The cost of such a frame is
+// measured by the benchmarks, Deform/SFAE and Frame/SFAE, not here: a shared machine makes a
+// timed test flaky.)
+TEST(FapDeform, RandomFramesWithAllFapsActiveStayFinite)
 {
   vtkNew<vtkSFAEFapDeformFilter> filter;
   filter->SetInputData(face());
   std::mt19937 rng(3);
-  std::vector<double> ms;
-  filter->Update(); // the precomputation, not timed
-  for (int frame = 0; frame < 60; ++frame)
+  filter->Update();
+  std::vector<float> previous;
+  for (int frame = 0; frame < 20; ++frame)
   {
     for (const auto& f : sfae::fapTable())
       if (f.kind != sfae::FapKind::HighLevel)
         filter->SetFap(f.number,
                        std::uniform_real_distribution<double>(f.minValue, f.maxValue)(rng) * 0.3);
-    const auto t0 = std::chrono::steady_clock::now();
     filter->Update();
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    vtkPoints* pts = filter->GetOutput()->GetPoints();
+    ASSERT_EQ(pts->GetNumberOfPoints(), face()->GetNumberOfPoints());
+    std::vector<float> now(3 * pts->GetNumberOfPoints());
+    double moved = 0;
+    for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      pts->GetPoint(i, p);
+      for (int a = 0; a < 3; ++a)
+      {
+        ASSERT_TRUE(std::isfinite(p[a])) << "frame " << frame << " point " << i;
+        now[3 * i + a] = static_cast<float>(p[a]);
+        if (!previous.empty())
+          moved = std::max(moved, std::abs(double(now[3 * i + a]) - previous[3 * i + a]));
+      }
+    }
+    if (!previous.empty()) EXPECT_GT(moved, 1e-3) << "frame " << frame << " equals the last";
+    previous.swap(now);
   }
-  std::sort(ms.begin(), ms.end());
-  std::cout << "[ timing ] vtkSFAEFapDeformFilter, " << face()->GetNumberOfPoints()
-            << " points, all FAPs active: median " << ms[ms.size() / 2] << " ms, min " << ms.front()
-            << " ms\n";
-  EXPECT_LT(ms[ms.size() / 2], 50.0);
 }
 
 TEST(FapDeform, BadCalibrationNamesFileAndKey)
