@@ -42,8 +42,29 @@ void readSpec(const json& entry, const std::string& file, const std::string& key
     }
     else if (it.key() == "other_areas")
       spec.otherAreas = rigjson::number(*it, file, k, 0.0, 2.0);
+    else if (it.key() == "spill")
+    {
+      if (!it->is_object()) rigjson::fail(file, k, "expected an object {areas: [names], width}");
+      spec.spillAreas.clear();
+      spec.spillWidth = 0;
+      for (auto a = it->begin(); a != it->end(); ++a)
+      {
+        const std::string ka = k + "." + a.key();
+        if (a.key() == "areas")
+        {
+          if (!a->is_array()) rigjson::fail(file, ka, "expected a list of area names");
+          for (const auto& name : *a)
+            spec.spillAreas.push_back(rigjson::text(name, file, ka));
+        }
+        else if (a.key() == "width")
+          spec.spillWidth = rigjson::number(*a, file, ka, 0.0, 10.0);
+        else
+          rigjson::fail(file, ka, "unknown key (expected areas, width)");
+      }
+    }
     else
-      rigjson::fail(file, k, "unknown key (expected radii, unit, rotate_deg, areas, other_areas)");
+      rigjson::fail(file, k,
+                    "unknown key (expected radii, unit, rotate_deg, areas, other_areas, spill)");
   }
 }
 
@@ -56,6 +77,8 @@ InfluenceSpec mirrorSpec(const InfluenceSpec& s, int fap)
   m.areas.clear();
   for (const auto& [name, w] : s.areas)
     m.areas[rigjson::mirrorAreaName(name)] = w;
+  for (std::string& name : m.spillAreas)
+    name = rigjson::mirrorAreaName(name);
   m.mirrored = true;
   return m;
 }

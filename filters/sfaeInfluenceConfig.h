@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace sfae
 {
@@ -18,7 +19,12 @@ struct InfluenceSpec
   std::array<double, 3> rotationDeg{}; ///< ellipsoid axes = Rz * Ry * Rx applied to x, y, z
   std::map<std::string, double> areas; ///< W'k by specific-area name
   double otherAreas = 0;               ///< W'k of every area not named in `areas`
-  bool mirrored = false;               ///< derived from the other side's entry
+  /// Areas of weight 0 next to the moving ones that the weight may reach into, fading to 0
+  /// over `spillWidth` (in `radiiUnit`) from their border: skin the FAP pushes against (the
+  /// orbit below a lowered brow) gives way instead of being folded over.
+  std::vector<std::string> spillAreas;
+  double spillWidth = 0;
+  bool mirrored = false; ///< derived from the other side's entry
 };
 
 struct InfluenceConfig

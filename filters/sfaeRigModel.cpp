@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <queue>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -127,6 +128,65 @@ std::vector<double> smoothPinned(const std::vector<double>& raw, const std::vect
   return cur;
 }
 } // namespace
+
+void RigModel::spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
+                            const std::vector<int>& rep, const std::vector<int>& area,
+                            const std::vector<char>& spillArea, double width,
+                            const std::vector<int>& nbOffsets, const std::vector<int>& nb) const
+{
+  // A class may take spilled weight only when every labelled point of it lies in a spill area
+  // (a class shared with an area the table pins at 0 stays pinned).
+  std::vector<signed char> spillable(raw.size(), -1);
+  for (size_t i = 0; i < rep.size(); ++i)
+    if (area[i] >= 0)
+    {
+      signed char& c = spillable[rep[i]];
+      const signed char ok = spillArea[area[i]] ? 1 : 0;
+      c = c < 0 ? ok : static_cast<signed char>(c & ok);
+    }
+  std::vector<char> inCand(raw.size(), 0);
+  for (int r : candidates)
+    inCand[r] = 1;
+  auto position = [&](int r) { return Neutral[RepPoint[RepPointStart[r]]]; };
+  // Dijkstra from the weighted classes into the spill areas: each spill class gets the weight
+  // of the border class it is nearest to (along the surface), faded by a smoothstep of the
+  // distance so the weight field stays continuous.
+  std::vector<double> dist(raw.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> source(raw.size(), 0.0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int r : candidates)
+    if (raw[r] > 0 && std::isfinite(raw[r]) && spillable[r] != 1)
+    {
+      dist[r] = 0;
+      source[r] = raw[r];
+      queue.push({0.0, r});
+    }
+  while (!queue.empty())
+  {
+    const auto [d, r] = queue.top();
+    queue.pop();
+    if (d > dist[r]) continue;
+    for (int j = nbOffsets[r]; j < nbOffsets[r + 1]; ++j)
+    {
+      const int q = nb[j];
+      if (!inCand[q] || spillable[q] != 1 || raw[q] != 0) continue;
+      const double nd = d + norm(sub(position(q), position(r)));
+      if (nd < width && nd < dist[q])
+      {
+        dist[q] = nd;
+        source[q] = source[r];
+        queue.push({nd, q});
+      }
+    }
+  }
+  for (int r : candidates)
+    if (spillable[r] == 1 && raw[r] == 0 && dist[r] < width)
+    {
+      const double t = dist[r] / width;
+      raw[r] = source[r] * (1 - t * t * (3 - 2 * t));
+    }
+}
 
 double RigModel::TeethMap::depthAt(double x, double y) const
 {
@@ -365,6 +425,16 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     }
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    if (!spec.spillAreas.empty() && spec.spillWidth > 0)
+    {
+      std::vector<char> spillArea(in.areaNames.size(), 0);
+      for (const std::string& name : spec.spillAreas)
+      {
+        const int id = requireArea(name, influence.file, key + ".spill.areas");
+        if (areaW[id] == 0) spillArea[id] = 1;
+      }
+      spillWeights(raw, cand, rep, area, spillArea, spec.spillWidth * unitLen, nbOffsets, nb);
+    }
     const std::vector<double> smooth =
         smoothPinned(raw, cand, nbOffsets, nb, influence.smoothingIterations);
     double normaliser = nearest[fpS] >= 0 ? smooth[rep[nearest[fpS]]] : 1.0;

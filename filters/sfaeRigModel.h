@@ -217,6 +217,11 @@ private:
 
   // relaxation of folds
   bool relaxFolds(std::vector<std::array<double, 3>>& pos) const;
+  // W'k of the classes of an influence's spill areas (influence.json "spill"), in place.
+  void spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
+                    const std::vector<int>& rep, const std::vector<int>& area,
+                    const std::vector<char>& spillArea, double width,
+                    const std::vector<int>& nbOffsets, const std::vector<int>& nb) const;
   RigRelaxation Relax;
   int RepCount = 0;
   std::vector<int> RepOf;                   ///< per mesh point: its coincidence class

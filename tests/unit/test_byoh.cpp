@@ -36,6 +36,9 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using sfae::test::runSfae;
@@ -213,7 +216,11 @@ sfae::LoadedModel load(const fs::path& mesh, const fs::path& fp, const fs::path&
   o.featurePointPath = fp.string();
   o.writeCalibration = rigOut.string();
   if (rigOut.empty())
-    o.influenceOutput = (fp.parent_path() / (fp.stem().string() + ".infl.json")).string();
+    // In the temporary directory: a feature-point file of the source tree (examples/models)
+    // must not get a generated file beside it.
+    o.influenceOutput = (fs::temp_directory_path() /
+                         (std::to_string(::getpid()) + "-" + fp.stem().string() + ".infl.json"))
+                            .string();
   return sfae::loadModel(o);
 }
 

@@ -266,7 +266,7 @@ double maxMotionInAreas(vtkPolyData* before, vtkPolyData* after,
   return worst;
 }
 
-TEST(FapDeform, EyebrowFapsLeaveTheEyelidsStill)
+TEST(FapDeform, EyebrowFapsLeaveTheLidMarginsAndLowerLidsStill)
 {
   vtkNew<vtkSFAEFapDeformFilter> filter;
   for (const char* name :
@@ -277,13 +277,20 @@ TEST(FapDeform, EyebrowFapsLeaveTheEyelidsStill)
     for (double v : {sfae::fap(n).maxValue, sfae::fap(n).minValue})
     {
       auto out = deform(filter, face(), {{n, v}});
-      EXPECT_LT(maxMotionInAreas(face(), out,
-                                 {"upper_lid_l", "upper_lid_r", "lower_lid_l", "lower_lid_r"}),
-                1e-6)
+      const double brow = distance(featurePointPosition(out, sfae::fap(n).featurePoint),
+                                   featurePointPosition(face(), sfae::fap(n).featurePoint));
+      EXPECT_GT(brow, 0.1);
+      // The lower lids and the lid margins stay; the skin of the upper lid just below a
+      // lowered brow gives way a little (influence.json "spill") instead of being folded over.
+      EXPECT_LT(maxMotionInAreas(face(), out, {"lower_lid_l", "lower_lid_r"}), 1e-6)
           << name << " " << v;
-      EXPECT_GT(distance(featurePointPosition(out, sfae::fap(n).featurePoint),
-                         featurePointPosition(face(), sfae::fap(n).featurePoint)),
-                0.1);
+      EXPECT_LT(maxMotionInAreas(face(), out, {"upper_lid_l", "upper_lid_r"}), 0.1 * brow)
+          << name << " " << v;
+      for (int margin = 1; margin <= 4; ++margin)
+        EXPECT_LT(distance(featurePointPosition(out, sfae::fpCode(3, margin)),
+                           featurePointPosition(face(), sfae::fpCode(3, margin))),
+                  1e-6)
+            << name << " " << v << " moved the lid margin 3." << margin;
     }
   }
 }

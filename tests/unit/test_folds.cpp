@@ -142,9 +142,9 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 74 of 254 samples (built-in face), 104 (ICT head); corpus
-  // 78 of 317 frames, 128. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{82, 86} : FoldBudget{115, 141};
+  // Measured on this commit: sweep 66 of 254 samples (built-in face), 97 (ICT head); corpus
+  // 52 of 317 frames, 122. About 10 % above, for the sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{73, 57} : FoldBudget{107, 134};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
