@@ -493,6 +493,18 @@ inline const std::vector<BadInputCase>& badInputCases()
         "40): only one of them could be used; remove or rename one",
         1);
     add(
+        "data-spill-unknown-area", "data file: a FAP spills into an area the model does not have",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("influence.json"), "\"spill\": {\"areas\": [\"cheek_l\"]",
+                     "\"spill\": {\"areas\": [\"chek_l\"]");
+          return renderWith(dataDirWith(d, "influence.json", &text));
+        },
+        "influence.json: key 'faps.raise_l_i_eyebrow.spill.areas': the model has no specific area "
+        "'chek_l'",
+        1);
+    add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",
         [](const fs::path& d)
         {

@@ -142,9 +142,9 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 66 of 254 samples (built-in face), 97 (ICT head); corpus
-  // 52 of 317 frames, 122. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{73, 57} : FoldBudget{107, 134};
+  // Measured on this commit: sweep 54 of 254 samples (built-in face), 93 (ICT head); corpus
+  // 48 of 317 frames, 121. About 10 % above, for the sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{60, 53} : FoldBudget{103, 133};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
@@ -205,6 +205,25 @@ TEST(Folds, TheStreamCorpus)
     EXPECT_GE(streams, 6);
     EXPECT_LE(folded, budgetOf(h.name).corpusFrames) << h.name;
   }
+}
+
+// The frown that tore the glabella open (all three brow points lowered to their limit, both
+// brows squeezed as far as the table goes): with the brow FAPs spilling into the skin between
+// brow and lid it folds nothing on the built-in face, and a brow raise to the limit neither.
+TEST(Folds, BrowsLoweredAndSqueezedFoldNothingOnTheBuiltInFace)
+{
+  Head& h = heads().front();
+  std::map<int, double> frown;
+  for (const char* name : {"raise_l_i_eyebrow", "raise_r_i_eyebrow", "raise_l_m_eyebrow",
+                           "raise_r_m_eyebrow", "raise_l_o_eyebrow", "raise_r_o_eyebrow"})
+    frown[*sfae::fapByName(name)] = -300;
+  std::map<int, double> raise = frown;
+  for (auto& [n, v] : raise)
+    v = 450;
+  frown[*sfae::fapByName("squeeze_l_eyebrow")] = 150;
+  frown[*sfae::fapByName("squeeze_r_eyebrow")] = 150;
+  EXPECT_EQ(foldsOf(h, frameOf(frown)).total(), 0) << foldsOf(h, frameOf(frown)).summary();
+  EXPECT_EQ(foldsOf(h, frameOf(raise)).total(), 0) << foldsOf(h, frameOf(raise)).summary();
 }
 
 // Past its anatomical limit a value saturates: the feature point never goes beyond the limit,
