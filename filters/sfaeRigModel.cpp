@@ -917,7 +917,6 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   std::vector<V3>& pos = Pos;
   SlotCentreVec.resize(EqFaps.size());
   const std::vector<V3>& slotVec = SlotVec;
-  const std::vector<V3>& centreVec = SlotCentreVec;
   {
     const std::vector<double> amplitude = overlapAmplitudes(faps);
     Applied = faps;
@@ -945,39 +944,68 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
                                             (FlowStep * EqMinRadius[k]))));
   steps = std::min(steps, std::max(1, FlowMaxSteps));
   const double inv = 1.0 / steps;
+  // One increment of eq. 3 for sample s at p; `centres` are where the areas of influence are
+  // at this step (null: at rest, the precomputed weights).
+  auto increment = [&](int s, const V3& p, const V3* centres)
+  {
+    const double free = 1.0 - SampleJawWeight[s];
+    V3 d{0, 0, 0};
+    for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
+    {
+      const int slot = Slot[k];
+      const V3& v = slotVec[slot];
+      if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;
+      double w = Weight[k];
+      if (centres && AreaFactor[k] >= 0)
+      {
+        const V3& c = centres[slot];
+        const V3 q = mul(EqToUnit[slot], V3{p[0] - c[0], p[1] - c[1], p[2] - c[2]});
+        w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))), AreaFactor[k]);
+      }
+      if (EqNeutralRelative[slot]) w *= free;
+      d[0] += w * v[0];
+      d[1] += w * v[1];
+      d[2] += w * v[2];
+    }
+    return d;
+  };
+  // The areas of influence move with their feature points: the feature points' own paths are
+  // integrated first (a few dozen samples), and every step of every other sample is evaluated
+  // about where the feature points are at that step. (An area that ran ahead of its feature
+  // point, as a centre moved by the sent value while the solved amplitude moves the point
+  // less, gave the point weight 1 and its neighbours much less: the skin right ahead of a
+  // stretched lip corner was overtaken and folded.)
+  const size_t slots = EqFaps.size();
+  FlowCentres.resize(steps * slots);
+  if (steps > 1)
+  {
+    std::vector<V3> fp(slots);
+    for (size_t k = 0; k < slots; ++k)
+      fp[k] = Neutral[EqFpSample[k]];
+    for (int step = 0; step < steps; ++step)
+    {
+      std::copy(fp.begin(), fp.end(), FlowCentres.begin() + step * slots);
+      const V3* centres = step > 0 ? &FlowCentres[step * slots] : nullptr;
+      std::vector<V3> next = fp;
+      for (size_t k = 0; k < slots; ++k)
+      {
+        const V3 d = increment(EqFpSample[k], fp[k], centres);
+        for (int c = 0; c < 3; ++c)
+          next[k][c] += d[c] * inv;
+      }
+      fp.swap(next);
+    }
+  }
   vtkSMPTools::For(0, S,
                    [&](int begin, int end)
                    {
                      for (int s = begin; s < end; ++s)
                      {
-                       const double free = 1.0 - SampleJawWeight[s];
                        V3 p = Neutral[s];
                        for (int step = 0; step < steps; ++step)
                        {
-                         V3 d{0, 0, 0};
-                         for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
-                         {
-                           const int slot = Slot[k];
-                           const V3& v = slotVec[slot];
-                           if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;
-                           double w = Weight[k];
-                           if (step > 0 && AreaFactor[k] >= 0)
-                           {
-                             // The area of influence has moved with its feature point.
-                             const double t = step * inv;
-                             const V3& c = EqCentre[slot];
-                             const V3& m = centreVec[slot];
-                             const V3 rel{p[0] - c[0] - t * m[0], p[1] - c[1] - t * m[1],
-                                          p[2] - c[2] - t * m[2]};
-                             const V3 q = mul(EqToUnit[slot], rel);
-                             w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))),
-                                               AreaFactor[k]);
-                           }
-                           if (EqNeutralRelative[slot]) w *= free;
-                           d[0] += w * v[0];
-                           d[1] += w * v[1];
-                           d[2] += w * v[2];
-                         }
+                         const V3 d =
+                             increment(s, p, step > 0 ? &FlowCentres[step * slots] : nullptr);
                          for (int c = 0; c < 3; ++c)
                            p[c] += d[c] * inv;
                        }

@@ -235,6 +235,7 @@ private:
   mutable std::vector<std::array<double, 3>> Pos;     ///< samples, in the frame's steps
   mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: amplitude * unit * dir
   mutable std::vector<std::array<double, 3>> SlotCentreVec; ///< per slot: its FP's motion
+  mutable std::vector<std::array<double, 3>> FlowCentres;   ///< per flow step and slot: its FP
   mutable FapVector Applied{};
   mutable std::vector<std::array<double, 2>> JawCosSin;
 };

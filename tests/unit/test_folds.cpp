@@ -142,9 +142,9 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 54 of 254 samples (built-in face), 93 (ICT head); corpus
-  // 48 of 317 frames, 121. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{60, 53} : FoldBudget{103, 133};
+  // Measured on this commit: sweep 52 of 254 samples (built-in face), 93 (ICT head); corpus
+  // 31 of 317 frames, 105. About 10 % above, for the sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{58, 35} : FoldBudget{103, 116};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
