@@ -245,7 +245,10 @@ TEST(Folds, LargeValuesSaturateAtTheAnatomicalLimit)
     const double moved = a[0] - b[0];
     EXPECT_LE(moved, 250 * unit * 1.001) << value;
     EXPECT_GE(moved, last) << value;
-    if (value == 100.0) EXPECT_NEAR(moved, 100 * unit, 0.01 * 100 * unit) << "exact below the knee";
+    if (value == 100.0)
+    {
+      EXPECT_NEAR(moved, 100 * unit, 0.01 * 100 * unit) << "exact below the knee";
+    }
     last = moved;
   }
   EXPECT_GT(last, 0.95 * 250 * unit) << "far past the limit it reaches the limit";
