@@ -32,6 +32,7 @@ struct RenderOptions
   std::string out;
   std::string size = "1280x720";
   std::string camera = "front";
+  std::string shading = "gouraud";
   std::string format = "png";
   std::string antialias = "fxaa";
   std::vector<std::string> overlays;
@@ -59,6 +60,9 @@ int run(const RenderOptions& o)
   if (!preset)
     throw std::runtime_error("--camera " + o.camera +
                              ": expected front, side, three-quarter or closeup");
+  const auto shading = parseShadingMode(o.shading);
+  if (!shading)
+    throw std::runtime_error("--shading " + o.shading + ": expected gouraud, phong or flat");
   bool overlay[4] = {false, false, false, false};
   for (const auto& name : o.overlays)
   {
@@ -137,6 +141,7 @@ int run(const RenderOptions& o)
 
   FaceScene scene;
   scene.setInputConnection(pipeline->outputPort());
+  scene.setShading(*shading);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -195,6 +200,8 @@ CommandRegistrar reg(
           ->required();
       cmd->add_option("--size", opts->size, "image size WIDTHxHEIGHT (default 1280x720)");
       cmd->add_option("--camera", opts->camera, "front, side, three-quarter or closeup");
+      cmd->add_option("--shading", opts->shading,
+                      "gouraud (default: lit per vertex, as the paper), phong or flat");
       cmd->add_option("--format", opts->format, "png (default), exr or tif, for --fap runs");
       cmd->add_option("--antialias", opts->antialias,
                       "fxaa (default: smooth edges) or off (faster pictures)")

@@ -21,6 +21,7 @@ struct ViewOptions
   ModelOption model;
   std::string size = "1280x720";
   std::string camera = "front";
+  std::string shading = "gouraud";
   bool noLoop = false;
   std::string exportPrefix = "sfae_export";
   std::string screenshot;
@@ -47,6 +48,9 @@ int run(const ViewOptions& o)
   if (!preset)
     throw std::runtime_error("--camera " + o.camera +
                              ": expected front, side, three-quarter or closeup");
+  const auto shading = parseShadingMode(o.shading);
+  if (!shading)
+    throw std::runtime_error("--shading " + o.shading + ": expected gouraud, phong or flat");
   std::vector<Warning> warnings;
   FapSequence seq;
   if (o.frame.posed()) seq = o.frame.resolve(&warnings);
@@ -58,6 +62,7 @@ int run(const ViewOptions& o)
   vo.width = w;
   vo.height = h;
   vo.camera = *preset;
+  vo.shading = *shading;
   vo.loop = !o.noLoop;
   vo.modelName = o.model.displayName();
   vo.exportPrefix = o.exportPrefix;
@@ -111,6 +116,8 @@ CommandRegistrar reg(
       opts->model.addTo(cmd);
       cmd->add_option("--size", opts->size, "window size WIDTHxHEIGHT (default 1280x720)");
       cmd->add_option("--camera", opts->camera, "front, side, three-quarter or closeup");
+      cmd->add_option("--shading", opts->shading,
+                      "gouraud (default: lit per vertex, as the paper), phong or flat");
       cmd->add_flag("--no-loop", opts->noLoop, "stop at the end of the FAP file");
       cmd->add_option("--export-prefix", opts->exportPrefix, "file prefix of the export key (x)");
       cmd->add_option("--screenshot", opts->screenshot,

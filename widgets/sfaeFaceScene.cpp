@@ -47,7 +47,7 @@ FaceScene::FaceScene()
   this->Actor->SetMapper(this->Mapper);
   vtkProperty* p = this->Actor->GetProperty();
   // Skin reads as skin with a broad, weak highlight: a sharp or strong one looks like plastic.
-  p->SetInterpolationToGouraud();
+  applyShading(this->Actor, this->Shading);
   p->SetAmbient(0.15);
   p->SetDiffuse(0.85);
   p->SetSpecular(0.12);
@@ -99,6 +99,12 @@ void FaceScene::useBaseColor()
   this->Mapper->SelectColorArray("BaseColor");
   this->Mapper->SetColorModeToDirectScalars();
   this->Mapper->ScalarVisibilityOn();
+}
+
+void FaceScene::setShading(ShadingMode mode)
+{
+  this->Shading = mode;
+  applyShading(this->Actor, mode);
 }
 
 void FaceScene::setCamera(CameraPreset preset)

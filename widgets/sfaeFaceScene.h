@@ -4,6 +4,7 @@
 #pragma once
 
 #include "SFAEWidgetsModule.h"
+#include "sfaeShading.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -50,6 +51,9 @@ public:
   CameraPreset camera() const { return Preset; }
   /// Colour by BaseColor (default) or by a scalar array through a lookup table set by the caller.
   void useBaseColor();
+  /// Shading of the face (sfaeShading.h); the overlays follow it. Gouraud by default.
+  void setShading(ShadingMode mode);
+  ShadingMode shading() const { return Shading; }
 
   vtkRenderer* renderer() const;
   vtkActor* faceActor() const;
@@ -60,6 +64,7 @@ private:
   vtkNew<vtkActor> Actor;
   vtkNew<vtkPolyDataMapper> Mapper;
   CameraPreset Preset = CameraPreset::Front;
+  ShadingMode Shading = ShadingMode::Gouraud;
 };
 
 } // namespace sfae

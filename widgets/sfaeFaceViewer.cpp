@@ -78,6 +78,7 @@ const char* kHelp = "Keys\n"
                     "  l           loop on/off        Home  first frame\n"
                     "  1 2 3 4     camera front / side / three-quarter / close-up\n"
                     "  r           reset camera       0  reset FAPs to neutral\n"
+                    "  m           shading: gouraud / phong / flat\n"
                     "  x           export mesh (.vtp .vtk .ply)   s  save values as .fap\n"
                     "  h           this help          q  quit";
 } // namespace
@@ -169,13 +170,15 @@ struct FaceViewer::Internals
   {
     char buf[256];
     if (HasSequence)
-      std::snprintf(buf, sizeof buf, "%s | %s | frame %zu/%zu (#%d) | %.3g fps%s%s",
+      std::snprintf(buf, sizeof buf, "%s | %s | frame %zu/%zu (#%d) | %.3g fps%s%s | %s",
                     Options.modelName.c_str(), SequenceName.c_str(), Frame + 1, Sequence.size(),
                     Sequence.empty() ? 0 : Sequence.frames[Frame].frameNumber, Sequence.fps,
-                    Playing ? " | playing" : " | paused", Options.loop ? " | loop" : "");
+                    Playing ? " | playing" : " | paused", Options.loop ? " | loop" : "",
+                    shadingModeName(Scene.shading()));
     else
-      std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | h: help", Options.modelName.c_str(),
-                    SelectedFap, std::string(fap(SelectedFap).name).c_str());
+      std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | %s | h: help",
+                    Options.modelName.c_str(), SelectedFap,
+                    std::string(fap(SelectedFap).name).c_str(), shadingModeName(Scene.shading()));
     return buf;
   }
 
@@ -300,6 +303,8 @@ struct FaceViewer::Internals
       v.setCamera(self->Scene.camera());
     else if (key == "0")
       v.resetToNeutral();
+    else if (key == "m")
+      v.setShading(nextShadingMode(self->Scene.shading()));
     else if (key == "q" || key == "Escape")
     {
       self->Interactor->TerminateApp();
@@ -387,6 +392,7 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.Scene.renderer()->UseFXAAOn();
   d.Window->SetOffScreenRendering(options.offscreen ? 1 : 0);
   d.Scene.setInputConnection(pipeline.outputPort());
+  d.Scene.setShading(options.shading);
   d.Scene.attach(d.Window);
   d.Interactor->SetRenderWindow(d.Window);
   d.Interactor->SetInteractorStyle(d.Style);
@@ -598,6 +604,17 @@ void FaceViewer::setCamera(CameraPreset preset)
 {
   Impl->Scene.setCamera(preset);
   Impl->Window->Render();
+}
+
+void FaceViewer::setShading(ShadingMode mode)
+{
+  Impl->Scene.setShading(mode);
+  Impl->refresh();
+}
+
+ShadingMode FaceViewer::shading() const
+{
+  return Impl->Scene.shading();
 }
 
 std::string FaceViewer::exportCurrentMesh()

@@ -31,6 +31,7 @@ struct ViewerOptions
 {
   int width = 1280, height = 720;
   CameraPreset camera = CameraPreset::Front;
+  ShadingMode shading = ShadingMode::Gouraud;
   bool offscreen = false; ///< render into an offscreen buffer (tests)
   bool loop = true;       ///< playback loops
   std::string modelName = "built-in face";
@@ -68,6 +69,9 @@ public:
   void advance(double seconds);
   void resetToNeutral();
   void setCamera(CameraPreset preset);
+  /// Shades the face and the overlays (the m key cycles gouraud, phong, flat).
+  void setShading(ShadingMode mode);
+  ShadingMode shading() const;
   /// Writes the current deformed mesh as <prefix>_<n>.vtp, .vtk and .ply; returns the .vtp path.
   std::string exportCurrentMesh();
   /// Saves the slider values as a one-frame .fap file.

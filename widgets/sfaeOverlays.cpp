@@ -92,6 +92,8 @@ struct Overlays::Internals
   vtkNew<vtkCellPicker> Picker;
   // vertex -> (FAP, weight), built on the first pick.
   std::vector<std::vector<std::pair<int, float>>> VertexFaps;
+  // The shading the overlay actors have: the scene's, applied when it changes.
+  ShadingMode Shading = ShadingMode::Gouraud;
 
   Internals(FacePipeline& p, FaceScene& s) : Pipeline(p), Scene(s)
   {
@@ -104,7 +106,6 @@ struct Overlays::Internals
     ColoredMapper->ScalarVisibilityOn();
     ColoredMapper->UseLookupTableScalarRangeOn();
     ColoredActor->SetMapper(ColoredMapper);
-    ColoredActor->GetProperty()->SetInterpolationToGouraud();
     ColoredActor->GetProperty()->SetAmbient(0.25);
     ColoredActor->GetProperty()->SetDiffuse(0.8);
     ColoredActor->VisibilityOff();
@@ -179,6 +180,19 @@ struct Overlays::Internals
     Picker->SetTolerance(0.002);
     Picker->PickFromListOn();
     Picker->AddPickList(Scene.faceActor());
+    applySceneShading(true);
+  }
+
+  // The heatmap and the areas are the face itself and shade like it; the ellipsoids and the
+  // feature-point markers follow too (the shaders handle material and point colours alike).
+  void applySceneShading(bool force)
+  {
+    if (!force && Shading == Scene.shading()) return;
+    Shading = Scene.shading();
+    applyShading(ColoredActor, Shading);
+    applyShading(FpActor, Shading);
+    for (auto& a : Ellipsoids)
+      applyShading(a, Shading);
   }
 
   void hideEllipsoids()
@@ -207,6 +221,7 @@ struct Overlays::Internals
         a->SetMapper(m);
         a->GetProperty()->SetOpacity(0.28);
         a->GetProperty()->SetSpecular(0.3);
+        applyShading(a, Shading);
         Scene.renderer()->AddActor(a);
         Ellipsoids.push_back(a);
       }
@@ -344,6 +359,7 @@ Overlays::~Overlays() = default;
 void Overlays::update(const bool* state, int selectedFap, bool wholeGroup)
 {
   Internals& d = *Impl;
+  d.applySceneShading(false);
   if (state[0])
   {
     std::vector<int> faps;

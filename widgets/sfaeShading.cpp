@@ -1,0 +1,249 @@
+#include "sfaeShading.h"
+
+#include <vtkActor.h>
+#include <vtkProperty.h>
+#include <vtkShaderProperty.h>
+
+namespace sfae
+{
+
+std::optional<ShadingMode> parseShadingMode(const std::string& name)
+{
+  if (name == "gouraud") return ShadingMode::Gouraud;
+  if (name == "phong") return ShadingMode::Phong;
+  if (name == "flat") return ShadingMode::Flat;
+  return std::nullopt;
+}
+
+const char* shadingModeName(ShadingMode mode)
+{
+  switch (mode)
+  {
+  case ShadingMode::Gouraud:
+    return "gouraud";
+  case ShadingMode::Phong:
+    return "phong";
+  case ShadingMode::Flat:
+    return "flat";
+  }
+  return "gouraud";
+}
+
+ShadingMode nextShadingMode(ShadingMode mode)
+{
+  switch (mode)
+  {
+  case ShadingMode::Gouraud:
+    return ShadingMode::Phong;
+  case ShadingMode::Phong:
+    return ShadingMode::Flat;
+  case ShadingMode::Flat:
+    return ShadingMode::Gouraud;
+  }
+  return ShadingMode::Gouraud;
+}
+
+namespace
+{
+// How the replacements fit VTK 9.1's generated shaders (dumped from the shader cache on this
+// machine; vtkPolyDataVS.glsl / vtkPolyDataFS.glsl after the mapper's own replacements):
+// - The material and light uniforms are program-wide, so the vertex shader declares the ones the
+//   fragment shader has (same names and types) and the mapper's values reach both stages.
+// - VTK declares lightColorK, lightDirectionVCK (and for positional lights lightPositionVCK ...)
+//   for its K lights only. The vertex shader declares kMaxLights of each: unset uniforms are zero
+//   after linking, and a light of colour zero adds nothing. A single headlight (VTK's lighting
+//   complexity 1) has no direction uniform; a zero direction selects VTK's headlight formula.
+// - What a program has depends on the mesh (point normals, point colours) and the lights, and
+//   is only known when the mapper builds it; the replacements are fixed text. So the first ones
+//   below mark what VTK put in with #defines, and the shading code is compiled on those.
+constexpr int kMaxLights = 8;
+
+std::string vertexDeclarations(bool flat)
+{
+  const std::string q = flat ? "flat " : "";
+  std::string s = "//VTK::Light::Dec\n"
+                  "uniform float ambientIntensity;\n"
+                  "uniform float diffuseIntensity;\n"
+                  "uniform float opacityUniform;\n"
+                  "uniform vec3 ambientColorUniform;\n"
+                  "uniform vec3 diffuseColorUniform;\n"
+                  "uniform float specularIntensity;\n"
+                  "uniform vec3 specularColorUniform;\n"
+                  "uniform float specularPowerUniform;\n";
+  for (int k = 0; k < kMaxLights; ++k)
+  {
+    const std::string n = std::to_string(k);
+    s += "uniform vec3 lightColor" + n + ";\nuniform vec3 lightDirectionVC" + n +
+         ";\nuniform vec3 lightPositionVC" + n + ";\nuniform vec3 lightAttenuation" + n +
+         ";\nuniform float lightConeAngle" + n + ";\nuniform float lightExponent" + n +
+         ";\nuniform int lightPositional" + n + ";\n";
+  }
+  s += q + "out vec4 sfaeFrontColorVSOutput;\n" + q + "out vec4 sfaeBackColorVSOutput;\n";
+  // VTK's per-fragment formulas (vtkOpenGLPolyDataMapper::ReplaceShaderLight), per vertex.
+  s += "void sfaeAddLight(vec3 n, vec3 v, vec3 color, vec3 dir, vec3 pos, vec3 att, float cone,\n"
+       "  float ex, int positional, float power, inout vec3 diffuse, inout vec3 specular)\n"
+       "{\n"
+       "  float attenuation = 1.0;\n"
+       "  vec3 l = dir;\n"
+       "  if (positional != 0)\n"
+       "  {\n"
+       "    l = v - pos;\n"
+       "    float d = length(l);\n"
+       "    l = normalize(l);\n"
+       "    attenuation = 1.0 / (att.x + att.y * d + att.z * d * d);\n"
+       "    if (cone < 90.0)\n"
+       "      attenuation *= dot(l, dir) >= cos(radians(cone)) ? pow(dot(l, dir), ex) : 0.0;\n"
+       "  }\n"
+       "  float df = max(0.0, attenuation * dot(n, -l));\n"
+       "  diffuse += df * color;\n"
+       "  float sf = sign(df) * attenuation *\n"
+       "    pow(max(0.0, dot(reflect(l, n), normalize(-v))), power);\n"
+       "  specular += sf * color;\n"
+       "}\n"
+       "vec4 sfaeShade(vec3 n, vec3 v, vec3 ambientColor, vec3 diffuseColor,\n"
+       "  vec3 specularColor, float power, float opacity)\n"
+       "{\n"
+       "  vec3 diffuse = vec3(0.0);\n"
+       "  vec3 specular = vec3(0.0);\n"
+       "  if (lightDirectionVC0 == vec3(0.0) && lightPositional0 == 0)\n"
+       "  {\n"
+       "    float df = max(0.0, n.z);\n"
+       "    diffuse = df * lightColor0;\n"
+       "    specular = pow(df, power) * lightColor0;\n"
+       "  }\n"
+       "  else\n"
+       "  {\n";
+  for (int k = 0; k < kMaxLights; ++k)
+  {
+    const std::string n = std::to_string(k);
+    s += "    sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
+         n + ", lightAttenuation" + n + ",\n      lightConeAngle" + n + ", lightExponent" + n +
+         ", lightPositional" + n + ", power, diffuse, specular);\n";
+  }
+  s += "  }\n"
+       "  return vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, opacity);\n"
+       "}\n";
+  return s;
+}
+
+// At the end of VTK's vertex main: normalVCVSOutput and vertexVCVSOutput are set by then. Both
+// faces are lit (VTK lights a back face with the flipped normal); the fragment picks one.
+const char* kVertexLighting =
+    "//VTK::Light::Impl\n"
+    "#if defined(SFAE_VERTEX_NORMALS) && defined(SFAE_VERTEX_POSITION)\n"
+    "  {\n"
+    "    vec3 n = normalize(normalVCVSOutput);\n"
+    "    vec3 v = vertexVCVSOutput.xyz;\n"
+    "#ifdef SFAE_VERTEX_COLORS\n"
+    "    vec3 ambientColor = ambientIntensity * vertexColorVSOutput.rgb;\n"
+    "    vec3 diffuseColor = diffuseIntensity * vertexColorVSOutput.rgb;\n"
+    "    float opacity = opacityUniform * vertexColorVSOutput.a;\n"
+    "#else\n"
+    "    vec3 ambientColor = ambientIntensity * ambientColorUniform;\n"
+    "    vec3 diffuseColor = diffuseIntensity * diffuseColorUniform;\n"
+    "    float opacity = opacityUniform;\n"
+    "#endif\n"
+    "    vec3 specularColor = specularIntensity * specularColorUniform;\n"
+    "    sfaeFrontColorVSOutput = sfaeShade(n, v, ambientColor, diffuseColor, specularColor,\n"
+    "      specularPowerUniform, opacity);\n"
+    "    sfaeBackColorVSOutput = sfaeShade(-n, v, ambientColor, diffuseColor, specularColor,\n"
+    "      specularPowerUniform, opacity);\n"
+    "  }\n"
+    "#endif\n";
+
+const char* kFragmentDeclarations = "//VTK::Light::Dec\n"
+                                    "in vec4 sfaeFrontColorVSOutput;\n"
+                                    "in vec4 sfaeBackColorVSOutput;\n";
+
+// After VTK's lighting: its per-fragment result is dropped (and compiled away).
+const char* kFragmentWrite =
+    "//VTK::Light::Impl\n"
+    "#if defined(SFAE_VERTEX_NORMALS) && defined(SFAE_VERTEX_POSITION)\n"
+    "  fragOutput0 = gl_FrontFacing ? sfaeFrontColorVSOutput : sfaeBackColorVSOutput;\n"
+    "#endif\n";
+
+void markWhatVtkGenerated(vtkShaderProperty* sp)
+{
+  // Each literal is VTK's own line, present only when the program has that input.
+  sp->AddVertexShaderReplacement("in vec3 normalMC;", false,
+                                 "in vec3 normalMC;\n#define SFAE_VERTEX_NORMALS\n", false);
+  sp->AddVertexShaderReplacement("out vec4 vertexVCVSOutput;", false,
+                                 "out vec4 vertexVCVSOutput;\n#define SFAE_VERTEX_POSITION\n",
+                                 false);
+  sp->AddVertexShaderReplacement("vertexColorVSOutput = scalarColor;", false,
+                                 "vertexColorVSOutput = scalarColor;\n#define SFAE_VERTEX_COLORS\n",
+                                 false);
+  sp->AddFragmentShaderReplacement("in vec3 normalVCVSOutput;", false,
+                                   "in vec3 normalVCVSOutput;\n#define SFAE_VERTEX_NORMALS\n",
+                                   false);
+  sp->AddFragmentShaderReplacement("in vec4 vertexVCVSOutput;", false,
+                                   "in vec4 vertexVCVSOutput;\n#define SFAE_VERTEX_POSITION\n",
+                                   false);
+}
+
+void addGouraud(vtkShaderProperty* sp)
+{
+  markWhatVtkGenerated(sp);
+  sp->AddVertexShaderReplacement("//VTK::Light::Dec", false, vertexDeclarations(false), false);
+  sp->AddVertexShaderReplacement("//VTK::Light::Impl", false, kVertexLighting, false);
+  // VTK replaces the fragment shader's Light::Dec tag, so this one goes in before it does.
+  sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true, kFragmentDeclarations, false);
+  sp->AddFragmentShaderReplacement("//VTK::Light::Impl", false, kFragmentWrite, false);
+}
+
+// VTK's flat interpolation lights each fragment with the triangle's normal (from derivatives of
+// the position), but still interpolates the vertex colours and takes the view direction per
+// fragment. Flat colour and a flat view position (the triangle's last vertex, OpenGL's
+// provoking vertex) make the whole triangle one colour.
+void addFlat(vtkShaderProperty* sp)
+{
+  markWhatVtkGenerated(sp);
+  sp->AddVertexShaderReplacement("out vec4 vertexColorVSOutput;", false,
+                                 "flat out vec4 vertexColorVSOutput;", false);
+  sp->AddFragmentShaderReplacement("in vec4 vertexColorVSOutput;", false,
+                                   "flat in vec4 vertexColorVSOutput;", false);
+  sp->AddVertexShaderReplacement("//VTK::Light::Dec", false,
+                                 "//VTK::Light::Dec\nflat out vec3 sfaeFlatPositionVSOutput;\n",
+                                 false);
+  sp->AddVertexShaderReplacement("//VTK::Light::Impl", false,
+                                 "//VTK::Light::Impl\n"
+                                 "#ifdef SFAE_VERTEX_POSITION\n"
+                                 "  sfaeFlatPositionVSOutput = vertexVCVSOutput.xyz;\n"
+                                 "#endif\n",
+                                 false);
+  sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true,
+                                   "//VTK::Light::Dec\nflat in vec3 sfaeFlatPositionVSOutput;\n",
+                                   false);
+  // After the colours, before the normal and the lights; the derivatives were taken earlier. The
+  // normal's orientation test is unchanged: the provoking vertex lies in the triangle's plane.
+  sp->AddFragmentShaderReplacement("//VTK::Edges::Impl", false,
+                                   "//VTK::Edges::Impl\n"
+                                   "#ifdef SFAE_VERTEX_POSITION\n"
+                                   "  vertexVC = vec4(sfaeFlatPositionVSOutput, 1.0);\n"
+                                   "#endif\n",
+                                   false);
+}
+} // namespace
+
+void applyShading(vtkActor* actor, ShadingMode mode)
+{
+  vtkShaderProperty* sp = actor->GetShaderProperty();
+  sp->ClearAllShaderReplacements();
+  switch (mode)
+  {
+  case ShadingMode::Gouraud:
+    // Interpolated normals upload the point normals the vertex shader lights with.
+    actor->GetProperty()->SetInterpolationToGouraud();
+    addGouraud(sp);
+    break;
+  case ShadingMode::Phong:
+    actor->GetProperty()->SetInterpolationToPhong();
+    break;
+  case ShadingMode::Flat:
+    actor->GetProperty()->SetInterpolationToFlat();
+    addFlat(sp);
+    break;
+  }
+}
+
+} // namespace sfae
