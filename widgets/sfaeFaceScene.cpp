@@ -45,9 +45,9 @@ const char* cameraPresetName(CameraPreset preset)
 FaceScene::FaceScene()
 {
   this->Actor->SetMapper(this->Mapper);
+  applyShading(this->Actor, this->Shading); // real Gouraud by default: see sfaeShading.h
   vtkProperty* p = this->Actor->GetProperty();
   // Skin reads as skin with a broad, weak highlight: a sharp or strong one looks like plastic.
-  applyShading(this->Actor, this->Shading);
   p->SetAmbient(0.15);
   p->SetDiffuse(0.85);
   p->SetSpecular(0.12);
