@@ -45,9 +45,9 @@ const char* cameraPresetName(CameraPreset preset)
 FaceScene::FaceScene()
 {
   this->Actor->SetMapper(this->Mapper);
+  applyShading(this->Actor, this->Shading); // real Gouraud by default: see sfaeShading.h
   vtkProperty* p = this->Actor->GetProperty();
   // Skin reads as skin with a broad, weak highlight: a sharp or strong one looks like plastic.
-  p->SetInterpolationToGouraud();
   p->SetAmbient(0.15);
   p->SetDiffuse(0.85);
   p->SetSpecular(0.12);
@@ -99,6 +99,12 @@ void FaceScene::useBaseColor()
   this->Mapper->SelectColorArray("BaseColor");
   this->Mapper->SetColorModeToDirectScalars();
   this->Mapper->ScalarVisibilityOn();
+}
+
+void FaceScene::setShading(ShadingMode mode)
+{
+  this->Shading = mode;
+  applyShading(this->Actor, mode);
 }
 
 void FaceScene::setCamera(CameraPreset preset)
