@@ -496,9 +496,9 @@ inline const std::vector<BadInputCase>& badInputCases()
         "data-spill-unknown-area", "data file: a FAP spills into an area the model does not have",
         [](const fs::path& d)
         {
-          const std::string text =
-              edited(dataText("influence.json"), "\"spill\": {\"areas\": [\"cheek_l\"]",
-                     "\"spill\": {\"areas\": [\"chek_l\"]");
+          const std::string text = edited(dataText("influence.json"),
+                                          "\"spill\": {\"areas\": [\"cheek_l\"], \"width\": 0.45",
+                                          "\"spill\": {\"areas\": [\"chek_l\"], \"width\": 0.45");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
         "influence.json: key 'faps.raise_l_i_eyebrow.spill.areas': the model has no specific area "
