@@ -26,6 +26,16 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# Node.js and npm for the glTF validator and the expression judge: Debian's, unless the machine
+# has them already (a newer Node.js from elsewhere is left alone).
+if ! command -v npm >/dev/null || ! command -v node >/dev/null; then
+  echo "setup: installing nodejs npm"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+
 # The glTF validator (Khronos, from the npm registry) for the export tests, in a project-local
 # folder. Optional: without npm (or offline) the validation test is skipped, the rest still runs.
 validator_dir=.tools/gltf-validator
@@ -35,6 +45,17 @@ if [ ! -f "$validator_dir/node_modules/gltf-validator/package.json" ] && command
   mkdir -p "$validator_dir"
   npm install --no-audit --no-fund --silent --prefix "$validator_dir" \
     "gltf-validator@$validator_version" || echo "setup: gltf-validator not installed (the validation test will be skipped)"
+fi
+
+# The expression judge of tests/judge (face-api's detector and FER model on TensorFlow.js's WASM
+# backend: no native add-on, the weights ship in the package), pinned, in a project-local folder.
+judge_dir=.tools/face-api
+if [ ! -f "$judge_dir/node_modules/@vladmandic/face-api/package.json" ] && command -v npm >/dev/null; then
+  echo "setup: installing the expression judge (@vladmandic/face-api) into $judge_dir"
+  mkdir -p "$judge_dir"
+  npm install --no-audit --no-fund --silent --prefix "$judge_dir" \
+    @vladmandic/face-api@1.7.15 @tensorflow/tfjs@4.22.0 @tensorflow/tfjs-backend-wasm@4.22.0 \
+    pngjs@7.0.0 || echo "setup: face-api not installed (the expression judge test will be skipped)"
 fi
 
 build=${SFAE_BUILD_DIR:-build}

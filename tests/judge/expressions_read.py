@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""Faces that read (issue 16), judged by an expression recogniser nobody here wrote.
+
+Renders front views with `sfae render` (the built-in face and, when given, a loaded head), runs
+judge_expressions.js on them once, prints the table of what the recogniser reads, and checks what
+SFAE already promises: every render has a detectable face, a loaded head that reads neutral at
+rest still does, a strong smile reads happy on every head, and the built-in face with its brows
+lowered and lids half-lowered (the neutral the face generator is to reach) reads neutral.
+
+usage: expressions_read.py SFAE NODE JUDGE_JS OUT_DIR [MESH FP]
+"""
+import json
+import os
+import subprocess
+import sys
+
+SMILE = ["raise_l_cornerlip=500", "raise_r_cornerlip=500", "raise_l_cornerlip_o=500",
+         "raise_r_cornerlip_o=500", "stretch_l_cornerlip=400", "stretch_r_cornerlip=400",
+         "stretch_l_cornerlip_o=400", "stretch_r_cornerlip_o=400", "lift_l_cheek=400",
+         "lift_r_cheek=400"]
+AT_EASE = ["raise_l_i_eyebrow=-120", "raise_r_i_eyebrow=-120", "raise_l_m_eyebrow=-120",
+           "raise_r_m_eyebrow=-120", "raise_l_o_eyebrow=-120", "raise_r_o_eyebrow=-120",
+           "close_t_l_eyelid=300", "close_t_r_eyelid=300", "close_b_l_eyelid=150",
+           "close_b_r_eyelid=150"]
+EXPRESSIONS = ["joy", "sadness", "anger", "fear", "disgust", "surprise"]
+
+
+def render(sfae, out, model, args):
+    cmd = [sfae, "render", "--camera", "front", "--size", "640x640", "--out", out] + model + args
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"expressions_read: {' '.join(cmd)} failed:\n{r.stderr}")
+
+
+def main():
+    if len(sys.argv) not in (5, 7):
+        sys.exit(__doc__)
+    sfae, node, judge, out = sys.argv[1:5]
+    os.makedirs(out, exist_ok=True)
+    heads = [("built-in face", "builtin", [])]
+    if len(sys.argv) == 7:
+        heads.append(("ICT head", "ict", ["--model", sys.argv[5], "--fp", sys.argv[6]]))
+    shots = {}  # (head key, label) -> png
+    for _, key, model in heads:
+        cases = [("neutral", []), ("strong smile", sum((["--set", s] for s in SMILE), []))]
+        cases += [(e, ["--expression", f"{e},63"]) for e in EXPRESSIONS]
+        if key == "builtin":
+            cases.append(("brows and lids at ease", sum((["--set", s] for s in AT_EASE), [])))
+        for label, args in cases:
+            png = os.path.join(out, f"{key}_{label.replace(' ', '_')}.png")
+            render(sfae, png, model, args)
+            shots[(key, label)] = png
+    r = subprocess.run([node, judge] + list(shots.values()), capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"expressions_read: the judge failed:\n{r.stderr}")
+    read = {}
+    for line in r.stdout.splitlines():
+        d = json.loads(line)
+        read[d["file"]] = d
+    labels = ["neutral"] + EXPRESSIONS + ["strong smile", "brows and lids at ease"]
+    table = ["| head | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
+    for name, key, _ in heads:
+        cells = []
+        for label in labels:
+            d = read.get(shots.get((key, label)), None)
+            cells.append("–" if d is None else (f"{d['best']} {d['p']:.2f}" if d["face"] else "no face"))
+        table.append(f"| {name} | " + " | ".join(cells) + " |")
+    text = "\n".join(table) + "\n"
+    with open(os.path.join(out, "expressions_table.md"), "w") as f:
+        f.write(text)
+    print(text)
+
+    failures = []
+    for (key, label), png in shots.items():
+        if not read[png]["face"]:
+            failures.append(f"{key} {label}: no face found")
+    def reads(key, label):
+        return read[shots[(key, label)]]
+    for _, key, _ in heads:
+        if reads(key, "strong smile").get("best") != "happy":
+            failures.append(f"{key}: the strong smile does not read happy: {reads(key, 'strong smile')}")
+    if ("ict", "neutral") in shots:
+        d = reads("ict", "neutral")
+        if d.get("best") != "neutral" or d["p"] < 0.9:
+            failures.append(f"ict: the head at rest does not read neutral: {d}")
+    d = reads("builtin", "brows and lids at ease")
+    if d.get("best") != "neutral":
+        failures.append(f"builtin: brows and lids at ease do not read neutral: {d}")
+    if failures:
+        sys.exit("expressions_read: " + "\n".join(failures))
+
+
+if __name__ == "__main__":
+    main()
