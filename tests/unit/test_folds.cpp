@@ -142,9 +142,9 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 48 of 254 samples (built-in face), 93 (ICT head); corpus
-  // 30 of 317 frames, 104. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{53, 33} : FoldBudget{103, 115};
+  // Measured on this commit: sweep 46 of 254 samples (built-in face), 81 (ICT head); corpus
+  // 13 of 317 frames, 88. About 10 % above, for the sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{51, 15} : FoldBudget{90, 97};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
