@@ -4,8 +4,10 @@
 Renders front views with `sfae render` (the built-in face and, when given, a loaded head), runs
 judge_expressions.js on them once, prints the table of what the recogniser reads, and checks what
 SFAE already promises: every render has a detectable face, a loaded head that reads neutral at
-rest still does, a strong smile reads happy on every head, and the built-in face with its brows
-lowered and lids half-lowered (the neutral the face generator is to reach) reads neutral.
+rest still does, joy and surprise read happy and surprised on every head (and the issue's
+closed-lip strong smile happy on the built-in face), sadness
+and fear read sad and fearful on a head whose rest reads neutral, and the built-in face with its
+brows lowered and lids half-lowered (the neutral the face generator is to reach) reads neutral.
 
 usage: expressions_read.py SFAE NODE JUDGE_JS OUT_DIR [MESH FP]
 """
@@ -76,9 +78,21 @@ def main():
             failures.append(f"{key} {label}: no face found")
     def reads(key, label):
         return read[shots[(key, label)]]
+    # The issue's own reference: a hand-made closed-lip smile reads happy on the built-in face.
+    if reads("builtin", "strong smile").get("best") != "happy":
+        failures.append(f"builtin: the strong smile does not read happy: {reads('builtin', 'strong smile')}")
+    # The expressions that already read (README "Does the face read?"): joy and surprise on every
+    # head; sadness and fear where the head at rest reads neutral (the built-in face's startled
+    # neutral still wins there).
+    wanted = {"joy": "happy", "surprise": "surprised"}
     for _, key, _ in heads:
-        if reads(key, "strong smile").get("best") != "happy":
-            failures.append(f"{key}: the strong smile does not read happy: {reads(key, 'strong smile')}")
+        for label, cls in wanted.items():
+            if reads(key, label).get("best") != cls:
+                failures.append(f"{key}: {label} does not read {cls}: {reads(key, label)}")
+    if ("ict", "neutral") in shots:
+        for label, cls in {"sadness": "sad", "fear": "fearful"}.items():
+            if reads("ict", label).get("best") != cls:
+                failures.append(f"ict: {label} does not read {cls}: {reads('ict', label)}")
     if ("ict", "neutral") in shots:
         d = reads("ict", "neutral")
         if d.get("best") != "neutral" or d["p"] < 0.9:
