@@ -6,7 +6,8 @@ judge_expressions.js on them once, prints the table of what the recogniser reads
 SFAE already promises: every render has a detectable face, a loaded head that reads neutral at
 rest still does, joy and surprise read happy and surprised on every head (and the issue's
 closed-lip strong smile happy on the built-in face), sadness
-and fear read sad and fearful on a head whose rest reads neutral, and the built-in face with its
+and fear read sad and fearful on a head whose rest reads neutral (and the recogniser's
+probability of the intended class rises with the intensity, 21, 42, 63), and the built-in face with its
 brows lowered and lids half-lowered (the neutral the face generator is to reach) reads neutral.
 
 usage: expressions_read.py SFAE NODE JUDGE_JS OUT_DIR [MESH FP]
@@ -25,6 +26,8 @@ AT_EASE = ["raise_l_i_eyebrow=-120", "raise_r_i_eyebrow=-120", "raise_l_m_eyebro
            "close_t_l_eyelid=300", "close_t_r_eyelid=300", "close_b_l_eyelid=150",
            "close_b_r_eyelid=150"]
 EXPRESSIONS = ["joy", "sadness", "anger", "fear", "disgust", "surprise"]
+# Expressions that read on a head at rest neutral, with the class the recogniser should give.
+RISING = {"joy": "happy", "sadness": "sad", "fear": "fearful", "surprise": "surprised"}
 
 
 def render(sfae, out, model, args):
@@ -48,6 +51,9 @@ def main():
         cases += [(e, ["--expression", f"{e},63"]) for e in EXPRESSIONS]
         if key == "builtin":
             cases.append(("brows and lids at ease", sum((["--set", s] for s in AT_EASE), [])))
+        else:
+            # intensity 21 and 42 of the expressions that read, for the rise with intensity
+            cases += [(f"{e} {i}", ["--expression", f"{e},{i}"]) for e in RISING for i in (21, 42)]
         for label, args in cases:
             png = os.path.join(out, f"{key}_{label.replace(' ', '_')}.png")
             render(sfae, png, model, args)
@@ -97,6 +103,13 @@ def main():
         d = reads("ict", "neutral")
         if d.get("best") != "neutral" or d["p"] < 0.9:
             failures.append(f"ict: the head at rest does not read neutral: {d}")
+    if ("ict", "neutral") in shots:
+        for e, cls in RISING.items():
+            p = [reads("ict", f"{e} {i}")["expressions"][cls] for i in (21, 42)]
+            p.append(reads("ict", e)["expressions"][cls])
+            print(f"ict: {e} at intensity 21, 42, 63: {cls} {p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}")
+            if not (p[0] <= p[1] + 0.02 and p[1] <= p[2] + 0.02 and p[2] > p[0]):
+                failures.append(f"ict: {cls} does not rise with the intensity of {e}: {p}")
     d = reads("builtin", "brows and lids at ease")
     if d.get("best") != "neutral":
         failures.append(f"builtin: brows and lids at ease do not read neutral: {d}")
