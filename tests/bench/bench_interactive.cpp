@@ -1,13 +1,17 @@
 // Figure 4: the interactive frame rate. The viewer (sfae::FaceViewer, the full pipeline, the FAP
 // slider panel, FXAA, multisampling off) in a 1280x720 window under Xvfb; a scripted drag of the
 // open_jaw slider back and forth, one mouse move per displayed frame (each move changes the FAP,
-// re-runs the pipeline and renders). Reports the frames per second of each drag and their median.
+// re-runs the pipeline and renders). The drags alternate between Gouraud (the default) and Phong
+// shading in an ABBA order (G P P G G P ...), so both modes see the same machine and each gets as
+// many opening as closing drags. Reports the frames per second of each drag and the median of
+// each mode.
 //
 //   sfae_bench_interactive [--quick] [--offscreen] [--moves N] [--drags N] [--json FILE]
 #include "bench_common.h"
 
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceViewer.h"
+#include "sfaeShading.h"
 #include "vtkSFAEFapSliderPanel.h"
 
 #include <vtkCallbackCommand.h>
@@ -39,7 +43,7 @@ namespace
 struct Options
 {
   int moves = 120; // mouse moves (frames) per drag
-  int drags = 7;   // timed drags; the median is reported
+  int drags = 7;   // timed drags per shading mode; the median of each is reported
   bool offscreen = false;
   std::string json;
 };
@@ -196,50 +200,83 @@ int main(int argc, char** argv)
     cb->SetCallback(&RenderCounter::onEnd);
     viewer.window()->AddObserver(vtkCommand::EndEvent, cb);
 
-    // Warm-up: shaders compiled, buffers allocated, caches warm.
-    drag(viewer, 0, 0.1, 0.9, std::max(4, o.moves / 4));
-    std::vector<double> fps, cpuPerFrame;
-    long renders = 0, moves = 0;
-    for (int d = 0; d < o.drags; ++d)
+    // Per shading mode: the drags' frame rates and CPU per frame, then the re-render figures.
+    struct Mode
     {
+      sfae::ShadingMode shading;
+      std::vector<double> fps, cpuPerFrame;
+      long renders = 0, moves = 0;
+      double renderMed = 0, faceMed = 0;
+    };
+    Mode modes[2] = {{sfae::ShadingMode::Gouraud, {}, {}}, {sfae::ShadingMode::Phong, {}, {}}};
+    // A press on the tube away from the knob makes the knob jump there and does not drag it
+    // (vtkSliderWidget's Jump mode), so every drag starts where the knob is: first a press at
+    // t = 0.1 puts it there, then the drags go back and forth.
+    drag(viewer, 0, 0.1, 0.1, 1);
+    // Warm-up of each mode: shaders compiled, buffers allocated, caches warm; there and back.
+    for (Mode& m : modes)
+    {
+      viewer.setShading(m.shading);
+      drag(viewer, 0, 0.1, 0.9, std::max(4, o.moves / 4));
+      drag(viewer, 0, 0.9, 0.1, std::max(4, o.moves / 4));
+    }
+    for (int d = 0; d < 2 * o.drags; ++d)
+    {
+      Mode& m = modes[(d + 1) / 2 % 2]; // G P P G G P ...
+      if (viewer.shading() != m.shading) viewer.setShading(m.shading);
       const long before = counter.renders;
       const double cpu0 = cpuSeconds();
       // Back and forth, so the face opens and closes.
       const double s =
           d % 2 ? drag(viewer, 0, 0.9, 0.1, o.moves) : drag(viewer, 0, 0.1, 0.9, o.moves);
-      fps.push_back(o.moves / s);
-      cpuPerFrame.push_back((cpuSeconds() - cpu0) / o.moves);
-      renders += counter.renders - before;
-      moves += o.moves;
+      m.fps.push_back(o.moves / s);
+      m.cpuPerFrame.push_back((cpuSeconds() - cpu0) / o.moves);
+      m.renders += counter.renders - before;
+      m.moves += o.moves;
     }
-    // The same window re-rendered with nothing changed: the renderer's share of a frame.
-    const double renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
-    // The same window showing only some props: nothing (what a displayed frame costs with
-    // nothing in it: background, VTK's framebuffer blits, the swap to the X server, the ceiling
-    // of any frame rate in this window), then the face alone (the 3D actors).
+    for (Mode& m : modes)
+    {
+      viewer.setShading(m.shading);
+      // The same window re-rendered with nothing changed: the renderer's share of a frame.
+      m.renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
+      // The face alone (the 3D actors).
+      m.faceMed = rerenderRateShowing(viewer.window(), o.drags, o.moves,
+                                      [](vtkProp* p) { return p->IsA("vtkActor") != 0; });
+    }
+    viewer.setShading(sfae::ShadingMode::Gouraud);
+    // Nothing shown: what a displayed frame costs with nothing in it (background, VTK's
+    // framebuffer blits, the swap to the X server), the ceiling of any frame rate in this window.
     const double emptyMed =
         rerenderRateShowing(viewer.window(), o.drags, o.moves, [](vtkProp*) { return false; });
-    const double faceMed = rerenderRateShowing(viewer.window(), o.drags, o.moves,
-                                               [](vtkProp* p) { return p->IsA("vtkActor") != 0; });
-    const double med = sfaebench::median(fps);
-    const double cpuMed = sfaebench::median(cpuPerFrame);
-    const double rendersPerMove = moves ? double(renders) / moves : 0.0;
-    std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves: median %.1f fps "
-                "(%.2f renders per move, %.1f ms CPU per frame); re-render alone %.1f fps; "
-                "empty window %.1f fps; the face alone %.1f fps\n",
+    std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves per shading mode:",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
-                o.drags, o.moves, med, rendersPerMove, cpuMed * 1e3, renderMed, emptyMed, faceMed);
+                o.drags, o.moves);
+    for (const Mode& m : modes)
+      std::printf(" %s median %.1f fps (%.2f renders per move, %.1f ms CPU per frame; re-render "
+                  "alone %.1f fps, the face alone %.1f fps);",
+                  sfae::shadingModeName(m.shading), sfaebench::median(m.fps),
+                  m.moves ? double(m.renders) / m.moves : 0.0,
+                  sfaebench::median(m.cpuPerFrame) * 1e3, m.renderMed, m.faceMed);
+    std::printf(" empty window %.1f fps\n", emptyMed);
     if (!o.json.empty())
     {
       std::ofstream out(o.json);
-      out << "{\"fps_median\": " << med << ", \"fps\": [";
-      for (size_t i = 0; i < fps.size(); ++i)
-        out << (i ? ", " : "") << fps[i];
-      out << "], \"renders_per_move\": " << rendersPerMove
-          << ", \"render_only_fps_median\": " << renderMed
-          << ", \"empty_window_fps_median\": " << emptyMed
-          << ", \"face_only_fps_median\": " << faceMed << ", \"cpu_ms_per_frame\": " << cpuMed * 1e3
-          << ", \"width\": 1280, \"height\": 720"
+      out << "{";
+      // Gouraud, the default, keeps the unsuffixed keys; Phong's have the suffix _phong.
+      for (const Mode& m : modes)
+      {
+        const std::string sfx = m.shading == sfae::ShadingMode::Gouraud ? "" : "_phong";
+        out << "\"fps_median" << sfx << "\": " << sfaebench::median(m.fps) << ", \"fps" << sfx
+            << "\": [";
+        for (size_t i = 0; i < m.fps.size(); ++i)
+          out << (i ? ", " : "") << m.fps[i];
+        out << "], \"renders_per_move" << sfx
+            << "\": " << (m.moves ? double(m.renders) / m.moves : 0.0)
+            << ", \"render_only_fps_median" << sfx << "\": " << m.renderMed
+            << ", \"face_only_fps_median" << sfx << "\": " << m.faceMed << ", \"cpu_ms_per_frame"
+            << sfx << "\": " << sfaebench::median(m.cpuPerFrame) * 1e3 << ", ";
+      }
+      out << "\"empty_window_fps_median\": " << emptyMed << ", \"width\": 1280, \"height\": 720"
           << ", \"offscreen\": " << (o.offscreen ? "true" : "false") << ", \"machine\": \""
           << sfaebench::machineLine() << "\"}\n";
       if (!out) throw std::runtime_error(o.json + ": cannot write");
