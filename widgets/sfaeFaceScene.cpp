@@ -10,6 +10,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,6 +43,27 @@ const char* cameraPresetName(CameraPreset preset)
   }
   return "front";
 }
+
+namespace
+{
+// Mesa's llvmpipe allocates its per-frame scene (bins, vertex data, state copies) in chunks and
+// frees them when the frame is rasterised. glibc gives the freed top of the heap back to the
+// kernel (trim threshold 128 kB) and the next frame faults the same pages in again: perf put a
+// tenth of a 1280x720 viewer frame in the page-fault handler and a drag frame took 44 ms of CPU
+// instead of 31 (measured). Keeping up to 512 MB of freed memory in the process avoids that; the
+// mmap threshold is pinned at glibc's own dynamic ceiling (32 MB), which a fixed trim threshold
+// would otherwise freeze at 128 kB. Process-wide, once, and only for processes that render.
+void keepFreedMemoryForRendering()
+{
+  static const bool done = []
+  {
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    return true;
+  }();
+  (void)done;
+}
+} // namespace
 
 FaceScene::FaceScene()
 {
@@ -90,6 +113,7 @@ void FaceScene::setInputConnection(vtkAlgorithmOutput* port)
 
 void FaceScene::attach(vtkRenderWindow* window)
 {
+  keepFreedMemoryForRendering();
   window->AddRenderer(this->Renderer);
 }
 

@@ -6,7 +6,8 @@
 // many opening as closing drags. Reports the frames per second of each drag and the median of
 // each mode.
 //
-//   sfae_bench_interactive [--quick] [--offscreen] [--moves N] [--drags N] [--json FILE]
+//   sfae_bench_interactive [--quick] [--offscreen] [--drags-only] [--moves N] [--drags N] [--json
+//   FILE]
 #include "bench_common.h"
 
 #include "sfaeFacePipeline.h"
@@ -45,6 +46,7 @@ struct Options
   int moves = 120; // mouse moves (frames) per drag
   int drags = 7;   // timed drags per shading mode; the median of each is reported
   bool offscreen = false;
+  bool dragsOnly = false; // skip the re-render figures (for profiling a drag)
   std::string json;
 };
 
@@ -63,6 +65,8 @@ Options parse(int argc, char** argv)
       o.moves = 10, o.drags = 1;
     else if (a == "--offscreen")
       o.offscreen = true;
+    else if (a == "--drags-only")
+      o.dragsOnly = true;
     else if (a == "--moves")
       o.moves = std::max(2, std::atoi(next().c_str()));
     else if (a == "--drags")
@@ -72,7 +76,7 @@ Options parse(int argc, char** argv)
     else
       throw std::runtime_error(
           "unknown option " + a +
-          " (expected --quick, --offscreen, --moves N, --drags N, --json FILE)");
+          " (expected --quick, --offscreen, --drags-only, --moves N, --drags N, --json FILE)");
   }
   return o;
 }
@@ -236,6 +240,7 @@ int main(int argc, char** argv)
     }
     for (Mode& m : modes)
     {
+      if (o.dragsOnly) break;
       viewer.setShading(m.shading);
       // The same window re-rendered with nothing changed: the renderer's share of a frame.
       m.renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
@@ -246,8 +251,9 @@ int main(int argc, char** argv)
     viewer.setShading(sfae::ShadingMode::Gouraud);
     // Nothing shown: what a displayed frame costs with nothing in it (background, VTK's
     // framebuffer blits, the swap to the X server), the ceiling of any frame rate in this window.
-    const double emptyMed =
-        rerenderRateShowing(viewer.window(), o.drags, o.moves, [](vtkProp*) { return false; });
+    const double emptyMed = o.dragsOnly ? 0.0
+                                        : rerenderRateShowing(viewer.window(), o.drags, o.moves,
+                                                              [](vtkProp*) { return false; });
     std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves per shading mode:",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
                 o.drags, o.moves);
