@@ -5,10 +5,16 @@
 #include <vtkCamera.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLState.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProp.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtk_glew.h>
 
 #include <malloc.h>
 
@@ -63,6 +69,94 @@ void keepFreedMemoryForRendering()
   }();
   (void)done;
 }
+
+// Limits the renderer's FXAA to the pixels it can change. VTK 9.1 runs FXAA over the whole
+// viewport, and llvmpipe executes the whole FXAA shader for every pixel (its SIMD lanes do not
+// skip the early exit), about 40 ms for 1280x720 on two cores, though the face covers a quarter
+// of a 1280x720 frame. FXAA leaves a pixel alone unless its 3x3 neighbourhood has contrast
+// (the background is a smooth gradient, one 8-bit step per several pixels), so pixels more than
+// a pixel away from any 3D geometry come out unchanged: the result is byte-identical when the
+// filter only runs on the screen rectangle of the visible props' bounds plus a margin.
+// VTK runs FXAA after the opaque and translucent geometry and before the volumes and overlays,
+// with the scissor test on; this prop narrows the scissor box in the opaque pass (every 3D
+// fragment is inside the box, so nothing drawn after it is clipped) and gives the box back in the
+// volumetric pass, before the overlays (text, widgets) draw.
+class FxaaRegion : public vtkProp
+{
+public:
+  static FxaaRegion* New();
+  vtkTypeMacro(FxaaRegion, vtkProp);
+
+  double* GetBounds() override { return nullptr; } // never culled, not in the scene's bounds
+
+  int RenderOpaqueGeometry(vtkViewport* viewport) override
+  {
+    auto* ren = vtkOpenGLRenderer::SafeDownCast(viewport);
+    this->Narrowed = false;
+    if (!ren || !ren->GetUseFXAA()) return 0;
+    int box[4];
+    if (!this->screenBox(ren, box)) return 0;
+    vtkOpenGLState* state = ren->GetState();
+    if (!state->GetEnumState(GL_SCISSOR_TEST)) return 0;
+    state->vtkglGetIntegerv(GL_SCISSOR_BOX, this->Saved);
+    // Intersect with the current box (the viewport's).
+    const int x0 = std::max(box[0], this->Saved[0]), y0 = std::max(box[1], this->Saved[1]);
+    const int x1 = std::min(box[2], this->Saved[0] + this->Saved[2]);
+    const int y1 = std::min(box[3], this->Saved[1] + this->Saved[3]);
+    state->vtkglScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    this->Narrowed = true;
+    return 0;
+  }
+
+  int RenderVolumetricGeometry(vtkViewport* viewport) override
+  {
+    if (!this->Narrowed) return 0;
+    this->Narrowed = false;
+    auto* ren = vtkOpenGLRenderer::SafeDownCast(viewport);
+    ren->GetState()->vtkglScissor(this->Saved[0], this->Saved[1], this->Saved[2], this->Saved[3]);
+    return 0;
+  }
+
+private:
+  // The window pixels [x0, x1) x [y0, y1) that hold every visible prop's bounding box, grown by
+  // kMargin; false when there is nothing to bound or a corner is behind the camera.
+  static bool screenBox(vtkRenderer* ren, int box[4])
+  {
+    double b[6];
+    ren->ComputeVisiblePropBounds(b);
+    if (!(b[1] >= b[0] && b[3] >= b[2] && b[5] >= b[4])) return false;
+    int w = 0, h = 0, ox = 0, oy = 0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &ox, &oy);
+    vtkMatrix4x4* m = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+        ren->GetTiledAspectRatio(), -1, 1);
+    double lo[2] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MAX}, hi[2] = {-VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX};
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[4] = {b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0};
+      double q[4];
+      m->MultiplyPoint(p, q);
+      if (q[3] <= 1e-9) return false;
+      for (int k = 0; k < 2; ++k)
+      {
+        const double d = (q[k] / q[3] + 1.0) * 0.5 * (k ? h : w) + (k ? oy : ox);
+        lo[k] = std::min(lo[k], d);
+        hi[k] = std::max(hi[k], d);
+      }
+    }
+    // FXAA changes a pixel only from contrast in its 3x3 neighbourhood; 4 pixels cover that
+    // and the rounding of the projection with room to spare.
+    constexpr double kMargin = 4;
+    box[0] = int(std::floor(lo[0] - kMargin));
+    box[1] = int(std::floor(lo[1] - kMargin));
+    box[2] = int(std::ceil(hi[0] + kMargin));
+    box[3] = int(std::ceil(hi[1] + kMargin));
+    return true;
+  }
+
+  bool Narrowed = false;
+  int Saved[4] = {0, 0, 0, 0};
+};
+vtkStandardNewMacro(FxaaRegion);
 } // namespace
 
 FaceScene::FaceScene()
@@ -78,6 +172,7 @@ FaceScene::FaceScene()
   p->SetColor(0.93, 0.76, 0.66);
   this->useBaseColor();
   this->Renderer->AddActor(this->Actor);
+  this->Renderer->AddViewProp(vtkNew<FxaaRegion>()); // FXAA where it can change pixels
   this->Renderer->GradientBackgroundOn();
   this->Renderer->SetBackground(0.16, 0.17, 0.20);
   this->Renderer->SetBackground2(0.36, 0.38, 0.43);
