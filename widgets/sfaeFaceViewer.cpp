@@ -127,7 +127,7 @@ struct FaceViewer::Internals
   vtkNew<vtkTextActor> PickInfo;
   vtkNew<vtkSliderWidget> Timeline;
   vtkNew<vtkCallbackCommand> KeyCallback, TimerCallback, PanelCallback, TimelineCallback,
-      ClickCallback;
+      ClickCallback, DragEndCallback;
   std::unique_ptr<Overlays> Overlay;
   // On-screen toggles, one per overlay (same order as sfae::Overlay), with their labels.
   vtkSmartPointer<vtkButtonWidget> Buttons[int(Overlay::Count)];
@@ -255,12 +255,20 @@ struct FaceViewer::Internals
     Scene.renderer()->UseFXAAOff();
     DragWithoutFxaa = true;
   }
-  void restoreFxaaAfterDrag()
+  void restoreFxaaAfterDrag(bool render = true)
   {
     if (!DragWithoutFxaa) return;
     DragWithoutFxaa = false;
     Scene.renderer()->UseFXAAOn();
-    Window->Render();
+    if (render) Window->Render();
+  }
+
+  // The release of a slider (panel or timeline). The widget holds the mouse focus during the
+  // drag, so onClick never sees this release, and FXAA stayed off after every drag until this
+  // was observed. The widget renders right after the event, with FXAA back on.
+  static void onDragEnd(vtkObject*, unsigned long, void* cd, void*)
+  {
+    static_cast<Internals*>(cd)->restoreFxaaAfterDrag(false);
   }
 
   static void onKey(vtkObject*, unsigned long, void* cd, void*)
@@ -434,6 +442,9 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.PanelCallback->SetClientData(&d);
   d.PanelCallback->SetCallback(&Internals::onPanel);
   d.Panel->AddObserver(vtkSFAEFapSliderPanel::FapChangedEvent, d.PanelCallback);
+  d.DragEndCallback->SetClientData(&d);
+  d.DragEndCallback->SetCallback(&Internals::onDragEnd);
+  d.Panel->AddObserver(vtkCommand::EndInteractionEvent, d.DragEndCallback);
   d.ClickCallback->SetClientData(&d);
   d.ClickCallback->SetCallback(&Internals::onClick);
   d.Interactor->AddObserver(vtkCommand::LeftButtonPressEvent, d.ClickCallback, 1.0);
@@ -479,6 +490,7 @@ void FaceViewer::setSequence(const FapSequence& sequence, const std::string& nam
   d.TimelineCallback->SetClientData(&d);
   d.TimelineCallback->SetCallback(&Internals::onTimeline);
   d.Timeline->AddObserver(vtkCommand::InteractionEvent, d.TimelineCallback);
+  d.Timeline->AddObserver(vtkCommand::EndInteractionEvent, d.DragEndCallback);
   d.Timeline->EnabledOn();
   d.PlayTime = 0;
   d.showFrame(0);

@@ -55,6 +55,7 @@ struct vtkSFAEFapSliderPanel::Internals
   vtkNew<vtkTextActor> PageTitle;
   vtkRenderer* Renderer = nullptr;
   vtkNew<vtkCallbackCommand> Callback;
+  vtkNew<vtkCallbackCommand> EndCallback;
   sfae::FapFrame Frame;
   int Page = 2;
   bool Enabled = true;
@@ -224,6 +225,13 @@ struct vtkSFAEFapSliderPanel::Internals
     if (Interactor && Interactor->GetRenderWindow()) Interactor->GetRenderWindow()->Render();
   }
 
+  // A slider holds the mouse focus while it is dragged, so the release reaches only the widget:
+  // observers of the interactor never see it. The panel passes the widget's end on.
+  static void onEndInteraction(vtkObject*, unsigned long, void* clientData, void*)
+  {
+    static_cast<Internals*>(clientData)->Self->InvokeEvent(vtkCommand::EndInteractionEvent);
+  }
+
   static void onInteraction(vtkObject* caller, unsigned long, void* clientData, void*)
   {
     auto* self = static_cast<Internals*>(clientData);
@@ -256,6 +264,8 @@ vtkSFAEFapSliderPanel::vtkSFAEFapSliderPanel() : Impl(std::make_unique<Internals
   Impl->Self = this;
   Impl->Callback->SetClientData(Impl.get());
   Impl->Callback->SetCallback(&Internals::onInteraction);
+  Impl->EndCallback->SetClientData(Impl.get());
+  Impl->EndCallback->SetCallback(&Internals::onEndInteraction);
   for (int row = 0; row < kMaxRows; ++row)
   {
     vtkNew<vtkSliderRepresentation2D> r;
@@ -281,6 +291,7 @@ vtkSFAEFapSliderPanel::vtkSFAEFapSliderPanel() : Impl(std::make_unique<Internals
     w->SetRepresentation(r);
     w->SetAnimationModeToJump(); // a click on the tube jumps there, as users expect
     w->AddObserver(vtkCommand::InteractionEvent, Impl->Callback);
+    w->AddObserver(vtkCommand::EndInteractionEvent, Impl->EndCallback);
     Impl->Sliders.push_back(w);
   }
   Impl->PageTitle->GetTextProperty()->SetFontSize(15);

@@ -4,7 +4,8 @@
 // and 2 with their intensities); pages 2..10 hold one slider per low-level FAP of that group,
 // titled "number name", ranging over the table's typical range (sfae::fap(n).minValue/maxValue).
 // Values outside that range (from a file, say) are shown clamped with the title in red.
-// Dragging a slider invokes FapChangedEvent with the FAP number (int*) as call data.
+// Dragging a slider invokes FapChangedEvent with the FAP number (int*) as call data; releasing
+// it invokes vtkCommand::EndInteractionEvent (the slider widget renders right after it).
 #pragma once
 
 #include "SFAEWidgetsModule.h"
