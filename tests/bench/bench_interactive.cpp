@@ -238,6 +238,8 @@ int main(int argc, char** argv)
       m.renders += counter.renders - before;
       m.moves += o.moves;
     }
+    // The re-render figures are frames of a drag: the viewer skips FXAA while a slider moves.
+    viewer.scene().renderer()->UseFXAAOff();
     for (Mode& m : modes)
     {
       if (o.dragsOnly) break;

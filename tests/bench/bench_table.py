@@ -139,31 +139,38 @@ def main(argv):
                      f"{secs * 1e3 / floor_ms:.1f}× the floor" if floor_ms else "–",
                      "(what limits the 1M row)", "–"))
 
-    fps = inter["fps_median"]
     cores = os.cpu_count() or 1
-    icpu = inter.get("cpu_ms_per_frame", 0)
-    label = (f"Interactive: slider drag in the viewer, 1280×720, Xvfb, MSAA off "
-             f"({inter['renders_per_move']:.1f} renders per move")
-    if icpu:
-        label += (f", {icpu:.0f} ms CPU per frame: {cores} idle cores would give at most "
-                  f"{1e3 * cores / icpu:.0f} fps")
-    empty = inter.get("empty_window_fps_median")
-    if empty:
-        label += f"; the same window with nothing in it: {empty:.0f} fps"
-    face_only = inter.get("face_only_fps_median")
-    if face_only:
-        label += f", with the face alone: {face_only:.0f} fps"
-    rows.append((label + ")", f"{fps:.1f} fps", "–", "–", "≥ 60 fps", yes(fps >= 60)))
+    # One row per shading mode, both from the same interleaved run; Gouraud (the default) has
+    # the unsuffixed keys and the empty-window figure (which does not depend on the shading).
+    for sfx, mode in (("", "Gouraud"), ("_phong", "Phong")):
+        if "fps_median" + sfx not in inter:
+            continue
+        fps = inter["fps_median" + sfx]
+        icpu = inter.get("cpu_ms_per_frame" + sfx, 0)
+        label = (f"Interactive: slider drag in the viewer, {mode} shading, 1280×720, Xvfb, "
+                 f"MSAA off ({inter['renders_per_move' + sfx]:.1f} renders per move")
+        if icpu:
+            label += (f", {icpu:.0f} ms CPU per frame: {cores} idle cores would give at most "
+                      f"{1e3 * cores / icpu:.0f} fps")
+        empty = inter.get("empty_window_fps_median")
+        if empty and not sfx:
+            label += f"; the same window with nothing in it: {empty:.0f} fps"
+        face_only = inter.get("face_only_fps_median" + sfx)
+        if face_only:
+            label += f"; with the face alone: {face_only:.0f} fps"
+        rows.append((label + ")", f"{fps:.1f} fps", "–", "–", "≥ 60 fps", yes(fps >= 60)))
     bfps = batch["fps_median"]
     bcpu = batch.get("cpu_ms_per_frame", 0)
-    rows.append((f"Batch: `sfae render` of {batch['frames']} frames at 1280×720 (PNG), "
-                 f"peak memory {batch['peak_rss_mb']:.0f} MB, {bcpu:.0f} ms CPU per frame",
+    rows.append((f"Batch: `sfae render` of {batch['frames']} frames at 1280×720 (PNG), Gouraud "
+                 f"shading, FXAA on, peak memory {batch['peak_rss_mb']:.0f} MB, {bcpu:.0f} ms CPU "
+                 "per frame",
                  f"{bfps:.1f} fps ({batch['seconds_median']:.2f} s)", "real time: 25 fps",
                  f"{bfps / 25:.2f}× real time", "> 25 fps", yes(bfps > 25)))
     nfps = batch.get("fps_median_no_aa")
     if nfps:
         ncpu = batch.get("cpu_ms_per_frame_no_aa", 0)
-        rows.append((f"Batch with `--antialias off` (no FXAA), same file, {ncpu:.0f} ms CPU per frame",
+        rows.append((f"Batch with `--antialias off` (no FXAA), Gouraud shading, same file, "
+                     f"{ncpu:.0f} ms CPU per frame",
                      f"{nfps:.1f} fps", "real time: 25 fps", f"{nfps / 25:.2f}× real time",
                      "> 25 fps", yes(nfps > 25)))
 
