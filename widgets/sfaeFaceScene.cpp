@@ -3,14 +3,18 @@
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCamera.h>
+#include <vtkDataArrayRange.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkOpenGLState.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -118,33 +122,62 @@ public:
   }
 
 private:
-  // The window pixels [x0, x1) x [y0, y1) that hold every visible prop's bounding box, grown by
-  // kMargin; false when there is nothing to bound or a corner is behind the camera.
+  // The window pixels [x0, x1) x [y0, y1) that hold everything the visible 3D props draw, grown
+  // by kMargin; false when there is nothing to bound or a point is behind the camera. A polydata
+  // actor counts by its projected points (the face's silhouette is a third smaller than its
+  // projected bounding box); any other prop by the corners of its bounds. The culler has
+  // brought every mapper up to date before the opaque pass, so the points are this frame's.
   static bool screenBox(vtkRenderer* ren, int box[4])
   {
-    double b[6];
-    ren->ComputeVisiblePropBounds(b);
-    if (!(b[1] >= b[0] && b[3] >= b[2] && b[5] >= b[4])) return false;
     int w = 0, h = 0, ox = 0, oy = 0;
     ren->GetTiledSizeAndOrigin(&w, &h, &ox, &oy);
-    vtkMatrix4x4* m = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    vtkMatrix4x4* view = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
         ren->GetTiledAspectRatio(), -1, 1);
     double lo[2] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MAX}, hi[2] = {-VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX};
-    for (int c = 0; c < 8; ++c)
+    bool inFront = true;
+    const auto add = [&](const double m[16], double x, double y, double z)
     {
-      const double p[4] = {b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0};
-      double q[4];
-      m->MultiplyPoint(p, q);
-      if (q[3] <= 1e-9) return false;
+      const double q3 = m[12] * x + m[13] * y + m[14] * z + m[15];
+      if (q3 <= 1e-9)
+      {
+        inFront = false;
+        return;
+      }
       for (int k = 0; k < 2; ++k)
       {
-        const double d = (q[k] / q[3] + 1.0) * 0.5 * (k ? h : w) + (k ? oy : ox);
+        const double q = m[4 * k] * x + m[4 * k + 1] * y + m[4 * k + 2] * z + m[4 * k + 3];
+        const double d = (q / q3 + 1.0) * 0.5 * (k ? h : w) + (k ? oy : ox);
         lo[k] = std::min(lo[k], d);
         hi[k] = std::max(hi[k], d);
       }
+    };
+    vtkPropCollection* props = ren->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (!prop->GetVisibility() || !prop->GetUseBounds()) continue;
+      const double* b = prop->GetBounds();
+      if (!b || !(b[1] >= b[0] && b[3] >= b[2] && b[5] >= b[4])) continue;
+      auto* actor = vtkActor::SafeDownCast(prop);
+      auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+      vtkPolyData* poly = mapper ? mapper->GetInput() : nullptr;
+      if (poly && poly->GetPoints() && poly->GetNumberOfPoints() > 0)
+      {
+        vtkNew<vtkMatrix4x4> m;
+        vtkMatrix4x4::Multiply4x4(view, actor->GetMatrix(), m);
+        const auto pts = vtk::DataArrayTupleRange<3>(poly->GetPoints()->GetData());
+        for (const auto p : pts)
+          add(m->GetData(), p[0], p[1], p[2]);
+      }
+      else
+        for (int c = 0; c < 8; ++c)
+          add(view->GetData(), b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)]);
+      if (!inFront) return false;
     }
-    // FXAA changes a pixel only from contrast in its 3x3 neighbourhood; 4 pixels cover that
-    // and the rounding of the projection with room to spare.
+    if (!(hi[0] >= lo[0] && hi[1] >= lo[1])) return false;
+    // FXAA changes a pixel only from contrast in its 3x3 neighbourhood; 4 pixels cover that, the
+    // rounding of the projection and points or lines up to 8 pixels wide.
     constexpr double kMargin = 4;
     box[0] = int(std::floor(lo[0] - kMargin));
     box[1] = int(std::floor(lo[1] - kMargin));
