@@ -61,6 +61,21 @@ public:
 protected:
   ViewerInteractor() = default;
 
+  // Motion compression: a pointer motion followed in the queue by another one with the same
+  // buttons held is dropped, the later one has the newer position. Every motion of a slider
+  // drag re-runs the pipeline and renders; when rendering is slower than the pointer reports
+  // (llvmpipe, a large window), the queue would grow and the knob lag behind the pointer. This
+  // way the viewer renders at most once per batch of queued moves, and presses and releases keep
+  // their order.
+  bool supersededMotion(const XEvent& event)
+  {
+    if (event.type != MotionNotify || XPending(this->DisplayId) == 0) return false;
+    XEvent next;
+    XPeekEvent(this->DisplayId, &next);
+    return next.type == MotionNotify && next.xmotion.window == event.xmotion.window &&
+           next.xmotion.state == event.xmotion.state;
+  }
+
   // Dispatches this window's X events and fires its timers until TerminateApp().
   void StartEventLoop() override
   {
@@ -77,6 +92,7 @@ protected:
       {
         XEvent event;
         XNextEvent(this->DisplayId, &event);
+        if (supersededMotion(event)) continue;
         this->DispatchEvent(&event);
         dispatched = true;
       }
