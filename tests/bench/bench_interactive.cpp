@@ -6,8 +6,8 @@
 // many opening as closing drags. Reports the frames per second of each drag and the median of
 // each mode.
 //
-//   sfae_bench_interactive [--quick] [--offscreen] [--drags-only] [--moves N] [--drags N] [--json
-//   FILE]
+//   sfae_bench_interactive [--quick] [--offscreen] [--drags-only] [--drags-only] [--moves N]
+//   [--drags N] [--json FILE]
 #include "bench_common.h"
 
 #include "sfaeFacePipeline.h"
@@ -65,6 +65,8 @@ Options parse(int argc, char** argv)
       o.moves = 10, o.drags = 1;
     else if (a == "--offscreen")
       o.offscreen = true;
+    else if (a == "--drags-only")
+      o.dragsOnly = true;
     else if (a == "--drags-only")
       o.dragsOnly = true;
     else if (a == "--moves")
