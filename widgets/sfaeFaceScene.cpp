@@ -3,12 +3,24 @@
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCamera.h>
+#include <vtkDataArrayRange.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLState.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtk_glew.h>
+
+#include <malloc.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +54,144 @@ const char* cameraPresetName(CameraPreset preset)
   return "front";
 }
 
+namespace
+{
+// Mesa's llvmpipe allocates its per-frame scene (bins, vertex data, state copies) in chunks and
+// frees them when the frame is rasterised. glibc gives the freed top of the heap back to the
+// kernel (trim threshold 128 kB) and the next frame faults the same pages in again: perf put a
+// tenth of a 1280x720 viewer frame in the page-fault handler and a drag frame took 44 ms of CPU
+// instead of 31 (measured). Keeping up to 512 MB of freed memory in the process avoids that; the
+// mmap threshold is pinned at glibc's own dynamic ceiling (32 MB), which a fixed trim threshold
+// would otherwise freeze at 128 kB. Process-wide, once, and only for processes that render.
+void keepFreedMemoryForRendering()
+{
+  static const bool done = []
+  {
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    return true;
+  }();
+  (void)done;
+}
+
+// Limits the renderer's FXAA to the pixels it can change. VTK 9.1 runs FXAA over the whole
+// viewport, and llvmpipe executes the whole FXAA shader for every pixel (its SIMD lanes do not
+// skip the early exit), about 40 ms for 1280x720 on two cores, though the face covers a quarter
+// of a 1280x720 frame. FXAA leaves a pixel alone unless its 3x3 neighbourhood has contrast
+// (the background is a smooth gradient, one 8-bit step per several pixels), so pixels more than
+// a pixel away from any 3D geometry come out unchanged: the result is byte-identical when the
+// filter only runs on the screen rectangle of the visible props' bounds plus a margin.
+// VTK runs FXAA after the opaque and translucent geometry and before the volumes and overlays,
+// with the scissor test on; this prop narrows the scissor box in the opaque pass (every 3D
+// fragment is inside the box, so nothing drawn after it is clipped) and gives the box back in the
+// volumetric pass, before the overlays (text, widgets) draw.
+class FxaaRegion : public vtkProp
+{
+public:
+  static FxaaRegion* New();
+  vtkTypeMacro(FxaaRegion, vtkProp);
+
+  double* GetBounds() override { return nullptr; } // never culled, not in the scene's bounds
+
+  int RenderOpaqueGeometry(vtkViewport* viewport) override
+  {
+    auto* ren = vtkOpenGLRenderer::SafeDownCast(viewport);
+    this->Narrowed = false;
+    if (!ren || !ren->GetUseFXAA()) return 0;
+    int box[4];
+    if (!this->screenBox(ren, box)) return 0;
+    vtkOpenGLState* state = ren->GetState();
+    if (!state->GetEnumState(GL_SCISSOR_TEST)) return 0;
+    state->vtkglGetIntegerv(GL_SCISSOR_BOX, this->Saved);
+    // Intersect with the current box (the viewport's).
+    const int x0 = std::max(box[0], this->Saved[0]), y0 = std::max(box[1], this->Saved[1]);
+    const int x1 = std::min(box[2], this->Saved[0] + this->Saved[2]);
+    const int y1 = std::min(box[3], this->Saved[1] + this->Saved[3]);
+    state->vtkglScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    this->Narrowed = true;
+    return 0;
+  }
+
+  int RenderVolumetricGeometry(vtkViewport* viewport) override
+  {
+    if (!this->Narrowed) return 0;
+    this->Narrowed = false;
+    auto* ren = vtkOpenGLRenderer::SafeDownCast(viewport);
+    ren->GetState()->vtkglScissor(this->Saved[0], this->Saved[1], this->Saved[2], this->Saved[3]);
+    return 0;
+  }
+
+private:
+  // The window pixels [x0, x1) x [y0, y1) that hold everything the visible 3D props draw, grown
+  // by kMargin; false when there is nothing to bound or a point is behind the camera. A polydata
+  // actor counts by its projected points (the face's silhouette is a third smaller than its
+  // projected bounding box); any other prop by the corners of its bounds. The culler has
+  // brought every mapper up to date before the opaque pass, so the points are this frame's.
+  static bool screenBox(vtkRenderer* ren, int box[4])
+  {
+    int w = 0, h = 0, ox = 0, oy = 0;
+    ren->GetTiledSizeAndOrigin(&w, &h, &ox, &oy);
+    vtkMatrix4x4* view = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+        ren->GetTiledAspectRatio(), -1, 1);
+    double lo[2] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MAX}, hi[2] = {-VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX};
+    bool inFront = true;
+    const auto add = [&](const double m[16], double x, double y, double z)
+    {
+      const double q3 = m[12] * x + m[13] * y + m[14] * z + m[15];
+      if (q3 <= 1e-9)
+      {
+        inFront = false;
+        return;
+      }
+      for (int k = 0; k < 2; ++k)
+      {
+        const double q = m[4 * k] * x + m[4 * k + 1] * y + m[4 * k + 2] * z + m[4 * k + 3];
+        const double d = (q / q3 + 1.0) * 0.5 * (k ? h : w) + (k ? oy : ox);
+        lo[k] = std::min(lo[k], d);
+        hi[k] = std::max(hi[k], d);
+      }
+    };
+    vtkPropCollection* props = ren->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      if (!prop->GetVisibility() || !prop->GetUseBounds()) continue;
+      const double* b = prop->GetBounds();
+      if (!b || !(b[1] >= b[0] && b[3] >= b[2] && b[5] >= b[4])) continue;
+      auto* actor = vtkActor::SafeDownCast(prop);
+      auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+      vtkPolyData* poly = mapper ? mapper->GetInput() : nullptr;
+      if (poly && poly->GetPoints() && poly->GetNumberOfPoints() > 0)
+      {
+        vtkNew<vtkMatrix4x4> m;
+        vtkMatrix4x4::Multiply4x4(view, actor->GetMatrix(), m);
+        const auto pts = vtk::DataArrayTupleRange<3>(poly->GetPoints()->GetData());
+        for (const auto p : pts)
+          add(m->GetData(), p[0], p[1], p[2]);
+      }
+      else
+        for (int c = 0; c < 8; ++c)
+          add(view->GetData(), b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)]);
+      if (!inFront) return false;
+    }
+    if (!(hi[0] >= lo[0] && hi[1] >= lo[1])) return false;
+    // FXAA changes a pixel only from contrast in its 3x3 neighbourhood; 4 pixels cover that, the
+    // rounding of the projection and points or lines up to 8 pixels wide.
+    constexpr double kMargin = 4;
+    box[0] = int(std::floor(lo[0] - kMargin));
+    box[1] = int(std::floor(lo[1] - kMargin));
+    box[2] = int(std::ceil(hi[0] + kMargin));
+    box[3] = int(std::ceil(hi[1] + kMargin));
+    return true;
+  }
+
+  bool Narrowed = false;
+  int Saved[4] = {0, 0, 0, 0};
+};
+vtkStandardNewMacro(FxaaRegion);
+} // namespace
+
 FaceScene::FaceScene()
 {
   this->Actor->SetMapper(this->Mapper);
@@ -55,6 +205,7 @@ FaceScene::FaceScene()
   p->SetColor(0.93, 0.76, 0.66);
   this->useBaseColor();
   this->Renderer->AddActor(this->Actor);
+  this->Renderer->AddViewProp(vtkNew<FxaaRegion>()); // FXAA where it can change pixels
   this->Renderer->GradientBackgroundOn();
   this->Renderer->SetBackground(0.16, 0.17, 0.20);
   this->Renderer->SetBackground2(0.36, 0.38, 0.43);
@@ -90,6 +241,7 @@ void FaceScene::setInputConnection(vtkAlgorithmOutput* port)
 
 void FaceScene::attach(vtkRenderWindow* window)
 {
+  keepFreedMemoryForRendering();
   window->AddRenderer(this->Renderer);
 }
 

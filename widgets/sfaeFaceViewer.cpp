@@ -19,6 +19,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -126,7 +127,7 @@ struct FaceViewer::Internals
   vtkNew<vtkTextActor> PickInfo;
   vtkNew<vtkSliderWidget> Timeline;
   vtkNew<vtkCallbackCommand> KeyCallback, TimerCallback, PanelCallback, TimelineCallback,
-      ClickCallback;
+      ClickCallback, DragEndCallback;
   std::unique_ptr<Overlays> Overlay;
   // On-screen toggles, one per overlay (same order as sfae::Overlay), with their labels.
   vtkSmartPointer<vtkButtonWidget> Buttons[int(Overlay::Count)];
@@ -254,12 +255,20 @@ struct FaceViewer::Internals
     Scene.renderer()->UseFXAAOff();
     DragWithoutFxaa = true;
   }
-  void restoreFxaaAfterDrag()
+  void restoreFxaaAfterDrag(bool render = true)
   {
     if (!DragWithoutFxaa) return;
     DragWithoutFxaa = false;
     Scene.renderer()->UseFXAAOn();
-    Window->Render();
+    if (render) Window->Render();
+  }
+
+  // The release of a slider (panel or timeline). The widget holds the mouse focus during the
+  // drag, so onClick never sees this release, and FXAA stayed off after every drag until this
+  // was observed. The widget renders right after the event, with FXAA back on.
+  static void onDragEnd(vtkObject*, unsigned long, void* cd, void*)
+  {
+    static_cast<Internals*>(cd)->restoreFxaaAfterDrag(false);
   }
 
   static void onKey(vtkObject*, unsigned long, void* cd, void*)
@@ -391,6 +400,12 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.Window->SetMultiSamples(0); // llvmpipe: MSAA costs 3-6x; FXAA smooths edges cheaply
   d.Scene.renderer()->UseFXAAOn();
   d.Window->SetOffScreenRendering(options.offscreen ? 1 : 0);
+  // VTK copies each finished frame to the window's back buffer with its depth, the depth through
+  // a full-window shader pass: a fifth of a 1280x720 drag frame's CPU on llvmpipe (measured).
+  // Nothing reads the window's own depth (picking is on the CPU, screenshots read VTK's
+  // framebuffers), so only the colour is copied; the window shows the same bytes.
+  if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(d.Window))
+    gl->SetFrameBlitModeToBlitToCurrent();
   d.Scene.setInputConnection(pipeline.outputPort());
   d.Scene.setShading(options.shading);
   d.Scene.attach(d.Window);
@@ -427,6 +442,9 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.PanelCallback->SetClientData(&d);
   d.PanelCallback->SetCallback(&Internals::onPanel);
   d.Panel->AddObserver(vtkSFAEFapSliderPanel::FapChangedEvent, d.PanelCallback);
+  d.DragEndCallback->SetClientData(&d);
+  d.DragEndCallback->SetCallback(&Internals::onDragEnd);
+  d.Panel->AddObserver(vtkCommand::EndInteractionEvent, d.DragEndCallback);
   d.ClickCallback->SetClientData(&d);
   d.ClickCallback->SetCallback(&Internals::onClick);
   d.Interactor->AddObserver(vtkCommand::LeftButtonPressEvent, d.ClickCallback, 1.0);
@@ -472,6 +490,7 @@ void FaceViewer::setSequence(const FapSequence& sequence, const std::string& nam
   d.TimelineCallback->SetClientData(&d);
   d.TimelineCallback->SetCallback(&Internals::onTimeline);
   d.Timeline->AddObserver(vtkCommand::InteractionEvent, d.TimelineCallback);
+  d.Timeline->AddObserver(vtkCommand::EndInteractionEvent, d.DragEndCallback);
   d.Timeline->EnabledOn();
   d.PlayTime = 0;
   d.showFrame(0);
