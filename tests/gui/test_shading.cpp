@@ -8,6 +8,8 @@
 #include "sfaeFaceViewer.h"
 #include "sfaeShading.h"
 
+#include "window_shot.h"
+
 #include <gtest/gtest.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -40,48 +42,11 @@ using namespace sfae;
 using sfae::test::runSfae;
 using sfae::test::shellQuote;
 
+using sfae::test::grab;
+using sfae::test::Shot;
+
 namespace
 {
-struct Shot
-{
-  int w = 0, h = 0;
-  std::vector<unsigned char> rgb; // rows from the bottom, as VTK reads them
-  const unsigned char* at(int x, int y) const { return &rgb[3 * (size_t(y) * w + x)]; }
-  double luminance(int x, int y) const
-  {
-    const unsigned char* p = at(x, y);
-    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
-  }
-  long changed(const Shot& o, int threshold = 12) const
-  {
-    long n = 0;
-    for (size_t i = 0; i + 2 < rgb.size(); i += 3)
-      for (int c = 0; c < 3; ++c)
-        if (std::abs(int(rgb[i + c]) - int(o.rgb[i + c])) > threshold)
-        {
-          ++n;
-          break;
-        }
-    return n;
-  }
-};
-
-Shot grab(vtkRenderWindow* win)
-{
-  win->Render();
-  vtkNew<vtkWindowToImageFilter> f;
-  f->SetInput(win);
-  f->SetInputBufferTypeToRGB();
-  f->ReadFrontBufferOff();
-  f->Update();
-  Shot s;
-  int* d = f->GetOutput()->GetDimensions();
-  s.w = d[0];
-  s.h = d[1];
-  auto* p = static_cast<unsigned char*>(f->GetOutput()->GetScalarPointer());
-  s.rgb.assign(p, p + size_t(s.w) * s.h * 3);
-  return s;
-}
 
 // One large equilateral triangle facing the camera, its centroid on the view axis, with flat
 // vertex normals and a directional light from the camera: Phong's highlight sits at the
