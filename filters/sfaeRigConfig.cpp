@@ -253,6 +253,14 @@ RigConfig loadRigConfig(const std::string& path)
     cfg.relaxation.maxTriangles =
         static_cast<int>(rigjson::number(rigjson::member(r, "max_triangles", path, "relaxation"),
                                          path, "relaxation.max_triangles", 0, 1e9));
+    if (r.contains("untangle_iterations"))
+      cfg.relaxation.untangleIterations = static_cast<int>(
+          rigjson::number(rigjson::member(r, "untangle_iterations", path, "relaxation"), path,
+                          "relaxation.untangle_iterations", 0, 10000));
+    if (r.contains("max_stretch"))
+      cfg.relaxation.maxStretch =
+          rigjson::number(rigjson::member(r, "max_stretch", path, "relaxation"), path,
+                          "relaxation.max_stretch", 1, 1000);
   }
   // The rotation FAPs of the eyes must really be the rotations the code applies.
   for (const RigEye& e : cfg.eyes)

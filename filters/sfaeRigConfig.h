@@ -86,6 +86,8 @@ struct RigRelaxation
   double pinFraction = 0.1;   ///< a sent FAP pins this fraction of its smallest semi-axis
   int maxExtraRings = 8;      ///< rings the region may grow by while a fold persists
   int maxTriangles = 200;     ///< frames turning more skin triangles than this are left as they are
+  int untangleIterations = 0; ///< untangling steps at most after the smoothing (0: none)
+  double maxStretch = 4;      ///< an untangling may stretch no edge more (unless the frame did)
   bool enabled = false;
 };
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <queue>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 namespace sfae
@@ -675,14 +676,41 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;
     map.ny = static_cast<int>((y1 - map.y0) / map.cell) + 2;
     map.zmax.assign(static_cast<size_t>(map.nx) * map.ny, -std::numeric_limits<float>::infinity());
+    auto raise = [&](double x, double y, double zNew)
+    {
+      const int ci = static_cast<int>((x - map.x0) / map.cell);
+      const int cj = static_cast<int>((y - map.y0) / map.cell);
+      if (ci < 0 || cj < 0 || ci >= map.nx || cj >= map.ny) return;
+      float& z = map.zmax[cj * map.nx + ci];
+      z = std::max(z, static_cast<float>(zNew));
+    };
     for (int i = 0; i < n; ++i)
-      if (part[i] == partId)
-      {
-        const int ci = static_cast<int>((in.points[i][0] - map.x0) / map.cell);
-        const int cj = static_cast<int>((in.points[i][1] - map.y0) / map.cell);
-        float& z = map.zmax[cj * map.nx + ci];
-        z = std::max(z, static_cast<float>(in.points[i][2]));
-      }
+      if (part[i] == partId) raise(in.points[i][0], in.points[i][1], in.points[i][2]);
+    // The teeth's triangles too, at the cell centres they cover: a tooth whose triangles are
+    // larger than a cell leaves no cell under its face empty (a lip there would not be held).
+    for (const auto& t : in.triangles)
+    {
+      if (part[t[0]] != partId || part[t[1]] != partId || part[t[2]] != partId) continue;
+      const V3& a = in.points[t[0]];
+      const V3& b = in.points[t[1]];
+      const V3& c = in.points[t[2]];
+      const double d = (b[1] - c[1]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[1] - c[1]);
+      if (std::abs(d) < 1e-14) continue;
+      const int i0 = static_cast<int>((std::min({a[0], b[0], c[0]}) - map.x0) / map.cell);
+      const int i1 = static_cast<int>((std::max({a[0], b[0], c[0]}) - map.x0) / map.cell);
+      const int j0 = static_cast<int>((std::min({a[1], b[1], c[1]}) - map.y0) / map.cell);
+      const int j1 = static_cast<int>((std::max({a[1], b[1], c[1]}) - map.y0) / map.cell);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i)
+        {
+          const double x = map.x0 + (i + 0.5) * map.cell, y = map.y0 + (j + 0.5) * map.cell;
+          const double l0 = ((b[1] - c[1]) * (x - c[0]) + (c[0] - b[0]) * (y - c[1])) / d;
+          const double l1 = ((c[1] - a[1]) * (x - c[0]) + (a[0] - c[0]) * (y - c[1])) / d;
+          const double l2 = 1 - l0 - l1;
+          if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+          raise(x, y, l0 * a[2] + l1 * b[2] + l2 * c[2]);
+        }
+    }
     std::vector<int> ids;
     for (const auto& a : lipAreas)
       ids.push_back(requireArea(a, rig.file, key));
@@ -703,6 +731,14 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   };
   buildTeeth(UpperTeeth, rig.lips.upperTeethPart, rig.lips.upperAreas, "lips.upper_areas");
   buildTeeth(LowerTeeth, rig.lips.lowerTeethPart, rig.lips.lowerAreas, "lips.lower_areas");
+  // The lips part: a lip the frame does not move is not dragged by the other when folds are
+  // untangled (step 7).
+  RepIsLip.assign(RepCount, 0);
+  for (const auto* names : {&rig.lips.upperAreas, &rig.lips.lowerAreas})
+    for (const std::string& a : *names)
+      if (const int id = indexOf(in.areaNames, a); id >= 0)
+        for (int i = 0; i < n; ++i)
+          if (area[i] == id) RepIsLip[RepOf[i]] = 1;
   // The room each pair has at rest (lips in contact: about 0), in the FAPs' own unit.
   LipContactPairs.clear();
   for (const auto& [top, bottom] : rig.lips.contactPairs)
@@ -1181,13 +1217,18 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   };
   lowerLipContact();
 
-  // 7. skin about to fold is relaxed, then the contact rules hold again.
-  if (relaxFolds(pos))
-  {
-    upperLipContact();
-    lidContact();
-    lowerLipContact();
-  }
+  // 7. skin about to fold is relaxed; the contact rules hold in what it returns. They act on
+  // `pos`, so a candidate is swapped in for them (a swap of two vectors moves no element).
+  relaxFolds(pos,
+             [&](std::vector<V3>& at)
+             {
+               const bool other = &at != &pos;
+               if (other) std::swap(at, pos);
+               upperLipContact();
+               lidContact();
+               lowerLipContact();
+               if (other) std::swap(at, pos);
+             });
 
   vtkSMPTools::For(0, NumPoints,
                    [&](int begin, int end)
@@ -1201,7 +1242,8 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
       fpPositions[3 * k + c] = static_cast<float>(pos[FpSample[k]][c]);
 }
 
-bool RigModel::relaxFolds(std::vector<V3>& pos) const
+bool RigModel::relaxFolds(std::vector<V3>& pos,
+                          const std::function<void(std::vector<V3>&)>& contacts) const
 {
   if (Relax.maxIterations <= 0 || SkinTriangles.empty()) return false;
   const double cosLimit = std::cos(Relax.maxTurnDegrees * kDegree);
@@ -1321,10 +1363,16 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
   // not move stay where the neutral face has them).
   for (int s : FpSample)
     if (s >= 0 && s < NumPoints) pinned[RepOf[s]] = 1;
-  // Skin the frame has not moved stays still (areas a FAP does not weigh stay exactly at rest,
-  // as the tables say): the relaxation reshapes the moving skin only.
+  // Skin the frame has not moved stays still while the region is smoothed (areas a FAP does not
+  // weigh stay at rest, as the tables say): the smoothing reshapes the moving skin only. The
+  // untangling below keeps the feature points and a still lip only.
+  std::vector<char> anchored = pinned;
   for (int i = 0; i < NumPoints; ++i)
-    if (!moved(i)) pinned[RepOf[i]] = 1;
+    if (!moved(i))
+    {
+      pinned[RepOf[i]] = 1;
+      if (RepIsLip[RepOf[i]]) anchored[RepOf[i]] = 1;
+    }
 
   std::vector<V3> disp(RepCount), next;
   for (int r = 0; r < RepCount; ++r)
@@ -1371,11 +1419,181 @@ bool RigModel::relaxFolds(std::vector<V3>& pos) const
     }
     if (!more) break;
   }
-  if (countTurned(pos) >= countTurned(before))
+  // Untangling, where the smoothing leaves a fold (a spike at a pinned feature point, skin
+  // pressed against still skin): each free vertex of a triangle still turned over moves halfway
+  // to the mean of the other corners of its turned triangles (a triangle whose corners move
+  // alike keeps its neutral orientation). Only those vertices move, still skin among them:
+  // skin pressed by a moving neighbour gives way where it would otherwise fold.
+  auto untangle = [&](std::vector<V3>& at, int maxIt)
+  {
+    for (int r : region)
+      disp[r] = sub(at[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
+    auto isTurned = [&](int t)
+    {
+      const auto& tri = SkinTriangles[t];
+      const V3& a = at[tri[0]];
+      return dot(cross(sub(at[tri[1]], a), sub(at[tri[2]], a)), SkinNormal0[t]) < 0;
+    };
+    // The turned triangles, all of the region's rescanned after the contact rules (which may
+    // move any lip or lid vertex); between them only the triangles around moved vertices.
+    std::vector<int> turnedList;
+    auto rescan = [&]()
+    {
+      turnedList.clear();
+      candidates.clear();
+      for (int r : region)
+        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+      for (int t : candidates)
+      {
+        hit[t] = 0;
+        if (isTurned(t)) turnedList.push_back(t);
+      }
+    };
+    rescan();
+    std::vector<V3> acc(RepCount, V3{0, 0, 0});
+    std::vector<int> cnt(RepCount, 0);
+    std::vector<int> touched;
+    size_t fewest = turnedList.size();
+    int sinceFewer = 0;
+    bool held = true; // the contact rules hold at `at`
+    // The contact rules every few steps (each is a pass over the lips and lids); an untangling
+    // that has not reduced the turned triangles for kPatience steps is stuck.
+    constexpr int kContactEvery = 4, kPatience = 100;
+    // The turned list again after `moved` representatives moved: only the triangles around
+    // them can have turned or come back.
+    std::vector<int> next;
+    auto recheck = [&](const std::vector<int>& moved)
+    {
+      next.clear();
+      for (int t : turnedList)
+        hit[t] = 3;
+      for (int r : moved)
+        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2;
+      for (int t : turnedList)
+      {
+        hit[t] = 0;
+        if (isTurned(t)) next.push_back(t);
+      }
+      for (int r : moved)
+        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+        {
+          const int t = RepTri[j];
+          if (hit[t] != 2) continue;
+          hit[t] = 0;
+          if (isTurned(t)) next.push_back(t);
+        }
+      turnedList.swap(next);
+    };
+    std::vector<int> changed;
+    auto holdContacts = [&]()
+    {
+      contacts(at);
+      changed.clear();
+      for (int r : region)
+      {
+        const V3 d = sub(at[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
+        if (d != disp[r]) disp[r] = d, changed.push_back(r);
+      }
+      recheck(changed);
+      held = true;
+    };
+    for (int it = 1; it <= maxIt; ++it)
+    {
+      if (turnedList.empty())
+      {
+        if (held) break;
+        holdContacts(); // mended; does it stay mended with the lips and lids held?
+        if (turnedList.empty()) break;
+      }
+      touched.clear();
+      for (int t : turnedList)
+      {
+        const auto& tri = SkinTriangles[t];
+        const int rr[3] = {RepOf[tri[0]], RepOf[tri[1]], RepOf[tri[2]]};
+        for (int c = 0; c < 3; ++c)
+        {
+          if (anchored[rr[c]]) continue;
+          if (!inRegion[rr[c]])
+          {
+            inRegion[rr[c]] = 1, region.push_back(rr[c]);
+            disp[rr[c]] =
+                sub(at[RepPoint[RepPointStart[rr[c]]]], Neutral[RepPoint[RepPointStart[rr[c]]]]);
+          }
+          if (!cnt[rr[c]]) touched.push_back(rr[c]);
+          acc[rr[c]] = add(acc[rr[c]], add(disp[rr[(c + 1) % 3]], disp[rr[(c + 2) % 3]]));
+          cnt[rr[c]] += 2;
+        }
+      }
+      if (touched.empty()) break; // every turned triangle is held by feature points
+      for (int r : touched)
+      {
+        disp[r] = scale(add(disp[r], scale(acc[r], 1.0 / cnt[r])), 0.5);
+        acc[r] = V3{0, 0, 0};
+        cnt[r] = 0;
+        for (int j = RepPointStart[r]; j < RepPointStart[r + 1]; ++j)
+          at[RepPoint[j]] = add(Neutral[RepPoint[j]], disp[r]);
+      }
+      held = false;
+      // The contact rules hold along the way (and at the end), so what is mended stays mended
+      // after them.
+      recheck(touched);
+      if (it % kContactEvery == 0) holdContacts();
+      if (turnedList.size() < fewest)
+        fewest = turnedList.size(), sinceFewer = 0;
+      else if (++sinceFewer >= kPatience)
+        break; // stuck
+    }
+    if (!held) contacts(at);
+  };
+  // Three ways out, the best kept: the smoothing alone, the smoothing then the untangling, the
+  // untangling alone (from the frame as eq. 3 left it); if none folds less, the frame stays.
+  contacts(pos);
+  std::vector<V3> mended = pos, direct = before;
+  untangle(mended, Relax.untangleIterations);
+  if (countTurned(mended).first > 0) untangle(direct, Relax.untangleIterations);
+  // The largest stretch of an edge of the region's triangles against its neutral length: an
+  // untangling that mends a fold by pulling a vertex far (skin torn into a long thin sliver)
+  // is not taken.
+  auto stretch = [&](const std::vector<V3>& at)
+  {
+    double worst = 0;
+    candidates.clear();
+    for (int r : region)
+      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+    for (int t : candidates)
+    {
+      hit[t] = 0;
+      const auto& tri = SkinTriangles[t];
+      for (int c = 0; c < 3; ++c)
+      {
+        const int a = static_cast<int>(tri[c]), b = static_cast<int>(tri[(c + 1) % 3]);
+        const double l0 = norm(sub(Neutral[a], Neutral[b]));
+        if (l0 > 0) worst = std::max(worst, norm(sub(at[a], at[b])) / l0);
+      }
+    }
+    return worst;
+  };
+  // Fewest triangles turned over first; among equals the least stretched, then the least turned.
+  auto score = [&](const std::vector<V3>& at)
+  {
+    const auto [count, worst] = countTurned(at);
+    return std::make_tuple(count, stretch(at), worst);
+  };
+  const double stretchLimit = std::max(Relax.maxStretch, stretch(before));
+  auto best = score(before);
+  const std::vector<V3>* chosen = &before;
+  for (const std::vector<V3>* c : {&pos, &mended, &direct})
+    if (const auto k = score(*c); k < best && (c == &pos || std::get<1>(k) <= stretchLimit))
+      best = k, chosen = c;
+  if (chosen == &before)
   {
     pos = before;
     return false;
   }
+  if (chosen != &pos) pos = *chosen;
   return true;
 }
 

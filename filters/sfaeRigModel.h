@@ -40,6 +40,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -215,14 +216,16 @@ private:
   bool ApplyLimits = true;
   bool LipContact = true;
 
-  // relaxation of folds
-  bool relaxFolds(std::vector<std::array<double, 3>>& pos) const;
+  // relaxation of folds; `contacts` applies the lip and lid contact rules to a set of positions
+  bool relaxFolds(std::vector<std::array<double, 3>>& pos,
+                  const std::function<void(std::vector<std::array<double, 3>>&)>& contacts) const;
   // W'k of the classes of an influence's spill areas (influence.json "spill"), in place.
   void spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
                     const std::vector<int>& rep, const std::vector<int>& area,
                     const std::vector<char>& spillArea, double width,
                     const std::vector<int>& nbOffsets, const std::vector<int>& nb) const;
   RigRelaxation Relax;
+  std::vector<char> RepIsLip; ///< per representative: in a lip area (lips.upper/lower_areas)
   int RepCount = 0;
   std::vector<int> RepOf;                   ///< per mesh point: its coincidence class
   std::vector<int> RepPointStart, RepPoint; ///< per class: its mesh points

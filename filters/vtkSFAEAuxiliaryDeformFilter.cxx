@@ -3,6 +3,7 @@
 #include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
+#include "sfaeFxFoldGuard.h"
 #include "sfaeFxModel.h"
 
 #include "vtkCellData.h"
@@ -50,6 +51,7 @@ struct vtkSFAEAuxiliaryDeformFilter::Cache
   sfae::Fapu fapu;
   std::vector<EntryVertices> entries;
   std::vector<vtkIdType> touched; // every vertex some entry moves, ascending
+  sfae::fx::FoldGuard guard;      // the model's triangles, so no sum turns skin over
   sfae::ArrayRecycler arrays;     // output points and displacements, reused once no one holds them
 };
 
@@ -219,6 +221,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
         ev.slot[k] = static_cast<int>(
             std::lower_bound(st.touched.begin(), st.touched.end(), ev.ids[k]) - st.touched.begin());
     }
+    st.guard.build(input, neutral);
     st.key = key;
     ++this->PrecomputeCount;
   }
@@ -259,6 +262,12 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
   {
     float* p = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
     float* dp = disp->GetPointer(0);
+    // Where the sum would turn skin over, the deformation gives way there (sfaeFxFoldGuard.h).
+    const std::vector<double> kept = st.guard.keep(p, st.touched, delta);
+    for (size_t j = 0; j < kept.size(); ++j)
+      if (kept[j] != 1.0)
+        for (int c = 0; c < 3; ++c)
+          delta[3 * j + c] *= kept[j];
     vtkSMPTools::For(0, static_cast<vtkIdType>(st.touched.size()),
                      [&](vtkIdType begin, vtkIdType end)
                      {

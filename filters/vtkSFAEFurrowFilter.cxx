@@ -3,6 +3,7 @@
 #include "sfaeArrayRecycler.h"
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
+#include "sfaeFxFoldGuard.h"
 #include "sfaeFxFurrowLine.h"
 #include "sfaeFxModel.h"
 
@@ -43,6 +44,7 @@ struct FurrowVertices
 struct vtkSFAEFurrowFilter::Cache
 {
   sfae::ArrayRecycler arrays; // output points and arrays, reused once no one holds them
+  sfae::fx::FoldGuard guard;  // the model's triangles, so no bulge turns skin over
   sfae::fx::CalibrationSlot<sfae::fx::FurrowCalibration> slot;
   sfae::fx::ModelKey key;
   int smoothing = -1; // LineSmoothingIterations the cache was built with
@@ -221,6 +223,7 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
         vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' " << problem);
       if (fv.spec) st.furrows.push_back(std::move(fv));
     }
+    st.guard.build(input, neutral);
     st.key = key;
     st.smoothing = this->LineSmoothingIterations;
     ++this->PrecomputeCount;
@@ -255,6 +258,15 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
                          height[k] = std::isfinite(h) ? h : 0.0;
                        }
                      });
+    // Where the bulge would turn skin over, it gives way there (sfaeFxFoldGuard.h).
+    std::vector<double> delta(3 * fv.ids.size());
+    for (size_t k = 0; k < fv.ids.size(); ++k)
+      for (int c = 0; c < 3; ++c)
+        delta[3 * k + c] = height[k] * fv.normal[3 * k + c];
+    const std::vector<double> kept =
+        st.guard.keep(static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0), fv.ids, delta);
+    for (size_t k = 0; k < fv.ids.size(); ++k)
+      height[k] *= kept[k];
     for (size_t k = 0; k < fv.ids.size(); ++k)
     {
       const vtkIdType i = fv.ids[k];

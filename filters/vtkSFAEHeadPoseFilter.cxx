@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 vtkStandardNewMacro(vtkSFAEHeadPoseFilter);
 
@@ -159,16 +160,20 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
 
   vtkDataArray* codes = fd->GetArray("FeaturePointCodes");
   vtkDataArray* positions = fd->GetArray("FeaturePointPositions");
-  double pivot[3] = {0, 0, 0};
-  bool found = false;
-  const int spine = sfae::fap(*sfae::fapByName("head_pitch")).featurePoint;
-  if (codes && positions && positions->GetNumberOfComponents() == 3)
-    for (vtkIdType k = 0; k < codes->GetNumberOfTuples() && !found; ++k)
-      if (static_cast<int>(codes->GetComponent(k, 0)) == spine)
+  auto featurePoint = [&](int code, double p[3])
+  {
+    if (!codes || !positions || positions->GetNumberOfComponents() != 3) return false;
+    for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+      if (static_cast<int>(codes->GetComponent(k, 0)) == code)
       {
-        positions->GetTuple(k, pivot);
-        found = true;
+        positions->GetTuple(k, p);
+        return true;
       }
+    return false;
+  };
+  double pivot[3] = {0, 0, 0};
+  const int spine = sfae::fap(*sfae::fapByName("head_pitch")).featurePoint;
+  const bool found = featurePoint(spine, pivot);
   if (!found)
   {
     vtkErrorMacro(<< "the model has no feature point " << sfae::featurePointName(spine)
@@ -180,12 +185,48 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
   RotationMatrix(pitch, yaw, roll, full);
   double axis[3], angle;
   axisAngle(full, axis, angle);
-  const double fade = this->NeckFadeLength;
-  auto weightAt = [&](double y)
+  // Where the head ends and the neck begins: a line in the y-z plane from 7.1 at the back down
+  // along the jaw (its corners 2.13/2.14, when they lie between) to the bottom of the chin
+  // (2.1) at the front. The whole face above it turns (the chin and the mouth are the head's,
+  // five or more centimetres below 7.1); below it the neck fades over NeckFadeLength.
+  std::vector<std::array<double, 2>> edge{{pivot[2], pivot[1]}}; // (z, y), z ascending
   {
-    if (fade <= 0 || y >= pivot[1]) return 1.0;
-    return sfae::smoothRamp(1.0 - (pivot[1] - y) / fade);
+    double chin[3], gl[3], gr[3];
+    const bool hasChin = featurePoint(201, chin);
+    if (featurePoint(213, gl) && featurePoint(214, gr))
+    {
+      const double z = 0.5 * (gl[2] + gr[2]), y = 0.5 * (gl[1] + gr[1]);
+      if (z > pivot[2] && (!hasChin || z < chin[2]) && y < pivot[1]) edge.push_back({z, y});
+    }
+    if (hasChin && chin[2] > edge.back()[0] && chin[1] < edge.back()[1])
+      edge.push_back({chin[2], chin[1]});
+  }
+  auto edgeHeight = [&](double z)
+  {
+    if (z <= edge.front()[0]) return edge.front()[1];
+    for (size_t k = 1; k < edge.size(); ++k)
+      if (z < edge[k][0])
+      {
+        const double t = (z - edge[k - 1][0]) / (edge[k][0] - edge[k - 1][0]);
+        return edge[k - 1][1] + t * (edge[k][1] - edge[k - 1][1]);
+      }
+    return edge.back()[1];
   };
+  // Below the edge the turn fades to nothing at NeckFadeLength below 7.1: the nape fades over
+  // that whole length, the throat over what is left below the chin.
+  const double bottom = pivot[1] - this->NeckFadeLength;
+  auto weightAt = [&](double y, double z)
+  {
+    const double top = edgeHeight(z);
+    if (this->NeckFadeLength <= 0 || y >= top) return 1.0;
+    if (y <= bottom || top <= bottom) return 0.0;
+    return sfae::smoothRamp((y - bottom) / (top - bottom));
+  };
+  // The weights follow the neutral face (an open jaw does not take the chin out of the head).
+  vtkDataArray* neutral = input->GetPointData()->GetArray("NeutralPoints");
+  if (neutral && (neutral->GetNumberOfComponents() != 3 || neutral->GetNumberOfTuples() != n))
+    neutral = nullptr;
+  auto* neutralF = neutral ? vtkFloatArray::FastDownCast(neutral) : nullptr;
   const auto fraction = std::make_unique<FractionalRotation>(angle);
   auto rotationFor = [&](double w, double m[3][3])
   {
@@ -237,7 +278,20 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
                          inPts->GetPoint(i, p);
                          if (inNormals) inNormals->GetTuple(i, nrm);
                        }
-                       const double w = weightAt(p[1]);
+                       double w;
+                       if (neutralF)
+                       {
+                         const float* q = neutralF->GetPointer(3 * i);
+                         w = weightAt(q[1], q[2]);
+                       }
+                       else if (neutral)
+                       {
+                         double q[3];
+                         neutral->GetTuple(i, q);
+                         w = weightAt(q[1], q[2]);
+                       }
+                       else
+                         w = weightAt(p[1], p[2]);
                        if (w <= 0) // below the fade: exactly still
                        {
                          for (int a = 0; a < 3; ++a)
@@ -271,7 +325,7 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
     {
       double p[3], m[3][3] = {};
       positions->GetTuple(k, p);
-      rotationFor(weightAt(p[1]), m);
+      rotationFor(weightAt(p[1], p[2]), m);
       const double r[3] = {p[0] - pivot[0], p[1] - pivot[1], p[2] - pivot[2]};
       for (int a = 0; a < 3; ++a)
         p[a] = pivot[a] + m[a][0] * r[0] + m[a][1] * r[1] + m[a][2] * r[2];

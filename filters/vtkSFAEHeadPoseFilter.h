@@ -7,10 +7,13 @@
 //   R = Ry(yaw) * Rx(pitch) * Rz(roll)
 // (right-hand rotations; fact sheet §8: positive pitch nods down, positive yaw turns to the
 // face's left, positive roll tilts the top of the head to the face's right).
-// Neck blend: points at or above 7.1 turn fully; below it the rotation angle fades smoothly
-// (smoothstep) to 0 over NeckFadeLength cm, so the neck twists instead of tearing and the cut
-// at the bottom of the neck stays still. The blended rotation is the same axis with a
-// w-scaled angle (w = 1 above 7.1), so a point and its normal use the same rotation.
+// Neck blend: the head ends at a line in the y-z plane from 7.1 at the back, along the jaw's
+// corners (2.13/2.14) to the bottom of the chin (2.1) at the front; points above it turn fully
+// and below it the rotation angle fades smoothly (smoothstep) to 0 at NeckFadeLength cm below
+// 7.1 (the nape fades over that length, the throat over what is left below the chin), so the
+// neck twists and bends instead of tearing or folding and the cut at the bottom stays still. The
+// weight follows each point's neutral position (NeutralPoints when present). The blended
+// rotation is the same axis with a w-scaled angle, so a point and its normal turn alike.
 // "FeaturePointPositions" is replaced by the rotated positions; other arrays pass through.
 #pragma once
 
@@ -26,8 +29,9 @@ public:
   vtkTypeMacro(vtkSFAEHeadPoseFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Length (cm) below 7.1 over which the neck fades to still. Default 5 cm; 0 = no blend
-  /// (everything turns, including the neck).
+  /// How far (cm) below 7.1 the neck is still: the turn fades from the head's lower edge to
+  /// nothing there. Default 14 cm (the built-in face's neck is 14.6 cm long from 7.1 to its
+  /// cut); 0 = no blend (everything turns, including the neck).
   vtkSetClampMacro(NeckFadeLength, double, 0.0, 1000.0);
   vtkGetMacro(NeckFadeLength, double);
 
@@ -39,7 +43,7 @@ protected:
   ~vtkSFAEHeadPoseFilter() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double NeckFadeLength = 5.0;
+  double NeckFadeLength = 14.0;
 
 private:
   struct Recycler; // output points and normals, reused once no one holds them

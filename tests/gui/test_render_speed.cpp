@@ -19,6 +19,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <cstring>
@@ -112,10 +114,16 @@ struct CullingRun
 // One render of `pipeline` at `frame`: whether the face was drawn with back faces culled, and the
 // picture; with `forceTwoSided` culling is switched off after FaceScene decided (the reference).
 CullingRun renderOnce(FacePipeline& pipeline, const FapFrame& frame, CameraPreset camera,
-                      bool forceTwoSided)
+                      bool forceTwoSided, vtkAlgorithm* after = nullptr)
 {
   FaceScene scene;
-  scene.setInputConnection(pipeline.outputPort());
+  if (after)
+  {
+    after->SetInputConnection(pipeline.outputPort());
+    scene.setInputConnection(after->GetOutputPort());
+  }
+  else
+    scene.setInputConnection(pipeline.outputPort());
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -156,10 +164,18 @@ TEST(RenderSpeed, BackFacesAreCulledOnlyWhereNoneCanShow)
   EXPECT_EQ(differingBytes(culled.picture, twoSided.picture), 0)
       << "from the front no back face of the built-in face shows";
 
-  // A frame that turns skin over: open_jaw far past its range folds a few triangles.
+  // A frame that turns skin over is drawn two-sided. The fold relaxation mends the built-in
+  // face's own folds (open_jaw far past its range used to turn a few triangles), so the turn is
+  // made here: the frame mirrored after the pipeline turns every triangle over its neutral
+  // orientation, which NeutralPoints still holds.
   FapFrame far;
   far.set(3, 1000);
-  EXPECT_FALSE(renderOnce(face, far, CameraPreset::Front, false).culled);
+  EXPECT_TRUE(renderOnce(face, far, CameraPreset::Front, false).culled);
+  vtkNew<vtkTransform> mirror;
+  mirror->Scale(-1, 1, 1);
+  vtkNew<vtkTransformPolyDataFilter> mirrored;
+  mirrored->SetTransform(mirror);
+  EXPECT_FALSE(renderOnce(face, far, CameraPreset::Front, false, mirrored).culled);
 
   // The lattice makes no promise about its back: it is drawn two-sided.
   auto lattice = FacePipeline::onLattice();

@@ -142,9 +142,10 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 46 of 254 samples (built-in face), 77 (ICT head); corpus
-  // 10 of 317 frames, 88. About 10 % above, for the sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{51, 12} : FoldBudget{85, 97};
+  // Measured on this commit: sweep 8 of 254 samples (built-in face), 21 (ICT head); corpus
+  // 0 of 317 frames, 1. About 10 % above, for the sanitizer build's different rounding; the
+  // built-in face's corpus stays at zero.
+  return head == "built-in face" ? FoldBudget{9, 0} : FoldBudget{23, 2};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the

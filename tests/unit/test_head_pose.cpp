@@ -103,7 +103,7 @@ TEST(HeadPose, RotatesByTheComposedMatrixAboveTheSpine)
 
 TEST(HeadPose, NeckFadesToStill)
 {
-  const P3 c = featurePointPosition(face(), 701);
+  const P3 c = featurePointPosition(face(), 701), chin = featurePointPosition(face(), 201);
   auto out = posed(0, 20000, 0, 3.0);
   double lowMotion = 0, midMotion = -1;
   for (vtkIdType i = 0; i < face()->GetNumberOfPoints(); ++i)
@@ -111,11 +111,51 @@ TEST(HeadPose, NeckFadesToStill)
     P3 p, q;
     face()->GetPoint(i, p.data());
     out->GetPoint(i, q.data());
-    if (p[1] < c[1] - 3.0) lowMotion = std::max(lowMotion, distance(p, q));
+    // the neck: below the chin (the head's lower edge is nowhere lower) and the fade
+    if (p[1] < std::min(c[1] - 3.0, chin[1] - 1e-3))
+      lowMotion = std::max(lowMotion, distance(p, q));
     if (p[1] < c[1] - 1.0 && p[1] > c[1] - 2.0) midMotion = std::max(midMotion, distance(p, q));
   }
   EXPECT_EQ(lowMotion, 0.0) << "below the fade the neck is still";
   EXPECT_GT(midMotion, 0.0) << "inside the fade it turns partly";
+}
+
+// The head ends at the jaw line, not at the height of 7.1: the chin and the mouth, centimetres
+// below the top of the spine, turn with the head (a nod used to leave them behind, torn off the
+// face), and the throat below the chin bends.
+TEST(HeadPose, TheWholeFaceTurnsWithTheHead)
+{
+  const double pitch = 0.5;
+  auto out = posed(pitch / 1e-5, 0, 0, 14.0);
+  double m[3][3];
+  vtkSFAEHeadPoseFilter::RotationMatrix(pitch, 0, 0, m);
+  const P3 c = featurePointPosition(face(), 701);
+  for (int code : {201, 202, 203, 204, 802, 803, 810, 903})
+  {
+    const P3 p = featurePointPosition(face(), code), q = featurePointPosition(out, code);
+    const double r[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+    P3 expected;
+    for (int a = 0; a < 3; ++a)
+      expected[a] = c[a] + m[a][0] * r[0] + m[a][1] * r[1] + m[a][2] * r[2];
+    EXPECT_LT(distance(q, expected), 1e-3) << "feature point " << code;
+  }
+  // Below the chin the throat turns partly, and the neck's cut stays still.
+  const P3 chin = featurePointPosition(face(), 201);
+  double cutMotion = 0, throatMotion = 0;
+  double lowest = 1e9;
+  for (vtkIdType i = 0; i < face()->GetNumberOfPoints(); ++i)
+    lowest = std::min(lowest, face()->GetPoint(i)[1]);
+  for (vtkIdType i = 0; i < face()->GetNumberOfPoints(); ++i)
+  {
+    P3 p, q;
+    face()->GetPoint(i, p.data());
+    out->GetPoint(i, q.data());
+    if (p[1] < lowest + 0.3) cutMotion = std::max(cutMotion, distance(p, q));
+    if (p[1] < chin[1] - 1 && p[1] > chin[1] - 2 && p[2] > chin[2] - 4)
+      throatMotion = std::max(throatMotion, distance(p, q));
+  }
+  EXPECT_LT(cutMotion, 1e-6) << "the bottom of the neck stays where it is";
+  EXPECT_GT(throatMotion, 0.5) << "the throat under the chin bends with the nod";
 }
 
 TEST(HeadPose, DrivenByTheDeformFilter)
