@@ -4,6 +4,7 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <cmath>
 #include <map>
@@ -55,7 +56,7 @@ void FoldGuard::build(vtkPolyData* model, const std::vector<std::array<double, 3
     for (vtkIdType v : Triangles[t])
       Tri[fill[v]++] = static_cast<int>(t);
   SlotOf.assign(n, -1);
-  Seen.assign(Triangles.size(), 0);
+  Sets.clear();
   std::map<V3, int> groups;
   GroupOf.resize(n);
   for (vtkIdType i = 0; i < n; ++i)
@@ -64,11 +65,28 @@ void FoldGuard::build(vtkPolyData* model, const std::vector<std::array<double, 3
   GroupHalvings.assign(groups.size(), 0);
 }
 
-std::vector<double> FoldGuard::keep(const float* base, const std::vector<vtkIdType>& ids,
+int FoldGuard::watch(const std::vector<vtkIdType>& ids)
+{
+  Watched w;
+  w.ids = ids;
+  const vtkIdType n = static_cast<vtkIdType>(SlotOf.size());
+  std::vector<char> seen(Triangles.size(), 0);
+  for (vtkIdType v : ids)
+    if (v >= 0 && v < n)
+      for (int j = TriStart[v]; j < TriStart[v + 1]; ++j)
+        if (!seen[Tri[j]]) seen[Tri[j]] = 1, w.triangles.push_back(Tri[j]);
+  Sets.push_back(std::move(w));
+  return static_cast<int>(Sets.size()) - 1;
+}
+
+std::vector<double> FoldGuard::keep(int handle, const float* base,
                                     const std::vector<double>& delta) const
 {
+  if (handle < 0 || handle >= static_cast<int>(Sets.size())) return {};
+  const Watched& set = Sets[handle];
+  const std::vector<vtkIdType>& ids = set.ids;
   std::vector<double> kept(ids.size(), 1.0);
-  if (Triangles.empty() || ids.empty()) return kept;
+  if (set.triangles.empty()) return kept;
   const vtkIdType n = static_cast<vtkIdType>(SlotOf.size());
   for (size_t k = 0; k < ids.size(); ++k)
     if (ids[k] >= 0 && ids[k] < n) SlotOf[ids[k]] = static_cast<int>(k);
@@ -88,20 +106,29 @@ std::vector<double> FoldGuard::keep(const float* base, const std::vector<vtkIdTy
         triangleNormal(at(tri[0], withDelta), at(tri[1], withDelta), at(tri[2], withDelta));
     return nrm[0] * Normal0[t][0] + nrm[1] * Normal0[t][1] + nrm[2] * Normal0[t][2];
   };
-  // The triangles the effect can turn: those around a vertex it moves, turned over by it (not
-  // already turned before it).
-  std::vector<int> watched;
-  for (vtkIdType v : ids)
-    if (v >= 0 && v < n)
-      for (int j = TriStart[v]; j < TriStart[v + 1]; ++j)
-        if (!Seen[Tri[j]]) Seen[Tri[j]] = 1, watched.push_back(Tri[j]);
+  // The triangles this effect turns over (not those turned before it): one parallel pass over
+  // the watched triangles, which in most frames finds none.
+  std::vector<char> turnedHere(set.triangles.size(), 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(set.triangles.size()),
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType k = begin; k < end; ++k)
+                     {
+                       const int t = set.triangles[k];
+                       turnedHere[k] = facing(t, true) < 0 && facing(t, false) >= 0;
+                     }
+                   });
   std::vector<int> mine;
-  for (int t : watched)
-  {
-    Seen[t] = 0;
-    if (facing(t, false) >= 0) mine.push_back(t);
-  }
-  for (int round = 0; round <= kMaxHalvings; ++round)
+  for (size_t k = 0; k < turnedHere.size(); ++k)
+    if (turnedHere[k]) mine.push_back(set.triangles[k]);
+  // Halving the delta at some corners can turn a neighbour over: the triangles around them
+  // are watched too from then on.
+  std::vector<char> watched;
+  if (!mine.empty()) watched.assign(Triangles.size(), 0);
+  for (int t : mine)
+    watched[t] = 1;
+  std::vector<int> touchedGroups;
+  for (int round = 0; round <= kMaxHalvings && !mine.empty(); ++round)
   {
     std::vector<int> turned;
     for (int t : mine)
@@ -112,8 +139,12 @@ std::vector<double> FoldGuard::keep(const float* base, const std::vector<vtkIdTy
       {
         if (SlotOf[v] < 0) continue;
         const int g = GroupOf[v];
-        if (GroupHalvings[g] == round) // once per vertex and round
-          GroupKept[g] = ++GroupHalvings[g] > kMaxHalvings ? 0.0 : GroupKept[g] * 0.5;
+        if (GroupHalvings[g] != round) continue; // once per vertex and round
+        if (GroupHalvings[g] == 0) touchedGroups.push_back(g);
+        GroupKept[g] = ++GroupHalvings[g] > kMaxHalvings ? 0.0 : GroupKept[g] * 0.5;
+        for (int j = TriStart[v]; j < TriStart[v + 1]; ++j)
+          if (!watched[Tri[j]] && facing(Tri[j], false) >= 0)
+            watched[Tri[j]] = 1, mine.push_back(Tri[j]);
       }
   }
   for (size_t k = 0; k < ids.size(); ++k)
@@ -123,8 +154,8 @@ std::vector<double> FoldGuard::keep(const float* base, const std::vector<vtkIdTy
     kept[k] = GroupKept[GroupOf[v]];
     SlotOf[v] = -1;
   }
-  for (vtkIdType v : ids) // the scratch back to rest for the next frame
-    if (v >= 0 && v < n) GroupKept[GroupOf[v]] = 1.0, GroupHalvings[GroupOf[v]] = 0;
+  for (int g : touchedGroups) // the scratch back to rest for the next frame
+    GroupKept[g] = 1.0, GroupHalvings[g] = 0;
   return kept;
 }
 

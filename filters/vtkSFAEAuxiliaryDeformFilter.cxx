@@ -52,6 +52,7 @@ struct vtkSFAEAuxiliaryDeformFilter::Cache
   std::vector<EntryVertices> entries;
   std::vector<vtkIdType> touched; // every vertex some entry moves, ascending
   sfae::fx::FoldGuard guard;      // the model's triangles, so no sum turns skin over
+  int guarded = -1;               // the guard's handle of `touched`
   sfae::ArrayRecycler arrays;     // output points and displacements, reused once no one holds them
 };
 
@@ -222,6 +223,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
             std::lower_bound(st.touched.begin(), st.touched.end(), ev.ids[k]) - st.touched.begin());
     }
     st.guard.build(input, neutral);
+    st.guarded = st.guard.watch(st.touched);
     st.key = key;
     ++this->PrecomputeCount;
   }
@@ -263,7 +265,7 @@ int vtkSFAEAuxiliaryDeformFilter::RequestData(vtkInformation*, vtkInformationVec
     float* p = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
     float* dp = disp->GetPointer(0);
     // Where the sum would turn skin over, the deformation gives way there (sfaeFxFoldGuard.h).
-    const std::vector<double> kept = st.guard.keep(p, st.touched, delta);
+    const std::vector<double> kept = st.guard.keep(st.guarded, p, delta);
     for (size_t j = 0; j < kept.size(); ++j)
       if (kept[j] != 1.0)
         for (int c = 0; c < 3; ++c)

@@ -38,6 +38,7 @@ struct FurrowVertices
   std::vector<vtkIdType> ids;
   std::vector<float> factor;
   std::vector<float> normal; // 3 per vertex
+  int guarded = -1;          // the fold guard's handle of ids
 };
 } // namespace
 
@@ -224,6 +225,8 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
       if (fv.spec) st.furrows.push_back(std::move(fv));
     }
     st.guard.build(input, neutral);
+    for (FurrowVertices& fv : st.furrows)
+      fv.guarded = st.guard.watch(fv.ids);
     st.key = key;
     st.smoothing = this->LineSmoothingIterations;
     ++this->PrecomputeCount;
@@ -263,8 +266,8 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     for (size_t k = 0; k < fv.ids.size(); ++k)
       for (int c = 0; c < 3; ++c)
         delta[3 * k + c] = height[k] * fv.normal[3 * k + c];
-    const std::vector<double> kept =
-        st.guard.keep(static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0), fv.ids, delta);
+    const std::vector<double> kept = st.guard.keep(
+        fv.guarded, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0), delta);
     for (size_t k = 0; k < fv.ids.size(); ++k)
       height[k] *= kept[k];
     for (size_t k = 0; k < fv.ids.size(); ++k)

@@ -40,6 +40,27 @@ writer.SetFileName(sys.argv[3])
 writer.SetInputConnection(append.GetOutputPort())
 writer.Write()
 PY
+  # A nod to the head_pitch limit (34 degrees), from the side: the whole face turns, the throat
+  # bends (README, "Folds": the head used to end at the height of 7.1).
+  x $sfae render --set head_pitch=60000 --camera side --size 500x500 --out "$tmp/c.png"
+  x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json --set head_pitch=60000 \
+    --camera side --size 500x500 --out "$tmp/d.png" 2>/dev/null
+  /usr/bin/python3 - "$tmp/c.png" "$tmp/d.png" "$out/nod_builtin_and_ict.png" <<'PY'
+import sys
+import vtk
+append = vtk.vtkImageAppend()
+append.SetAppendAxis(0)
+for name in sys.argv[1:3]:
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(name)
+    reader.Update()
+    append.AddInputData(reader.GetOutput())
+append.Update()
+writer = vtk.vtkPNGWriter()
+writer.SetFileName(sys.argv[3])
+writer.SetInputConnection(append.GetOutputPort())
+writer.Write()
+PY
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"
