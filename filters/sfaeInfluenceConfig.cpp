@@ -107,6 +107,22 @@ InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bo
       cfg.limits[n] = {lo, hi};
     }
   }
+  if (auto it = root.find("overlap_groups"); it != root.end())
+  {
+    if (!it->is_array()) rigjson::fail(path, "overlap_groups", "expected [[group, ...], ...]");
+    for (size_t k = 0; k < it->size(); ++k)
+    {
+      const std::string key = "overlap_groups[" + std::to_string(k) + "]";
+      const auto& list = (*it)[k];
+      if (!list.is_array() || list.empty())
+        rigjson::fail(path, key, "expected a list of feature-point groups (2 for 2.x, ...)");
+      std::vector<int> groups;
+      for (size_t j = 0; j < list.size(); ++j)
+        groups.push_back(static_cast<int>(
+            rigjson::number(list[j], path, key + "[" + std::to_string(j) + "]", 2, 11)));
+      cfg.overlapGroups.push_back(groups);
+    }
+  }
   if (auto it = root.find("fp_area_blend"); it != root.end())
     cfg.fpAreaBlend = rigjson::number(*it, path, "fp_area_blend", 0, 64);
   if (auto it = root.find("limit_knee"); it != root.end())

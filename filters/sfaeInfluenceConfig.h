@@ -44,6 +44,11 @@ struct InfluenceConfig
   /// Near its feature point an area of influence moves every area alike: W'k is drawn towards
   /// 1 as W'k + (1 - W'k) W(d)^fpAreaBlend (0 = W'k as given; areas of weight 0 stay still).
   double fpAreaBlend = 0;
+  /// Which sent FAPs' amplitudes are solved together so each sent feature point moves by
+  /// exactly its value where areas overlap: FAPs whose feature points are of one MPEG-4 group
+  /// (2.x, 4.x, ...), the groups of each inner list counting as one (e.g. {2, 8}: the inner and
+  /// outer lips). Empty (the key absent): every overlapping pair.
+  std::vector<std::vector<int>> overlapGroups;
   std::map<int, InfluenceSpec> faps; ///< by FAP number
 };
 

@@ -499,9 +499,20 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     }
 
   // Coupling[f][g]: how far slot g's unit amplitude moves slot f's feature point along f's
-  // own direction, in f's FAP units (1 on the diagonal).
+  // own direction, in f's FAP units (1 on the diagonal). Only FAPs of one feature are solved
+  // together (influence.json "overlap_groups"): a small puff must not hold its cheek point
+  // against the stretched lip corners' pull, which would pull the cheek back hard.
   {
     const size_t m = EqFaps.size();
+    auto featureOf = [&](size_t slot)
+    {
+      const int group = fap(EqFaps[slot]).featurePoint / 100;
+      for (size_t k = 0; k < influence.overlapGroups.size(); ++k)
+        for (int g : influence.overlapGroups[k])
+          if (g == group) return 100 + static_cast<int>(k); // merged groups
+      return group;
+    };
+    const bool everyPair = influence.overlapGroups.empty();
     Coupling.assign(m * m, 0.0);
     for (size_t f = 0; f < m; ++f)
     {
@@ -509,9 +520,9 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       const double lenF = norm(EqDir[f]);
       for (int e = Offsets[fpS]; e < Offsets[fpS + 1]; ++e)
       {
-        const int g = Slot[e];
-        Coupling[f * m + g] =
-            static_cast<size_t>(g) == f ? 1.0 : Weight[e] * dot(EqDir[g], EqDir[f]) / (lenF * lenF);
+        const size_t g = static_cast<size_t>(Slot[e]);
+        if (g != f && !everyPair && featureOf(g) != featureOf(f)) continue;
+        Coupling[f * m + g] = g == f ? 1.0 : Weight[e] * dot(EqDir[g], EqDir[f]) / (lenF * lenF);
       }
     }
   }

@@ -489,8 +489,8 @@ inline const std::vector<BadInputCase>& badInputCases()
                      "\"raise_b_midlip\": {\"radii\": [1, 1, 1]},\n    \"raise_b_midlip\": {");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
-        "influence.json:41: key 'faps.raise_b_midlip' is given twice in one object (also on line "
-        "40): only one of them could be used; remove or rename one",
+        "influence.json:43: key 'faps.raise_b_midlip' is given twice in one object (also on line "
+        "42): only one of them could be used; remove or rename one",
         1);
     add(
         "data-spill-unknown-area", "data file: a FAP spills into an area the model does not have",

@@ -143,9 +143,9 @@ struct FoldBudget
 FoldBudget budgetOf(const std::string& head)
 {
   // Measured on this commit: sweep 8 of 254 samples (built-in face), 21 (ICT head); corpus
-  // 0 of 317 frames, 1. About 10 % above, for the sanitizer build's different rounding; the
-  // built-in face's corpus stays at zero.
-  return head == "built-in face" ? FoldBudget{9, 0} : FoldBudget{23, 2};
+  // 0 of 317 frames on both. About 10 % above for the sweep, one frame for the corpus, for the
+  // sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{9, 1} : FoldBudget{23, 1};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
@@ -292,4 +292,38 @@ TEST(Folds, ConformanceWithEveryFilterOn)
     }
   }
   EXPECT_GT(checked, 80);
+}
+
+// Only the FAPs of one feature are solved together where their areas overlap
+// (influence.json "overlap_groups"): a puff of 10 sent on the way to a wide smile used to hold
+// its cheek point against the stretched corners' pull, pulling the cheek back by up to 0.45 cm
+// on the ICT head and folding the lip corners. Now the puff adds to what the corners do.
+TEST(Folds, ASmallPuffDoesNotHoldTheCheekAgainstAStretchedMouth)
+{
+  std::map<int, double> smile;
+  for (const char* name : {"stretch_l_cornerlip", "stretch_r_cornerlip", "stretch_l_cornerlip_o",
+                           "stretch_r_cornerlip_o"})
+    smile[*sfae::fapByName(name)] = 579;
+  for (const char* name :
+       {"raise_l_cornerlip", "raise_r_cornerlip", "raise_l_cornerlip_o", "raise_r_cornerlip_o"})
+    smile[*sfae::fapByName(name)] = 590;
+  std::map<int, double> puffed = smile;
+  puffed[*sfae::fapByName("puff_l_cheek")] = 10;
+  puffed[*sfae::fapByName("puff_r_cheek")] = 10;
+  for (Head& h : heads())
+  {
+    const vtkIdType cheek = fpVertex(h.neutral, 501);
+    ASSERT_GE(cheek, 0) << h.name;
+    h.pipeline->setFrame(frameOf(smile));
+    double a[3], b[3];
+    h.pipeline->update()->GetPoint(cheek, a);
+    const sfae::FoldReport r = foldsOf(h, frameOf(puffed));
+    h.pipeline->update()->GetPoint(cheek, b);
+    EXPECT_EQ(r.total(), 0) << h.name << ": " << r.summary();
+    // The puff's own 10 ES units are 0.06 cm on these heads; its point stays where the corners
+    // put it, give or take that.
+    const double moved = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                   (a[2] - b[2]) * (a[2] - b[2]));
+    EXPECT_LT(moved, 0.12) << h.name;
+  }
 }
