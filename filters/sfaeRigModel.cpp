@@ -1274,6 +1274,16 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
   // the triangles of the region (nothing else moves while it relaxes).
   std::vector<char> hit(SkinTriangles.size(), 0);
   std::vector<int> candidates;
+  // `candidates` := the skin triangles of the region's vertices, each once.
+  auto regionTriangles = [&]()
+  {
+    candidates.clear();
+    for (int r : region)
+      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
+        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+    for (int t : candidates)
+      hit[t] = 0;
+  };
   bool first = true;
   int lastFound = 0;
   auto addTurned = [&]()
@@ -1296,13 +1306,9 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
     }
     else
     {
-      candidates.clear();
-      for (int r : region)
-        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+      regionTriangles();
       for (int t : candidates)
       {
-        hit[t] = 0;
         if (turned(t)) found.push_back(t);
       }
     }
@@ -1343,13 +1349,9 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
   {
     int count = 0;
     double worst = 1;
-    candidates.clear();
-    for (int r : region)
-      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+    regionTriangles();
     for (int t : candidates)
     {
-      hit[t] = 0;
       const auto& tri = SkinTriangles[t];
       const V3& a = at[tri[0]];
       const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
@@ -1451,13 +1453,9 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
     auto rescan = [&]()
     {
       turnedList.clear();
-      candidates.clear();
-      for (int r : region)
-        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+      regionTriangles();
       for (int t : candidates)
       {
-        hit[t] = 0;
         if (isTurned(t)) turnedList.push_back(t);
       }
     };
@@ -1570,13 +1568,9 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
   auto stretch = [&](const std::vector<V3>& at)
   {
     double worst = 0;
-    candidates.clear();
-    for (int r : region)
-      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
+    regionTriangles();
     for (int t : candidates)
     {
-      hit[t] = 0;
       const auto& tri = SkinTriangles[t];
       for (int c = 0; c < 3; ++c)
       {

@@ -5,6 +5,25 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=examples/gallery
+# Two pictures side by side in one PNG: side_by_side LEFT RIGHT OUT.
+side_by_side() {
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
+import sys
+import vtk
+append = vtk.vtkImageAppend()
+append.SetAppendAxis(0)
+for name in sys.argv[1:3]:
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(name)
+    reader.Update()
+    append.AddInputData(reader.GetOutput())
+append.Update()
+writer = vtk.vtkPNGWriter()
+writer.SetFileName(sys.argv[3])
+writer.SetInputConnection(append.GetOutputPort())
+writer.Write()
+PY
+}
 x() { xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"; }
 # The picture tests write into SFAE_GALLERY_DIR when it is set.
 SFAE_GALLERY_DIR="$(pwd)/$out" x build/bin/sfae_gui_tests \
@@ -24,43 +43,13 @@ if [ -f "$ict" ]; then
   x $sfae render "${fear[@]}" --camera front --size 500x500 --out "$tmp/a.png"
   x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json "${fear[@]}" \
     --camera front --size 500x500 --out "$tmp/b.png" 2>/dev/null
-  /usr/bin/python3 - "$tmp/a.png" "$tmp/b.png" "$out/fear_frame_builtin_and_ict.png" <<'PY'
-import sys
-import vtk
-append = vtk.vtkImageAppend()
-append.SetAppendAxis(0)
-for name in sys.argv[1:3]:
-    reader = vtk.vtkPNGReader()
-    reader.SetFileName(name)
-    reader.Update()
-    append.AddInputData(reader.GetOutput())
-append.Update()
-writer = vtk.vtkPNGWriter()
-writer.SetFileName(sys.argv[3])
-writer.SetInputConnection(append.GetOutputPort())
-writer.Write()
-PY
+  side_by_side "$tmp/a.png" "$tmp/b.png" "$out/fear_frame_builtin_and_ict.png"
   # A nod to the head_pitch limit (34 degrees), from the side: the whole face turns, the throat
   # bends (README, "Folds": the head used to end at the height of 7.1).
   x $sfae render --set head_pitch=60000 --camera side --size 500x500 --out "$tmp/c.png"
   x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json --set head_pitch=60000 \
     --camera side --size 500x500 --out "$tmp/d.png" 2>/dev/null
-  /usr/bin/python3 - "$tmp/c.png" "$tmp/d.png" "$out/nod_builtin_and_ict.png" <<'PY'
-import sys
-import vtk
-append = vtk.vtkImageAppend()
-append.SetAppendAxis(0)
-for name in sys.argv[1:3]:
-    reader = vtk.vtkPNGReader()
-    reader.SetFileName(name)
-    reader.Update()
-    append.AddInputData(reader.GetOutput())
-append.Update()
-writer = vtk.vtkPNGWriter()
-writer.SetFileName(sys.argv[3])
-writer.SetInputConnection(append.GetOutputPort())
-writer.Write()
-PY
+  side_by_side "$tmp/c.png" "$tmp/d.png" "$out/nod_builtin_and_ict.png"
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"
