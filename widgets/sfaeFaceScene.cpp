@@ -1,5 +1,7 @@
 #include "sfaeFaceScene.h"
 
+#include "sfaeBackgroundCache.h"
+
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCallbackCommand.h>
@@ -202,7 +204,7 @@ private:
 vtkStandardNewMacro(FxaaRegion);
 } // namespace
 
-FaceScene::FaceScene()
+FaceScene::FaceScene() : Background(vtkSmartPointer<BackgroundCache>::New())
 {
   this->Actor->SetMapper(this->Mapper);
   applyShading(this->Actor, this->Shading); // real Gouraud by default: see sfaeShading.h
@@ -214,13 +216,20 @@ FaceScene::FaceScene()
   p->SetSpecularPower(14);
   p->SetColor(0.93, 0.76, 0.66);
   this->useBaseColor();
+  this->Renderer->AddViewProp(this->Background); // first: it captures before anything draws
   this->Renderer->AddActor(this->Actor);
   this->Renderer->AddViewProp(vtkNew<FxaaRegion>()); // FXAA where it can change pixels
-  // Before each render: cull back faces when the model allows it (updateCulling).
+  // Before each render: the cached background goes in, and back faces are culled when the
+  // model allows it (updateCulling).
   vtkNew<vtkCallbackCommand> beforeRender;
   beforeRender->SetClientData(this);
-  beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-                            { static_cast<FaceScene*>(self)->updateCulling(); });
+  beforeRender->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void*)
+      {
+        auto* scene = static_cast<FaceScene*>(self);
+        scene->Background->beforeRender(scene->Renderer);
+        scene->updateCulling();
+      });
   this->Renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
   this->Renderer->GradientBackgroundOn();
   this->Renderer->SetBackground(0.16, 0.17, 0.20);

@@ -20,6 +20,7 @@ class vtkRenderer;
 
 namespace sfae
 {
+class BackgroundCache;
 
 enum class CameraPreset
 {
@@ -70,6 +71,7 @@ public:
 
 private:
   vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<BackgroundCache> Background; // drawn once, copied in every frame
   vtkNew<vtkActor> Actor;
   vtkNew<vtkPolyDataMapper> Mapper;
   CameraPreset Preset = CameraPreset::Front;

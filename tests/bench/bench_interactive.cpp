@@ -6,7 +6,7 @@
 // many opening as closing drags. Reports the frames per second of each drag and the median of
 // each mode.
 //
-//   sfae_bench_interactive [--quick] [--offscreen] [--drags-only] [--drags-only] [--moves N]
+//   sfae_bench_interactive [--quick] [--offscreen] [--drags-only] [--moves N]
 //   [--drags N] [--json FILE]
 #include "bench_common.h"
 
@@ -65,8 +65,6 @@ Options parse(int argc, char** argv)
       o.moves = 10, o.drags = 1;
     else if (a == "--offscreen")
       o.offscreen = true;
-    else if (a == "--drags-only")
-      o.dragsOnly = true;
     else if (a == "--drags-only")
       o.dragsOnly = true;
     else if (a == "--moves")
@@ -135,6 +133,11 @@ double rerenderRate(vtkRenderWindow* window, int runs, int renders)
         renders / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return sfaebench::median(rates);
+}
+// The scene's background (FaceScene's BackgroundCache prop): part of every frame.
+bool isBackground(vtkProp* p)
+{
+  return p->IsA("BackgroundCache") != 0;
 }
 // rerenderRate with only the props `show` accepts visible. The widgets make their
 // representations visible again as they render, so the props are hidden before every render.
@@ -248,16 +251,16 @@ int main(int argc, char** argv)
       viewer.setShading(m.shading);
       // The same window re-rendered with nothing changed: the renderer's share of a frame.
       m.renderMed = rerenderRate(viewer.window(), o.drags, o.moves);
-      // The face alone (the 3D actors).
-      m.faceMed = rerenderRateShowing(viewer.window(), o.drags, o.moves,
-                                      [](vtkProp* p) { return p->IsA("vtkActor") != 0; });
+      // The face alone (the 3D actors, over the background).
+      m.faceMed =
+          rerenderRateShowing(viewer.window(), o.drags, o.moves,
+                              [](vtkProp* p) { return p->IsA("vtkActor") || isBackground(p); });
     }
     viewer.setShading(sfae::ShadingMode::Gouraud);
     // Nothing shown: what a displayed frame costs with nothing in it (background, VTK's
     // framebuffer blits, the swap to the X server), the ceiling of any frame rate in this window.
-    const double emptyMed = o.dragsOnly ? 0.0
-                                        : rerenderRateShowing(viewer.window(), o.drags, o.moves,
-                                                              [](vtkProp*) { return false; });
+    const double emptyMed =
+        o.dragsOnly ? 0.0 : rerenderRateShowing(viewer.window(), o.drags, o.moves, isBackground);
     std::printf("interactive: %s, 1280x720, %s, %d drags of %d moves per shading mode:",
                 sfaebench::machineLine().c_str(), o.offscreen ? "offscreen" : "Xvfb window",
                 o.drags, o.moves);

@@ -1,8 +1,9 @@
 // What the render path skips for speed must not change a byte of the picture: FXAA limited to
 // the screen rectangle of the 3D props (FaceScene's FxaaRegion prop) against FXAA over the whole
 // window, in every shading mode, from every camera, with the translucent ellipsoid overlay; and
-// two renders of the same frame give the same bytes; back-face culling only where no back face
-// can show.
+// two renders of the same frame give the same bytes; the gradient background copied in from
+// its first drawing (BackgroundCache) against VTK drawing it, through colour and size changes;
+// back-face culling only where no back face can show.
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceScene.h"
 #include "sfaeOverlays.h"
@@ -44,13 +45,18 @@ std::vector<unsigned char> grab(vtkRenderWindow* win)
   return {p, p + 3 * size_t(img->GetNumberOfPoints())};
 }
 
-vtkProp* fxaaRegion(vtkRenderer* ren)
+vtkProp* propOfClass(vtkRenderer* ren, const char* name)
 {
   vtkPropCollection* props = ren->GetViewProps();
   props->InitTraversal();
   while (vtkProp* p = props->GetNextProp())
-    if (std::strcmp(p->GetClassName(), "FxaaRegion") == 0) return p;
+    if (std::strcmp(p->GetClassName(), name) == 0) return p;
   return nullptr;
+}
+
+vtkProp* fxaaRegion(vtkRenderer* ren)
+{
+  return propOfClass(ren, "FxaaRegion");
 }
 
 long differingBytes(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
@@ -182,4 +188,53 @@ TEST(RenderSpeed, BackFacesAreCulledOnlyWhereNoneCanShow)
   FapFrame push;
   push.set(16, 512);
   EXPECT_FALSE(renderOnce(*lattice, push, CameraPreset::ThreeQuarter, false).culled);
+}
+
+TEST(RenderSpeed, TheCachedBackgroundGivesTheBytesOfTheDrawnOne)
+{
+  FacePipeline pipeline;
+  FaceScene scene;
+  scene.setInputConnection(pipeline.outputPort());
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(640, 360);
+  scene.attach(window);
+  FapFrame open, turned;
+  open.set(3, 400);     // open_jaw
+  turned.set(49, 9000); // head_yaw: the head moves, so stale pixels would show
+  pipeline.setFrame(open);
+  scene.setCamera(CameraPreset::ThreeQuarter);
+  vtkRenderer* ren = scene.renderer();
+  vtkProp* cache = propOfClass(ren, "BackgroundCache");
+  ASSERT_NE(cache, nullptr) << "FaceScene caches its background with a BackgroundCache prop";
+  // The first frame draws the background and captures it, the next (another pose) copies it in;
+  // each must have the bytes VTK gives when it draws the gradient itself (cache hidden).
+  auto check = [&](const char* what)
+  {
+    SCOPED_TRACE(what);
+    cache->VisibilityOn();
+    pipeline.setFrame(open);
+    const std::vector<unsigned char> first = grab(window);
+    EXPECT_FALSE(ren->GetPreserveColorBuffer()) << "the first frame draws the background";
+    pipeline.setFrame(turned);
+    const std::vector<unsigned char> copied = grab(window);
+    EXPECT_TRUE(ren->GetPreserveColorBuffer()) << "later frames copy it in instead";
+    cache->VisibilityOff();
+    const std::vector<unsigned char> drawn = grab(window);
+    EXPECT_FALSE(ren->GetPreserveColorBuffer());
+    EXPECT_EQ(differingBytes(copied, drawn), 0);
+    pipeline.setFrame(open);
+    const std::vector<unsigned char> drawnFirst = grab(window);
+    EXPECT_EQ(differingBytes(first, drawnFirst), 0);
+    EXPECT_GT(differingBytes(first, drawn), 1000) << "the two poses differ";
+    return drawn;
+  };
+  const std::vector<unsigned char> before = check("the scene's colours");
+  ren->SetBackground(0.5, 0.1, 0.1);
+  ren->SetBackground2(0.1, 0.1, 0.6);
+  const std::vector<unsigned char> recoloured = check("new colours");
+  EXPECT_GT(differingBytes(before, recoloured), 100000) << "the new colours are not the cached";
+  window->SetSize(500, 300);
+  check("a smaller window");
 }
