@@ -146,6 +146,10 @@ int run(const RenderOptions& o)
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   window->SetSize(w, h);
+  // Frames are read from VTK's render framebuffer (grabRenderedWindow), never shown: VTK's
+  // copies of each frame to its display framebuffer and on to the hidden window (the depth
+  // through a full-window shader pass) would only cost time.
+  window->SwapBuffersOff();
   // FXAA is a third of a 1280x720 frame on llvmpipe: "--antialias off" trades the smooth edges
   // for speed when pictures are only a preview.
   scene.renderer()->SetUseFXAA(o.antialias == "fxaa");
