@@ -123,6 +123,7 @@ struct FaceViewer::Internals
   vtkNew<ViewerStyle> Style;
   vtkNew<vtkSFAEFapSliderPanel> Panel;
   vtkNew<vtkTextActor> Status;
+  std::string ShownStatus; // what Status and the window title say
   vtkNew<vtkTextActor> Help;
   vtkNew<vtkTextActor> PickInfo;
   vtkNew<vtkSliderWidget> Timeline;
@@ -241,8 +242,14 @@ struct FaceViewer::Internals
   {
     syncButtons();
     const std::string s = status();
-    Status->SetInput(s.c_str());
-    Window->SetWindowName(("SFAE - " + s).c_str());
+    // Unchanged during a slider drag: VTK's X window sends its title to the X server on every
+    // call, changed or not.
+    if (s != ShownStatus)
+    {
+      ShownStatus = s;
+      Status->SetInput(s.c_str());
+      Window->SetWindowName(("SFAE - " + s).c_str());
+    }
     Overlay->update(OverlayState, SelectedFap, GroupEllipsoids);
     if (render) Window->Render();
   }
