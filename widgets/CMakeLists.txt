@@ -11,3 +11,6 @@ vtk_module_add_module(SFAE::Widgets
   CLASSES ${sfae_widget_classes}
   SOURCES ${sfae_widget_sources}
   PRIVATE_HEADERS ${sfae_widget_private_headers})
+# sfaeViewerWindow swaps the viewer window's buffers itself (glXSwapBuffers).
+find_package(OpenGL REQUIRED COMPONENTS GLX)
+vtk_module_link(SFAE::Widgets PRIVATE OpenGL::GLX)

@@ -4,6 +4,7 @@
 #include "sfaeFapFile.h"
 #include "sfaeOverlays.h"
 #include "sfaeViewerInteractor.h"
+#include "sfaeViewerWindow.h"
 #include "vtkSFAEFapDeformFilter.h"
 #include "vtkSFAEFapSliderPanel.h"
 
@@ -117,7 +118,8 @@ struct FaceViewer::Internals
   FacePipeline& Pipeline;
   ViewerOptions Options;
   FaceScene Scene;
-  vtkNew<vtkRenderWindow> Window;
+  // VTK's X window with one copy per frame instead of three (sfaeViewerWindow.h).
+  vtkSmartPointer<vtkRenderWindow> Window = newViewerRenderWindow();
   // Not VTK's own X interactor, which crashed a later viewer: see sfaeViewerInteractor.h.
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor = newViewerInteractor();
   vtkNew<ViewerStyle> Style;

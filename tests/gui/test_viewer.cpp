@@ -29,6 +29,9 @@
 #include <vtkWindowToImageFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -435,4 +438,59 @@ TEST(Viewer, OnScreenTogglesSwitchOverlays)
   viewer.toggleOverlay(Overlay::Weights); // a key press shows on the toggle too
   click(x, size[1] - 34 - 26 + 9);
   EXPECT_FALSE(viewer.overlayOn(Overlay::Weights));
+}
+
+// On screen the viewer's window copies each frame straight from VTK's render framebuffer to the
+// X window (sfaeViewerWindow.h): the window must show exactly the rendered bytes, and a read of
+// the window's front buffer must still give the frame on screen.
+TEST(Viewer, TheOnScreenWindowShowsTheRenderedBytes)
+{
+  FacePipeline pipeline;
+  ViewerOptions o = testOptions();
+  o.offscreen = false;
+  o.width = 640;
+  o.height = 360;
+  FaceViewer viewer(pipeline, o);
+  vtkRenderWindow* win = viewer.window();
+  FapFrame f;
+  f.set(3, 500); // open_jaw: a picture unlike the first one
+  pipeline.setFrame(f);
+  win->Render();
+  auto read = [&](bool front)
+  {
+    vtkNew<vtkWindowToImageFilter> g;
+    g->SetInput(win);
+    g->SetInputBufferTypeToRGB();
+    g->SetReadFrontBuffer(front);
+    g->ShouldRerenderOff();
+    g->Update();
+    const auto* p = static_cast<const unsigned char*>(g->GetOutput()->GetScalarPointer());
+    return std::vector<unsigned char>(p, p + 3 * size_t(o.width) * o.height);
+  };
+  const std::vector<unsigned char> back = read(false), front = read(true);
+  EXPECT_EQ(back, front) << "the front buffer reads the frame on screen";
+  // What the X server holds for the window (rows from the top, 24-bit TrueColor).
+  auto* display = static_cast<Display*>(win->GetGenericDisplayId());
+  const auto xwin = reinterpret_cast<Window>(win->GetGenericWindowId());
+  ASSERT_NE(display, nullptr);
+  XSync(display, False);
+  XImage* img = XGetImage(display, xwin, 0, 0, o.width, o.height, AllPlanes, ZPixmap);
+  ASSERT_NE(img, nullptr);
+  long differing = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x)
+    {
+      const unsigned long px = XGetPixel(img, x, o.height - 1 - y);
+      const unsigned char* v = &back[3 * (size_t(y) * o.width + x)];
+      const unsigned char rgb[3] = {static_cast<unsigned char>((px >> 16) & 0xff),
+                                    static_cast<unsigned char>((px >> 8) & 0xff),
+                                    static_cast<unsigned char>(px & 0xff)};
+      differing += rgb[0] != v[0] || rgb[1] != v[1] || rgb[2] != v[2];
+    }
+  XDestroyImage(img);
+  EXPECT_EQ(differing, 0) << "the X window shows the rendered picture";
+  long lit = 0;
+  for (size_t i = 0; i < back.size(); i += 3)
+    lit += back[i] > 150; // the skin
+  EXPECT_GT(lit, 10000) << "the face is in the picture";
 }
