@@ -1342,7 +1342,6 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
   // Relaxation mends local folds; a frame that turns skin everywhere (every FAP at the end of
   // its range at once) is not one, and would only cost time.
   if (lastFound > Relax.maxTriangles) return false;
-  // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn.
   // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn,
   // over the triangles of the region (only they can change), at the given positions.
   auto countTurned = [&](const std::vector<V3>& at)
@@ -1562,33 +1561,41 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
   std::vector<V3> mended = pos, direct = before;
   untangle(mended, Relax.untangleIterations);
   if (countTurned(mended).first > 0) untangle(direct, Relax.untangleIterations);
-  // The largest stretch of an edge of the region's triangles against its neutral length: an
-  // untangling that mends a fold by pulling a vertex far (skin torn into a long thin sliver)
-  // is not taken.
-  auto stretch = [&](const std::vector<V3>& at)
+  // How each way out is judged, over the triangles of the final region (only they can differ):
+  // fewest triangles turned over first; among equals the least stretched (the largest stretch
+  // of an edge against its neutral length: an untangling that mends a fold by pulling a vertex
+  // far, skin torn into a long thin sliver, is not taken), then the least turned. One pass per
+  // candidate; the region and the neutral edge lengths are the same for all four.
+  regionTriangles();
+  std::vector<std::array<double, 3>> neutralEdge(candidates.size());
+  for (size_t k = 0; k < candidates.size(); ++k)
   {
-    double worst = 0;
-    regionTriangles();
-    for (int t : candidates)
-    {
-      const auto& tri = SkinTriangles[t];
-      for (int c = 0; c < 3; ++c)
-      {
-        const int a = static_cast<int>(tri[c]), b = static_cast<int>(tri[(c + 1) % 3]);
-        const double l0 = norm(sub(Neutral[a], Neutral[b]));
-        if (l0 > 0) worst = std::max(worst, norm(sub(at[a], at[b])) / l0);
-      }
-    }
-    return worst;
-  };
-  // Fewest triangles turned over first; among equals the least stretched, then the least turned.
+    const auto& tri = SkinTriangles[candidates[k]];
+    for (int c = 0; c < 3; ++c)
+      neutralEdge[k][c] = norm(sub(Neutral[tri[c]], Neutral[tri[(c + 1) % 3]]));
+  }
   auto score = [&](const std::vector<V3>& at)
   {
-    const auto [count, worst] = countTurned(at);
-    return std::make_tuple(count, stretch(at), worst);
+    int count = 0;
+    double worst = 1, stretched = 0;
+    for (size_t k = 0; k < candidates.size(); ++k)
+    {
+      const auto& tri = SkinTriangles[candidates[k]];
+      const V3& a = at[tri[0]];
+      const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
+      const double l = norm(nrm);
+      const double c = l > 0 ? dot(nrm, SkinNormal0[candidates[k]]) / l : -1.0;
+      if (c < 0) ++count;
+      worst = std::min(worst, c);
+      for (int e = 0; e < 3; ++e)
+        if (neutralEdge[k][e] > 0)
+          stretched =
+              std::max(stretched, norm(sub(at[tri[e]], at[tri[(e + 1) % 3]])) / neutralEdge[k][e]);
+    }
+    return std::make_tuple(count, stretched, -worst);
   };
-  const double stretchLimit = std::max(Relax.maxStretch, stretch(before));
   auto best = score(before);
+  const double stretchLimit = std::max(Relax.maxStretch, std::get<1>(best));
   const std::vector<V3>* chosen = &before;
   for (const std::vector<V3>* c : {&pos, &mended, &direct})
     if (const auto k = score(*c); k < best && (c == &pos || std::get<1>(k) <= stretchLimit))
