@@ -83,8 +83,7 @@ int BackgroundCache::RenderOpaqueGeometry(vtkViewport* viewport)
   vtkOpenGLState* state = window->GetState();
   const int* b = this->Cached.Box;
   state->PushFramebufferBindings();
-  this->Pixels->SetContext(window);
-  this->Pixels->ReleaseGraphicsResources(window);
+  this->Pixels->ReleaseGraphicsResources(window); // a new size: a new framebuffer
   this->Pixels->SetContext(window);
   const bool made =
       this->Pixels->PopulateFramebuffer(b[2], b[3], true, 1, VTK_UNSIGNED_CHAR, false, 0, 0, false);

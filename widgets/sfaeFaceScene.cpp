@@ -309,10 +309,7 @@ bool anyTriangleTurnedOver(vtkPolyData* frame)
   return scan(polys->GetConnectivityArray32()->GetPointer(0),
               polys->GetOffsetsArray32()->GetPointer(0), cells);
 }
-} // namespace
 
-namespace
-{
 // Whether the renderer's window draws through a CPU rasteriser (Mesa's llvmpipe or softpipe).
 // There the frame's pipeline runs on one thread: the rasteriser's threads take both cores the
 // moment the draws are issued, and the SMP backend's workers, which spin a while after every
@@ -335,7 +332,13 @@ void FaceScene::updateCulling()
   {
     // The pipeline runs here instead of in the actor's render a moment later: same cost, and
     // the first picture of a run is culled like every later one.
-    if (softwareRasteriser(this->Renderer))
+    // The GL renderer of a window does not change: asked once per window.
+    if (this->RasteriserWindow != this->Renderer->GetRenderWindow())
+    {
+      this->RasteriserWindow = this->Renderer->GetRenderWindow();
+      this->SoftwareRasteriser = softwareRasteriser(this->Renderer);
+    }
+    if (this->SoftwareRasteriser)
       vtkSMPTools::LocalScope(vtkSMPTools::Config{std::string("Sequential")},
                               [this] { this->Mapper->Update(); });
     else

@@ -75,6 +75,9 @@ private:
   vtkNew<vtkActor> Actor;
   vtkNew<vtkPolyDataMapper> Mapper;
   CameraPreset Preset = CameraPreset::Front;
+  // Whether RasteriserWindow draws on the CPU (updateCulling runs the pipeline on one thread).
+  vtkRenderWindow* RasteriserWindow = nullptr;
+  bool SoftwareRasteriser = false;
   ShadingMode Shading = ShadingMode::Gouraud;
 };
 

@@ -409,8 +409,9 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   d.Window->SetMultiSamples(0); // llvmpipe: MSAA costs 3-6x; FXAA smooths edges cheaply
   d.Scene.renderer()->UseFXAAOn();
   d.Window->SetOffScreenRendering(options.offscreen ? 1 : 0);
-  // VTK copies each finished frame to the window's back buffer with its depth, the depth through
-  // a full-window shader pass: a fifth of a 1280x720 drag frame's CPU on llvmpipe (measured).
+  // Off screen (the window's own Frame() copies on-screen frames itself, sfaeViewerWindow.h), VTK
+  // copies each finished frame to the window's back buffer with its depth, the depth through a
+  // full-window shader pass: a fifth of a 1280x720 drag frame's CPU on llvmpipe (measured).
   // Nothing reads the window's own depth (picking is on the CPU, screenshots read VTK's
   // framebuffers), so only the colour is copied; the window shows the same bytes.
   if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(d.Window))

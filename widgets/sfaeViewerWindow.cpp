@@ -24,8 +24,7 @@ public:
   {
     this->MakeCurrent();
     // Off screen, or no swap wanted: VTK's own path (its framebuffers are all there is).
-    if (!this->SwapBuffers || this->GetOffScreenRendering() || !this->DoubleBuffer ||
-        this->WindowId == 0 || !this->RenderFramebuffer)
+    if (!this->copiesStraight())
     {
       this->Superclass::Frame();
       return;
@@ -54,14 +53,22 @@ protected:
   int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
                  int right) override
   {
-    const bool kept = this->GetOffScreenRendering() || !this->DoubleBuffer;
-    return this->Superclass::ReadPixels(rect, kept ? front : 0, glFormat, glType, data, right);
+    return this->Superclass::ReadPixels(rect, this->copiesStraight() ? 0 : front, glFormat, glType,
+                                        data, right);
   }
 
   ViewerRenderWindow() = default;
   ~ViewerRenderWindow() override = default;
 
 private:
+  // Whether Frame() copies the render framebuffer straight to the X window (and so leaves the
+  // display framebuffer behind).
+  bool copiesStraight()
+  {
+    return this->SwapBuffers && !this->GetOffScreenRendering() && this->DoubleBuffer &&
+           this->WindowId != 0 && this->RenderFramebuffer;
+  }
+
   ViewerRenderWindow(const ViewerRenderWindow&) = delete;
   void operator=(const ViewerRenderWindow&) = delete;
 };
