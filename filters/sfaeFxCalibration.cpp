@@ -45,7 +45,7 @@ FapCombination readCombination(const JsonNode& node, Part defaultPart)
   for (size_t i = 0; i < terms.size(); ++i)
   {
     const JsonNode t = terms[i];
-    t.allowOnly({"fap", "weight", "part"});
+    t.allowOnly({"fap", "weight", "part", "max"});
     FapCombination::Term term;
     term.fap = t["fap"].fapNumber();
     const FapInfo& info = fap(term.fap);
@@ -53,6 +53,7 @@ FapCombination readCombination(const JsonNode& node, Part defaultPart)
       t["fap"].fail("a translational FAP (FAP " + std::to_string(term.fap) + " is not)");
     term.weight = t.has("weight") ? t["weight"].number() : 1.0;
     term.part = t.has("part") ? readPart(t["part"]) : defaultPart;
+    if (t.has("max")) term.max = t["max"].positive();
     c.terms.push_back(term);
   }
   if (node.has("clamp"))
@@ -105,6 +106,7 @@ double FapCombination::evaluate(const double* values) const
     double v = values[t.fap - 1];
     if (t.part == Part::Positive) v = std::max(0.0, v);
     if (t.part == Part::Negative) v = std::min(0.0, v);
+    v = std::clamp(v, -t.max, t.max);
     sum += t.weight * v;
   }
   if (clamp == Part::Positive) sum = std::max(0.0, sum);

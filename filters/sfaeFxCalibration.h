@@ -9,6 +9,7 @@
 
 #include <array>
 #include <exception>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,6 +45,9 @@ struct FapCombination
     int fap = 0;
     double weight = 1;
     Part part = Part::Both;
+    /// The FAP counts up to this magnitude (FAP units) and no further: a deformation that
+    /// follows one FAP need not grow with it over that FAP's whole range.
+    double max = std::numeric_limits<double>::infinity();
   };
   std::vector<Term> terms;
   Part clamp = Part::Both;

@@ -82,7 +82,70 @@ InfluenceSpec mirrorSpec(const InfluenceSpec& s, int fap)
   m.mirrored = true;
   return m;
 }
+std::vector<InfluenceConfig::CoupledLimit>
+coupledLimitsOf(const json& node, const std::string& path,
+                const std::map<int, std::array<double, 2>>& limits)
+{
+  if (!node.is_object())
+    rigjson::fail(path, "coupled_limits",
+                  "expected {FAP name: {\"low\"|\"high\": {\"by\": FAP, \"points\": ...}}}");
+  std::vector<InfluenceConfig::CoupledLimit> out;
+  for (auto f = node.begin(); f != node.end(); ++f)
+  {
+    if (f.key() == "_doc") continue;
+    const std::string fkey = "coupled_limits." + f.key();
+    const int n = rigjson::fapNumber(f.key(), path, fkey);
+    if (!limits.count(n)) rigjson::fail(path, fkey, "the FAP has no entry under 'limits'");
+    if (!f->is_object()) rigjson::fail(path, fkey, "expected {\"low\"|\"high\": {...}}");
+    for (auto s = f->begin(); s != f->end(); ++s)
+    {
+      const std::string key = fkey + "." + s.key();
+      if (s.key() != "low" && s.key() != "high") rigjson::fail(path, key, "expected low or high");
+      InfluenceConfig::CoupledLimit c;
+      c.fap = n;
+      c.side = s.key() == "low" ? 0 : 1;
+      c.by = rigjson::fapNumber(rigjson::member(*s, "by", path, key), path, key + ".by");
+      if (c.by == n) rigjson::fail(path, key + ".by", "a FAP cannot limit itself");
+      const json& points = rigjson::member(*s, "points", path, key);
+      if (!points.is_array() || points.empty())
+        rigjson::fail(path, key + ".points", "expected [[value of 'by', limit], ...]");
+      for (size_t k = 0; k < points.size(); ++k)
+      {
+        const std::string pkey = key + ".points[" + std::to_string(k) + "]";
+        if (!points[k].is_array() || points[k].size() != 2)
+          rigjson::fail(path, pkey, "expected [value of 'by', limit]");
+        const double x = rigjson::number(points[k][0], path, pkey + "[0]", -1e7, 1e7);
+        const double y = c.side == 0 ? rigjson::number(points[k][1], path, pkey + "[1]", -1e7, 0)
+                                     : rigjson::number(points[k][1], path, pkey + "[1]", 0, 1e7);
+        if (!c.points.empty() && !(x > c.points.back()[0]))
+          rigjson::fail(path, pkey, "the values of 'by' must increase");
+        c.points.push_back({x, y});
+      }
+      out.push_back(c);
+    }
+  }
+  // One level only: a coupled limit is evaluated from values that are already final.
+  for (const auto& c : out)
+    for (const auto& d : out)
+      if (d.fap == c.by)
+        rigjson::fail(path, "coupled_limits." + std::string(fap(c.by).name),
+                      "limits another FAP's limit and is itself limited by one");
+  return out;
+}
+
 } // namespace
+
+double InfluenceConfig::CoupledLimit::at(double byValue) const
+{
+  if (byValue <= points.front()[0]) return points.front()[1];
+  for (size_t k = 1; k < points.size(); ++k)
+    if (byValue <= points[k][0])
+    {
+      const double t = (byValue - points[k - 1][0]) / (points[k][0] - points[k - 1][0]);
+      return points[k - 1][1] + t * (points[k][1] - points[k - 1][1]);
+    }
+  return points.back()[1];
+}
 
 InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bool, 68>& rigidFaps)
 {
@@ -107,6 +170,8 @@ InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bo
       cfg.limits[n] = {lo, hi};
     }
   }
+  if (auto it = root.find("coupled_limits"); it != root.end())
+    cfg.coupledLimits = coupledLimitsOf(*it, path, cfg.limits);
   if (auto it = root.find("overlap_groups"); it != root.end())
   {
     if (!it->is_array()) rigjson::fail(path, "overlap_groups", "expected [[group, ...], ...]");

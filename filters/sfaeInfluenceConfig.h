@@ -41,6 +41,20 @@ struct InfluenceConfig
   /// quantiser ranges of the standard reach a 3 cm lip corner stretch) do not fold it.
   std::map<int, std::array<double, 2>> limits;
   double limitKnee = 0.8;
+  /// A limit that narrows as another FAP grows: the `side` limit (0 lower, 1 upper) of FAP
+  /// `fap` is at most as wide as a piecewise-linear function of the value of FAP `by` (after
+  /// its own limit) through `points` {value of by, limit}, constant beyond the first and last
+  /// point. Two motions that are each fine alone can run into each other together (a brow
+  /// lowered deeply and squeezed as well runs into the upper lid).
+  struct CoupledLimit
+  {
+    int fap = 0;
+    int side = 0;
+    int by = 0;
+    std::vector<std::array<double, 2>> points;
+    double at(double byValue) const;
+  };
+  std::vector<CoupledLimit> coupledLimits;
   /// Near its feature point an area of influence moves every area alike: W'k is drawn towards
   /// 1 as W'k + (1 - W'k) W(d)^fpAreaBlend (0 = W'k as given; areas of weight 0 stay still).
   double fpAreaBlend = 0;

@@ -362,6 +362,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   for (const auto& [fapNumber, l] : influence.limits)
     Limit[fapNumber - 1] = l;
   LimitKnee = influence.limitKnee;
+  CoupledLimits = influence.coupledLimits;
   FlowStep = influence.flowStep;
   FlowMaxSteps = influence.flowMaxSteps;
   for (const auto& [fapNumber, spec] : influence.faps)
@@ -822,9 +823,23 @@ double RigModel::linearRange(int fapNumber, int sign) const
 void RigModel::applyLimits(FapVector& faps) const
 {
   if (!ApplyLimits) return;
+  const FapVector sent = faps;
   for (int i = 0; i < kNumFaps; ++i)
     if (Limit[i][0] != 0 || Limit[i][1] != 0)
       faps[i] = softLimit(faps[i], Limit[i][0], Limit[i][1], LimitKnee);
+  // Narrowed by the (already limited) value of the coupled FAP; the saturation starts from the
+  // value as sent, so a value stays continuous and monotonic in both FAPs.
+  if (CoupledLimits.empty()) return;
+  auto limit = Limit;
+  for (const auto& c : CoupledLimits)
+  {
+    auto& l = limit[c.fap - 1];
+    const double coupled = c.at(faps[c.by - 1]);
+    l[c.side] = c.side == 0 ? std::max(l[0], coupled) : std::min(l[1], coupled);
+  }
+  for (const auto& c : CoupledLimits)
+    faps[c.fap - 1] =
+        softLimit(sent[c.fap - 1], limit[c.fap - 1][0], limit[c.fap - 1][1], LimitKnee);
 }
 
 FapVector RigModel::withLipContact(const FapVector& in) const

@@ -213,6 +213,7 @@ private:
 
   std::array<std::array<double, 2>, kNumFaps> Limit{}; ///< [lo, hi] per FAP; 0, 0 = none
   double LimitKnee = 0.8;
+  std::vector<InfluenceConfig::CoupledLimit> CoupledLimits;
   bool ApplyLimits = true;
   bool LipContact = true;
 

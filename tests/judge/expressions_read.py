@@ -5,10 +5,10 @@ Renders front views with `sfae render` (the built-in face and, when given, a loa
 judge_expressions.js on them once, prints the table of what the recogniser reads, and checks what
 SFAE already promises: every render has a detectable face, a loaded head that reads neutral at
 rest still does and the built-in face at rest reads neutral too (its lids reach over the iris as a
-face at rest does, data/face.json), joy, fear and surprise read happy, fearful and surprised on
-every head (and the issue's closed-lip strong smile happy on the built-in face), sadness reads
-sad on every head too, and the recogniser's probability of the intended class rises with the
-intensity, 21, 42, 63, on the ICT head.
+face at rest does, data/face.json), joy, sadness, anger, fear and surprise read happy, sad,
+angry, fearful and surprised on every head (and the issue's closed-lip strong smile happy on the
+built-in face), and the recogniser's probability of the intended class rises with the
+intensity, 21, 42, 63, on every head.
 
 usage: expressions_read.py SFAE NODE JUDGE_JS OUT_DIR [MESH FP]
 """
@@ -23,7 +23,7 @@ SMILE = ["raise_l_cornerlip=500", "raise_r_cornerlip=500", "raise_l_cornerlip_o=
          "lift_r_cheek=400"]
 EXPRESSIONS = ["joy", "sadness", "anger", "fear", "disgust", "surprise"]
 # Expressions that read on a head at rest neutral, with the class the recogniser should give.
-RISING = {"joy": "happy", "sadness": "sad", "fear": "fearful", "surprise": "surprised"}
+RISING = {"joy": "happy", "sadness": "sad", "anger": "angry", "fear": "fearful", "surprise": "surprised"}
 
 
 def render(sfae, out, model, args):
@@ -45,9 +45,8 @@ def main():
     for _, key, model in heads:
         cases = [("neutral", []), ("strong smile", sum((["--set", s] for s in SMILE), []))]
         cases += [(e, ["--expression", f"{e},63"]) for e in EXPRESSIONS]
-        if key != "builtin":
-            # intensity 21 and 42 of the expressions that read, for the rise with intensity
-            cases += [(f"{e} {i}", ["--expression", f"{e},{i}"]) for e in RISING for i in (21, 42)]
+        # intensity 21 and 42 of the expressions that read, for the rise with intensity
+        cases += [(f"{e} {i}", ["--expression", f"{e},{i}"]) for e in RISING for i in (21, 42)]
         for label, args in cases:
             png = os.path.join(out, f"{key}_{label.replace(' ', '_')}.png")
             render(sfae, png, model, args)
@@ -81,9 +80,8 @@ def main():
     # The issue's own reference: a hand-made closed-lip smile reads happy on the built-in face.
     if reads("builtin", "strong smile").get("best") != "happy":
         failures.append(f"builtin: the strong smile does not read happy: {reads('builtin', 'strong smile')}")
-    # The expressions that read (README "Does the face read?"): joy, sadness, fear and surprise
-    # on every head.
-    wanted = {"joy": "happy", "sadness": "sad", "fear": "fearful", "surprise": "surprised"}
+    # The expressions that read (README "Does the face read?"): all but disgust, on every head.
+    wanted = RISING
     for _, key, _ in heads:
         for label, cls in wanted.items():
             if reads(key, label).get("best") != cls:
@@ -92,13 +90,13 @@ def main():
         d = reads(key, "neutral")
         if d.get("best") != "neutral" or d["p"] < 0.9:
             failures.append(f"{key}: the head at rest does not read neutral: {d}")
-    if ("ict", "neutral") in shots:
+    for _, key, _ in heads:
         for e, cls in RISING.items():
-            p = [reads("ict", f"{e} {i}")["expressions"][cls] for i in (21, 42)]
-            p.append(reads("ict", e)["expressions"][cls])
-            print(f"ict: {e} at intensity 21, 42, 63: {cls} {p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}")
+            p = [reads(key, f"{e} {i}")["expressions"][cls] for i in (21, 42)]
+            p.append(reads(key, e)["expressions"][cls])
+            print(f"{key}: {e} at intensity 21, 42, 63: {cls} {p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}")
             if not (p[0] <= p[1] + 0.02 and p[1] <= p[2] + 0.02 and p[2] > p[0]):
-                failures.append(f"ict: {cls} does not rise with the intensity of {e}: {p}")
+                failures.append(f"{key}: {cls} does not rise with the intensity of {e}: {p}")
     if failures:
         sys.exit("expressions_read: " + "\n".join(failures))
 

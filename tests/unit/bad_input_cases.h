@@ -489,8 +489,8 @@ inline const std::vector<BadInputCase>& badInputCases()
                      "\"raise_b_midlip\": {\"radii\": [1, 1, 1]},\n    \"raise_b_midlip\": {");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
-        "influence.json:43: key 'faps.raise_b_midlip' is given twice in one object (also on line "
-        "42): only one of them could be used; remove or rename one",
+        "influence.json:50: key 'faps.raise_b_midlip' is given twice in one object (also on line "
+        "49): only one of them could be used; remove or rename one",
         1);
     add(
         "data-spill-unknown-area", "data file: a FAP spills into an area the model does not have",
@@ -503,6 +503,18 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "influence.json: key 'faps.raise_l_i_eyebrow.spill.areas': the model has no specific area "
         "'chek_l'",
+        1);
+    add(
+        "data-coupled-limit-backwards",
+        "data file: a coupled limit whose points do not go up in the other FAP's value",
+        [](const fs::path& d)
+        {
+          const std::string text = edited(dataText("influence.json"), "[[10, -250], [75, -100]]",
+                                          "[[75, -250], [10, -100]]");
+          return renderWith(dataDirWith(d, "influence.json", &text));
+        },
+        "influence.json: key 'coupled_limits.raise_l_i_eyebrow.low.points[1]': the values of 'by' "
+        "must increase",
         1);
     add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",

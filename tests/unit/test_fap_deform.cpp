@@ -281,10 +281,15 @@ TEST(FapDeform, EyebrowFapsLeaveTheLidMarginsAndLowerLidsStill)
                                    featurePointPosition(face(), sfae::fap(n).featurePoint));
       EXPECT_GT(brow, 0.1);
       // The lower lids and the lid margins stay; the skin of the upper lid just below a
-      // lowered brow gives way a little (influence.json "spill") instead of being folded over.
+      // lowered brow gives way (influence.json "spill") instead of being folded over. A raised
+      // brow barely pulls it; the inner brow lowered as deep as anger lowers it (1.1 cm, FACS
+      // AU 4 "pushes the eye cover fold down") pushes the lid skin above the crease down by
+      // about a third of its own travel, the margin staying where it is.
       EXPECT_LT(maxMotionInAreas(face(), out, {"lower_lid_l", "lower_lid_r"}), 1e-6)
           << name << " " << v;
-      EXPECT_LT(maxMotionInAreas(face(), out, {"upper_lid_l", "upper_lid_r"}), 0.1 * brow)
+      const bool lowered = v < 0 && std::string(name).rfind("raise", 0) == 0;
+      EXPECT_LT(maxMotionInAreas(face(), out, {"upper_lid_l", "upper_lid_r"}),
+                (lowered ? 0.4 : 0.1) * brow)
           << name << " " << v;
       for (int margin = 1; margin <= 4; ++margin)
         EXPECT_LT(distance(featurePointPosition(out, sfae::fpCode(3, margin)),

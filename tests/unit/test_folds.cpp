@@ -13,6 +13,8 @@
 #include "vtkSFAEFapDeformFilter.h"
 
 #include <gtest/gtest.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -23,6 +25,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -253,6 +256,34 @@ TEST(Folds, LargeValuesSaturateAtTheAnatomicalLimit)
     last = moved;
   }
   EXPECT_GT(last, 0.95 * 250 * unit) << "far past the limit it reaches the limit";
+}
+
+// A brow lowered alone goes as deep as anger takes it (250 ENS, data/influence.json); squeezed
+// towards the midline as well it stops at 100 ENS (coupled_limits), the deeper the squeeze the
+// higher, and every step of the way folds nothing, on every head.
+TEST(Folds, ABrowSqueezedAsWellStopsHigher)
+{
+  const int brow = *sfae::fapByName("raise_l_i_eyebrow");
+  const int squeeze = *sfae::fapByName("squeeze_l_eyebrow");
+  for (Head& h : heads())
+  {
+    double last = std::numeric_limits<double>::infinity();
+    for (double q : {0.0, 10.0, 30.0, 50.0, 80.0, 150.0})
+    {
+      const auto frame = frameOf({{brow, -1000}, {squeeze, q}});
+      h.pipeline->setFrame(frame);
+      auto* applied =
+          vtkDoubleArray::SafeDownCast(h.pipeline->update()->GetFieldData()->GetArray("FAPValues"));
+      ASSERT_NE(applied, nullptr);
+      const double depth = -applied->GetValue(brow - 1); // ENS units lowered, as applied
+      if (q == 0.0) EXPECT_GT(depth, 0.95 * 250) << h.name;
+      if (q >= 80.0) EXPECT_LT(depth, 1.001 * 100) << h.name << " squeeze " << q;
+      EXPECT_LE(depth, last + 1e-9) << h.name << " squeeze " << q;
+      last = depth;
+      EXPECT_EQ(foldsOf(h, frame).total(), 0)
+          << h.name << " squeeze " << q << ": " << foldsOf(h, frame).summary();
+    }
+  }
 }
 
 // With every filter on (auxiliary deformations, furrows, wrinkles, head pose), each

@@ -174,11 +174,13 @@ TEST(HighLevel, DataFilesDescribeRecognisableFaces)
   // sadness: inner brows up, corners down
   EXPECT_GT(value(E("sadness"), "raise_l_i_eyebrow"), 0);
   EXPECT_LT(value(E("sadness"), "raise_r_cornerlip_o"), 0);
-  // anger: brows down and squeezed, lips pressed
+  // anger: brows down and squeezed, lower lids tightened, lips opened to bare the teeth (the
+  // standard's second form; pressed lips read neutral)
   EXPECT_LT(value(E("anger"), "raise_l_i_eyebrow"), 0);
   EXPECT_GT(value(E("anger"), "squeeze_r_eyebrow"), 0);
-  EXPECT_GT(value(E("anger"), "lower_t_midlip_o"), 0);
-  EXPECT_GT(value(E("anger"), "raise_b_midlip_o"), 0);
+  EXPECT_GT(value(E("anger"), "close_b_l_eyelid"), 0);
+  EXPECT_LT(value(E("anger"), "lower_t_midlip_o"), 0);
+  EXPECT_LT(value(E("anger"), "raise_b_midlip_o"), 0);
   // fear: brows raised and squeezed, eyes wide, mouth a bit open
   EXPECT_GT(value(E("fear"), "raise_l_i_eyebrow"), 0);
   EXPECT_GT(value(E("fear"), "squeeze_l_eyebrow"), 0);
