@@ -28,6 +28,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 
 namespace
 {
@@ -283,6 +284,63 @@ TEST(Folds, ABrowSqueezedAsWellStopsHigher)
       EXPECT_EQ(foldsOf(h, frame).total(), 0)
           << h.name << " squeeze " << q << ": " << foldsOf(h, frame).summary();
     }
+  }
+}
+
+// Every expression (FAP 2) and viseme (FAP 1) at full intensity, every blend of two expressions
+// and of two visemes, and every expression spoken with every viseme fold nothing on any head,
+// but for the frames listed here (issue #16, open; README "Does the face read?"): a new fold
+// fails, and so does a listed frame that no longer folds (take it off the list).
+TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
+{
+  const std::map<std::string, std::set<std::string>> known = {
+      {"built-in face", {"expressions 2+4", "visemes 1+0", "expression 2 with viseme 1"}},
+      {"ICT head", {"expression 3 with viseme 11"}}};
+  auto expression = [](int e1, int e2)
+  {
+    sfae::FapFrame f;
+    f.expression = {e1, 63, e2, e2 ? 63 : 0};
+    f.markSent(2);
+    return f;
+  };
+  auto viseme = [](sfae::FapFrame f, int v1, int v2)
+  {
+    f.viseme = {v1, v2, v2 ? 32 : 63};
+    f.markSent(1);
+    return f;
+  };
+  for (Head& h : heads())
+  {
+    int frames = 0, folded = 0;
+    auto check = [&](const sfae::FapFrame& f, const std::string& what)
+    {
+      ++frames;
+      const sfae::FoldReport r = foldsOf(h, f);
+      const bool listed = known.count(h.name) && known.at(h.name).count(what);
+      if (r.total() == 0)
+      {
+        EXPECT_FALSE(listed) << h.name << ", " << what << " no longer folds: take it off the list";
+        return;
+      }
+      ++folded;
+      std::cout << h.name << ", " << what << ": " << r.summary() << "\n";
+      EXPECT_TRUE(listed) << h.name << ", " << what << ": " << r.summary();
+    };
+    for (int e1 = 1; e1 < sfae::kNumExpressions; ++e1)
+      for (int e2 = 0; e2 < sfae::kNumExpressions; ++e2)
+        if (e2 == 0 || e2 > e1)
+          check(expression(e1, e2), "expressions " + std::to_string(e1) + "+" + std::to_string(e2));
+    for (int v1 = 1; v1 < sfae::kNumVisemes; ++v1)
+      for (int v2 = 0; v2 < sfae::kNumVisemes; ++v2)
+        if (v2 == 0 || v2 > v1)
+          check(viseme(sfae::FapFrame{}, v1, v2),
+                "visemes " + std::to_string(v1) + "+" + std::to_string(v2));
+    for (int e = 1; e < sfae::kNumExpressions; ++e)
+      for (int v = 1; v < sfae::kNumVisemes; ++v)
+        check(viseme(expression(e, 0), v, 0),
+              "expression " + std::to_string(e) + " with viseme " + std::to_string(v));
+    std::cout << h.name << ": " << folded << " of " << frames
+              << " expression and viseme frames fold\n";
   }
 }
 
