@@ -862,15 +862,17 @@ FapVector RigModel::withLipContact(const FapVector& in) const
   };
   if (!LipContact) return faps;
   if (!LipContactPairs.empty()) amp = overlapAmplitudes(faps);
+  std::vector<std::pair<const LipPair*, double>> adjusted; // pairs that would cross, by how much
   for (const LipPair& pair : LipContactPairs)
   {
     double& t = faps[pair.top - 1];
     double& b = faps[pair.bottom - 1];
-    if (std::isfinite(t) && std::isfinite(b) &&
-        predicted(pair.top) + predicted(pair.bottom) > pair.room)
+    const double sum = predicted(pair.top) + predicted(pair.bottom);
+    if (std::isfinite(t) && std::isfinite(b) && sum > pair.room)
     {
       t = predicted(pair.top);
       b = predicted(pair.bottom);
+      adjusted.push_back({&pair, sum});
     }
     const double room = pair.room;
     if (!std::isfinite(t) || !std::isfinite(b) || t + b <= room) continue;
@@ -888,11 +890,28 @@ FapVector RigModel::withLipContact(const FapVector& in) const
     else
       t = room - b;
   }
+  if (adjusted.empty()) return faps;
+  bool solved = true;
+  overlapAmplitudes(faps, &solved);
+  if (solved) return faps;
+  // The values that make the pairs meet need amplitudes so far apart that the overlap solve
+  // keeps the plain sum (the outer lips pressed: their fields carry the inner lips 0.8 of the
+  // way, and holding those apart would swing the thin lip between them). The lips then meet
+  // the other way: every FAP that presses the lips together is scaled back, as sent, until no
+  // pair's points pass each other.
+  faps = in;
+  double keep = 1;
+  for (const auto& [pair, sum] : adjusted)
+    keep = std::min(keep, std::max(0.0, pair->room) / sum);
+  for (const LipPair& pair : LipContactPairs)
+    for (int n : {pair.top, pair.bottom})
+      if (faps[n - 1] > 0) faps[n - 1] *= keep;
   return faps;
 }
 
-std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps) const
+std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps, bool* solved) const
 {
+  if (solved) *solved = true;
   const int m = static_cast<int>(EqFaps.size());
   std::vector<double> c(m, 0.0);
   std::vector<int> active;
@@ -965,7 +984,11 @@ std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps) const
       // values) would swing the skin between them: keep the plain sum then.
       if (!std::isfinite(x[r]) || std::abs(x[r]) > 2 * largest) ok = false;
     }
-  if (!ok) return c;
+  if (!ok)
+  {
+    if (solved) *solved = false;
+    return c;
+  }
   for (int i = 0; i < k; ++i)
     c[active[i]] = x[i];
   return c;

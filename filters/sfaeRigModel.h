@@ -115,8 +115,9 @@ public:
 
   /// The amplitude of every eq.-3 slot for these values: the value itself, except where the
   /// areas of influence of several sent FAPs overlap (then solved so each sent feature point
-  /// moves by exactly its own value).
-  std::vector<double> overlapAmplitudes(const FapVector& faps) const;
+  /// moves by exactly its own value). `solved` (when given) says whether the solve was taken:
+  /// false where it would swing the skin and the plain sum was kept.
+  std::vector<double> overlapAmplitudes(const FapVector& faps, bool* solved = nullptr) const;
 
   const RigInfluence* influence(int fap) const;
   /// Jaw weight of every mesh point (0 = still, 1 = moves with the jaw).

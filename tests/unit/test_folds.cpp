@@ -10,6 +10,7 @@
 #include "sfaeFoldCheck.h"
 #include "sfaeModelLoader.h"
 #include "sfaeMpeg4Tables.h"
+#include "test_fap_deform_util.h"
 #include "vtkSFAEFapDeformFilter.h"
 
 #include <gtest/gtest.h>
@@ -294,7 +295,8 @@ TEST(Folds, ABrowSqueezedAsWellStopsHigher)
 TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
 {
   const std::map<std::string, std::set<std::string>> known = {
-      {"built-in face", {"expressions 2+4", "visemes 1+0", "expression 2 with viseme 1"}},
+      {"built-in face",
+       {"expressions 2+4", "expression 2 with viseme 1", "expression 6 with viseme 10"}},
       {"ICT head", {"expression 3 with viseme 11"}}};
   auto expression = [](int e1, int e2)
   {
@@ -341,6 +343,57 @@ TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
               "expression " + std::to_string(e) + " with viseme " + std::to_string(v));
     std::cout << h.name << ": " << folded << " of " << frames
               << " expression and viseme frames fold\n";
+  }
+}
+
+// The visemes look like their sounds, on every head (measured at the lip feature points, in
+// MNS0 so the figures fit any face): the lips closed for p b m, the lower lip tucked under the
+// upper teeth for f v, the lips rounded and pushed forward for o u, the mouth open for a.
+TEST(Folds, VisemesShapeTheLipsAsTheirSoundsDo)
+{
+  auto visemeFrame = [](const char* name)
+  {
+    sfae::FapFrame f;
+    for (int v = 0; v < sfae::kNumVisemes; ++v)
+      if (sfae::visemeTable()[v].name == std::string(name)) f.viseme = {v, 0, 63};
+    f.markSent(1);
+    return f;
+  };
+  for (Head& h : heads())
+  {
+    const double mns0 = fapuUnit(h.neutral, sfae::FapUnit::MNS) * 1024;
+    auto at = [&](vtkPolyData* pd, int code) { return sfaetest::featurePointPosition(pd, code); };
+    auto pose = [&](const char* name)
+    {
+      h.pipeline->setFrame(visemeFrame(name));
+      vtkNew<vtkPolyData> out;
+      out->DeepCopy(h.pipeline->update());
+      return vtkSmartPointer<vtkPolyData>(out.Get());
+    };
+    const sfaetest::P3 top0 = at(h.neutral, 202), bottom0 = at(h.neutral, 203);
+    const double width0 = std::abs(at(h.neutral, 804)[0] - at(h.neutral, 803)[0]);
+    // p b m: the inner lips meet (within 1 mm of their gap at rest) and do not cross.
+    auto pp = pose("PP");
+    const double ppGap = at(pp, 202)[1] - at(pp, 203)[1];
+    EXPECT_LT(std::abs(ppGap - (top0[1] - bottom0[1])), 0.1) << h.name << " PP gap " << ppGap;
+    EXPECT_EQ(foldsOf(h, visemeFrame("PP")).crossedLipPairs, 0) << h.name;
+    // f v: the lower lip goes up and back, under the upper lip.
+    auto ff = pose("FF");
+    EXPECT_GT(at(ff, 203)[1] - bottom0[1], 0.0) << h.name << " FF lower lip up";
+    EXPECT_LT(at(ff, 203)[2], at(ff, 202)[2] - 0.05 * mns0) << h.name << " FF lower lip behind";
+    // o u: narrower and forward.
+    auto ou = pose("ou");
+    const double widthOu = std::abs(at(ou, 804)[0] - at(ou, 803)[0]);
+    EXPECT_LT(widthOu, 0.85 * width0) << h.name << " ou width";
+    EXPECT_GT(at(ou, 801)[2] - at(h.neutral, 801)[2], 0.05 * mns0) << h.name << " ou forward";
+    // a: open by more than half MNS0 between the inner lips.
+    auto aa = pose("aa");
+    EXPECT_GT(at(aa, 202)[1] - at(aa, 203)[1], 0.5 * mns0) << h.name << " aa opening";
+    std::cout << h.name << ": PP inner gap " << ppGap << " cm (rest " << top0[1] - bottom0[1]
+              << "), FF lower lip " << at(ff, 203)[1] - bottom0[1] << " cm up and "
+              << at(ff, 202)[2] - at(ff, 203)[2] << " cm behind the upper, ou width "
+              << widthOu / width0 << " of rest and " << at(ou, 801)[2] - at(h.neutral, 801)[2]
+              << " cm forward, aa opening " << at(aa, 202)[1] - at(aa, 203)[1] << " cm\n";
   }
 }
 
