@@ -823,26 +823,22 @@ double RigModel::linearRange(int fapNumber, int sign) const
 void RigModel::applyLimits(FapVector& faps) const
 {
   if (!ApplyLimits) return;
-  const FapVector sent = faps;
-  for (int i = 0; i < kNumFaps; ++i)
-    if (Limit[i][0] != 0 || Limit[i][1] != 0)
-      faps[i] = softLimit(faps[i], Limit[i][0], Limit[i][1], LimitKnee);
-  // Narrowed by the (already limited) value of the coupled FAP; the saturation starts from the
-  // value as sent, so a value stays continuous and monotonic in both FAPs.
-  if (CoupledLimits.empty()) return;
+  // A coupled limit narrows with the other FAP's limited value; the saturation of the narrowed
+  // FAP still starts from its value as sent, so it stays continuous and monotonic in both.
   auto limit = Limit;
   for (const auto& c : CoupledLimits)
   {
+    const auto& byLimit = Limit[c.by - 1];
+    const double coupled = c.at(softLimit(faps[c.by - 1], byLimit[0], byLimit[1], LimitKnee));
     auto& l = limit[c.fap - 1];
-    const double coupled = c.at(faps[c.by - 1]);
     l[c.side] = c.side == 0 ? std::max(l[0], coupled) : std::min(l[1], coupled);
   }
-  for (const auto& c : CoupledLimits)
-    faps[c.fap - 1] =
-        softLimit(sent[c.fap - 1], limit[c.fap - 1][0], limit[c.fap - 1][1], LimitKnee);
+  for (int i = 0; i < kNumFaps; ++i)
+    if (limit[i][0] != 0 || limit[i][1] != 0)
+      faps[i] = softLimit(faps[i], limit[i][0], limit[i][1], LimitKnee);
 }
 
-FapVector RigModel::withLipContact(const FapVector& in) const
+FapVector RigModel::withLipContact(const FapVector& in, std::vector<double>* amplitudes) const
 {
   FapVector faps = in;
   // The contact rule works on where the lip feature points go, which the neighbouring lip
@@ -860,9 +856,17 @@ FapVector RigModel::withLipContact(const FapVector& in) const
       sum += Coupling[slot * m + g] * amp[g];
     return sum;
   };
-  if (!LipContact) return faps;
-  if (!LipContactPairs.empty()) amp = overlapAmplitudes(faps);
-  std::vector<std::pair<const LipPair*, double>> adjusted; // pairs that would cross, by how much
+  auto done = [&](const FapVector& out)
+  {
+    if (amplitudes) *amplitudes = overlapAmplitudes(out);
+    return out;
+  };
+  if (!LipContact || LipContactPairs.empty()) return done(faps);
+  amp = overlapAmplitudes(faps);
+  // Of the pairs whose points would pass each other, the smallest share of the pressing that
+  // leaves them just touching.
+  double keep = 1;
+  bool adjusted = false;
   for (const LipPair& pair : LipContactPairs)
   {
     double& t = faps[pair.top - 1];
@@ -872,7 +876,8 @@ FapVector RigModel::withLipContact(const FapVector& in) const
     {
       t = predicted(pair.top);
       b = predicted(pair.bottom);
-      adjusted.push_back({&pair, sum});
+      keep = std::min(keep, std::max(0.0, pair.room) / sum);
+      adjusted = true;
     }
     const double room = pair.room;
     if (!std::isfinite(t) || !std::isfinite(b) || t + b <= room) continue;
@@ -890,23 +895,24 @@ FapVector RigModel::withLipContact(const FapVector& in) const
     else
       t = room - b;
   }
-  if (adjusted.empty()) return faps;
+  if (!adjusted) return done(faps);
   bool solved = true;
-  overlapAmplitudes(faps, &solved);
-  if (solved) return faps;
+  std::vector<double> solvedAmp = overlapAmplitudes(faps, &solved);
+  if (solved)
+  {
+    if (amplitudes) *amplitudes = std::move(solvedAmp);
+    return faps;
+  }
   // The values that make the pairs meet need amplitudes so far apart that the overlap solve
   // keeps the plain sum (the outer lips pressed: their fields carry the inner lips 0.8 of the
   // way, and holding those apart would swing the thin lip between them). The lips then meet
   // the other way: every FAP that presses the lips together is scaled back, as sent, until no
   // pair's points pass each other.
   faps = in;
-  double keep = 1;
-  for (const auto& [pair, sum] : adjusted)
-    keep = std::min(keep, std::max(0.0, pair->room) / sum);
   for (const LipPair& pair : LipContactPairs)
     for (int n : {pair.top, pair.bottom})
       if (faps[n - 1] > 0) faps[n - 1] *= keep;
-  return faps;
+  return done(faps);
 }
 
 std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps, bool* solved) const
@@ -997,7 +1003,8 @@ std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps, bool* sol
 void RigModel::deform(const FapVector& sent, float* points, float* displacement,
                       float* fpPositions) const
 {
-  const FapVector faps = withLipContact(sent);
+  std::vector<double> amplitude;
+  const FapVector faps = withLipContact(sent, &amplitude);
   const int S = NumSamples;
   Pos.resize(S);
   SlotVec.resize(EqFaps.size());
@@ -1005,7 +1012,6 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   SlotCentreVec.resize(EqFaps.size());
   const std::vector<V3>& slotVec = SlotVec;
   {
-    const std::vector<double> amplitude = overlapAmplitudes(faps);
     Applied = faps;
     for (size_t k = 0; k < EqFaps.size(); ++k)
       Applied[EqFaps[k] - 1] = amplitude[k];

@@ -104,8 +104,9 @@ public:
   /// without either). glTF morph targets are sampled there.
   double linearRange(int fapNumber, int sign) const;
   /// `faps` with the lip contact pairs of rigid.json applied: lips that would pass through
-  /// each other meet instead (what deform uses).
-  FapVector withLipContact(const FapVector& faps) const;
+  /// each other meet instead (what deform uses). `amplitudes` (when given) receives
+  /// overlapAmplitudes of the returned values, so the caller need not solve them again.
+  FapVector withLipContact(const FapVector& faps, std::vector<double>* amplitudes = nullptr) const;
   /// The soft limit: v itself up to knee * limit, then smoothly towards the limit.
   static double softLimit(double v, double lo, double hi, double knee);
   /// Off: values are used as sent, past the limits too (to measure the limits).
