@@ -209,7 +209,6 @@ vtkStandardNewMacro(FxaaRegion);
 FaceScene::FaceScene() : Background(vtkSmartPointer<BackgroundCache>::New())
 {
   this->Actor->SetMapper(this->Mapper);
-  applyShading(this->Actor, this->Shading); // real Gouraud by default: see sfaeShading.h
   vtkProperty* p = this->Actor->GetProperty();
   // Skin reads as skin with a broad, weak highlight: a sharp or strong one looks like plastic.
   p->SetAmbient(0.15);
@@ -257,6 +256,8 @@ FaceScene::FaceScene() : Background(vtkSmartPointer<BackgroundCache>::New())
   addLight(0.9, -0.1, 0.8, 0.85, 0.9, 1.0, 0.40);
   addLight(0.2, 0.6, -1.0, 1.0, 1.0, 1.0, 0.30);
   addLight(0.0, -1.0, 0.55, 1.0, 0.9, 0.82, 0.22);
+  // Real Gouraud by default (sfaeShading.h), its vertex shader written for these four lights.
+  applyShading(this->Actor, this->Shading, this->Renderer->GetLights());
 }
 
 FaceScene::~FaceScene() = default;
@@ -368,7 +369,7 @@ void FaceScene::useBaseColor()
 void FaceScene::setShading(ShadingMode mode)
 {
   this->Shading = mode;
-  applyShading(this->Actor, mode);
+  applyShading(this->Actor, mode, this->Renderer->GetLights());
 }
 
 void FaceScene::setCamera(CameraPreset preset)

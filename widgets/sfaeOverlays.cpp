@@ -189,10 +189,10 @@ struct Overlays::Internals
   {
     if (!force && Shading == Scene.shading()) return;
     Shading = Scene.shading();
-    applyShading(ColoredActor, Shading);
-    applyShading(FpActor, Shading);
+    applyShading(ColoredActor, Shading, Scene.renderer()->GetLights());
+    applyShading(FpActor, Shading, Scene.renderer()->GetLights());
     for (auto& a : Ellipsoids)
-      applyShading(a, Shading);
+      applyShading(a, Shading, Scene.renderer()->GetLights());
   }
 
   void hideEllipsoids()
@@ -221,7 +221,7 @@ struct Overlays::Internals
         a->SetMapper(m);
         a->GetProperty()->SetOpacity(0.28);
         a->GetProperty()->SetSpecular(0.3);
-        applyShading(a, Shading);
+        applyShading(a, Shading, Scene.renderer()->GetLights());
         Scene.renderer()->AddActor(a);
         Ellipsoids.push_back(a);
       }

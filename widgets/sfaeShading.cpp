@@ -1,8 +1,13 @@
 #include "sfaeShading.h"
 
 #include <vtkActor.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkProperty.h>
 #include <vtkShaderProperty.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace sfae
 {
@@ -58,9 +63,114 @@ namespace
 //   below mark what VTK put in with #defines, and the shading code is compiled on those.
 constexpr int kMaxLights = 8;
 
-std::string vertexDeclarations(bool flat)
+// The lights a vertex shader is written for: one flag per light VTK will number (positional or
+// not), or unknown (kMaxLights lights of any kind, tested at run time).
+struct LightSet
 {
-  const std::string q = flat ? "flat " : "";
+  bool Known = false;
+  std::vector<bool> Positional;
+};
+
+LightSet lightSetOf(vtkLightCollection* lights)
+{
+  LightSet set;
+  if (!lights) return set;
+  set.Known = true;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+    if (light->GetSwitch()) set.Positional.push_back(light->GetPositional() != 0);
+  return set;
+}
+
+// llvmpipe runs a shader's branches under execution masks, uniform conditions included, so
+// every light of the generic shader costs its positional code and two pow() per vertex, twice
+// (front and back). With two or more lights VTK's lighting complexity is at least 2 (every light
+// has a direction uniform), and a directional light needs only the lines below.
+bool allDirectional(const LightSet& set)
+{
+  return set.Known && set.Positional.size() >= 2 &&
+         std::none_of(set.Positional.begin(), set.Positional.end(), [](bool p) { return p; });
+}
+
+// sfaeShade's light calls for lights of any kind (generic or known).
+std::string lightCalls(const LightSet& set)
+{
+  std::string s;
+  if (set.Known && set.Positional.size() >= 2)
+  {
+    for (std::size_t k = 0; k < set.Positional.size(); ++k)
+    {
+      const std::string n = std::to_string(k);
+      s += "  sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
+           n + ", lightAttenuation" + n + ",\n    lightConeAngle" + n + ", lightExponent" + n +
+           (set.Positional[k] ? ", 1" : ", 0") + ", power, diffuse, specular);\n";
+    }
+    return s;
+  }
+  const std::size_t count =
+      set.Known ? std::max<std::size_t>(1, set.Positional.size()) : kMaxLights;
+  s += "  if (lightDirectionVC0 == vec3(0.0) && lightPositional0 == 0)\n"
+       "  {\n"
+       "    float df = max(0.0, n.z);\n"
+       "    diffuse = df * lightColor0;\n"
+       "    specular = pow(df, power) * lightColor0;\n"
+       "  }\n"
+       "  else\n"
+       "  {\n";
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    const std::string n = std::to_string(k);
+    s += "    sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
+         n + ", lightAttenuation" + n + ",\n      lightConeAngle" + n + ", lightExponent" + n +
+         ", lightPositional" + n + ", power, diffuse, specular);\n";
+  }
+  return s + "  }\n";
+}
+
+// Both faces at once for directional lights: the back face's normal is -n, so its diffuse term
+// is max(0, -dot(n, -l)) and its reflection, reflect(l, -n) = reflect(l, n), the same: one dot,
+// one reflect and one pow() per light serve both (the same bits as two sfaeShade calls).
+std::string shadeBothDirectional(const LightSet& set)
+{
+  std::string s =
+      "void sfaeShadeBoth(vec3 n, vec3 v, vec3 ambientColor, vec3 diffuseColor,\n"
+      "  vec3 specularColor, float power, float opacity, out vec4 front, out vec4 back)\n"
+      "{\n"
+      "  vec3 dF = vec3(0.0), sF = vec3(0.0), dB = vec3(0.0), sB = vec3(0.0);\n"
+      "  vec3 toEye = normalize(-v);\n";
+  for (std::size_t k = 0; k < set.Positional.size(); ++k)
+  {
+    const std::string n = std::to_string(k);
+    s += "  {\n"
+         "    vec3 l = lightDirectionVC" +
+         n +
+         ";\n"
+         "    float c = dot(n, -l);\n"
+         "    float dfF = max(0.0, c);\n"
+         "    float dfB = max(0.0, -c);\n"
+         "    float p = pow(max(0.0, dot(reflect(l, n), toEye)), power);\n"
+         "    dF += dfF * lightColor" +
+         n +
+         ";\n"
+         "    dB += dfB * lightColor" +
+         n +
+         ";\n"
+         "    sF += sign(dfF) * p * lightColor" +
+         n +
+         ";\n"
+         "    sB += sign(dfB) * p * lightColor" +
+         n +
+         ";\n"
+         "  }\n";
+  }
+  return s + "  front = vec4(ambientColor + dF * diffuseColor + sF * specularColor, opacity);\n"
+             "  back = vec4(ambientColor + dB * diffuseColor + sB * specularColor, opacity);\n"
+             "}\n";
+}
+
+std::string vertexDeclarations(const LightSet& set)
+{
   std::string s = "//VTK::Light::Dec\n"
                   "uniform float ambientIntensity;\n"
                   "uniform float diffuseIntensity;\n"
@@ -70,7 +180,9 @@ std::string vertexDeclarations(bool flat)
                   "uniform float specularIntensity;\n"
                   "uniform vec3 specularColorUniform;\n"
                   "uniform float specularPowerUniform;\n";
-  for (int k = 0; k < kMaxLights; ++k)
+  const std::size_t declared =
+      set.Known ? std::max<std::size_t>(1, set.Positional.size()) : kMaxLights;
+  for (std::size_t k = 0; k < declared; ++k)
   {
     const std::string n = std::to_string(k);
     s += "uniform vec3 lightColor" + n + ";\nuniform vec3 lightDirectionVC" + n +
@@ -78,7 +190,7 @@ std::string vertexDeclarations(bool flat)
          ";\nuniform float lightConeAngle" + n + ";\nuniform float lightExponent" + n +
          ";\nuniform int lightPositional" + n + ";\n";
   }
-  s += q + "out vec4 sfaeFrontColorVSOutput;\n" + q + "out vec4 sfaeBackColorVSOutput;\n";
+  s += "out vec4 sfaeFrontColorVSOutput;\nout vec4 sfaeBackColorVSOutput;\n";
   // VTK's per-fragment formulas (vtkOpenGLPolyDataMapper::ReplaceShaderLight), per vertex.
   s += "void sfaeAddLight(vec3 n, vec3 v, vec3 color, vec3 dir, vec3 pos, vec3 att, float cone,\n"
        "  float ex, int positional, float power, inout vec3 diffuse, inout vec3 specular)\n"
@@ -104,26 +216,18 @@ std::string vertexDeclarations(bool flat)
        "  vec3 specularColor, float power, float opacity)\n"
        "{\n"
        "  vec3 diffuse = vec3(0.0);\n"
-       "  vec3 specular = vec3(0.0);\n"
-       "  if (lightDirectionVC0 == vec3(0.0) && lightPositional0 == 0)\n"
-       "  {\n"
-       "    float df = max(0.0, n.z);\n"
-       "    diffuse = df * lightColor0;\n"
-       "    specular = pow(df, power) * lightColor0;\n"
-       "  }\n"
-       "  else\n"
-       "  {\n";
-  for (int k = 0; k < kMaxLights; ++k)
-  {
-    const std::string n = std::to_string(k);
-    s += "    sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
-         n + ", lightAttenuation" + n + ",\n      lightConeAngle" + n + ", lightExponent" + n +
-         ", lightPositional" + n + ", power, diffuse, specular);\n";
-  }
-  s += "  }\n"
-       "  return vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, opacity);\n"
+       "  vec3 specular = vec3(0.0);\n";
+  s += lightCalls(set);
+  s += "  return vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, opacity);\n"
        "}\n";
-  return s;
+  if (allDirectional(set)) return s + shadeBothDirectional(set);
+  return s +
+         "void sfaeShadeBoth(vec3 n, vec3 v, vec3 ambientColor, vec3 diffuseColor,\n"
+         "  vec3 specularColor, float power, float opacity, out vec4 front, out vec4 back)\n"
+         "{\n"
+         "  front = sfaeShade(n, v, ambientColor, diffuseColor, specularColor, power, opacity);\n"
+         "  back = sfaeShade(-n, v, ambientColor, diffuseColor, specularColor, power, opacity);\n"
+         "}\n";
 }
 
 // At the end of VTK's vertex main: normalVCVSOutput and vertexVCVSOutput are set by then. Both
@@ -144,10 +248,8 @@ const char* kVertexLighting =
     "    float opacity = opacityUniform;\n"
     "#endif\n"
     "    vec3 specularColor = specularIntensity * specularColorUniform;\n"
-    "    sfaeFrontColorVSOutput = sfaeShade(n, v, ambientColor, diffuseColor, specularColor,\n"
-    "      specularPowerUniform, opacity);\n"
-    "    sfaeBackColorVSOutput = sfaeShade(-n, v, ambientColor, diffuseColor, specularColor,\n"
-    "      specularPowerUniform, opacity);\n"
+    "    sfaeShadeBoth(n, v, ambientColor, diffuseColor, specularColor, specularPowerUniform,\n"
+    "      opacity, sfaeFrontColorVSOutput, sfaeBackColorVSOutput);\n"
     "  }\n"
     "#endif\n";
 
@@ -181,10 +283,10 @@ void markWhatVtkGenerated(vtkShaderProperty* sp)
                                    false);
 }
 
-void addGouraud(vtkShaderProperty* sp)
+void addGouraud(vtkShaderProperty* sp, const LightSet& lights)
 {
   markWhatVtkGenerated(sp);
-  sp->AddVertexShaderReplacement("//VTK::Light::Dec", false, vertexDeclarations(false), false);
+  sp->AddVertexShaderReplacement("//VTK::Light::Dec", false, vertexDeclarations(lights), false);
   sp->AddVertexShaderReplacement("//VTK::Light::Impl", false, kVertexLighting, false);
   // VTK replaces the fragment shader's Light::Dec tag, so this one goes in before it does.
   sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true, kFragmentDeclarations, false);
@@ -225,7 +327,7 @@ void addFlat(vtkShaderProperty* sp)
 }
 } // namespace
 
-void applyShading(vtkActor* actor, ShadingMode mode)
+void applyShading(vtkActor* actor, ShadingMode mode, vtkLightCollection* lights)
 {
   vtkShaderProperty* sp = actor->GetShaderProperty();
   sp->ClearAllShaderReplacements();
@@ -234,7 +336,7 @@ void applyShading(vtkActor* actor, ShadingMode mode)
   case ShadingMode::Gouraud:
     // Interpolated normals upload the point normals the vertex shader lights with.
     actor->GetProperty()->SetInterpolationToGouraud();
-    addGouraud(sp);
+    addGouraud(sp, lightSetOf(lights));
     break;
   case ShadingMode::Phong:
     actor->GetProperty()->SetInterpolationToPhong();

@@ -16,6 +16,7 @@
 #include <string>
 
 class vtkActor;
+class vtkLightCollection;
 
 namespace sfae
 {
@@ -36,7 +37,10 @@ SFAEWIDGETS_EXPORT ShadingMode nextShadingMode(ShadingMode mode);
 /// Sets an actor's shading (its property's interpolation and its shader replacements). Works for
 /// surfaces coloured by point scalars (direct or through a lookup table) or by the material;
 /// Gouraud needs point normals and falls back to VTK's path for a mesh without them. Replaces
-/// the actor's other shader replacements.
-SFAEWIDGETS_EXPORT void applyShading(vtkActor* actor, ShadingMode mode);
+/// the actor's other shader replacements. With the renderer's lights (before they change: apply
+/// again after) Gouraud's vertex shader is written for exactly those lights, which on a software
+/// rasteriser costs a fraction of the generic one for up to 8 lights of any kind.
+SFAEWIDGETS_EXPORT void applyShading(vtkActor* actor, ShadingMode mode,
+                                     vtkLightCollection* lights = nullptr);
 
 } // namespace sfae

@@ -193,6 +193,70 @@ TEST(Shading, GouraudBlendsTheLitVertexColours)
   EXPECT_GT(int(nearTop[0]) - int(nearTop[1]), 60) << "red near the red vertex";
 }
 
+// The vertex shader written for the renderer's lights (sfaeShading.h) gives the generic shader's
+// bytes: four directional lights (front and back faces lit in one pass), a mix with a positional
+// spot light, and a single light; on a sphere seen from outside and from inside (its back faces).
+TEST(Shading, TheShaderWrittenForTheScenesLightsGivesTheGenericBytes)
+{
+  struct LightSpec
+  {
+    double x, y, z;
+    bool positional;
+  };
+  const std::vector<std::vector<LightSpec>> setups = {
+      {{-0.6, 0.7, 1.0, false},
+       {0.9, -0.1, 0.8, false},
+       {0.2, 0.6, -1.0, false},
+       {0.0, -1.0, 0.55, false}},
+      {{-0.6, 0.7, 1.0, false}, {0.5, 0.3, 1.5, true}},
+      {{0.3, 0.4, 1.0, false}}};
+  for (std::size_t k = 0; k < setups.size(); ++k)
+    for (double eye : {3.0, 0.2})
+    {
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetThetaResolution(24);
+      sphere->SetPhiResolution(16);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(sphere->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.9, 0.7, 0.6);
+      actor->GetProperty()->SetSpecular(0.4);
+      actor->GetProperty()->SetSpecularPower(12);
+      vtkNew<vtkRenderer> renderer;
+      renderer->AutomaticLightCreationOff();
+      for (const LightSpec& l : setups[k])
+      {
+        vtkNew<vtkLight> light;
+        light->SetLightTypeToCameraLight();
+        light->SetPosition(l.x, l.y, l.z);
+        light->SetFocalPoint(0, 0, 0);
+        light->SetPositional(l.positional);
+        light->SetConeAngle(40);
+        renderer->AddLight(light);
+      }
+      renderer->AddActor(actor);
+      renderer->GetActiveCamera()->SetPosition(0.1, 0.2, eye);
+      renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+      renderer->GetActiveCamera()->SetViewAngle(eye > 1 ? 30 : 100);
+      renderer->ResetCameraClippingRange();
+      vtkNew<vtkRenderWindow> window;
+      window->SetOffScreenRendering(1);
+      window->SetMultiSamples(0);
+      window->SetSize(160, 160);
+      window->AddRenderer(renderer);
+      applyShading(actor, ShadingMode::Gouraud);
+      const Shot generic = grab(window);
+      applyShading(actor, ShadingMode::Gouraud, renderer->GetLights());
+      const Shot written = grab(window);
+      applyShading(actor, ShadingMode::Phong);
+      const Shot phong = grab(window);
+      SCOPED_TRACE("lights " + std::to_string(k) + ", eye at " + std::to_string(eye));
+      EXPECT_EQ(written.rgb, generic.rgb);
+      EXPECT_NE(written.rgb, phong.rgb); // the comparison sees the lighting at all
+    }
+}
+
 TEST(Shading, FlatIsOneColourPerTriangle)
 {
   // A coarse sphere; every triangle gets its own colour in an unlit id picture, then each
