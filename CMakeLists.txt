@@ -49,6 +49,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # find_package(OpenImageIO) is broken on Debian 12; the pkg-config file works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
 
 # Where the calibration and model parameters live. The binaries look here unless
 # SFAE_DATA_DIR is set in the environment or --data is given.

@@ -2,8 +2,10 @@
 
 #include "sfaeDiagnostics.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "oiio/sfaeOiioEncoder.h"
+#include "sfaePngEncoder.h"
+
+#include <dlfcn.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -12,8 +14,11 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
+
+namespace fs = std::filesystem;
 
 namespace sfae::app
 {
@@ -21,9 +26,45 @@ namespace
 {
 std::string lowerExtension(const std::string& path)
 {
-  std::string ext = std::filesystem::path(path).extension().string();
+  std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   return ext;
+}
+
+// The OpenImageIO plugin (oiio/sfaeOiioEncoder.h), opened on the first TIFF or EXR: lib/ beside
+// the executable's bin/, as the build and an install lay them out.
+SfaeOiioEncode oiioEncoder(const std::string& path)
+{
+  static SfaeOiioEncode encode = nullptr;
+  static std::string failure;
+  static std::once_flag once;
+  std::call_once(once,
+                 []
+                 {
+                   std::error_code ec;
+                   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+                   const fs::path plugin =
+                       exe.parent_path().parent_path() / SFAE_OIIO_PLUGIN_DIR / "libsfae_oiio.so";
+                   void* handle = dlopen(plugin.c_str(), RTLD_NOW | RTLD_LOCAL);
+                   if (!handle)
+                   {
+                     const char* why = dlerror();
+                     failure = "cannot load the TIFF/EXR writer " + plugin.string() + ": " +
+                               (why ? why : "unknown error");
+                     return;
+                   }
+                   encode =
+                       reinterpret_cast<SfaeOiioEncode>(dlsym(handle, SFAE_OIIO_ENCODE_SYMBOL));
+                   if (!encode) failure = plugin.string() + ": no " SFAE_OIIO_ENCODE_SYMBOL;
+                 });
+  if (!encode) throw std::runtime_error(path + ": " + failure);
+  return encode;
+}
+
+void appendBytes(void* context, const unsigned char* bytes, std::size_t size)
+{
+  auto* out = static_cast<std::vector<unsigned char>*>(context);
+  out->insert(out->end(), bytes, bytes + size);
 }
 
 void writePixels(const unsigned char* pixels, int w, int h, int nc, const std::string& path)
@@ -32,50 +73,17 @@ void writePixels(const unsigned char* pixels, int w, int h, int nc, const std::s
   if (!isSupportedImageExtension(ext))
     throw std::runtime_error(path + ": unsupported image type '" + ext +
                              "' (expected .png, .tif, .tiff or .exr)");
-  const bool exr = ext == ".exr";
-
-  // Encoded into memory first: OpenImageIO's PNG writer does not notice a short write (a full
-  // disk left truncated frames and a success code), so the bytes go to disk through checked
-  // writes of our own.
+  // Encoded into memory first, then written with checked writes of our own (OpenImageIO's PNG
+  // writer did not notice a short write: a full disk left truncated frames and a success code).
   std::vector<unsigned char> encoded;
+  if (ext == ".png")
+    encoded = encodePng(pixels, w, h, nc);
+  else
   {
-    OIIO::Filesystem::IOVecOutput memory(encoded);
-    auto out = OIIO::ImageOutput::create(path, &memory);
-    if (!out)
-      throw std::runtime_error(path + ": cannot create an image writer: " + OIIO::geterror());
-    if (!out->supports("ioproxy"))
-      throw std::runtime_error(path + ": internal error: the " + ext +
-                               " writer cannot encode into memory");
-    OIIO::ImageSpec spec(w, h, nc, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-    // zlib level 1 instead of 6: measured 3x faster per 1280x720 frame (a fifth of a batch
-    // render was deflate), files about a fifth larger, pixels the same.
-    // One fixed row filter ("up") instead of libpng's per-row trial of all five: measured 10 ms
-    // instead of 22 ms per 1280x720 frame, the file the same size.
-    constexpr int kPngFilterUp = 0x20; // PNG_FILTER_UP in libpng's png.h
-    if (ext == ".png")
-    {
-      spec.attribute("png:compressionLevel", 1);
-      spec.attribute("png:filter", kPngFilterUp);
-    }
-    if (!out->open(path, spec)) throw std::runtime_error(path + ": " + out->geterror());
-    // VTK's first row is the bottom one; OpenImageIO wants the top row first, so start at the
-    // last row and walk back with a negative stride.
-    const OIIO::stride_t row = OIIO::stride_t(w) * nc;
-    bool ok = false;
-    if (exr)
-    {
-      std::vector<float> linear(size_t(w) * h * nc);
-      for (size_t i = 0; i < linear.size(); ++i)
-        linear[i] = pixels[i] / 255.0f;
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, linear.data() + (h - 1) * row, OIIO::AutoStride,
-                            -row * OIIO::stride_t(sizeof(float)));
-    }
-    else
-    {
-      ok = out->write_image(OIIO::TypeDesc::UINT8, pixels + (h - 1) * row, OIIO::AutoStride, -row);
-    }
-    if (!ok || !out->close())
-      throw std::runtime_error(path + ": encoding failed: " + out->geterror());
+    char error[512] = "";
+    if (!oiioEncoder(path)(pixels, w, h, nc, path.c_str(), appendBytes, &encoded, error,
+                           sizeof error))
+      throw std::runtime_error(path + ": " + error);
   }
   writeFileAtomically(path, [&](const std::string& tmp) { writeBytes(tmp, encoded, path); });
 }

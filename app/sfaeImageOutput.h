@@ -1,4 +1,5 @@
-// Writing rendered frames: PNG, TIFF and EXR through OpenImageIO, atomically.
+// Writing rendered frames, atomically: PNG with libpng, TIFF and EXR through OpenImageIO (a
+// plugin loaded on the first such file: oiio/sfaeOiioEncoder.h).
 #pragma once
 
 #include <string>
@@ -23,8 +24,7 @@ struct RgbImage
 /// vtkWindowToImageFilter would by default, and on llvmpipe that doubled the cost of a frame.
 RgbImage grabRenderedWindow(vtkRenderWindow* window);
 
-/// Writes an RGB picture to `path`, flipping rows for OpenImageIO. PNG files use fast zlib
-/// settings; EXR files get half-float channels in linear 0..1. Goes through a temporary file
+/// Writes an RGB picture to `path`, rows top to bottom. PNG files use fast zlib settings; EXR files get half-float channels in linear 0..1. Goes through a temporary file
 /// renamed at the end. Throws std::runtime_error on failure.
 void writeImage(const RgbImage& image, const std::string& path);
 

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 using sfae::test::runSfae;
@@ -148,6 +149,37 @@ TEST(RenderCli, AGapInFrameNumbersHoldsThePreviousFrame)
   for (const auto& e : fs::directory_iterator(part))
     count += e.path().extension() == ".png";
   EXPECT_EQ(count, 5) << "frame numbers 1..5";
+}
+
+// TIFF and EXR go through the OpenImageIO plugin (app/oiio/sfaeOiioEncoder.h), which sfae opens
+// only for them: a copy of sfae with no lib/libsfae_oiio.so beside its bin/ still writes PNGs,
+// and a TIFF gets one clear error, exit status 1 and no file.
+TEST(RenderCli, TiffAndExrNeedThePluginAndPngDoesNot)
+{
+  const fs::path dir = sfae::test::scratchDir("render_plugin");
+  fs::create_directories(dir / "bin");
+  const fs::path exe = dir / "bin" / "sfae";
+  fs::copy_file(SFAE_EXE, exe, fs::copy_options::overwrite_existing);
+  const auto run = [&](const std::string& out)
+  {
+    const std::string cmd = shellQuote(exe.string()) + " render --size 120x100 --out " +
+                            shellQuote((dir / out).string()) + " 2>" +
+                            shellQuote((dir / "err.txt").string()) + " >/dev/null </dev/null";
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  };
+  ASSERT_EQ(run("face.png"), 0);
+  EXPECT_EQ(readImage(dir / "face.png").w, 120);
+  EXPECT_EQ(run("face.tif"), 1);
+  std::ifstream err(dir / "err.txt");
+  const std::string message((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(message.find("cannot load the TIFF/EXR writer"), std::string::npos) << message;
+  EXPECT_NE(message.find("libsfae_oiio.so"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(dir / "face.tif"));
+  std::size_t leftovers = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    leftovers += e.path().filename().string().rfind("face.tif", 0) == 0;
+  EXPECT_EQ(leftovers, 0u) << "no temporary file left behind";
 }
 
 TEST(RenderCli, PosedFrameAndFormats)
