@@ -29,6 +29,22 @@ Length readLength(const JsonNode& node)
   return l;
 }
 
+// A length that may be negative (a position along an axis): the same forms as readLength.
+Length readSignedLength(const JsonNode& node)
+{
+  Length l;
+  if (node.isNumber())
+  {
+    l.value = node.number(-1000.0, 1000.0);
+    return l;
+  }
+  if (!node.isObject()) node.fail("a length: a number (cm) or {\"value\": v, \"unit\": \"ENS0\"}");
+  node.allowOnly({"value", "unit"});
+  l.value = node["value"].number(-1000.0, 1000.0);
+  l.unit = node["unit"].oneOf(kLengthUnits);
+  return l;
+}
+
 Part readPart(const JsonNode& node)
 {
   const std::string s = node.oneOf({"both", "positive", "negative"});
@@ -156,7 +172,7 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
   checkFormat(root, "sfae-wrinkles");
   root.allowOnly({"format", "version", "period_rows", "phase", "waves", "tilt_per_unit", "max_tilt",
                   "fade_rows_bottom", "fade_rows_top", "fade_side_u", "midline_blend_u", "left",
-                  "right", "mask_array"});
+                  "right", "mask_array", "patches"});
   WrinkleCalibration c;
   c.file = path;
   // Below 2 rows per period the grid cannot show a wave (its vertices would sample it at most
@@ -198,6 +214,47 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
   if (root.has("mask_array")) c.maskArray = root["mask_array"].string();
   c.left = readCombination(root["left"], Part::Positive);
   c.right = readCombination(root["right"], Part::Positive);
+  if (root.has("patches"))
+  {
+    const JsonNode list = root["patches"];
+    if (!list.isArray()) list.fail("expected an array of wrinkle patches");
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const JsonNode d = list[i];
+      d.allowOnly({"name", "from", "to", "along", "half_width", "fade", "period", "phase", "areas",
+                   "tilt_per_unit", "max_tilt", "intensity"});
+      WrinkleCalibration::Patch pt;
+      pt.name = d["name"].string();
+      pt.source = sourceOf(*file, d);
+      const auto points = [](const JsonNode& node)
+      {
+        std::vector<int> codes;
+        if (node.isString())
+          codes.push_back(node.featurePoint());
+        else if (node.isArray() && node.size() > 0)
+          for (size_t k = 0; k < node.size(); ++k)
+            codes.push_back(node[k].featurePoint());
+        else
+          node.fail("a feature point (\"9.12\") or a non-empty list of them (their mean)");
+        return codes;
+      };
+      pt.from = points(d["from"]);
+      pt.to = points(d["to"]);
+      const JsonNode along = d["along"];
+      if (!along.isArray() || along.size() != 2) along.fail("[start, end] along the axis");
+      pt.along = {readSignedLength(along[size_t(0)]), readSignedLength(along[size_t(1)])};
+      pt.halfWidth = readLength(d["half_width"]);
+      pt.fade = d.has("fade") ? d["fade"].number(0.0, 0.5) : 0.3;
+      pt.period = readLength(d["period"]);
+      if (!(pt.period.value > 0)) d["period"].fail("a wrinkle spacing greater than 0");
+      pt.phase = d.has("phase") ? d["phase"].number(-1.0, 1.0) : 0.0;
+      pt.areas = readAreaWeights(d["areas"]);
+      pt.tiltPerUnit = d["tilt_per_unit"].number(0.0, 1.0);
+      pt.maxTilt = d["max_tilt"].number(0.0, 1.2);
+      pt.intensity = readCombination(d["intensity"], Part::Positive);
+      c.patches.push_back(std::move(pt));
+    }
+  }
   return c;
 }
 

@@ -105,6 +105,26 @@ struct WrinkleCalibration
   std::string maskArray;
   FapCombination left; ///< intensity of the face's left side (FAP units)
   FapCombination right;
+  /// Wrinkles anchored on feature points instead of a grid, so any head with the points has them
+  /// (the bridge of the nose wrinkling with raise_nose): lines across the axis that runs from the
+  /// mean of `from` to the mean of `to`, each normal tilted toward that axis by
+  /// A * fade * sin(2 pi (s / period + phase)), s the distance along the axis from `from`.
+  struct Patch
+  {
+    std::string name;
+    std::string source;                  ///< "FILE:LINE" of the entry
+    std::vector<int> from, to;           ///< feature points: the axis's start and its direction
+    std::array<Length, 2> along;         ///< extent of s (negative: beyond `from`, away from `to`)
+    Length halfWidth;                    ///< extent across the axis (perpendicular to it and to z)
+    double fade = 0.3;                   ///< share of the extent and the half-width that fades in
+    Length period;                       ///< wrinkle spacing
+    double phase = 0;                    ///< fraction of a period
+    std::map<std::string, double> areas; ///< area name -> weight
+    double tiltPerUnit = 0;              ///< radians per FAP unit of the intensity
+    double maxTilt = 0;                  ///< radians
+    FapCombination intensity;            ///< positive part of a weighted sum of FAPs
+  };
+  std::vector<Patch> patches;
 };
 
 /// One data/auxiliary.json "deformations" entry: a displacement whose size is a weighted sum of

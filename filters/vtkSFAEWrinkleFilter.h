@@ -1,5 +1,6 @@
-// Horizontal forehead wrinkles from raised eyebrows, made by tilting the vertex NORMALS only: no
-// point moves, Gouraud shading turns the periodic tilt into dark and light bands.
+// Forehead wrinkles from raised eyebrows (and patches of wrinkles anchored on feature points, as
+// on the bridge of the nose), made by tilting the vertex NORMALS only: no point moves, Gouraud
+// shading turns the periodic tilt into dark and light bands.
 //
 // For a forehead vertex (ForeheadRow r >= 0, ForeheadU u in -1..1) the normal n is turned in the
 // plane of n and the local "up" tangent t = normalize(y - (y.n) n) -- a tilt about the local
@@ -17,8 +18,16 @@
 // (31, 33, 35 left; 32, 34, 36 right): lowered or neutral brows leave the normals untouched, bit
 // for bit. fade is the product of smoothsteps over fade_rows_bottom rows above the brow line,
 // fade_rows_top rows below the top row, and fade_side_u of ForeheadU at |u| -> 1; it is 0 on the
-// border rows. Calibration: data/wrinkles.json. Runs after vtkSFAEPointNormals (it needs fresh
-// normals).
+// border rows.
+//
+// Patches ("patches" in the calibration) wrinkle places that have no grid, on any head with the
+// feature points they name (the bridge of the nose with raise_nose): a patch's axis runs from the
+// mean neutral position of its `from` points to that of its `to` points, and each vertex of its
+// areas within its extent along the axis (s) and its half-width across it (perpendicular to the
+// axis and to z) has its normal tilted toward the axis by A * fade * sin(2 pi (s / period +
+// phase)); A = min(max_tilt, tilt_per_unit * I), I the positive part of the patch's FAP sum. A
+// model without the points, the FAPU or the areas gets no patch. Calibration:
+// data/wrinkles.json. Runs after vtkSFAEPointNormals (it needs fresh normals).
 #pragma once
 
 #include "SFAEFiltersModule.h"

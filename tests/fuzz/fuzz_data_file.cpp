@@ -106,6 +106,14 @@ void loadWrinkles(const std::string& path)
     expectFinite(wave.weight, "weight");
   }
   expectFinite(w.maxTilt, "maximum tilt");
+  for (const auto& patch : w.patches)
+  {
+    expectFinite(patch.along[0].value, "patch extent");
+    expectFinite(patch.along[1].value, "patch extent");
+    expectFinite(patch.period.value, "patch period");
+    expectFinite(patch.maxTilt, "patch maximum tilt");
+    if (patch.from.empty() || patch.to.empty()) std::abort(); // the loader promises both
+  }
 }
 
 void loadAuxiliary(const std::string& path)

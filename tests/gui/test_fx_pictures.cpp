@@ -482,6 +482,31 @@ TEST(FxPictures, RaisedBrowsDrawWrinklesOnTheFace)
   savePng(flatScene.image, galleryPath("fx_nowrinkles.png"));
 }
 
+// The bridge of the nose wrinkles with raise_nose (data/wrinkles.json "patches", anchored on
+// 9.6, 9.7 and 9.12): the same raised nose with the wrinkle filter on and off differs on the
+// nose and the glabella, and nowhere else.
+TEST(FxPictures, RaisedNoseWrinklesTheBridgeOfTheNose)
+{
+  FaceChain chain;
+  const std::vector<std::pair<int, double>> raisedNose = {{63, 400}};
+  auto with = chain.run(raisedNose);
+  chain.wrinkle->SetAmplitudeScale(0);
+  auto without = chain.run(raisedNose);
+  const auto root = fpPosition(with, 906);
+  const View view{{4, root[1] + 2, root[2] + 30}, {0, root[1] - 0.3, root[2] - 1}, 16};
+  const int w = 600, h = 600;
+  Scene a(with, view, w, h), b(without, view, w, h);
+  savePng(a.image, galleryPath("fx_nose_wrinkles.png"));
+  savePng(b.image, std::string(SFAE_BINARY_DIR) + "/fx_nose_nowrinkles.png");
+  const double nose = meanChange(a, b, with, {"nose", "forehead"}, w, h);
+  const double elsewhere = meanChange(a, b, with, {"cheek_l", "cheek_r", "upper_lip"}, w, h);
+  std::cout << "nose wrinkles on/off, mean luminance change: nose and glabella " << nose
+            << ", cheeks and upper lip " << elsewhere << "\n";
+  EXPECT_GT(nose, 0.6);
+  // A few pixels of those areas border the nose (the screen's area map is per pixel).
+  EXPECT_LT(elsewhere, 0.01);
+}
+
 TEST(FxPictures, FrownBunchesTheSkinBetweenTheBrows)
 {
   FaceChain chain;

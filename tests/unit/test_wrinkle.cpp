@@ -2,15 +2,23 @@
 // points never move, nothing happens with neutral or lowered brows, each side follows its brows.
 #include "test_fx_model.h"
 
+#include "cli_runner.h"
+#include "reference_head.h"
+#include "sfaeDataPath.h"
 #include "sfaeVtkMessages.h"
 #include "vtkSFAEWrinkleFilter.h"
 
 #include <vtkExecutive.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace
@@ -269,4 +277,182 @@ TEST(Wrinkle, WavesAndASinglePeriodTogetherAreAnErrorWithTheLine)
   const std::string msg = errors.firstError();
   EXPECT_NE(msg.find(file + ":"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not both"), std::string::npos) << msg;
+}
+
+namespace
+{
+// A patch on the synthetic face: the axis from the mean of 4.1/4.2 (0, 2.5) down to 9.15
+// (0, -1.5), lines every 0.75 cm from 1 cm above 4.1/4.2 to 2 cm below, 1 cm to each side, on
+// the nose and the forehead; 0.001 rad per unit of raise_nose (63), 0.5 rad at most. The grid
+// wrinkles are off (their FAPs stay 0).
+std::string patchCalibration(const std::string& patchBody)
+{
+  std::string text = kCalibration;
+  text.insert(text.rfind('}'), ",\n  \"patches\": [" + patchBody + "]");
+  return text;
+}
+
+const char* kNosePatch = R"({"name": "bridge", "from": ["4.1", "4.2"], "to": "9.15",
+    "along": [-1.0, 2.0], "half_width": 1.0, "fade": 0.3, "period": 0.75, "phase": 0,
+    "areas": {"nose": 1.0, "forehead": 1.0}, "tilt_per_unit": 0.001, "max_tilt": 0.5,
+    "intensity": {"terms": [{"fap": "raise_nose", "weight": 1}]}})";
+
+/// Signed tilt of a vertex's normal toward -y (the patch's axis points down).
+double tiltDown(const Wrinkled& w, vtkIdType i)
+{
+  return -w.tilt(i);
+}
+} // namespace
+
+// The patch tilts the normals in bands across its axis (sin of the distance along it over the
+// period), as much as raise_nose asks up to max_tilt, inside its extent and areas only; with
+// raise_nose 0 or lowered, and on a model without the patch's feature points, nothing changes.
+TEST(Wrinkle, APatchOnFeaturePointsWrinklesAcrossItsAxis)
+{
+  auto filter = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
+  filter->SetCalibrationFile(writeTemp("wrinkle_patch.json", patchCalibration(kNosePatch)).c_str());
+  auto frame = frameOf(makeModel());
+  EXPECT_TRUE(sameNormals(run(filter, frame))) << "raise_nose 0";
+  setFap(frame, 63, -200);
+  frame->Modified();
+  EXPECT_TRUE(sameNormals(run(filter, frame))) << "raise_nose lowered";
+
+  setFap(frame, 63, 300); // 0.3 rad
+  frame->Modified();      // setFap writes the array in place
+  const Wrinkled w = run(filter, frame);
+  // On the axis (x = 0), s = 2.5 - y cm below 4.1/4.2, clear of the fades (0.9 cm at each end of
+  // the 3 cm extent, 0.3 cm across) for s in 0..1: the tilt is 0.3 * sin(2 pi s / 0.75). The
+  // surface curves, so the projection of -y on the tangent plane is not -y itself: a few percent.
+  int checked = 0;
+  for (double s = 0.0; s <= 1.0 + 1e-9; s += 0.25)
+  {
+    const double expected = 0.3 * std::sin(2 * M_PI * s / 0.75);
+    EXPECT_NEAR(tiltDown(w, vertexNear(0.0, 2.5 - s)), expected, 0.02 + 0.05 * std::abs(expected))
+        << "s = " << s;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  // Bands: the tilt changes sign every half period along the axis.
+  EXPECT_GT(tiltDown(w, vertexNear(0.0, 2.5 - 0.25)), 0.1);
+  EXPECT_LT(tiltDown(w, vertexNear(0.0, 2.5 - 0.5)), -0.1);
+  // Outside the extent (3 cm below 4.1/4.2), beside it (x = 2 cm) and outside its areas: the
+  // normals as they were, bit for bit.
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{0.0, -1.0}, {2.0, 2.0}, {1.5, 0.0}})
+  {
+    const vtkIdType v = vertexNear(x, y);
+    EXPECT_EQ(w.normalIn(v), w.normalOut(v)) << "at " << x << ", " << y;
+  }
+  // max_tilt caps the amplitude.
+  setFap(frame, 63, 5000);
+  frame->Modified();
+  const Wrinkled capped = run(filter, frame);
+  EXPECT_NEAR(tiltDown(capped, vertexNear(0.0, 2.25)), 0.5 * std::sin(2 * M_PI * 0.25 / 0.75),
+              0.03);
+
+  // A model without 9.15: the patch has nowhere to go, the frame passes unchanged.
+  auto model = makeModel();
+  vtkIntArray* codes =
+      vtkIntArray::SafeDownCast(model->GetFieldData()->GetArray("FeaturePointCodes"));
+  for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+    if (codes->GetValue(k) == 915) codes->SetValue(k, 999);
+  vtkDataArray* fpArray = model->GetPointData()->GetArray("FeaturePoint");
+  for (vtkIdType k = 0; k < fpArray->GetNumberOfTuples(); ++k)
+    if (fpArray->GetComponent(k, 0) == 915) fpArray->SetComponent(k, 0, 0);
+  auto lacking = frameOf(model);
+  setFap(lacking, 63, 300);
+  auto other = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
+  other->SetCalibrationFile(writeTemp("wrinkle_patch2.json", patchCalibration(kNosePatch)).c_str());
+  EXPECT_TRUE(sameNormals(run(other, lacking)));
+}
+
+TEST(Wrinkle, APatchWithABadExtentIsAnErrorWithTheLine)
+{
+  std::string patch = kNosePatch;
+  const std::string along = "\"along\": [-1.0, 2.0]";
+  patch.replace(patch.find(along), along.size(), "\"along\": [-1.0, 2.0, 3.0]");
+  auto filter = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
+  const std::string file = writeTemp("wrinkle_bad_patch.json", patchCalibration(patch));
+  filter->SetCalibrationFile(file.c_str());
+  auto frame = frameOf(makeModel());
+  setFap(frame, 63, 300);
+  filter->SetInputData(frame);
+  sfae::VtkErrorCapture errors;
+  EXPECT_FALSE(filter->GetExecutive()->Update());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  const std::string msg = errors.firstError();
+  EXPECT_NE(msg.find(file + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[start, end] along the axis"), std::string::npos) << msg;
+}
+
+// The patch is anchored on feature points, so a loaded head has it too: the ICT head exported
+// with raise_nose 400, with the shipped wrinkles.json and with the same file without "patches",
+// differs only in the normals, and only within a few centimetres of the root of the nose.
+TEST(Wrinkle, TheNoseBridgeWrinklesOnALoadedHead)
+{
+  const auto head = sfae::test::referenceHead();
+  if (!head) GTEST_SKIP() << "no ../shared/reference";
+  namespace fs = std::filesystem;
+  const fs::path dir = sfae::test::scratchDir("nose_patch");
+  const fs::path data = dir / "data";
+  fs::remove_all(data);
+  fs::copy(sfae::dataFile("wrinkles.json"), dir / "shipped_wrinkles.json",
+           fs::copy_options::overwrite_existing);
+  fs::copy(fs::path(sfae::dataFile("wrinkles.json")).parent_path(), data,
+           fs::copy_options::recursive);
+  {
+    std::ifstream in(dir / "shipped_wrinkles.json");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find(",\n  \"patches\"");
+    ASSERT_NE(at, std::string::npos) << "the shipped wrinkles.json has its patches last";
+    text = text.substr(0, at) + "\n}\n";
+    std::ofstream(data / "wrinkles.json") << text;
+  }
+  const std::string model = "--model " + sfae::test::shellQuote(head->mesh) + " --fp " +
+                            sfae::test::shellQuote(head->featurePoints) + " --set raise_nose=400";
+  const fs::path with = dir / "with.vtp", without = dir / "without.vtp";
+  ASSERT_EQ(sfae::test::runSfae("export " + model + " -o " + sfae::test::shellQuote(with.string()))
+                .status,
+            0);
+  ::setenv("SFAE_DATA_DIR", data.c_str(), 1);
+  const auto r =
+      sfae::test::runSfae("export " + model + " -o " + sfae::test::shellQuote(without.string()));
+  ::unsetenv("SFAE_DATA_DIR");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto read = [](const fs::path& f)
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(f.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+    return pd;
+  };
+  const auto a = read(with), b = read(without);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  const double* fp = nullptr;
+  vtkDataArray* codes = a->GetFieldData()->GetArray("FeaturePointCodes");
+  vtkDataArray* positions = a->GetFieldData()->GetArray("FeaturePointPositions");
+  for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
+    if (codes->GetComponent(k, 0) == 906) fp = positions->GetTuple3(k);
+  ASSERT_NE(fp, nullptr);
+  const std::array<double, 3> root{fp[0], fp[1], fp[2]};
+  int changed = 0;
+  double farthest = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double pa[3], pb[3], na[3], nb[3];
+    a->GetPoint(i, pa);
+    b->GetPoint(i, pb);
+    ASSERT_TRUE(pa[0] == pb[0] && pa[1] == pb[1] && pa[2] == pb[2]) << "point " << i << " moved";
+    a->GetPointData()->GetNormals()->GetTuple(i, na);
+    b->GetPointData()->GetNormals()->GetTuple(i, nb);
+    if (na[0] == nb[0] && na[1] == nb[1] && na[2] == nb[2]) continue;
+    ++changed;
+    double np[3];
+    a->GetPointData()->GetArray("NeutralPoints")->GetTuple(i, np);
+    farthest = std::max(farthest, std::hypot(np[0] - root[0], np[1] - root[1], np[2] - root[2]));
+  }
+  std::cout << changed << " normals tilted, the farthest " << farthest << " cm from 9.6\n";
+  EXPECT_GT(changed, 50);
+  EXPECT_LT(farthest, 3.5);
 }
