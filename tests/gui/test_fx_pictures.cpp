@@ -451,7 +451,9 @@ TEST(FxPictures, SmileShowsTheNasolabialFurrowAndTheCheekBulge)
   const double forehead = meanChange(a, b, with, {"forehead"}, w, h);
   std::cout << "furrow on/off, mean luminance change: cheek " << cheek << ", forehead " << forehead
             << "\n";
-  EXPECT_GT(cheek, 2.0);
+  // K1 0.9 (data/furrows.json): the cheek beside the line changes by about 2 grey levels on
+  // average, the forehead not at all.
+  EXPECT_GT(cheek, 1.5);
   EXPECT_EQ(forehead, 0.0);
   // The bulge is real geometry: zone B rises, zone A not.
   vtkDataArray* bulge = with->GetPointData()->GetArray("FurrowBulge");

@@ -297,7 +297,7 @@ TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
   const std::map<std::string, std::set<std::string>> known = {
       {"built-in face",
        {"expressions 2+4", "expression 2 with viseme 1", "expression 6 with viseme 10"}},
-      {"ICT head", {"expression 3 with viseme 11"}}};
+      {"ICT head", {}}}; // anger spoken with E folded until the furrow's K1 went 2.2 -> 0.9
   auto expression = [](int e1, int e2)
   {
     sfae::FapFrame f;
