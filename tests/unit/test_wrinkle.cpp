@@ -91,6 +91,23 @@ vtkSmartPointer<vtkSFAEWrinkleFilter> makeFilter()
   return f;
 }
 
+// A calibration `text` that the filter must refuse on `frame`: no output, one error naming the
+// file with its line and containing `expected`.
+void expectCalibrationError(const std::string& name, const std::string& text, vtkPolyData* frame,
+                            const std::string& expected)
+{
+  auto filter = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
+  const std::string file = writeTemp(name, text);
+  filter->SetCalibrationFile(file.c_str());
+  filter->SetInputData(frame);
+  sfae::VtkErrorCapture errors;
+  EXPECT_FALSE(filter->GetExecutive()->Update());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  const std::string msg = errors.firstError();
+  EXPECT_NE(msg.find(file + ":"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(expected), std::string::npos) << msg;
+}
+
 bool sameNormals(const Wrinkled& w)
 {
   vtkDataArray* a = w.in->GetPointData()->GetNormals();
@@ -265,18 +282,9 @@ TEST(Wrinkle, WavesAndASinglePeriodTogetherAreAnErrorWithTheLine)
   const std::string oneWave = "\"period_rows\": 4, \"phase\": 0,";
   text.replace(text.find(oneWave), oneWave.size(),
                oneWave + "\n  \"waves\": [{\"period_rows\": 4, \"weight\": 1}],");
-  auto filter = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
-  const std::string file = writeTemp("wrinkle_both.json", text);
-  filter->SetCalibrationFile(file.c_str());
   auto frame = frameOf(makeModel());
   raise(frame, true, true, 300);
-  filter->SetInputData(frame);
-  sfae::VtkErrorCapture errors;
-  EXPECT_FALSE(filter->GetExecutive()->Update());
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  const std::string msg = errors.firstError();
-  EXPECT_NE(msg.find(file + ":"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("not both"), std::string::npos) << msg;
+  expectCalibrationError("wrinkle_both.json", text, frame, "not both");
 }
 
 namespace
@@ -371,18 +379,10 @@ TEST(Wrinkle, APatchWithABadExtentIsAnErrorWithTheLine)
   std::string patch = kNosePatch;
   const std::string along = "\"along\": [-1.0, 2.0]";
   patch.replace(patch.find(along), along.size(), "\"along\": [-1.0, 2.0, 3.0]");
-  auto filter = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
-  const std::string file = writeTemp("wrinkle_bad_patch.json", patchCalibration(patch));
-  filter->SetCalibrationFile(file.c_str());
   auto frame = frameOf(makeModel());
   setFap(frame, 63, 300);
-  filter->SetInputData(frame);
-  sfae::VtkErrorCapture errors;
-  EXPECT_FALSE(filter->GetExecutive()->Update());
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  const std::string msg = errors.firstError();
-  EXPECT_NE(msg.find(file + ":"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("[start, end] along the axis"), std::string::npos) << msg;
+  expectCalibrationError("wrinkle_bad_patch.json", patchCalibration(patch), frame,
+                         "[start, end] along the axis");
 }
 
 // The patch is anchored on feature points, so a loaded head has it too: the ICT head exported
