@@ -5,25 +5,34 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=examples/gallery
-# Two pictures side by side in one PNG: side_by_side LEFT RIGHT OUT.
-side_by_side() {
-  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
+# Pictures in a grid, one PNG: grid OUT COLUMNS IN... (rows top to bottom, each left to right).
+grid() {
+  /usr/bin/python3 - "$@" <<'PY'
 import sys
 import vtk
-append = vtk.vtkImageAppend()
-append.SetAppendAxis(0)
-for name in sys.argv[1:3]:
-    reader = vtk.vtkPNGReader()
-    reader.SetFileName(name)
-    reader.Update()
-    append.AddInputData(reader.GetOutput())
-append.Update()
+out, columns, names = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+rows = vtk.vtkImageAppend()
+rows.SetAppendAxis(1)
+# vtkImageAppend stacks along +y, and VTK's first row is the bottom one: the last row goes first.
+for r in reversed(range(0, len(names), columns)):
+    row = vtk.vtkImageAppend()
+    row.SetAppendAxis(0)
+    for name in names[r:r + columns]:
+        reader = vtk.vtkPNGReader()
+        reader.SetFileName(name)
+        reader.Update()
+        row.AddInputData(reader.GetOutput())
+    row.Update()
+    rows.AddInputData(row.GetOutput())
+rows.Update()
 writer = vtk.vtkPNGWriter()
-writer.SetFileName(sys.argv[3])
-writer.SetInputConnection(append.GetOutputPort())
+writer.SetFileName(out)
+writer.SetInputConnection(rows.GetOutputPort())
 writer.Write()
 PY
 }
+# Two pictures side by side in one PNG: side_by_side LEFT RIGHT OUT.
+side_by_side() { grid "$3" 2 "$1" "$2"; }
 x() { xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$@"; }
 # The picture tests write into SFAE_GALLERY_DIR when it is set.
 SFAE_GALLERY_DIR="$(pwd)/$out" x build/bin/sfae_gui_tests \
@@ -50,6 +59,19 @@ if [ -f "$ict" ]; then
   x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json --set head_pitch=60000 \
     --camera side --size 500x500 --out "$tmp/d.png" 2>/dev/null
   side_by_side "$tmp/c.png" "$tmp/d.png" "$out/nod_builtin_and_ict.png"
+  # Neutral and the six expressions at intensity 63, as sfae render draws them (every effect on),
+  # the built-in face above the ICT head (README, "Does the face read?").
+  sheet=()
+  for model in builtin ict; do
+    for e in neutral joy sadness anger fear disgust surprise; do
+      args=(--camera front --size 300x300 --out "$tmp/$model-$e.png")
+      [ "$e" = neutral ] || args+=(--expression "$e,63")
+      [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
+      x $sfae render "${args[@]}" 2>/dev/null
+      sheet+=("$tmp/$model-$e.png")
+    done
+  done
+  grid "$out/expressions_builtin_and_ict.png" 7 "${sheet[@]}"
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"
