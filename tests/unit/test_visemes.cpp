@@ -186,9 +186,12 @@ TEST(HighLevel, DataFilesDescribeRecognisableFaces)
   EXPECT_GT(value(E("fear"), "squeeze_l_eyebrow"), 0);
   EXPECT_LT(value(E("fear"), "close_t_l_eyelid"), 0);
   EXPECT_GT(value(E("fear"), "open_jaw"), 0);
-  // disgust: upper lip raised, nose wrinkled
+  // disgust: upper lip raised, nose wrinkled, lower lip pushed up, the eyes narrowed from below
   EXPECT_LT(value(E("disgust"), "lower_t_midlip_o"), 0);
   EXPECT_GT(value(E("disgust"), "raise_nose"), 0);
+  EXPECT_GT(value(E("disgust"), "raise_b_midlip_o"), 0);
+  EXPECT_GT(value(E("disgust"), "close_b_l_eyelid"), 0);
+  EXPECT_GT(value(E("disgust"), "lift_r_cheek"), 0);
   // surprise: brows up, eyes wide, jaw open
   EXPECT_GT(value(E("surprise"), "raise_l_m_eyebrow"), 0);
   EXPECT_LT(value(E("surprise"), "close_t_r_eyelid"), 0);
