@@ -93,6 +93,16 @@ bool allDirectional(const LightSet& set)
          std::none_of(set.Positional.begin(), set.Positional.end(), [](bool p) { return p; });
 }
 
+// `text` with every '@' replaced by the number of light `k` (VTK's uniforms are lightColor0,
+// lightColor1, ...).
+std::string forLight(const char* text, std::size_t k)
+{
+  std::string s;
+  for (const char* c = text; *c; ++c)
+    s += *c == '@' ? std::to_string(k) : std::string(1, *c);
+  return s;
+}
+
 // sfaeShade's light calls for lights of any kind (generic or known).
 std::string lightCalls(const LightSet& set)
 {
@@ -100,12 +110,14 @@ std::string lightCalls(const LightSet& set)
   if (set.Known && set.Positional.size() >= 2)
   {
     for (std::size_t k = 0; k < set.Positional.size(); ++k)
-    {
-      const std::string n = std::to_string(k);
-      s += "  sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
-           n + ", lightAttenuation" + n + ",\n    lightConeAngle" + n + ", lightExponent" + n +
-           (set.Positional[k] ? ", 1" : ", 0") + ", power, diffuse, specular);\n";
-    }
+      s += forLight(set.Positional[k]
+                        ? "  sfaeAddLight(n, v, lightColor@, lightDirectionVC@, lightPositionVC@,\n"
+                          "    lightAttenuation@, lightConeAngle@, lightExponent@, 1, power,\n"
+                          "    diffuse, specular);\n"
+                        : "  sfaeAddLight(n, v, lightColor@, lightDirectionVC@, lightPositionVC@,\n"
+                          "    lightAttenuation@, lightConeAngle@, lightExponent@, 0, power,\n"
+                          "    diffuse, specular);\n",
+                    k);
     return s;
   }
   const std::size_t count =
@@ -119,12 +131,10 @@ std::string lightCalls(const LightSet& set)
        "  else\n"
        "  {\n";
   for (std::size_t k = 0; k < count; ++k)
-  {
-    const std::string n = std::to_string(k);
-    s += "    sfaeAddLight(n, v, lightColor" + n + ", lightDirectionVC" + n + ", lightPositionVC" +
-         n + ", lightAttenuation" + n + ",\n      lightConeAngle" + n + ", lightExponent" + n +
-         ", lightPositional" + n + ", power, diffuse, specular);\n";
-  }
+    s += forLight("    sfaeAddLight(n, v, lightColor@, lightDirectionVC@, lightPositionVC@,\n"
+                  "      lightAttenuation@, lightConeAngle@, lightExponent@, lightPositional@,\n"
+                  "      power, diffuse, specular);\n",
+                  k);
   return s + "  }\n";
 }
 
@@ -140,30 +150,18 @@ std::string shadeBothDirectional(const LightSet& set)
       "  vec3 dF = vec3(0.0), sF = vec3(0.0), dB = vec3(0.0), sB = vec3(0.0);\n"
       "  vec3 toEye = normalize(-v);\n";
   for (std::size_t k = 0; k < set.Positional.size(); ++k)
-  {
-    const std::string n = std::to_string(k);
-    s += "  {\n"
-         "    vec3 l = lightDirectionVC" +
-         n +
-         ";\n"
-         "    float c = dot(n, -l);\n"
-         "    float dfF = max(0.0, c);\n"
-         "    float dfB = max(0.0, -c);\n"
-         "    float p = pow(max(0.0, dot(reflect(l, n), toEye)), power);\n"
-         "    dF += dfF * lightColor" +
-         n +
-         ";\n"
-         "    dB += dfB * lightColor" +
-         n +
-         ";\n"
-         "    sF += sign(dfF) * p * lightColor" +
-         n +
-         ";\n"
-         "    sB += sign(dfB) * p * lightColor" +
-         n +
-         ";\n"
-         "  }\n";
-  }
+    s += forLight("  {\n"
+                  "    vec3 l = lightDirectionVC@;\n"
+                  "    float c = dot(n, -l);\n"
+                  "    float dfF = max(0.0, c);\n"
+                  "    float dfB = max(0.0, -c);\n"
+                  "    float p = pow(max(0.0, dot(reflect(l, n), toEye)), power);\n"
+                  "    dF += dfF * lightColor@;\n"
+                  "    dB += dfB * lightColor@;\n"
+                  "    sF += sign(dfF) * p * lightColor@;\n"
+                  "    sB += sign(dfB) * p * lightColor@;\n"
+                  "  }\n",
+                  k);
   return s + "  front = vec4(ambientColor + dF * diffuseColor + sF * specularColor, opacity);\n"
              "  back = vec4(ambientColor + dB * diffuseColor + sB * specularColor, opacity);\n"
              "}\n";
@@ -183,13 +181,11 @@ std::string vertexDeclarations(const LightSet& set)
   const std::size_t declared =
       set.Known ? std::max<std::size_t>(1, set.Positional.size()) : kMaxLights;
   for (std::size_t k = 0; k < declared; ++k)
-  {
-    const std::string n = std::to_string(k);
-    s += "uniform vec3 lightColor" + n + ";\nuniform vec3 lightDirectionVC" + n +
-         ";\nuniform vec3 lightPositionVC" + n + ";\nuniform vec3 lightAttenuation" + n +
-         ";\nuniform float lightConeAngle" + n + ";\nuniform float lightExponent" + n +
-         ";\nuniform int lightPositional" + n + ";\n";
-  }
+    s += forLight("uniform vec3 lightColor@;\nuniform vec3 lightDirectionVC@;\n"
+                  "uniform vec3 lightPositionVC@;\nuniform vec3 lightAttenuation@;\n"
+                  "uniform float lightConeAngle@;\nuniform float lightExponent@;\n"
+                  "uniform int lightPositional@;\n",
+                  k);
   s += "out vec4 sfaeFrontColorVSOutput;\nout vec4 sfaeBackColorVSOutput;\n";
   // VTK's per-fragment formulas (vtkOpenGLPolyDataMapper::ReplaceShaderLight), per vertex.
   s += "void sfaeAddLight(vec3 n, vec3 v, vec3 color, vec3 dir, vec3 pos, vec3 att, float cone,\n"
