@@ -4,6 +4,7 @@
 #include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxModel.h"
+#include "sfaeVec3.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -80,17 +81,16 @@ PatchOnModel placePatch(vtkPolyData* input, const sfae::fx::WrinkleCalibration::
   };
   const auto from = meanOf(patch.from), to = meanOf(patch.to);
   if (!from || !to) return out;
-  std::array<double, 3> a{(*to)[0] - (*from)[0], (*to)[1] - (*from)[1], (*to)[2] - (*from)[2]};
-  const double len = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  using namespace sfae::vec3;
+  const V3 axis = sub(*to, *from);
+  const double len = norm(axis);
   // Across: perpendicular to the axis and to the view direction z (the face looks along +z).
-  std::array<double, 3> side{a[1], -a[0], 0.0};
-  const double sideLen = std::hypot(side[0], side[1]);
-  if (!(len > 1e-9) || !(sideLen > 1e-9 * len)) return out;
-  for (int j = 0; j < 3; ++j)
-  {
-    a[j] /= len;
-    side[j] /= sideLen;
-  }
+  const V3 across{axis[1], -axis[0], 0.0};
+  const double acrossLen = std::hypot(across[0], across[1]);
+  if (!(len > 1e-9) || !(acrossLen > 1e-9 * len)) return out;
+  // Divided, not scaled by the reciprocal: the bits the patch had before it used sfaeVec3.
+  const V3 a{axis[0] / len, axis[1] / len, axis[2] / len};
+  const V3 side{across[0] / acrossLen, across[1] / acrossLen, 0.0};
   std::vector<double> areaWeight;
   for (const auto& [name, weight] : patch.areas)
     if (const auto id = sfae::fx::areaId(input, name))
@@ -107,15 +107,14 @@ PatchOnModel placePatch(vtkPolyData* input, const sfae::fx::WrinkleCalibration::
     const int area = static_cast<int>(areaArray->GetComponent(i, 0));
     const double w = area >= 0 && area < int(areaWeight.size()) ? areaWeight[area] : 0.0;
     if (w == 0) continue;
-    const std::array<double, 3> d{neutral[i][0] - (*from)[0], neutral[i][1] - (*from)[1],
-                                  neutral[i][2] - (*from)[2]};
-    const double along = d[0] * a[0] + d[1] * a[1] + d[2] * a[2];
-    const double across = std::abs(d[0] * side[0] + d[1] * side[1]);
+    const V3 d = sub(neutral[i], *from);
+    const double along = dot(d, a);
+    const double off = std::abs(dot(d, side));
     // How far behind the axis (the skin of the eye sockets beside the bridge): as across.
     const double behind = std::max(0.0, -(d[2] - along * a[2]));
     const double fade = smoothstep(0.0, fadeAlong, along - lo) *
                         smoothstep(0.0, fadeAlong, hi - along) *
-                        smoothstep(0.0, fadeAcross, halfWidth - across) *
+                        smoothstep(0.0, fadeAcross, halfWidth - off) *
                         smoothstep(0.0, fadeAcross, halfWidth - behind);
     const double wave = w * fade * std::sin(2 * kPi * (along / period + patch.phase));
     if (wave == 0) continue;
