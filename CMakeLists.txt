@@ -58,7 +58,7 @@ set(SFAE_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 # MPEG-4 core: plain C++ (no VTK), the single source of the standard's tables.
 add_subdirectory(filters/core)
 
-# VTK modules: filters (and widgets once they exist).
+# The VTK modules: SFAE::Filters (filters/) and SFAE::Widgets (widgets/).
 vtk_module_find_modules(sfae_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${sfae_module_files}
@@ -73,6 +73,19 @@ vtk_module_build(
   VERSION ${PROJECT_VERSION}
   SOVERSION 0)
 
+# find_package(SFAE) from an installed tree (filters/SFAEConfig.cmake.in says what it gives).
+include(CMakePackageConfigHelpers)
+set(SFAE_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/sfae/data)
+configure_package_config_file(filters/SFAEConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/SFAEConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfae
+  PATH_VARS SFAE_INSTALL_DATA_DIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/SFAEConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/SFAEConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/SFAEConfigVersion.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sfae)
+install(DIRECTORY data/ DESTINATION ${SFAE_INSTALL_DATA_DIR})
+
 add_subdirectory(app)
 
 if(SFAE_BUILD_TESTS)
@@ -85,7 +98,7 @@ endif()
 
 # ---- begin: Python bindings and glTF export (issue 9) ----
 # tinygltf (Debian's libtinygltf-dev, a shared library) writes the .glb files of sfae export --gltf
-# (filters/sfaeGltf*.cpp link it); the unit tests read them back with its loader.
+# (filters/io/sfaeGltf*.cpp link it); the unit tests read them back with its loader.
 find_package(TinyGLTF REQUIRED)
 if(SFAE_BUILD_TESTS)
   target_link_libraries(sfae_unit_tests PRIVATE TinyGLTF::TinyGLTF)

@@ -1,6 +1,21 @@
 # The sfae executable: main.cpp plus one file per subcommand (cmd_*.cpp), each registering itself.
-file(GLOB sfae_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(sfae ${sfae_app_sources})
+add_executable(sfae
+  main.cpp
+  cmd_check.cpp
+  cmd_export.cpp
+  cmd_info.cpp
+  cmd_render.cpp
+  cmd_view.cpp
+  info_model.cpp
+  model_build.cpp
+  sfaeFrameOptions.cpp
+  sfaeFrameWriter.cpp
+  sfaeGltfExport.cpp
+  sfaeImageOutput.cpp
+  sfaeInterrupt.cpp
+  sfaeModelOption.cpp
+  sfaePngEncoder.cpp
+  sfaeProgress.cpp)
 target_link_libraries(sfae PRIVATE sfae_core SFAE::Filters SFAE::Widgets CLI11::CLI11 nlohmann_json::nlohmann_json
   PNG::PNG glm::glm ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
 # TIFF and EXR go through a plugin that sfae loads when asked for (oiio/sfaeOiioEncoder.h).
@@ -9,3 +24,6 @@ add_dependencies(sfae sfae_oiio)
 file(RELATIVE_PATH sfae_oiio_dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/.. ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 target_compile_definitions(sfae PRIVATE SFAE_OIIO_PLUGIN_DIR="${sfae_oiio_dir}")
 vtk_module_autoinit(TARGETS sfae MODULES ${VTK_LIBRARIES})
+# Installed as bin/sfae with the plugin in lib/ beside the libraries (the same relative place).
+set_target_properties(sfae PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS sfae RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

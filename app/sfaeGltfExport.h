@@ -1,6 +1,6 @@
 // glTF 2.0 export of the rigged face (sfae export-gltf, and sfae export --gltf): the face with one
 // morph target per FAP that displaces it, a neck/head/jaw skeleton, eyeball nodes and, when the
-// frame options pose the face, an animation. The rig is described in filters/sfaeGltfRig.h.
+// frame options pose the face, an animation. The rig is described in filters/io/sfaeGltfRig.h.
 #pragma once
 
 #include "sfaeFrameOptions.h"

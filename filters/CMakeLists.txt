@@ -1,20 +1,101 @@
-# Every vtkSFAE*.h / .cxx pair in this folder is a class of the SFAE::Filters module;
-# helper sources (no VTK class) live in *.cpp files beside them.
-file(GLOB sfae_filter_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} vtkSFAE*.h)
-set(sfae_filter_classes)
-foreach(h IN LISTS sfae_filter_headers)
-  get_filename_component(c ${h} NAME_WE)
-  list(APPEND sfae_filter_classes ${c})
-endforeach()
-file(GLOB sfae_filter_private CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.cpp)
-file(GLOB sfae_filter_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} sfae*.h)
+# SFAE::Filters, the VTK module: the VTK algorithms (algorithms/) and the libraries they stand on,
+# each in its own folder and listed here by name:
+#   core/        the MPEG-4 core, plain C++ (its own static library, sfae_core: core/CMakeLists.txt)
+#   face/        the generator of the built-in neutral face (plain C++: vertices, triangles, labels)
+#   rig/         the deformation maths (no VTK data model) and the derivation of a loaded head's rig
+#   config/      the readers of the data files: the rig, influence, feature points, effect calibration
+#   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
+#   checks/      the model checks and the fold checker
+#   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
+# Public (installed, for a downstream find_package(SFAE)): the algorithm classes and
+# sfaeFacePipeline.h. Everything else is private to the build of this project.
+set(sfae_filter_classes
+  algorithms/vtkSFAEAuxiliaryDeformFilter
+  algorithms/vtkSFAEFaceSource
+  algorithms/vtkSFAEFapDeformFilter
+  algorithms/vtkSFAEFapSequence
+  algorithms/vtkSFAEFapTable
+  algorithms/vtkSFAEFurrowFilter
+  algorithms/vtkSFAEHeadPoseFilter
+  algorithms/vtkSFAELatticeSource
+  algorithms/vtkSFAEPointNormals
+  algorithms/vtkSFAEWrinkleFilter)
+set(sfae_filter_public_headers
+  algorithms/sfaeFacePipeline.h)
+set(sfae_filter_sources
+  algorithms/sfaeArrayRecycler.cpp
+  algorithms/sfaeFacePipeline.cpp
+  algorithms/sfaeFxFoldGuard.cpp
+  algorithms/sfaeFxFurrowLine.cpp
+  algorithms/sfaeFxModel.cpp
+  algorithms/sfaeVtkMessages.cpp
+  checks/sfaeFoldCheck.cpp
+  checks/sfaeModelCheck.cpp
+  config/sfaeFeaturePointFile.cpp
+  config/sfaeFxCalibration.cpp
+  config/sfaeFxJson.cpp
+  config/sfaeInfluenceConfig.cpp
+  config/sfaeRigConfig.cpp
+  config/sfaeRigJson.cpp
+  face/sfaeFaceLabels.cpp
+  face/sfaeFaceParams.cpp
+  face/sfaeFaceParts.cpp
+  face/sfaeFaceShape.cpp
+  face/sfaeFaceSkin.cpp
+  io/sfaeGltfRig.cpp
+  io/sfaeGltfWriter.cpp
+  io/sfaeMeshIO.cpp
+  io/sfaeMeshTransfer.cpp
+  io/sfaeModelLoader.cpp
+  io/sfaeObjReader.cpp
+  io/sfaePlyHeader.cpp
+  rig/sfaeDerivedRig.cpp
+  rig/sfaeHighLevelFaps.cpp
+  rig/sfaeRigModel.cpp)
+set(sfae_filter_private_headers
+  algorithms/sfaeArrayRecycler.h
+  algorithms/sfaeFxFoldGuard.h
+  algorithms/sfaeFxFurrowLine.h
+  algorithms/sfaeFxModel.h
+  algorithms/sfaeModelArrays.h
+  algorithms/sfaeVtkMessages.h
+  checks/sfaeFoldCheck.h
+  checks/sfaeModelCheck.h
+  config/sfaeFeaturePointFile.h
+  config/sfaeFxCalibration.h
+  config/sfaeFxJson.h
+  config/sfaeInfluenceConfig.h
+  config/sfaeRigConfig.h
+  config/sfaeRigJson.h
+  face/sfaeFaceBuild.h
+  face/sfaeFaceBuilder.h
+  face/sfaeFaceParams.h
+  face/sfaeFaceShape.h
+  io/sfaeGltfRig.h
+  io/sfaeGltfWriter.h
+  io/sfaeMeshIO.h
+  io/sfaeMeshTransfer.h
+  io/sfaeModelLoader.h
+  io/sfaeObjReader.h
+  io/sfaePlyHeader.h
+  rig/sfaeDerivedRig.h
+  rig/sfaeHighLevelFaps.h
+  rig/sfaeInfluenceWeight.h
+  rig/sfaeRigModel.h
+  rig/sfaeVec3.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
-  SOURCES ${sfae_filter_private}
+  HEADERS ${sfae_filter_public_headers}
+  SOURCES ${sfae_filter_sources}
   PRIVATE_HEADERS ${sfae_filter_private_headers})
+# Headers are included by file name (every name is unique); inside this build each folder is on
+# the include path. An installed SFAE has the public headers in one folder, include/sfae.
+foreach(dir IN ITEMS algorithms checks config face io rig)
+  vtk_module_include(SFAE::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
+endforeach()
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
 # The face source reads its parameters with nlohmann-json and uses GLM vectors internally.
 vtk_module_link(SFAE::Filters PRIVATE nlohmann_json::nlohmann_json glm::glm)
-# The glTF export (sfaeGltf*.cpp) writes through Debian's tinygltf library (libtinygltf-dev).
+# The glTF export (io/sfaeGltf*.cpp) writes through Debian's tinygltf library (libtinygltf-dev).
 find_package(TinyGLTF REQUIRED)
 vtk_module_link(SFAE::Filters PRIVATE TinyGLTF::TinyGLTF)

@@ -46,3 +46,14 @@ if(TARGET sfae_gui_tests)
   find_package(X11 REQUIRED)
   target_link_libraries(sfae_gui_tests PRIVATE SFAE::Widgets PkgConfig::OIIO X11::X11)
 endif()
+
+# cmake --install gives a downstream project find_package(SFAE): tests/install/check_install.sh.
+add_test(NAME install.find_package_downstream
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/install-check)
+set_tests_properties(install.find_package_downstream PROPERTIES TIMEOUT 600)
+if(SFAE_SANITIZE)
+  # The downstream program links the sanitized libraries, so it is built sanitized too.
+  set_tests_properties(install.find_package_downstream PROPERTIES
+    ENVIRONMENT "SFAE_DOWNSTREAM_FLAGS=-fsanitize=address,undefined")
+endif()

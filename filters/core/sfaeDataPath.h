@@ -6,7 +6,8 @@
 namespace sfae
 {
 
-/// The data folder: $SFAE_DATA_DIR when set, else the source tree's data/ (compiled in).
+/// The data folder: $SFAE_DATA_DIR when set, else the source tree's data/ while it exists (a
+/// build tree), else the installed copy (<prefix>/share/sfae/data). Both paths are compiled in.
 std::string dataDirectory();
 
 /// dataDirectory() + "/" + name.

@@ -9,12 +9,11 @@ target_include_directories(sfae_bench_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sfae_bench_common PRIVATE
   SFAE_STREAMS_DIR="${CMAKE_SOURCE_DIR}/tests/data/streams")
 
-# The filter benchmarks read the calibration loaders (private headers of SFAE::Filters).
-set(sfae_bench_filters_dir ${CMAKE_SOURCE_DIR}/filters)
+# The filter benchmarks read the calibration loaders: private headers of SFAE::Filters, on its
+# build-tree include path.
 foreach(name deform frame scale)
   add_executable(sfae_bench_${name} bench_${name}.cpp bench_main.cpp)
   target_link_libraries(sfae_bench_${name} PRIVATE sfae_bench_common benchmark::benchmark)
-  target_include_directories(sfae_bench_${name} PRIVATE ${sfae_bench_filters_dir})
   vtk_module_autoinit(TARGETS sfae_bench_${name} MODULES ${VTK_LIBRARIES})
 endforeach()
 

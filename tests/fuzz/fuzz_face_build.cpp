@@ -1,4 +1,4 @@
-// libFuzzer target: the face builder (filters/sfaeFaceBuilder) from a face.json that loads.
+// libFuzzer target: the face builder (filters/face/sfaeFaceBuilder) from a face.json that loads.
 // fuzz_face_json covers the loader; this target builds the face the parameters describe, which
 // is where a legal but odd file can go wrong (a head 10 km tall used to build for hours).
 //

@@ -1,4 +1,4 @@
-// libFuzzer targets for the face model reader (filters/sfaeMeshIO.cpp readModelMesh: VTK's
+// libFuzzer targets for the face model reader (filters/io/sfaeMeshIO.cpp readModelMesh: VTK's
 // readers, then sfae::checkFaceModel), one per format; CMake compiles this source once per
 // extension with SFAE_FUZZ_EXTENSION set (".vtp", ".vtk"). A model the reader accepts is
 // deformed with every FAP (fuzz_pipeline.h).

@@ -1,4 +1,4 @@
-// libFuzzer target: the project's own Wavefront OBJ reader (filters/sfaeObjReader.cpp), which
+// libFuzzer target: the project's own Wavefront OBJ reader (filters/io/sfaeObjReader.cpp), which
 // keeps the file's vertex numbering for feature-point files. Malformed input must end in
 // sfae::InputError; what it accepts must be a mesh the filters can index: every triangle names
 // existing vertices, the group tables have one entry per triangle and per point, every group

@@ -1,4 +1,4 @@
-// The PLY header reader that stands in front of VTK's PLY reader (filters/sfaePlyHeader.cpp):
+// The PLY header reader that stands in front of VTK's PLY reader (filters/io/sfaePlyHeader.cpp):
 // what it refuses, with which line, and the body-length check that keeps VTK from believing a
 // header's counts.
 #include "cli_runner.h"
