@@ -96,7 +96,6 @@ if(SFAE_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
-# ---- begin: Python bindings and glTF export (issue 9) ----
 # tinygltf (Debian's libtinygltf-dev, a shared library) writes the .glb files of sfae export --gltf
 # (filters/io/sfaeGltf*.cpp link it); the unit tests read them back with its loader.
 find_package(TinyGLTF REQUIRED)
@@ -118,7 +117,6 @@ if(SFAE_WRAP_PYTHON)
     add_subdirectory(tests/python)
   endif()
 endif()
-# ---- end: Python bindings and glTF export ----
 if(SFAE_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()

@@ -43,7 +43,7 @@ x $sfae view --screenshot $out/viewer_areas.png --overlay areas,ellipsoids,group
 x $sfae view --screenshot $out/viewer_feature_points.png --overlay fps --camera three-quarter --page 8
 x $sfae view --screenshot $out/viewer_help.png --help-overlay --expression joy,40 --page 1
 # The fear frame of a real stream on the built-in face and, when ../shared/reference is there, on
-# the ICT-FaceKit head beside it (README, "Lips and jaw").
+# the ICT-FaceKit head beside it (examples/docs/deformation.md, "Lips and jaw").
 fear=(--set open_jaw=713 --set raise_b_midlip=-866 --set raise_b_lip_lm=-870 --set raise_b_lip_rm=-870
       --set raise_b_midlip_o=-870 --set raise_b_lip_lm_o=-870 --set raise_b_lip_rm_o=-870)
 ict=../shared/reference/ict-head/generic_neutral_mesh.obj
@@ -54,7 +54,7 @@ if [ -f "$ict" ]; then
     --camera front --size 500x500 --out "$tmp/b.png" 2>/dev/null
   side_by_side "$tmp/a.png" "$tmp/b.png" "$out/fear_frame_builtin_and_ict.png"
   # A nod to the head_pitch limit (34 degrees), from the side: the whole face turns, the throat
-  # bends (README, "Folds": the head used to end at the height of 7.1).
+  # bends (examples/docs/folds.md: the head used to end at the height of 7.1).
   x $sfae render --set head_pitch=60000 --camera side --size 500x500 --out "$tmp/c.png"
   x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json --set head_pitch=60000 \
     --camera side --size 500x500 --out "$tmp/d.png" 2>/dev/null

@@ -3,7 +3,7 @@
 # own filters under Gouraud shading into examples/gallery/paper/, each at null, medium and maximum
 # intensity: on the flat test lattice (--lattice, data/lattice.json) the area of influence, the
 # furrow and bulge of eq. 2 and a bulge with wrinkles; on the built-in face the frontalis and the
-# corrugator. The README's section "The paper's demonstrations" shows them in the paper's order.
+# corrugator. examples/docs/deformation.md, "The paper's demonstrations", shows them in the paper's order.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "${SFAE_SKIP_SETUP:-0}" = 1 ] || scripts/setup.sh

@@ -57,3 +57,7 @@ if(SFAE_SANITIZE)
   set_tests_properties(install.find_package_downstream PROPERTIES
     ENVIRONMENT "SFAE_DOWNSTREAM_FLAGS=-fsanitize=address,undefined")
 endif()
+
+# The README and the documents beside it: every relative link and picture resolves.
+add_test(NAME docs.links_resolve
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.py ${CMAKE_SOURCE_DIR})

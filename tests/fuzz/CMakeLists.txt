@@ -22,7 +22,7 @@ endforeach()
 # The face builder, from a face.json that loads (the loader alone is fuzz_face_json).
 sfae_add_fuzzer(fuzz_face_build fuzz_face_build.cpp SFAE::Filters)
 
-# The project's own readers of loaded heads (issue 8): OBJ and the feature-point file.
+# The project's own readers of loaded heads: OBJ and the feature-point file.
 sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIES})
 sfae_add_fuzzer(fuzz_feature_points_json fuzz_feature_points_json.cpp SFAE::Filters)
 

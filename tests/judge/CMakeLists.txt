@@ -1,4 +1,4 @@
-# Faces that read (issue 16): front renders judged by an expression recogniser nobody here wrote
+# Faces that read: front renders judged by an expression recogniser nobody here wrote
 # (@vladmandic/face-api's detector and FER model, installed by scripts/setup.sh into
 # .tools/face-api). The ICT-FaceKit head of ../shared/reference joins when it is there (CI has it).
 find_program(SFAE_NODE node)

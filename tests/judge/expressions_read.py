@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Faces that read (issue 16), judged by an expression recogniser nobody here wrote.
+"""Faces that read, judged by an expression recogniser nobody here wrote.
 
 Renders front views with `sfae render` (the built-in face and, when given, a loaded head), runs
 judge_expressions.js on them once, prints the table of what the recogniser reads, and checks what

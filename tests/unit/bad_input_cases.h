@@ -1,6 +1,6 @@
-// The cases of the README's "Bad input" table (tests/unit/test_bad_input.cpp runs them): for each
-// malformed input class, how to make it in a scratch directory, the sfae command that meets it,
-// the words the user must see on stderr and the exit status.
+// The cases of the "Bad input" table of examples/docs/reliability.md (tests/unit/test_bad_input.cpp
+// runs them): for each malformed input class, how to make it in a scratch directory, the sfae
+// command that meets it, the words the user must see on stderr and the exit status.
 #pragma once
 
 #include "cli_runner.h"

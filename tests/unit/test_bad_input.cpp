@@ -1,7 +1,7 @@
-// The README's "Bad input" table, row by row: every malformed input class SFAE knows, what the
-// user sees and the exit status. Each row is one test running the real `sfae` executable; a
-// last test checks that the README lists exactly these rows with these messages and statuses,
-// so the table cannot drift from what the program does.
+// The "Bad input" table of examples/docs/reliability.md, row by row: every malformed input class
+// SFAE knows, what the user sees and the exit status. Each row is one test running the real `sfae`
+// executable; a last test checks that the table lists exactly these rows with these messages and
+// statuses, so the table cannot drift from what the program does.
 //
 // Rows that need a permission to be missing run sfae as "nobody" when the tests run as root
 // (root reads and writes anything), and are skipped, saying why, when nobody cannot reach the
@@ -65,10 +65,11 @@ INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(sfae::test::badInp
                            return name;
                          });
 
-/// The rows of the README's "## Bad input" section: id -> (message cell, exit status).
+/// The rows of the "## Bad input" section of examples/docs/reliability.md: id -> (message cell,
+/// exit status).
 std::map<std::string, std::pair<std::string, int>> readmeRows()
 {
-  std::ifstream in(fs::path(SFAE_TEST_DATA) / ".." / ".." / "README.md");
+  std::ifstream in(fs::path(SFAE_TEST_DATA) / ".." / ".." / "examples" / "docs" / "reliability.md");
   std::map<std::string, std::pair<std::string, int>> rows;
   std::string line;
   bool inSection = false;
@@ -100,13 +101,15 @@ std::string markdownCell(const std::string& message)
 
 TEST(BadInputTable, ReadmeListsEveryCaseWithItsMessageAndStatus)
 {
-  // SFAE_PRINT_BAD_INPUT_TABLE=1 prints the rows to paste into the README after a change.
+  // SFAE_PRINT_BAD_INPUT_TABLE=1 prints the rows to paste into examples/docs/reliability.md after a
+  // change.
   if (std::getenv("SFAE_PRINT_BAD_INPUT_TABLE"))
     for (const BadInputCase& c : sfae::test::badInputCases())
       std::cout << "| `" << c.id << "` | " << c.input << " | " << markdownCell(c.message) << " | "
                 << c.status << " |\n";
   const auto rows = readmeRows();
-  ASSERT_FALSE(rows.empty()) << "no rows found in the README's '## Bad input' section";
+  ASSERT_FALSE(rows.empty())
+      << "no rows found in the '## Bad input' section of examples/docs/reliability.md";
   std::set<std::string> ids;
   for (const BadInputCase& c : sfae::test::badInputCases())
   {
@@ -114,15 +117,15 @@ TEST(BadInputTable, ReadmeListsEveryCaseWithItsMessageAndStatus)
     const auto it = rows.find(c.id);
     if (it == rows.end())
     {
-      ADD_FAILURE() << "README has no row `" << c.id << "`";
+      ADD_FAILURE() << "examples/docs/reliability.md has no row `" << c.id << "`";
       continue;
     }
     EXPECT_NE(it->second.first.find(c.message), std::string::npos)
-        << "README row `" << c.id << "` should show: " << c.message;
-    EXPECT_EQ(it->second.second, c.status) << "README row `" << c.id << "`";
+        << "reliability.md row `" << c.id << "` should show: " << c.message;
+    EXPECT_EQ(it->second.second, c.status) << "reliability.md row `" << c.id << "`";
   }
   for (const auto& [id, row] : rows)
-    EXPECT_TRUE(ids.count(id)) << "README row `" << id << "` has no test";
+    EXPECT_TRUE(ids.count(id)) << "reliability.md row `" << id << "` has no test";
 }
 
 } // namespace

@@ -138,8 +138,8 @@ TEST(Folds, NeutralInNeutralOutOnEveryHead)
 }
 
 // What folds today, measured (README "Folds"): the tests hold the counts to these figures so
-// a change that folds more skin fails, and print what they find. Zero is the goal (#15); where
-// a count is not zero the README says where the folds are.
+// a change that folds more skin fails, and print what they find. Zero is the goal; where
+// a count is not zero examples/docs/folds.md says where the folds are.
 struct FoldBudget
 {
   int sweepSamples; ///< (FAP, value) samples of the range sweep that fold
@@ -290,7 +290,7 @@ TEST(Folds, ABrowSqueezedAsWellStopsHigher)
 
 // Every expression (FAP 2) and viseme (FAP 1) at full intensity, every blend of two expressions
 // and of two visemes, and every expression spoken with every viseme fold nothing on any head,
-// but for the frames listed here (issue #16, open; README "Does the face read?"): a new fold
+// but for the frames listed here (examples/docs/folds.md): a new fold
 // fails, and so does a listed frame that no longer folds (take it off the list).
 TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
 {

@@ -516,7 +516,7 @@ TEST_F(GltfExport, AnimationReplaysTheEngineFrames)
     EXPECT_LT(rigid.max, 0.25) << file << ": outside the lids and the blend zones";
     EXPECT_LT(all.rms(), 0.03) << file;
     // Blend zones (skinning blends matrices, SFAE angles) and the lids a thrust eyeball pushes
-    // away, which the file does not carry (README, glTF export): 0.61 cm measured.
+    // away, which the file does not carry (examples/docs/gltf.md): 0.61 cm measured.
     EXPECT_LT(all.max, 0.7) << file;
   }
   deform->ResetFaps();
