@@ -7,11 +7,13 @@
 #   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
 #   checks/      the model checks and the fold checker
 #   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
-# Public (installed, for a downstream find_package(SFAE)): the algorithm classes and
-# sfaeFacePipeline.h. Everything else is private to the build of this project.
+# Public (installed, for a downstream find_package(SFAE)): the algorithm classes (among them
+# vtkSFAEFacePipeline, the whole chain as one algorithm) and sfaeFacePipeline.h. Everything else
+# is private to the build of this project.
 set(sfae_filter_classes
   algorithms/vtkSFAEAuxiliaryDeformFilter
   algorithms/vtkSFAEFaceSource
+  algorithms/vtkSFAEFacePipeline
   algorithms/vtkSFAEFapDeformFilter
   algorithms/vtkSFAEFapSequence
   algorithms/vtkSFAEFapTable

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""SFAE from Python: build the face pipeline, pose it with FAPs, play a .fap file, and write
-frames (PNG) and meshes (.vtp).
+"""SFAE from Python: the face pipeline as one VTK algorithm (vtkSFAEFacePipeline), posed with FAPs,
+playing a .fap file, writing frames (PNG) and meshes (.vtp).
 
-    face source -> FAP deformation -> auxiliary -> furrows -> normals -> wrinkles -> head pose
+    face -> FAP deformation -> auxiliary -> furrows -> normals -> wrinkles -> head pose
 
 Run with Debian's /usr/bin/python3 (the one python3-vtk9 is built for), the sfae package on the
 path and, for the pictures, an X server (xvfb-run -a ... when headless):
@@ -17,23 +17,6 @@ import sys
 
 import sfae
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-
-
-def build_pipeline():
-    """The SFAE stages, each kept in a Python variable (VTK frees a temporary upstream source)."""
-    stages = {
-        "source": sfae.vtkSFAEFaceSource(),
-        "deform": sfae.vtkSFAEFapDeformFilter(),
-        "auxiliary": sfae.vtkSFAEAuxiliaryDeformFilter(),
-        "furrows": sfae.vtkSFAEFurrowFilter(),
-        "normals": sfae.vtkSFAEPointNormals(),
-        "wrinkles": sfae.vtkSFAEWrinkleFilter(),
-        "head": sfae.vtkSFAEHeadPoseFilter(),
-    }
-    order = ["source", "deform", "auxiliary", "furrows", "normals", "wrinkles", "head"]
-    for upstream, downstream in zip(order, order[1:]):
-        stages[downstream].SetInputConnection(stages[upstream].GetOutputPort())
-    return stages
 
 
 def write_mesh(algorithm, path):
@@ -120,9 +103,11 @@ def main(argv=None):
         parser.error("--every must be at least 1")
     os.makedirs(args.out, exist_ok=True)
 
-    stages = build_pipeline()
-    deform, last = stages["deform"], stages["head"]
-    view = None if args.no_render else Renderer(last)
+    # The whole chain; its stages are there to configure (pipe.GetFurrowFilter(), ...), and a
+    # change to any of them re-executes it. SetInputConnection(model) runs it on another head.
+    pipe = sfae.vtkSFAEFacePipeline()
+    deform = pipe.GetDeformFilter()  # what a vtkSFAEFapSequence frame poses
+    view = None if args.no_render else Renderer(pipe)
 
     # 1. a pose set FAP by FAP: a smile with raised brows, looking a little to the left
     pose = {
@@ -136,8 +121,8 @@ def main(argv=None):
     }
     for name, value in pose.items():
         deform.SetFap(sfae.fap_number(name), value)
-    last.Update()
-    write_mesh(last, os.path.join(args.out, "pose.vtp"))
+    pipe.Update()
+    write_mesh(pipe, os.path.join(args.out, "pose.vtp"))
     if view:
         view.save(os.path.join(args.out, "pose.png"))
     print("pose: %d FAPs set, wrote pose.vtp%s" % (len(pose), " and pose.png" if view else ""))
@@ -146,8 +131,8 @@ def main(argv=None):
     deform.ResetFaps()
     deform.SetViseme(10, 0, 63)  # viseme 10 ("aa", as in car) at full weight
     deform.SetExpression(1, 63, 0, 0)  # joy at full intensity
-    last.Update()
-    write_mesh(last, os.path.join(args.out, "viseme_expression.vtp"))
+    pipe.Update()
+    write_mesh(pipe, os.path.join(args.out, "viseme_expression.vtp"))
     if view:
         view.save(os.path.join(args.out, "viseme_expression.png"))
 
@@ -161,12 +146,12 @@ def main(argv=None):
         written = 0
         for i in range(0, seq.GetNumberOfFrames(), args.every):
             seq.ApplyFrame(i, deform)
-            last.Update()
+            pipe.Update()
             stem = os.path.join(args.out, "frame_%05d" % i)
             if view:
                 view.save(stem + ".png")
             if i == 0 or i + args.every >= seq.GetNumberOfFrames():
-                write_mesh(last, stem + ".vtp")
+                write_mesh(pipe, stem + ".vtp")
             written += 1
         print(
             "played %s: %d frames at %g fps (%.2f s), wrote %d frames"
