@@ -16,7 +16,7 @@ POSE = {"open_jaw": 300, "raise_l_cornerlip": 200, "raise_r_cornerlip": 200,
 
 
 def chain():
-    """The pipeline as the Python example used to build it, stage by stage."""
+    """The same stages wired one by one, as any VTK user can."""
     stages = [sfae.vtkSFAEFaceSource(), sfae.vtkSFAEFapDeformFilter(),
               sfae.vtkSFAEAuxiliaryDeformFilter(), sfae.vtkSFAEFurrowFilter(),
               sfae.vtkSFAEPointNormals(), sfae.vtkSFAEWrinkleFilter(),
