@@ -2,6 +2,7 @@
 
 #include "sfaeFacePipeline.h"
 #include "sfaeFapFile.h"
+#include "sfaeKeyBindings.h"
 #include "sfaeOverlays.h"
 #include "sfaeViewerInteractor.h"
 #include "sfaeViewerWindow.h"
@@ -42,6 +43,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "sfaeMeshIO.h"
 
@@ -65,25 +68,6 @@ const char* overlayName(Overlay o)
   }
   return "";
 }
-
-namespace
-{
-const char* kHelp = "Keys\n"
-                    "  PgUp/PgDn   previous/next FAP group page\n"
-                    "  e           influence ellipsoid of the selected FAP\n"
-                    "  g           ellipsoids of the whole group (with e)\n"
-                    "  w           weight heatmap W*W'k of the selected FAP\n"
-                    "  a           specific areas (legend)\n"
-                    "  f           feature points with codes\n"
-                    "  click       pick: area and influencing FAPs; on a FP selects its FAP\n"
-                    "  space       play / pause       Left/Right  step a frame\n"
-                    "  l           loop on/off        Home  first frame\n"
-                    "  1 2 3 4     camera front / side / three-quarter / close-up\n"
-                    "  r           reset camera       0  reset FAPs to neutral\n"
-                    "  m           shading: gouraud / phong / flat\n"
-                    "  x           export mesh (.vtp .vtk .ply)   s  save values as .fap\n"
-                    "  h           this help          q  quit";
-} // namespace
 
 // Trackball camera without the style's own character keys: VTK's 'w', 'e', 'f', '3' (wireframe,
 // exit, fly-to, stereo) would collide with the viewer's keys, which the viewer handles itself.
@@ -180,9 +164,10 @@ struct FaceViewer::Internals
                     Playing ? " | playing" : " | paused", Options.loop ? " | loop" : "",
                     shadingModeName(Scene.shading()));
     else
-      std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | %s | h: help",
+      std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | %s | %s: help",
                     Options.modelName.c_str(), SelectedFap,
-                    std::string(fap(SelectedFap).name).c_str(), shadingModeName(Scene.shading()));
+                    std::string(fap(SelectedFap).name).c_str(), shadingModeName(Scene.shading()),
+                    std::string(viewerKeyLabel(ViewerAction::ToggleHelp)).c_str());
     return buf;
   }
 
@@ -196,8 +181,12 @@ struct FaceViewer::Internals
 
   void buildButtons()
   {
-    const char* labels[int(Overlay::Count)] = {"e ellipsoids", "w weights", "a areas",
-                                               "f feature points"};
+    // Each toggle is labelled with its key.
+    const std::pair<ViewerAction, const char*> labels[int(Overlay::Count)] = {
+        {ViewerAction::ToggleEllipsoids, "ellipsoids"},
+        {ViewerAction::ToggleWeights, "weights"},
+        {ViewerAction::ToggleAreas, "areas"},
+        {ViewerAction::ToggleFeaturePoints, "feature points"}};
     const int* size = Window->GetSize();
     for (int i = 0; i < int(Overlay::Count); ++i)
     {
@@ -215,7 +204,8 @@ struct FaceViewer::Internals
       Buttons[i]->AddObserver(vtkCommand::StateChangedEvent, ButtonCallback);
       Buttons[i]->On();
       ButtonLabels[i] = vtkSmartPointer<vtkTextActor>::New();
-      ButtonLabels[i]->SetInput(labels[i]);
+      ButtonLabels[i]->SetInput(
+          (std::string(viewerKeyLabel(labels[i].first)) + " " + labels[i].second).c_str());
       ButtonLabels[i]->GetTextProperty()->SetFontSize(14);
       ButtonLabels[i]->GetTextProperty()->SetColor(0.92, 0.92, 0.92);
       ButtonLabels[i]->SetDisplayPosition(int(x0 + 26), int(y0 + 1));
@@ -284,67 +274,90 @@ struct FaceViewer::Internals
   {
     auto* self = static_cast<Internals*>(cd);
     FaceViewer& v = *self->Self;
-    const std::string key = self->Interactor->GetKeySym() ? self->Interactor->GetKeySym() : "";
-    if (key == "Next" || key == "Page_Down")
-      self->Panel->NextPage();
-    else if (key == "Prior" || key == "Page_Up")
-      self->Panel->PreviousPage();
-    else if (key == "e")
-      v.toggleOverlay(Overlay::Ellipsoids);
-    else if (key == "g")
-      v.setGroupEllipsoids(!self->GroupEllipsoids);
-    else if (key == "w")
-      v.toggleOverlay(Overlay::Weights);
-    else if (key == "a")
-      v.toggleOverlay(Overlay::Areas);
-    else if (key == "f")
-      v.toggleOverlay(Overlay::FeaturePoints);
-    else if (key == "space")
-      self->Playing ? v.pause() : v.play();
-    else if (key == "Right")
-      v.step(1);
-    else if (key == "Left")
-      v.step(-1);
-    else if (key == "Home")
-      v.setFrameIndex(0);
-    else if (key == "l")
-      self->Options.loop = !self->Options.loop;
-    else if (key == "1")
-      v.setCamera(CameraPreset::Front);
-    else if (key == "2")
-      v.setCamera(CameraPreset::Side);
-    else if (key == "3")
-      v.setCamera(CameraPreset::ThreeQuarter);
-    else if (key == "4")
-      v.setCamera(CameraPreset::Closeup);
-    else if (key == "r")
-      v.setCamera(self->Scene.camera());
-    else if (key == "0")
-      v.resetToNeutral();
-    else if (key == "m")
-      v.setShading(nextShadingMode(self->Scene.shading()));
-    else if (key == "q" || key == "Escape")
+    const char* keysym = self->Interactor->GetKeySym();
+    switch (viewerActionOfKey(keysym ? keysym : ""))
     {
-      self->Interactor->TerminateApp();
+    case ViewerAction::Unbound:
       return;
-    }
-    else if (key == "x")
+    case ViewerAction::PreviousPage:
+      self->Panel->PreviousPage();
+      break;
+    case ViewerAction::NextPage:
+      self->Panel->NextPage();
+      break;
+    case ViewerAction::ToggleEllipsoids:
+      v.toggleOverlay(Overlay::Ellipsoids);
+      break;
+    case ViewerAction::ToggleGroupEllipsoids:
+      v.setGroupEllipsoids(!self->GroupEllipsoids);
+      break;
+    case ViewerAction::ToggleWeights:
+      v.toggleOverlay(Overlay::Weights);
+      break;
+    case ViewerAction::ToggleAreas:
+      v.toggleOverlay(Overlay::Areas);
+      break;
+    case ViewerAction::ToggleFeaturePoints:
+      v.toggleOverlay(Overlay::FeaturePoints);
+      break;
+    case ViewerAction::PlayPause:
+      self->Playing ? v.pause() : v.play();
+      break;
+    case ViewerAction::StepBack:
+      v.step(-1);
+      break;
+    case ViewerAction::StepForward:
+      v.step(1);
+      break;
+    case ViewerAction::FirstFrame:
+      v.setFrameIndex(0);
+      break;
+    case ViewerAction::ToggleLoop:
+      self->Options.loop = !self->Options.loop;
+      break;
+    case ViewerAction::CameraFront:
+      v.setCamera(CameraPreset::Front);
+      break;
+    case ViewerAction::CameraSide:
+      v.setCamera(CameraPreset::Side);
+      break;
+    case ViewerAction::CameraThreeQuarter:
+      v.setCamera(CameraPreset::ThreeQuarter);
+      break;
+    case ViewerAction::CameraCloseup:
+      v.setCamera(CameraPreset::Closeup);
+      break;
+    case ViewerAction::ResetCamera:
+      v.setCamera(self->Scene.camera());
+      break;
+    case ViewerAction::ResetFaps:
+      v.resetToNeutral();
+      break;
+    case ViewerAction::CycleShading:
+      v.setShading(nextShadingMode(self->Scene.shading()));
+      break;
+    case ViewerAction::ExportMesh:
     {
       const std::string path = v.exportCurrentMesh();
       self->PickInfo->SetInput(("exported " + path + " (.vtk, .ply)").c_str());
+      break;
     }
-    else if (key == "s")
+    case ViewerAction::SaveFap:
     {
       char name[64];
       std::snprintf(name, sizeof name, "%s_pose_%d.fap", self->Options.exportPrefix.c_str(),
                     ++self->ExportCount);
       v.saveFap(name);
       self->PickInfo->SetInput((std::string("saved ") + name).c_str());
+      break;
     }
-    else if (key == "h")
+    case ViewerAction::ToggleHelp:
       v.toggleHelp();
-    else
+      break;
+    case ViewerAction::Quit:
+      self->Interactor->TerminateApp();
       return;
+    }
     self->refresh();
   }
 
@@ -438,7 +451,7 @@ FaceViewer::FaceViewer(FacePipeline& pipeline, const ViewerOptions& options)
   text(d.Status, 14, 0.29, 0.015);
   text(d.PickInfo, 14, 0.29, 0.955);
   text(d.Help, 13, 0.30, 0.30);
-  d.Help->SetInput(kHelp);
+  d.Help->SetInput(viewerKeyHelpText().c_str());
   d.Help->GetTextProperty()->SetBackgroundColor(0, 0, 0);
   d.Help->GetTextProperty()->SetBackgroundOpacity(0.6);
   d.Help->SetVisibility(0);

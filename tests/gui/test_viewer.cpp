@@ -4,6 +4,7 @@
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceViewer.h"
 #include "sfaeFapFile.h"
+#include "sfaeKeyBindings.h"
 #include "sfaeMeshIO.h"
 #include "vtkSFAEFapSliderPanel.h"
 
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -32,10 +34,12 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
 namespace fs = std::filesystem;
 using namespace sfae;
@@ -379,6 +383,183 @@ TEST(Viewer, KeysDriveOverlaysPagesAndCamera)
   EXPECT_EQ(viewer.scene().camera(), CameraPreset::Side);
   press("3", '3');
   EXPECT_EQ(viewer.scene().camera(), CameraPreset::ThreeQuarter);
+}
+
+// Every key of the key table (widgets/sfaeKeyBindings.cpp), through the interactor as a key
+// press: each reaches the handler, renders and does what its action says; a key outside the
+// table does nothing, not even a render.
+TEST(Viewer, EveryKeyOfTheTableDoesItsAction)
+{
+  FapSequence seq;
+  seq.fps = 10;
+  for (int i = 0; i < 5; ++i)
+  {
+    FapFrame f;
+    f.frameNumber = i;
+    f.set(3, 20.0 * (i + 1));
+    seq.frames.push_back(f);
+  }
+  const fs::path dir = fs::path(SFAE_BINARY_DIR) / "Testing" / "viewer_keys";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  FacePipeline pipeline;
+  ViewerOptions o = testOptions();
+  o.exportPrefix = (dir / "keys").string();
+  FaceViewer viewer(pipeline, o);
+  viewer.setSequence(seq, "ramp");
+  int renders = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&renders);
+  counter->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
+                       { ++*static_cast<int*>(cd); });
+  viewer.window()->AddObserver(vtkCommand::StartEvent, counter);
+  auto press = [&](std::string_view keysym)
+  {
+    const int code = keysym.size() == 1 ? keysym[0] : 0;
+    std::ostringstream log;
+    log << "# StreamVersion 1.1\n";
+    for (const char* event : {"KeyPressEvent", "CharEvent", "KeyReleaseEvent"})
+      log << event << " 500 300 0 " << code << " 1 " << keysym << "\n";
+    vtkNew<vtkInteractorEventRecorder> rec;
+    rec->SetInteractor(viewer.interactor());
+    rec->ReadFromInputStringOn();
+    rec->SetInputString(log.str().c_str());
+    rec->Play();
+    rec->Off();
+  };
+  auto files = [&](const char* ext)
+  {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+      n += e.path().extension() == ext;
+    return n;
+  };
+  auto looping = [&] { return viewer.statusText().find(" | loop") != std::string::npos; };
+
+  int pressed = 0;
+  for (const KeyBinding& row : viewerKeyBindings())
+    for (const BoundKey& k : row.keys)
+    {
+      if (k.keysym.empty()) continue;
+      SCOPED_TRACE(std::string(k.keysym));
+      ++pressed;
+      const int page = viewer.panel()->GetPage();
+      const bool playing = viewer.playing(), loop = looping();
+      const long frame = long(viewer.frameIndex()), frames = long(seq.size());
+      const ShadingMode shading = viewer.shading();
+      const int vtps = files(".vtp"), faps = files(".fap");
+      auto overlay = [&](Overlay ov) { return viewer.overlayOn(ov); };
+      const bool overlays[] = {overlay(Overlay::Ellipsoids), overlay(Overlay::Weights),
+                               overlay(Overlay::Areas), overlay(Overlay::FeaturePoints)};
+      vtkCamera* camera = viewer.scene().renderer()->GetActiveCamera();
+      double preset[3];
+      camera->GetPosition(preset);
+      if (k.action == ViewerAction::ResetCamera) camera->Azimuth(30); // a drag, undone by r
+      renders = 0;
+      press(k.keysym);
+      if (k.action == ViewerAction::Quit)
+        EXPECT_EQ(renders, 0);
+      else
+        EXPECT_GT(renders, 0) << "the key did not reach the handler";
+      auto toggled = [&](Overlay ov) { EXPECT_NE(viewer.overlayOn(ov), overlays[int(ov)]); };
+      auto stepped = [&](long by)
+      {
+        const long f = frame + by;
+        EXPECT_EQ(long(viewer.frameIndex()),
+                  loop ? (f + frames) % frames : std::clamp(f, 0L, frames - 1));
+        EXPECT_FALSE(viewer.playing());
+      };
+      switch (k.action)
+      {
+      case ViewerAction::Unbound:
+        ADD_FAILURE() << "a key of the table without an action";
+        break;
+      case ViewerAction::PreviousPage:
+        EXPECT_EQ(viewer.panel()->GetPage(), (page + 8) % 10 + 1);
+        break;
+      case ViewerAction::NextPage:
+        EXPECT_EQ(viewer.panel()->GetPage(), page % 10 + 1);
+        break;
+      case ViewerAction::ToggleEllipsoids:
+        toggled(Overlay::Ellipsoids);
+        break;
+      case ViewerAction::ToggleGroupEllipsoids:
+        break; // no getter: the render above is what is seen
+      case ViewerAction::ToggleWeights:
+        toggled(Overlay::Weights);
+        break;
+      case ViewerAction::ToggleAreas:
+        toggled(Overlay::Areas);
+        break;
+      case ViewerAction::ToggleFeaturePoints:
+        toggled(Overlay::FeaturePoints);
+        break;
+      case ViewerAction::PlayPause:
+        EXPECT_NE(viewer.playing(), playing);
+        break;
+      case ViewerAction::StepBack:
+        stepped(-1);
+        break;
+      case ViewerAction::StepForward:
+        stepped(1);
+        break;
+      case ViewerAction::FirstFrame:
+        EXPECT_EQ(viewer.frameIndex(), 0u);
+        break;
+      case ViewerAction::ToggleLoop:
+        EXPECT_NE(looping(), loop);
+        break;
+      case ViewerAction::CameraFront:
+        EXPECT_EQ(viewer.scene().camera(), CameraPreset::Front);
+        break;
+      case ViewerAction::CameraSide:
+        EXPECT_EQ(viewer.scene().camera(), CameraPreset::Side);
+        break;
+      case ViewerAction::CameraThreeQuarter:
+        EXPECT_EQ(viewer.scene().camera(), CameraPreset::ThreeQuarter);
+        break;
+      case ViewerAction::CameraCloseup:
+        EXPECT_EQ(viewer.scene().camera(), CameraPreset::Closeup);
+        break;
+      case ViewerAction::ResetCamera:
+      {
+        double back[3];
+        camera->GetPosition(back);
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(back[i], preset[i], 1e-6);
+        break;
+      }
+      case ViewerAction::ResetFaps:
+        EXPECT_EQ(viewer.panel()->GetFrame()[3], 0.0);
+        EXPECT_FALSE(viewer.playing());
+        break;
+      case ViewerAction::CycleShading:
+        EXPECT_EQ(viewer.shading(), nextShadingMode(shading));
+        break;
+      case ViewerAction::ExportMesh:
+        EXPECT_EQ(files(".vtp"), vtps + 1);
+        break;
+      case ViewerAction::SaveFap:
+        EXPECT_EQ(files(".fap"), faps + 1);
+        break;
+      case ViewerAction::ToggleHelp:
+        break; // no getter: the render above is what is seen
+      case ViewerAction::Quit:
+        EXPECT_TRUE(viewer.interactor()->GetDone());
+        viewer.interactor()->SetDone(false);
+        break;
+      }
+    }
+  EXPECT_GE(pressed, 20);
+
+  for (const char* other : {"E", "F1", "Tab", "z"})
+  {
+    SCOPED_TRACE(other);
+    renders = 0;
+    press(other);
+    EXPECT_EQ(renders, 0);
+    EXPECT_FALSE(viewer.interactor()->GetDone());
+  }
 }
 
 TEST(Viewer, PickingShowsAreaAndSelectsTheFapOfAFeaturePoint)
