@@ -4,6 +4,7 @@
 #include "sfaeFaceViewer.h"
 #include "sfaeFrameOptions.h"
 #include "sfaeImageOutput.h"
+#include "sfaeKeyBindings.h"
 #include "sfaeModelOption.h"
 #include "vtkSFAEFapSliderPanel.h"
 
@@ -101,7 +102,8 @@ int run(const ViewOptions& o)
     std::cout << "wrote " << o.screenshot << "\n";
     return 0;
   }
-  std::cout << "sfae view: press h in the window for the keys\n";
+  std::cout << "sfae view: press " << sfae::viewerKeyLabel(sfae::ViewerAction::ToggleHelp)
+            << " in the window for the keys\n";
   viewer.run();
   return 0;
 }
@@ -119,7 +121,9 @@ CommandRegistrar reg(
       cmd->add_option("--shading", opts->shading,
                       "gouraud (default: lit per vertex, as the paper), phong or flat");
       cmd->add_flag("--no-loop", opts->noLoop, "stop at the end of the FAP file");
-      cmd->add_option("--export-prefix", opts->exportPrefix, "file prefix of the export key (x)");
+      cmd->add_option("--export-prefix", opts->exportPrefix,
+                      "file prefix of the export key (" +
+                          std::string(sfae::viewerKeyLabel(sfae::ViewerAction::ExportMesh)) + ")");
       cmd->add_option("--screenshot", opts->screenshot,
                       "save the opening window as an image and exit");
       cmd->add_option("--overlay", opts->overlays,

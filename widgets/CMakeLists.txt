@@ -1,16 +1,27 @@
-# vtkSFAE*.h/.cxx pairs are module classes; sfae*.cpp are helper sources with sfae*.h headers.
-file(GLOB sfae_widget_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} vtkSFAE*.h)
-set(sfae_widget_classes)
-foreach(h IN LISTS sfae_widget_headers)
-  get_filename_component(c ${h} NAME_WE)
-  list(APPEND sfae_widget_classes ${c})
-endforeach()
-file(GLOB sfae_widget_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.cpp)
-file(GLOB sfae_widget_private_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} sfae*.h)
+# SFAE::Widgets: the scene, the FAP slider panel, the overlays and the viewer, every file by name.
+# Public (installed): the slider panel, the module's one VTK class. The rest serves sfae view and
+# sfae render inside this project.
 vtk_module_add_module(SFAE::Widgets
-  CLASSES ${sfae_widget_classes}
-  SOURCES ${sfae_widget_sources}
-  PRIVATE_HEADERS ${sfae_widget_private_headers})
+  CLASSES
+    vtkSFAEFapSliderPanel
+  SOURCES
+    sfaeBackgroundCache.cpp
+    sfaeFaceScene.cpp
+    sfaeFaceViewer.cpp
+    sfaeKeyBindings.cpp
+    sfaeOverlays.cpp
+    sfaeShading.cpp
+    sfaeViewerInteractor.cpp
+    sfaeViewerWindow.cpp
+  PRIVATE_HEADERS
+    sfaeBackgroundCache.h
+    sfaeFaceScene.h
+    sfaeFaceViewer.h
+    sfaeKeyBindings.h
+    sfaeOverlays.h
+    sfaeShading.h
+    sfaeViewerInteractor.h
+    sfaeViewerWindow.h)
 # sfaeViewerWindow swaps the viewer window's buffers itself (glXSwapBuffers).
 find_package(OpenGL REQUIRED COMPONENTS GLX)
 vtk_module_link(SFAE::Widgets PRIVATE OpenGL::GLX)
