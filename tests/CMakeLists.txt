@@ -51,12 +51,14 @@ endif()
 add_test(NAME install.find_package_downstream
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/install-check)
-set_tests_properties(install.find_package_downstream PROPERTIES TIMEOUT 600)
+# The downstream project is built with this build's compilers (and, in the sanitizer build, its
+# sanitizers), as a user links the libraries they installed.
+set(sfae_downstream_env "SFAE_DOWNSTREAM_CC=${CMAKE_C_COMPILER}" "SFAE_DOWNSTREAM_CXX=${CMAKE_CXX_COMPILER}")
 if(SFAE_SANITIZE)
-  # The downstream program links the sanitized libraries, so it is built sanitized too.
-  set_tests_properties(install.find_package_downstream PROPERTIES
-    ENVIRONMENT "SFAE_DOWNSTREAM_FLAGS=-fsanitize=address,undefined")
+  list(APPEND sfae_downstream_env "SFAE_DOWNSTREAM_FLAGS=-fsanitize=address,undefined")
 endif()
+set_tests_properties(install.find_package_downstream PROPERTIES TIMEOUT 600
+  ENVIRONMENT "${sfae_downstream_env}")
 
 # The README and the documents beside it: every relative link and picture resolves.
 add_test(NAME docs.links_resolve

@@ -20,7 +20,8 @@ if [ -e "$work/prefix/include/sfae/sfaeRigModel.h" ]; then
   exit 1
 fi
 cmake -S "$here/downstream" -B "$work/downstream" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="${SFAE_DOWNSTREAM_FLAGS:-}" \
+  -DCMAKE_BUILD_TYPE=Release ${SFAE_DOWNSTREAM_CC:+-DCMAKE_C_COMPILER="$SFAE_DOWNSTREAM_CC"} \
+  ${SFAE_DOWNSTREAM_CXX:+-DCMAKE_CXX_COMPILER="$SFAE_DOWNSTREAM_CXX"} -DCMAKE_CXX_FLAGS="${SFAE_DOWNSTREAM_FLAGS:-}" \
   -DCMAKE_EXE_LINKER_FLAGS="${SFAE_DOWNSTREAM_FLAGS:-}" >"$work/configure.log" 2>&1 ||
   { cat "$work/configure.log" >&2; exit 1; }
 cmake --build "$work/downstream" >"$work/build.log" 2>&1 || { cat "$work/build.log" >&2; exit 1; }
