@@ -69,8 +69,10 @@ set(sfae_filter_private_headers
   config/sfaeRigJson.h
   face/sfaeFaceBuild.h
   face/sfaeFaceBuilder.h
+  face/sfaeFaceLabelSteps.h
   face/sfaeFaceParams.h
   face/sfaeFaceShape.h
+  face/sfaeFaceSkinSteps.h
   io/sfaeGltfRig.h
   io/sfaeGltfWriter.h
   io/sfaeMeshIO.h
@@ -79,6 +81,7 @@ set(sfae_filter_private_headers
   io/sfaeObjReader.h
   io/sfaePlyHeader.h
   rig/sfaeDerivedRig.h
+  rig/sfaeDerivedRigSteps.h
   rig/sfaeHighLevelFaps.h
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h

@@ -1,5 +1,6 @@
 // Labels of the built face: specific areas, albedo, feature points, forehead rows, FAPU.
 #include "sfaeFaceBuild.h"
+#include "sfaeFaceLabelSteps.h"
 
 #include "sfaeMpeg4Tables.h"
 
@@ -73,284 +74,313 @@ Rgb mix(const Rgb& a, const Rgb& b, double t)
 }
 } // namespace
 
-void Builder::label()
+namespace labels
+{
+namespace
+{
+// The brow's centre line by chart s: an arch between its inner and outer ends.
+double browLine(const Params& P, double s)
+{
+  const double t =
+      (std::abs(s) - 0.5 * (P.browInnerS + P.browOuterS)) / (0.5 * (P.browOuterS - P.browInnerS));
+  return P.browY + P.browArch * (1 - t * t);
+}
+
+// The corners and midpoints of a part (mouth, eye, ear) are the ring vertices on its frame's
+// axes; they exist where the block's border crosses a grid line through the part's centre beyond
+// the part's foci. A block narrower than its part, or off its centre, has none.
+template <class Pred>
+void setFromRing(std::map<int, int>& fpVertex, int code, const RingBlock& rb, int r, Pred pred)
+{
+  for (size_t k = 0; k < rb.cn.size(); ++k)
+    if (pred(rb.cn[k], rb.sn[k]))
+    {
+      fpVertex[code] = rb.ring[r][k];
+      return;
+    }
+  throw std::runtime_error("face builder: no vertex for feature point " + featurePointName(code) +
+                           " on ring " + std::to_string(r) +
+                           " of its block: the block's border must cross the row and the column "
+                           "through the part's centre, beyond the part's corners (widen the "
+                           "block or move the part)");
+}
+
+// A search that finds no vertex means the parameters moved the part it searches out of reach;
+// say which feature point, before a -1 indexes anything.
+int found(int v, int code, const char* where)
+{
+  if (v < 0)
+    throw std::runtime_error("face builder: no vertex for feature point " + featurePointName(code) +
+                             ": " + where);
+  return v;
+}
+
+bool isUp(double c, double s)
+{
+  return c == 0 && s > 0;
+}
+bool isDown(double c, double s)
+{
+  return c == 0 && s < 0;
+}
+bool isPlus(double c, double s)
+{
+  return c == 1 && s == 0;
+}
+bool isMinus(double c, double s)
+{
+  return c == -1 && s == 0;
+}
+
+// The vertex of mouth ring r, on the upper or lower lip, whose x is closest to targetX.
+int closestOnRing(const FaceMesh& M, const RingBlock& mouth, int r, bool upper, double targetX)
+{
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < mouth.cn.size(); ++k)
+  {
+    if (upper ? mouth.sn[k] <= 0 : mouth.sn[k] >= 0) continue;
+    const int v = mouth.ring[r][k];
+    const double d = std::abs(M.points[v].x - targetX);
+    if (d < bd)
+    {
+      bd = d;
+      best = v;
+    }
+  }
+  return best;
+}
+} // namespace
+
+int skinArea(const Params& P, const Shape& S, double muNL, const VertexTag& t, const glm::dvec3& x)
+{
+  const double s = t.s, y = t.y, as = std::abs(s);
+  const bool left = s > 0 || (s == 0 && x.x >= 0);
+  const double azDeg = std::abs(S.azimuth(s)) * 180.0 / M_PI;
+  const double yj = P.jawLine(azDeg);
+  if (t.region == RegionEar) return t.side > 0 ? EarL : EarR;
+  if (t.region == RegionEye && t.ring <= P.lidRings)
+    return t.sn >= 0 ? (t.side > 0 ? UpperLidL : UpperLidR) : (t.side > 0 ? LowerLidL : LowerLidR);
+  if (t.dome || y > P.hairlineY)
+    return (y <= P.hairlineY + 1e-9 && as <= P.foreheadHalfWidth) ? Forehead : Scalp;
+  if (y < yj - 0.3 * P.jawSoftness) return Neck;
+  if (azDeg > 95) return Scalp;
+  return faceArea(P, S, muNL, s, y, left);
+}
+
+int faceArea(const Params& P, const Shape& S, double muNL, double s, double y, bool left)
+{
+  const double as = std::abs(s);
+  const EllipticFrame& mf = S.mouthFrame();
+  double mu, cn, sn;
+  mf.coords(s, y, mu, cn, sn);
+  const double k = sn >= 0 ? P.mouthStretchUp : P.mouthStretchDown;
+  const double scale = P.mouthFocus * std::sqrt(std::pow(std::sinh(mu), 2) + sn * sn) * k;
+  const double dNL = (mu - muNL) * scale;
+  const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / M_PI;
+  const double rho = S.lipCoordinate(s, y);
+  const bool nose = (P.noseHeight(y) > 0.02 && as < 1.1 * P.noseHalfWidth(y)) ||
+                    std::hypot((as - 1.0) / 0.8, (y - (P.mouthY + 2.45)) / 0.6) < 1;
+  const bool brow = as >= P.browInnerS - 0.3 && as <= P.browOuterS + 0.2 &&
+                    std::abs(y - browLine(P, s)) < P.browHalfHeight;
+  if (brow) return left ? BrowL : BrowR;
+  if (y >= P.eyeBlock[3] - 1e-9) return as <= P.foreheadHalfWidth ? Forehead : Scalp;
+  if (std::hypot(as - P.mouthFocus, y - P.mouthY) < P.lipCornerRadius)
+    return left ? LipCornerL : LipCornerR;
+  if (nose && y > P.mouthY + 1.2) return Nose;
+  if (as < P.eyeBlock[0] + 0.3 && y > P.eyeY)
+    // between the eyes: the root of the nose, and above it the glabella, which the brow FAPs
+    // carry with the forehead (a cheek label would pin it and fold the skin there)
+    return y > P.eyeY + 1.0 ? Forehead : Nose;
+  if (nu > P.nasolabialBottom - 10 && nu < P.nasolabialTop && std::abs(dNL) < P.nasolabialZone &&
+      y < P.eyeY - 1.2)
+    return dNL <= 0 ? (left ? NasolabialInnerL : NasolabialInnerR)
+                    : (left ? NasolabialOuterL : NasolabialOuterR);
+  if (mu <= muNL && y >= P.mouthY) return UpperLip;
+  if (mu <= muNL && rho > -2.0) return LowerLip;
+  if (as < P.chinHalfWidth && y < P.mouthY) return Chin;
+  if (y < P.mouthY + 0.8) return left ? JawL : JawR;
+  return left ? CheekL : CheekR;
+}
+
+void labelSkinAreas(const Params& P, const Shape& S, FaceMesh& M,
+                    const std::vector<VertexTag>& tags)
+{
+  const double muNL = S.mouthMu(P.mouthRings[P.nasolabialRing]);
+  for (size_t v = 0; v < M.points.size(); ++v)
+    if (M.part[v] == PartSkin) M.area[v] = skinArea(P, S, muNL, tags[v], M.points[v]);
+}
+
+Rgb lidColour(const Params& P, const VertexTag& t)
+{
+  Rgb c = P.skin;
+  // the lash line: dark along the upper lid margin, heavier towards the outer corner, a trace on
+  // the lower lid; without it the open lids read as a stare
+  if (t.ring <= 2)
+  {
+    const double along = smoothstep(-0.95, -0.2, t.cn) * (0.7 + 0.3 * smoothstep(0.0, 0.8, t.cn));
+    static constexpr double byRing[3] = {1.0, 0.9, 0.55};
+    const double amount =
+        t.sn > 0 ? byRing[t.ring] * P.lashUpper : (t.ring == 0 ? P.lashLower : 0.0);
+    c = mix(c, P.lash, amount * along);
+  }
+  // thin lid skin over the orbit looks a little darker and warmer than the cheek
+  else
+    c = mix(c, P.lidShadow, P.lidShadowAmount * (1 - smoothstep(3.0, t.rings, t.ring)));
+  return c;
+}
+
+Rgb earColour(const Params& P, const Shape& S, const VertexTag& t)
+{
+  // the leaf keeps the skin colour; the rings where it joins the head take the hair around it,
+  // so no skin-coloured block stands out of the hair above the ear
+  Rgb c = P.skin;
+  const double attach = smoothstep(0.55, 0.95, double(t.ring) / t.rings);
+  c = mix(c, P.blush, P.earTint * (1 - attach)); // thin, well-perfused skin
+  c = mix(c, P.scalp, attach * S.hair(t.s, t.y));
+  return c;
+}
+
+Rgb skinColour(const Params& P, const Shape& S, const VertexTag& t, const glm::dvec3& x)
+{
+  Rgb c = P.skin;
+  // living skin is rosier over the cheeks than over the forehead and the jaw
+  if (!t.dome)
+    c = mix(c, P.blush,
+            P.blushAmount *
+                bell(std::hypot(std::abs(t.s) - P.blushS, t.y - P.blushY) / P.blushRadius));
+  // the nose tip and alae are rosier too
+  if (!t.dome)
+    c = mix(c, P.blush,
+            P.noseTint * bell(std::hypot(t.s / P.noseTintRadius[0],
+                                         (t.y - P.noseTintY) / P.noseTintRadius[1])));
+  const double rho = std::abs(S.lipCoordinate(t.s, t.y));
+  const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
+  c = mix(c, P.lips, lip);
+  const double as = std::abs(t.s);
+  if (!t.dome && as > P.browInnerS - 0.4 && as < P.browOuterS + 0.3)
+  {
+    // a stroke that rises to its arch two thirds of the way out and thins to the tail
+    const double u = std::clamp((as - P.browInnerS) / (P.browOuterS - P.browInnerS), 0.0, 1.0);
+    const double k = std::log(0.5) / std::log(P.browPeakAt);
+    const double yc = P.browY + P.browStrokeArch * std::sin(M_PI * std::pow(u, k));
+    const double hh = P.browHead + (P.browTail - P.browHead) * std::pow(u, 0.8);
+    const double d = std::abs(t.y - yc) / hh;
+    const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.4, as) *
+                         (1 - smoothstep(P.browOuterS - 0.4, P.browOuterS + 0.2, as));
+    // the head of the brow is lighter (sparse hairs), the body full
+    const double density = 0.55 + 0.45 * smoothstep(0.0, 0.3, u);
+    c = mix(c, P.brow, density * along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
+  }
+  // hair: above the hairline, which runs by azimuth from the forehead over the temples, in front
+  // of and behind the ear down to the nape (a curve, so the edge crosses the coarse back columns
+  // without steps)
+  c = mix(c, P.scalp, S.hair(t.s, t.dome ? x.y : t.y));
+  // the side parting shows a thin line of scalp
+  if (x.z > P.partBackZ && x.y > P.hairlineY - 2.0)
+    c = mix(c, P.skin,
+            P.partingShade * bell((x.x - P.partX) / (0.5 * P.partWidth)) *
+                smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z) *
+                smoothstep(0.3, 1.0, S.hairDistance(t.s, t.dome ? x.y : t.y)));
+  return c;
+}
+
+Rgb vertexColour(const Params& P, const Shape& S, int area, const VertexTag& t, const glm::dvec3& x)
+{
+  switch (area)
+  {
+  case EyeballL:
+  case EyeballR:
+    return P.sclera;
+  case IrisL:
+  case IrisR:
+    return P.iris;
+  case PupilL:
+  case PupilR:
+    return P.pupil;
+  case TeethUpper:
+  case TeethLower:
+    return P.teeth;
+  case Tongue:
+    return P.tongue;
+  case CavityUpper:
+  case CavityLower:
+    return P.cavity;
+  default:
+    if (t.region == RegionEye) return lidColour(P, t);
+    if (t.region == RegionEar) return earColour(P, S, t);
+    return skinColour(P, S, t, x);
+  }
+}
+
+void albedo(const Params& P, const Shape& S, FaceMesh& M, const std::vector<VertexTag>& tags)
 {
   const size_t n = M.points.size();
-  const double muNL = S.mouthMu(P.mouthRings[P.nasolabialRing]);
-  const EllipticFrame& mf = S.mouthFrame();
-  auto browLine = [&](double s)
-  {
-    const double t =
-        (std::abs(s) - 0.5 * (P.browInnerS + P.browOuterS)) / (0.5 * (P.browOuterS - P.browInnerS));
-    return P.browY + P.browArch * (1 - t * t);
-  };
-
-  // ---- specific areas of the skin
-  for (size_t v = 0; v < n; ++v)
-  {
-    if (M.part[v] != PartSkin) continue;
-    const VertexTag& t = tags[v];
-    const glm::dvec3& x = M.points[v];
-    const double s = t.s, y = t.y, as = std::abs(s);
-    const bool left = s > 0 || (s == 0 && x.x >= 0);
-    const double azDeg = std::abs(S.azimuth(s)) * 180.0 / M_PI;
-    const double yj = P.jawLine(azDeg);
-    int a = -1;
-    if (t.region == RegionEar)
-      a = t.side > 0 ? EarL : EarR;
-    else if (t.region == RegionEye && t.ring <= P.lidRings)
-      a = t.sn >= 0 ? (t.side > 0 ? UpperLidL : UpperLidR) : (t.side > 0 ? LowerLidL : LowerLidR);
-    else if (t.dome || y > P.hairlineY)
-      a = (y <= P.hairlineY + 1e-9 && as <= P.foreheadHalfWidth) ? Forehead : Scalp;
-    else if (y < yj - 0.3 * P.jawSoftness)
-      a = Neck;
-    else if (azDeg > 95)
-      a = Scalp;
-    else
-    {
-      double mu, cn, sn;
-      mf.coords(s, y, mu, cn, sn);
-      const double k = sn >= 0 ? P.mouthStretchUp : P.mouthStretchDown;
-      const double scale = P.mouthFocus * std::sqrt(std::pow(std::sinh(mu), 2) + sn * sn) * k;
-      const double dNL = (mu - muNL) * scale;
-      const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / M_PI;
-      const double rho = S.lipCoordinate(s, y);
-      const bool nose = (P.noseHeight(y) > 0.02 && as < 1.1 * P.noseHalfWidth(y)) ||
-                        std::hypot((as - 1.0) / 0.8, (y - (P.mouthY + 2.45)) / 0.6) < 1;
-      const bool brow = as >= P.browInnerS - 0.3 && as <= P.browOuterS + 0.2 &&
-                        std::abs(y - browLine(s)) < P.browHalfHeight;
-      if (brow)
-        a = left ? BrowL : BrowR;
-      else if (y >= P.eyeBlock[3] - 1e-9)
-        a = as <= P.foreheadHalfWidth ? Forehead : Scalp;
-      else if (std::hypot(as - P.mouthFocus, y - P.mouthY) < P.lipCornerRadius)
-        a = left ? LipCornerL : LipCornerR;
-      else if (nose && y > P.mouthY + 1.2)
-        a = Nose;
-      else if (as < P.eyeBlock[0] + 0.3 && y > P.eyeY)
-        // between the eyes: the root of the nose, and above it the glabella, which the brow
-        // FAPs carry with the forehead (a cheek label would pin it and fold the skin there)
-        a = y > P.eyeY + 1.0 ? Forehead : Nose;
-      else if (nu > P.nasolabialBottom - 10 && nu < P.nasolabialTop &&
-               std::abs(dNL) < P.nasolabialZone && y < P.eyeY - 1.2)
-        a = dNL <= 0 ? (left ? NasolabialInnerL : NasolabialInnerR)
-                     : (left ? NasolabialOuterL : NasolabialOuterR);
-      else if (mu <= muNL && y >= P.mouthY)
-        a = UpperLip;
-      else if (mu <= muNL && rho > -2.0)
-        a = LowerLip;
-      else if (as < P.chinHalfWidth && y < P.mouthY)
-        a = Chin;
-      else if (y < P.mouthY + 0.8)
-        a = left ? JawL : JawR;
-      else
-        a = left ? CheekL : CheekR;
-    }
-    M.area[v] = a;
-  }
-
-  // ---- albedo
   M.colour.resize(n);
   for (size_t v = 0; v < n; ++v)
   {
-    Rgb c = P.skin;
-    switch (M.area[v])
-    {
-    case EyeballL:
-    case EyeballR:
-      c = P.sclera;
-      break;
-    case IrisL:
-    case IrisR:
-      c = P.iris;
-      break;
-    case PupilL:
-    case PupilR:
-      c = P.pupil;
-      break;
-    case TeethUpper:
-    case TeethLower:
-      c = P.teeth;
-      break;
-    case Tongue:
-      c = P.tongue;
-      break;
-    case CavityUpper:
-    case CavityLower:
-      c = P.cavity;
-      break;
-    default:
-    {
-      const VertexTag& t = tags[v];
-      if (t.region == RegionEye)
-      {
-        // the lash line: dark along the upper lid margin, heavier towards the outer corner, a
-        // trace on the lower lid; without it the open lids read as a stare
-        if (t.ring <= 2)
-        {
-          const double along =
-              smoothstep(-0.95, -0.2, t.cn) * (0.7 + 0.3 * smoothstep(0.0, 0.8, t.cn));
-          static constexpr double byRing[3] = {1.0, 0.9, 0.55};
-          const double amount =
-              t.sn > 0 ? byRing[t.ring] * P.lashUpper : (t.ring == 0 ? P.lashLower : 0.0);
-          c = mix(c, P.lash, amount * along);
-        }
-        // thin lid skin over the orbit looks a little darker and warmer than the cheek
-        else
-          c = mix(c, P.lidShadow, P.lidShadowAmount * (1 - smoothstep(3.0, t.rings, t.ring)));
-        break;
-      }
-      if (t.region == RegionEar)
-      {
-        // the leaf keeps the skin colour; the rings where it joins the head take the hair
-        // around it, so no skin-coloured block stands out of the hair above the ear
-        const double attach = smoothstep(0.55, 0.95, double(t.ring) / t.rings);
-        c = mix(c, P.blush, P.earTint * (1 - attach)); // thin, well-perfused skin
-        c = mix(c, P.scalp, attach * S.hair(t.s, t.y));
-        break;
-      }
-      // living skin is rosier over the cheeks than over the forehead and the jaw
-      if (!t.dome)
-        c = mix(c, P.blush,
-                P.blushAmount *
-                    bell(std::hypot(std::abs(t.s) - P.blushS, t.y - P.blushY) / P.blushRadius));
-      // the nose tip and alae are rosier too
-      if (!t.dome)
-        c = mix(c, P.blush,
-                P.noseTint * bell(std::hypot(t.s / P.noseTintRadius[0],
-                                             (t.y - P.noseTintY) / P.noseTintRadius[1])));
-      const double rho = std::abs(S.lipCoordinate(t.s, t.y));
-      const double lip = 1 - smoothstep(1 - P.lipBlend, 1 + P.lipBlend, rho);
-      c = mix(c, P.lips, lip);
-      const double as = std::abs(t.s);
-      if (!t.dome && as > P.browInnerS - 0.4 && as < P.browOuterS + 0.3)
-      {
-        // a stroke that rises to its arch two thirds of the way out and thins to the tail
-        const double u = std::clamp((as - P.browInnerS) / (P.browOuterS - P.browInnerS), 0.0, 1.0);
-        const double k = std::log(0.5) / std::log(P.browPeakAt);
-        const double yc = P.browY + P.browStrokeArch * std::sin(M_PI * std::pow(u, k));
-        const double hh = P.browHead + (P.browTail - P.browHead) * std::pow(u, 0.8);
-        const double d = std::abs(t.y - yc) / hh;
-        const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.4, as) *
-                             (1 - smoothstep(P.browOuterS - 0.4, P.browOuterS + 0.2, as));
-        // the head of the brow is lighter (sparse hairs), the body full
-        const double density = 0.55 + 0.45 * smoothstep(0.0, 0.3, u);
-        c = mix(c, P.brow, density * along * (1 - smoothstep(1 - P.browBlend, 1 + P.browBlend, d)));
-      }
-      // hair: above the hairline, which runs by azimuth from the forehead over the temples,
-      // in front of and behind the ear down to the nape (a curve, so the edge crosses the coarse
-      // back columns without steps)
-      c = mix(c, P.scalp, S.hair(t.s, t.dome ? M.points[v].y : t.y));
-      // the side parting shows a thin line of scalp
-      const glm::dvec3& x = M.points[v];
-      if (x.z > P.partBackZ && x.y > P.hairlineY - 2.0)
-        c = mix(c, P.skin,
-                P.partingShade * bell((x.x - P.partX) / (0.5 * P.partWidth)) *
-                    smoothstep(P.partBackZ, P.partBackZ + 2.0, x.z) *
-                    smoothstep(0.3, 1.0, S.hairDistance(t.s, t.dome ? x.y : t.y)));
-    }
-    }
+    const Rgb c = vertexColour(P, S, M.area[v], tags[v], M.points[v]);
     M.colour[v] = {byte(c.r), byte(c.g), byte(c.b)};
   }
+}
 
-  // ---- feature points fixed by the construction
-  // The corners and midpoints of a part (mouth, eye, ear) are the ring vertices on its frame's
-  // axes; they exist where the block's border crosses a grid line through the part's centre
-  // beyond the part's foci. A block narrower than its part, or off its centre, has none.
-  auto setFromRing = [&](int code, const RingBlock& rb, int r, auto pred)
-  {
-    for (size_t k = 0; k < rb.cn.size(); ++k)
-      if (pred(rb.cn[k], rb.sn[k]))
-      {
-        fpVertex[code] = rb.ring[r][k];
-        return;
-      }
-    throw std::runtime_error("face builder: no vertex for feature point " + featurePointName(code) +
-                             " on ring " + std::to_string(r) +
-                             " of its block: the block's border must cross the row and the column "
-                             "through the part's centre, beyond the part's corners (widen the "
-                             "block or move the part)");
-  };
-  // A search below that finds no vertex means the parameters moved the part it searches out
-  // of reach; say which feature point, before a -1 indexes anything.
-  auto found = [](int v, int code, const char* where)
-  {
-    if (v < 0)
-      throw std::runtime_error("face builder: no vertex for feature point " +
-                               featurePointName(code) + ": " + where);
-    return v;
-  };
-  auto isUp = [](double c, double s) { return c == 0 && s > 0; };
-  auto isDown = [](double c, double s) { return c == 0 && s < 0; };
-  auto isPlus = [](double c, double s) { return c == 1 && s == 0; };
-  auto isMinus = [](double c, double s) { return c == -1 && s == 0; };
+void mouthFeaturePoints(const Params& P, const FaceMesh& M, const RingBlock& mouth,
+                        std::map<int, int>& fpVertex)
+{
   const int Rv = P.vermilionRing;
-  setFromRing(202, mouth, 0, isUp);
-  setFromRing(203, mouth, 0, isDown);
-  setFromRing(204, mouth, 0, isPlus);
-  setFromRing(205, mouth, 0, isMinus);
-  setFromRing(801, mouth, Rv, isUp);
-  setFromRing(802, mouth, Rv, isDown);
-  setFromRing(803, mouth, Rv, isPlus);
-  setFromRing(804, mouth, Rv, isMinus);
+  setFromRing(fpVertex, 202, mouth, 0, isUp);
+  setFromRing(fpVertex, 203, mouth, 0, isDown);
+  setFromRing(fpVertex, 204, mouth, 0, isPlus);
+  setFromRing(fpVertex, 205, mouth, 0, isMinus);
+  setFromRing(fpVertex, 801, mouth, Rv, isUp);
+  setFromRing(fpVertex, 802, mouth, Rv, isDown);
+  setFromRing(fpVertex, 803, mouth, Rv, isPlus);
+  setFromRing(fpVertex, 804, mouth, Rv, isMinus);
   // midpoints along the contours: the ring vertex closest to half the corner's x
-  auto closestOnRing = [&](int r, bool upper, double targetX)
-  {
-    int best = -1;
-    double bd = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < mouth.cn.size(); ++k)
-    {
-      if (upper ? mouth.sn[k] <= 0 : mouth.sn[k] >= 0) continue;
-      const int v = mouth.ring[r][k];
-      const double d = std::abs(M.points[v].x - targetX);
-      if (d < bd)
-      {
-        bd = d;
-        best = v;
-      }
-    }
-    return best;
-  };
+  auto closest = [&](int r, bool upper, double targetX)
+  { return closestOnRing(M, mouth, r, upper, targetX); };
   const double x24 = M.points[fpVertex[204]].x, x83 = M.points[fpVertex[803]].x;
   const char* contour = "the mouth ring has no vertex on that lip";
-  fpVertex[206] = found(closestOnRing(0, true, 0.5 * x24), 206, contour);
-  fpVertex[207] = found(closestOnRing(0, true, -0.5 * x24), 207, contour);
-  fpVertex[208] = found(closestOnRing(0, false, 0.5 * x24), 208, contour);
-  fpVertex[209] = found(closestOnRing(0, false, -0.5 * x24), 209, contour);
-  fpVertex[805] = found(closestOnRing(Rv, true, 0.5 * x83), 805, contour);
-  fpVertex[806] = found(closestOnRing(Rv, true, -0.5 * x83), 806, contour);
-  fpVertex[807] = found(closestOnRing(Rv, false, 0.5 * x83), 807, contour);
-  fpVertex[808] = found(closestOnRing(Rv, false, -0.5 * x83), 808, contour);
+  fpVertex[206] = found(closest(0, true, 0.5 * x24), 206, contour);
+  fpVertex[207] = found(closest(0, true, -0.5 * x24), 207, contour);
+  fpVertex[208] = found(closest(0, false, 0.5 * x24), 208, contour);
+  fpVertex[209] = found(closest(0, false, -0.5 * x24), 209, contour);
+  fpVertex[805] = found(closest(Rv, true, 0.5 * x83), 805, contour);
+  fpVertex[806] = found(closest(Rv, true, -0.5 * x83), 806, contour);
+  fpVertex[807] = found(closest(Rv, false, 0.5 * x83), 807, contour);
+  fpVertex[808] = found(closest(Rv, false, -0.5 * x83), 808, contour);
+  // Cupid's bow peaks: highest vertex of the upper vermilion border on each side, looked for
+  // where the shape raises the border (three widths of its bell beyond the peak)
+  const double reach = P.bowPeakS + 3 * P.bowWidth;
+  for (int sgn : {1, -1})
   {
-    // Cupid's bow peaks: highest vertex of the upper vermilion border on each side, looked for
-    // where the shape raises the border (three widths of its bell beyond the peak)
-    const double reach = P.bowPeakS + 3 * P.bowWidth;
-    for (int sgn : {1, -1})
+    int best = -1;
+    for (size_t k = 0; k < mouth.cn.size(); ++k)
     {
-      int best = -1;
-      for (size_t k = 0; k < mouth.cn.size(); ++k)
-      {
-        const int v = mouth.ring[Rv][k];
-        if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > reach)
-          continue;
-        if (best < 0 || M.points[v].y > M.points[best].y) best = v;
-      }
-      const int code = sgn > 0 ? 810 : 809;
-      fpVertex[code] = found(best, code,
-                             "no upper vermilion vertex near the Cupid's bow on its side "
-                             "(mouth.cupids_bow.peak_s + 3 x width from the midline; "
-                             "mouth.half_width, mouth.ring_heights)");
+      const int v = mouth.ring[Rv][k];
+      if (mouth.sn[k] <= 0 || M.points[v].x * sgn <= 0 || std::abs(M.points[v].x) > reach) continue;
+      if (best < 0 || M.points[v].y > M.points[best].y) best = v;
     }
+    const int code = sgn > 0 ? 810 : 809;
+    fpVertex[code] = found(best, code,
+                           "no upper vermilion vertex near the Cupid's bow on its side "
+                           "(mouth.cupids_bow.peak_s + 3 x width from the midline; "
+                           "mouth.half_width, mouth.ring_heights)");
   }
+}
+
+void eyeAndEarFeaturePoints(const Params& P, const FaceMesh& M, const RingBlock (&eye)[2],
+                            const RingBlock (&ear)[2], std::map<int, int>& fpVertex)
+{
   for (int e = 0; e < 2; ++e)
   {
     const bool L = e == 0;
-    setFromRing(L ? 301 : 302, eye[e], 0, isUp);
-    setFromRing(L ? 303 : 304, eye[e], 0, isDown);
-    setFromRing(L ? 307 : 312, eye[e], 0, isPlus);  // lateral canthus
-    setFromRing(L ? 311 : 308, eye[e], 0, isMinus); // medial canthus
-    setFromRing(L ? 313 : 314, eye[e], P.lidRings, isUp);
-    setFromRing(L ? 309 : 310, eye[e], P.lidRings, isDown);
+    setFromRing(fpVertex, L ? 301 : 302, eye[e], 0, isUp);
+    setFromRing(fpVertex, L ? 303 : 304, eye[e], 0, isDown);
+    setFromRing(fpVertex, L ? 307 : 312, eye[e], 0, isPlus);  // lateral canthus
+    setFromRing(fpVertex, L ? 311 : 308, eye[e], 0, isMinus); // medial canthus
+    setFromRing(fpVertex, L ? 313 : 314, eye[e], P.lidRings, isUp);
+    setFromRing(fpVertex, L ? 309 : 310, eye[e], P.lidRings, isDown);
     // ears: rim extremes and the contact points on the outermost ear ring
     const RingBlock& er = ear[e];
     int top = er.ring[0][0], bottom = top, backmost = top;
@@ -364,9 +394,15 @@ void Builder::label()
     fpVertex[L ? 1003 : 1004] = backmost;
     fpVertex[L ? 1005 : 1006] = bottom;
     const int outer = static_cast<int>(er.ring.size()) - 2;
-    setFromRing(L ? 1007 : 1008, er, outer, isMinus);
-    setFromRing(L ? 1009 : 1010, er, outer, isPlus);
+    setFromRing(fpVertex, L ? 1007 : 1008, er, outer, isMinus);
+    setFromRing(fpVertex, L ? 1009 : 1010, er, outer, isPlus);
   }
+}
+
+void headFeaturePoints(const Params& P, const FaceMesh& M, const std::vector<VertexTag>& tags,
+                       int crownVertex, const std::vector<int>& backColumn,
+                       std::map<int, int>& fpVertex, std::map<int, glm::dvec3>& fpPosition)
+{
   fpVertex[1104] = crownVertex;
   fpPosition[1105] = M.points[crownVertex] + glm::dvec3(0, P.hairOverCrown, 0);
   {
@@ -376,16 +412,19 @@ void Builder::label()
     fpVertex[1106] = backmost;
   }
   fpPosition[701] = {P.spineTop[0], P.spineTop[1], P.spineTop[2]};
-  {
-    // the nose tip is the most forward skin point
-    int tip = -1;
-    for (size_t v = 0; v < n; ++v)
-      if (M.part[v] == PartSkin && tags[v].s == 0 && (tip < 0 || M.points[v].z > M.points[tip].z))
-        tip = int(v);
-    fpVertex[903] = found(tip, 903, "no skin vertex on the midline");
-  }
+  // the nose tip is the most forward skin point
+  int tip = -1;
+  for (size_t v = 0; v < M.points.size(); ++v)
+    if (M.part[v] == PartSkin && tags[v].s == 0 && (tip < 0 || M.points[v].z > M.points[tip].z))
+      tip = int(v);
+  fpVertex[903] = found(tip, 903, "no skin vertex on the midline");
+}
 
-  // ---- feature points from chart targets: the nearest free skin vertex of the chart
+void chartTargetFeaturePoints(const Params& P, const FaceMesh& M,
+                              const std::vector<VertexTag>& tags, std::map<int, int>& fpVertex,
+                              const std::map<int, glm::dvec3>& fpPosition)
+{
+  const size_t n = M.points.size();
   std::vector<int> owner(n, -1);
   for (const auto& [code, v] : fpVertex)
   {
@@ -427,8 +466,12 @@ void Builder::label()
       owner[v] = code;
     }
   }
+}
 
-  M.featurePoint.assign(n, -1);
+void listFeaturePoints(FaceMesh& M, const std::map<int, int>& fpVertex,
+                       const std::map<int, glm::dvec3>& fpPosition)
+{
+  M.featurePoint.assign(M.points.size(), -1);
   for (const auto& [code, v] : fpVertex)
     M.featurePoint[v] = code;
   std::string missing;
@@ -450,8 +493,12 @@ void Builder::label()
   if (!missing.empty())
     throw std::runtime_error("face builder: no place for feature point(s)" + missing +
                              " (add them to feature_points.targets)");
+}
 
-  // ---- forehead rows: grid rows from the brow line up to the hairline
+void foreheadRows(const Params& P, FaceMesh& M, const std::vector<VertexTag>& tags,
+                  int foreheadLastRow)
+{
+  const size_t n = M.points.size();
   M.foreheadRow.assign(n, -1);
   M.foreheadU.assign(n, 0.0f);
   int firstRow = -1;
@@ -475,9 +522,11 @@ void Builder::label()
     M.foreheadRow[v] = t.row - firstRow;
     M.foreheadU[v] = static_cast<float>(t.s / P.foreheadHalfWidth);
   }
+}
 
-  // ---- nasolabial lines: the ring vertices inside the furrow's extent
-  // (ordered from the nose wing down, i.e. by decreasing angle from the mouth corner)
+void nasolabialLines(const Params& P, FaceMesh& M, const RingBlock& mouth)
+{
+  // ordered from the nose wing down, i.e. by decreasing angle from the mouth corner
   const int nl = P.nasolabialRing;
   for (int side = 0; side < 2; ++side)
   {
@@ -493,8 +542,11 @@ void Builder::label()
     for (const auto& [key, v] : line)
       M.nasolabial[side].push_back(v);
   }
+}
 
-  // ---- texture chart
+void textureChart(const Params& P, FaceMesh& M, const std::vector<VertexTag>& tags)
+{
+  const size_t n = M.points.size();
   M.tcoords.resize(n);
   for (size_t v = 0; v < n; ++v)
   {
@@ -502,11 +554,13 @@ void Builder::label()
     const double w = (M.points[v].y - P.neckBottomY) / (P.crownY - P.neckBottomY);
     M.tcoords[v] = {static_cast<float>(u), static_cast<float>(w)};
   }
+}
 
-  // ---- FAPU from the feature points
+Fapu faceFapu(const FaceMesh& M)
+{
   try
   {
-    M.fapu = measureFapu(
+    return measureFapu(
         [&](int code) -> std::optional<Vec3>
         {
           for (size_t i = 0; i < M.fpCodes.size(); ++i)
@@ -523,6 +577,24 @@ void Builder::label()
                              ": the eyes must lie apart and above the nose tip, the mouth below "
                              "it (eyes.centre, nose, mouth.centre_y)");
   }
+}
+} // namespace labels
+
+void Builder::label()
+{
+  using namespace labels;
+  labelSkinAreas(P, S, M, tags);
+  albedo(P, S, M, tags);
+  // The feature points the construction fixes, then those the parameters place on the chart.
+  mouthFeaturePoints(P, M, mouth, fpVertex);
+  eyeAndEarFeaturePoints(P, M, eye, ear, fpVertex);
+  headFeaturePoints(P, M, tags, crownVertex, backColumn, fpVertex, fpPosition);
+  chartTargetFeaturePoints(P, M, tags, fpVertex, fpPosition);
+  listFeaturePoints(M, fpVertex, fpPosition);
+  foreheadRows(P, M, tags, foreheadLastRow);
+  nasolabialLines(P, M, mouth);
+  textureChart(P, M, tags);
+  M.fapu = faceFapu(M);
 }
 
 FaceMesh buildFace(const Params& p, const BuildLimits& limits)
