@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -195,7 +196,9 @@ TEST(DerivedRigSteps, DropTrianglesRemovesTheDropGroupsWithANote)
   EXPECT_LT(h.tris.size(), h.surface.triangles.size());
   for (size_t t = 0, kept = 0; t < h.surface.triangles.size(); ++t)
     if (!h.parts.dropGroups.count(h.obj.triangleGroup[t]))
+    {
       EXPECT_EQ(h.tris[kept++], h.surface.triangles[t]);
+    }
   EXPECT_NE(std::find_if(h.log.notes.begin(), h.log.notes.end(),
                          [](const std::string& s) { return s.rfind("dropped ", 0) == 0; }),
             h.log.notes.end());
@@ -230,9 +233,13 @@ TEST(DerivedRigSteps, SnappedFeaturePointsLieOnTheirParts)
     const int want = dr::partOfFeaturePoint(code);
     const int got = h.parts.part[v];
     if (want == dr::TeethUpper || want == dr::TeethLower)
+    {
       EXPECT_TRUE(h.parts.splitTeeth[v]) << sfae::featurePointName(code);
+    }
     else if (h.fp.points.at(code).position) // given by position: snapped onto its part
+    {
       EXPECT_EQ(got, want) << sfae::featurePointName(code);
+    }
   }
   EXPECT_EQ(dr::partOfFeaturePoint(fpCode(3, 5)), dr::EyeL);
   EXPECT_EQ(dr::partOfFeaturePoint(fpCode(6, 1)), dr::Tongue);
@@ -320,8 +327,14 @@ TEST(DerivedRigSteps, EarContactsFromTheEarPointsLieNearTheGivenOnes)
   {
     ASSERT_TRUE(fps.vertex.count(c)) << sfae::featurePointName(c);
     EXPECT_EQ(h.parts.part[fps.vertex.at(c)], dr::Skin);
-    EXPECT_LT(dist(fps.position.at(c), h.fps.position.at(c)), 0.3 * h.fapu.ES0)
+    // on its own side of the face, near one of the file's contact points (the file numbers
+    // the pairs its own way)
+    EXPECT_EQ(fps.position.at(c)[0] > h.midX, sfae::featurePoint(c)->side == 'L')
         << sfae::featurePointName(c);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int given : contacts)
+      nearest = std::min(nearest, dist(fps.position.at(c), h.fps.position.at(given)));
+    EXPECT_LT(nearest, 0.3 * h.fapu.ES0) << sfae::featurePointName(c);
   }
 }
 
@@ -383,7 +396,9 @@ TEST(DerivedRigSteps, MissingPointsAreParkedAndTheirFapsSwitchedOff)
   EXPECT_EQ(fps.position.at(fpCode(4, 1)), h.surface.centre);
   EXPECT_EQ(log.warnings.size(), 2u);
   for (const char* fap : {"raise_l_i_eyebrow", "raise_r_i_eyebrow", "squeeze_l_eyebrow"})
+  {
     EXPECT_NE(std::find(off.begin(), off.end(), fap), off.end()) << fap;
+  }
   const nlohmann::json j = nlohmann::json::parse(dr::influenceOverrides(off, ""));
   EXPECT_EQ(j["raise_l_i_eyebrow"]["unit"], "cm");
 }
@@ -473,15 +488,25 @@ TEST(DerivedRigSteps, InnerPartAreasLabelEveryPartButTheSkin)
   {
     const int p = h.parts.part[i];
     if (p == dr::Skin)
+    {
       EXPECT_EQ(area[i], -1);
+    }
     else if (p == dr::EyeL)
+    {
       EXPECT_TRUE(area[i] >= dr::areaId("eyeball_l") && area[i] <= dr::areaId("pupil_l"));
+    }
     else if (p == dr::EyeR)
+    {
       EXPECT_TRUE(area[i] >= dr::areaId("eyeball_r") && area[i] <= dr::areaId("pupil_r"));
+    }
     else if (p == dr::TeethUpper)
+    {
       EXPECT_EQ(area[i], dr::areaId("teeth_upper"));
+    }
     else if (p == dr::TeethLower)
+    {
       EXPECT_EQ(area[i], dr::areaId("teeth_lower"));
+    }
     if (area[i] == dr::areaId("pupil_l") || area[i] == dr::areaId("pupil_r")) ++pupils[area[i]];
   }
   EXPECT_EQ(pupils.size(), 2u);
@@ -512,7 +537,9 @@ TEST(DerivedRigSteps, SkinGraphIsTheSkinWithSeamsClosed)
     EXPECT_EQ(g.node[i] >= 0, isSkin) << i;
     skin += isSkin;
     if (g.node[i] >= 0)
+    {
       EXPECT_LT(dist(g.position[g.node[i]], h.surface.points[i]), 1e-3 * h.surface.diagonal);
+    }
   }
   EXPECT_GT(g.size(), 1000);
   EXPECT_LE(g.size(), skin);
@@ -522,7 +549,9 @@ TEST(DerivedRigSteps, SkinGraphIsTheSkinWithSeamsClosed)
     EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
     EXPECT_EQ(std::adjacent_find(a.begin(), a.end()), a.end());
     for (int m : a)
+    {
       EXPECT_TRUE(std::binary_search(g.adjacent[m].begin(), g.adjacent[m].end(), k));
+    }
   }
   EXPECT_EQ(g.nearest(g.position[17]), 17);
 }
@@ -544,7 +573,9 @@ TEST(DerivedRigSteps, SeedsCoverEverySkinAreaOfTheContract)
   }
   // Every area of the skin (the contract lists them before the eyeballs) grows from a seed.
   for (int a = 0; a < dr::areaId("eyeball_l"); ++a)
+  {
     EXPECT_TRUE(areas.count(dr::areaNames()[a])) << dr::areaNames()[a];
+  }
 }
 
 TEST(DerivedRigSteps, SideSeedsAreOneSidesAreas)
@@ -561,7 +592,9 @@ TEST(DerivedRigSteps, SideSeedsAreOneSidesAreas)
       EXPECT_EQ(s.area.substr(s.area.size() - 2), side == 0 ? "_l" : "_r") << s.area;
       for (const auto& l : s.lines)
         for (const V3& p : l)
+        {
           EXPECT_EQ(p[0] > h.midX, side == 0) << s.area;
+        }
     }
   }
 }
@@ -691,7 +724,9 @@ TEST(DerivedRigSteps, EnclosedAndUnreachedSkinEndsUpOwned)
   const GrownIct& g = grown();
   EXPECT_GT(std::count(g.enclosed.begin(), g.enclosed.end(), 1), 0); // behind the lips and lids
   for (int k = 0; k < g.graph.size(); ++k)
+  {
     EXPECT_NE(g.growth.owner[k], -1) << k;
+  }
   // A piece of skin apart from the rest: labelled by proximity.
   dr::SkinGraph two;
   two.position = {{0, 0, 0}, {1, 0, 0}, {10, 0, 0}};
@@ -780,7 +815,9 @@ TEST(DerivedRigSteps, StrayPiecesJoinSoEachAreaIsOnePiece)
   dr::smoothLabels(label, g.graph, g.growth.fixedNode);
   dr::joinStrayPieces(label, g.graph, g.growth.seededBy, g.growth.fixedNode);
   for (const auto& [l, pieces] : piecesPerLabel(label, g.graph))
+  {
     EXPECT_EQ(pieces, 1) << dr::areaNames()[l];
+  }
   // On a path, the piece without the seed joins its neighbour.
   dr::SkinGraph path;
   path.position.assign(5, {0, 0, 0});
@@ -799,7 +836,10 @@ TEST(DerivedRigSteps, EverySkinVertexGetsAnArea)
   dr::labelSkinAreas(area, h.surface, h.tris, h.used, h.parts.part, h.seedPoints(), h.fapu, h.midX,
                      false, log);
   for (size_t i = 0; i < area.size(); ++i)
-    if (h.used[i]) EXPECT_GE(area[i], 0) << i;
+    if (h.used[i])
+    {
+      EXPECT_GE(area[i], 0) << i;
+    }
   EXPECT_FALSE(log.notes.empty()); // the skin behind lips and lids
 }
 

@@ -81,13 +81,19 @@ TEST(FaceSkinSteps, ColumnsGoRoundTheHeadSymmetricallyInAMultipleOfEight)
   EXPECT_DOUBLE_EQ(c.s[0], -M_PI * params().scaleS);
   EXPECT_EQ(c.s[c.half], 0.0);
   for (int i = 1; i < Nc; ++i)
+  {
     EXPECT_DOUBLE_EQ(c.s[i], -c.s[Nc - i]);
+  }
   for (int i = 1; i < Nc; ++i)
+  {
     EXPECT_NEAR(c.uniformS[i] - c.uniformS[i - 1], 2 * M_PI * params().scaleS / Nc, 1e-9);
+  }
   // a grid line wherever a block has its edge
   for (double s : {params().eyeBlock[0], params().eyeBlock[1], params().mouthBlock[1]})
+  {
     EXPECT_TRUE(
         std::any_of(c.s.begin(), c.s.end(), [s](double x) { return std::abs(x - s) < 1e-6; }));
+  }
 }
 
 TEST(FaceSkinSteps, RowsRunFromTheNeckToTheDomeThroughTheFeatures)
@@ -97,7 +103,9 @@ TEST(FaceSkinSteps, RowsRunFromTheNeckToTheDomeThroughTheFeatures)
   EXPECT_DOUBLE_EQ(y.front(), params().neckBottomY);
   EXPECT_DOUBLE_EQ(y.back(), params().skullStartY);
   for (double k : {params().mouthY, params().eyeY, params().faceBottomY})
+  {
     EXPECT_TRUE(std::any_of(y.begin(), y.end(), [k](double x) { return std::abs(x - k) < 1e-6; }));
+  }
 }
 
 TEST(FaceSkinSteps, DomeRowsClimbToTheCrownAndMarkTheHairline)
@@ -124,8 +132,14 @@ TEST(FaceSkinSteps, StridesDoubleOnlyOnTheDome)
   ASSERT_EQ(g.rows(), g.sectionRows() + static_cast<int>(g.dome.phi.size()));
   for (int j = 0; j < g.rows(); ++j)
   {
-    if (j < g.sectionRows()) EXPECT_EQ(g.stride[j], 1);
-    if (j > 0) EXPECT_TRUE(g.stride[j] == g.stride[j - 1] || g.stride[j] == 2 * g.stride[j - 1]);
+    if (j < g.sectionRows())
+    {
+      EXPECT_EQ(g.stride[j], 1);
+    }
+    if (j > 0)
+    {
+      EXPECT_TRUE(g.stride[j] == g.stride[j - 1] || g.stride[j] == 2 * g.stride[j - 1]);
+    }
     EXPECT_EQ(Nc % g.stride[j], 0);
     EXPECT_GE(Nc / g.stride[j], 8);
   }
@@ -144,9 +158,11 @@ TEST(FaceSkinSteps, BlocksAreWideEnoughApartAndMirrored)
   }
   for (size_t p = 0; p < all.size(); ++p)
     for (size_t q = p + 1; q < all.size(); ++q)
+    {
       EXPECT_FALSE(all[p].i0 < all[q].i1 && all[q].i0 < all[p].i1 && all[p].j0 < all[q].j1 &&
                    all[q].j0 < all[p].j1)
           << all[p].name << " / " << all[q].name;
+    }
   for (const sk::Block* pair : {b.eye, b.ear})
   {
     EXPECT_EQ(pair[1].i0, Nc - pair[0].i1);
@@ -246,8 +262,10 @@ TEST(FaceSkinSteps, MouthRingsNestAndBlendIntoTheBoundary)
   for (size_t k = 0; k < rc.cn.size(); ++k)
     if (rc.cn[k] == 0)
       for (int r = 1; r < rc.rings(); ++r)
+      {
         EXPECT_GT(std::abs(rc.y[r][k] - params().mouthY),
                   std::abs(rc.y[r - 1][k] - params().mouthY));
+      }
   const int E = rc.rings();
   sk::addBlendRings(rc, params());
   EXPECT_LE(rc.rings() - E, 8);
@@ -285,7 +303,10 @@ TEST(FaceSkinSteps, MirrorPartnersPairTheBoundaryAcrossTheAxis)
       double u, w, u2, w2;
       f.local(bs[k], by[k], u, w);
       f.local(bs[m[k]], by[m[k]], u2, w2);
-      if (std::abs(w) > 0.5 * maxW) EXPECT_LT(w * w2, 0) << k; // the other side of the axis
+      if (std::abs(w) > 0.5 * maxW)
+      {
+        EXPECT_LT(w * w2, 0) << k; // the other side of the axis
+      }
     }
   }
 }
@@ -297,14 +318,16 @@ TEST(FaceSkinSteps, LidsStayOutsideTheEyeball)
   for (int e = 0; e < 2; ++e)
     for (const auto& ring : b.builder.eye[e].ring)
       for (int v : ring)
+      {
         EXPECT_GE(glm::distance(b.mesh.points[v], b.mesh.eyeCentre[e]), minR - 1e-9);
+      }
   VertexTag t;
   t.s = params().eyeS;
   t.y = params().eyeY;
   t.sn = 1;
   const glm::dvec3 C = b.mesh.eyeCentre[0];
   const glm::dvec3 x = sk::lidVertex(params(), shape(), C + glm::dvec3(0, 0, 0.1), t, 0, C);
-  EXPECT_GE(glm::distance(x, C), minR);
+  EXPECT_GE(glm::distance(x, C), minR - 1e-9);
 }
 
 TEST(FaceSkinSteps, EarLeavesStandOutOfTheHead)
@@ -365,7 +388,10 @@ TEST(FaceSkinSteps, HairRaisesTheScalpOutwardOnly)
   {
     const VertexTag& t = b.tags[v];
     const double d = glm::distance(before[v], flat.points[v]);
-    if (t.region == RegionEye || t.region == RegionMouth) EXPECT_EQ(d, 0);
+    if (t.region == RegionEye || t.region == RegionMouth)
+    {
+      EXPECT_EQ(d, 0);
+    }
     if (d == 0) continue;
     ++moved;
     EXPECT_GT(shape().hairDistance(t.s, t.dome ? before[v].y : t.y), 0);
@@ -388,7 +414,9 @@ TEST(FaceLabelSteps, LabelsPartitionTheVertices)
     EXPECT_EQ(a < EyeballL, b.mesh.part[v] == PartSkin) << v << " " << areaName(a);
   }
   for (int a = 0; a < NumAreas; ++a)
+  {
     EXPECT_GT(perArea[a], 0) << areaName(a);
+  }
 }
 
 TEST(FaceLabelSteps, SkinAreaFollowsTheConstruction)
@@ -468,7 +496,9 @@ TEST(FaceLabelSteps, MouthFeaturePointsSitOnTheLips)
   EXPECT_LT(at(809).x, 0);
   EXPECT_GE(at(810).y, at(801).y);
   for (int c : {206, 208, 805, 807})
+  {
     EXPECT_GT(at(c).x, 0) << c;
+  }
 }
 
 TEST(FaceLabelSteps, EyeAndEarFeaturePoints)
@@ -498,7 +528,9 @@ TEST(FaceLabelSteps, HeadFeaturePoints)
   const glm::dvec3 tip = b.mesh.points[fp.at(903)];
   for (size_t v = 0; v < b.mesh.points.size(); ++v)
     if (b.mesh.part[v] == PartSkin && b.builder.tags[v].s == 0)
+    {
       EXPECT_LE(b.mesh.points[v].z, tip.z);
+    }
 }
 
 TEST(FaceLabelSteps, ChartTargetsGiveEveryPointItsOwnVertex)
@@ -517,7 +549,17 @@ TEST(FaceLabelSteps, ChartTargetsGiveEveryPointItsOwnVertex)
     EXPECT_TRUE(vertices.insert(v).second) << code;
     EXPECT_EQ(b.mesh.part[v], PartSkin) << code;
   }
-  EXPECT_EQ(fp, b.builder.fpVertex); // what label() found
+  // what label() found; the points it has beyond these are on the inner parts (pupils, teeth,
+  // tongue), which the steps above do not place
+  for (const auto& [code, v] : b.builder.fpVertex)
+    if (fp.count(code))
+    {
+      EXPECT_EQ(fp.at(code), v) << code;
+    }
+    else
+    {
+      EXPECT_NE(b.mesh.part[v], PartSkin) << code;
+    }
   std::map<int, int> twice = fp;
   twice[205] = fp.at(204);
   EXPECT_THROW(lb::chartTargetFeaturePoints(params(), b.mesh, b.builder.tags, twice, pos),
@@ -566,7 +608,9 @@ TEST(FaceLabelSteps, NasolabialLineIsAConnectedPolylineFromTheNoseDown)
       EXPECT_GT(b.mesh.points[line[k]].y, b.mesh.points[line[k + 1]].y) << side << ": " << k;
     }
     for (int v : line)
+    {
       EXPECT_EQ(b.mesh.points[v].x > 0, side == 0);
+    }
   }
 }
 
