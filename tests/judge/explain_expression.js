@@ -7,24 +7,11 @@
 //   CLASS: neutral happy sad angry fearful disgusted surprised
 'use strict';
 const fs = require('fs');
-const path = require('path');
 const { PNG } = require('pngjs');
-const tf = require('@tensorflow/tfjs');
-const faceapi = require('@vladmandic/face-api/dist/face-api.node-wasm.js');
+const { tf, faceapi, readRgb, loadNetworks } = require('./face_api.js');
 
 const CLASSES = ['neutral', 'happy', 'sad', 'angry', 'fearful', 'disgusted', 'surprised'];
 const SIZE = 112, PATCH = 16, STRIDE = 8, SCALE = 4;
-
-function readImage(file) {
-  const png = PNG.sync.read(fs.readFileSync(file));
-  const rgb = new Uint8Array(png.width * png.height * 3);
-  for (let i = 0, j = 0; i < png.data.length; i += 4) {
-    rgb[j++] = png.data[i];
-    rgb[j++] = png.data[i + 1];
-    rgb[j++] = png.data[i + 2];
-  }
-  return tf.tensor3d(rgb, [png.height, png.width, 3], 'int32');
-}
 
 function writeImage(rgb, width, height, file) {
   const png = new PNG({ width, height });
@@ -41,11 +28,8 @@ async function main() {
   if (!file || !out || cls < 0) throw new Error('usage: explain_expression.js IN.png OUT.png ' + CLASSES.join('|'));
   await tf.setBackend('cpu');
   await tf.ready();
-  const models = path.join(path.dirname(require.resolve('@vladmandic/face-api/package.json')), 'model');
-  await faceapi.nets.ssdMobilenetv1.loadFromDisk(models);
-  await faceapi.nets.faceLandmark68Net.loadFromDisk(models);
-  await faceapi.nets.faceExpressionNet.loadFromDisk(models);
-  const image = readImage(file);
+  await loadNetworks();
+  const image = readRgb(file);
   const found = await faceapi
     .detectSingleFace(image, new faceapi.SsdMobilenetv1Options({ minConfidence: 0.2 }))
     .withFaceLandmarks();

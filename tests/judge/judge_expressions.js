@@ -4,23 +4,9 @@
 // usage: NODE_PATH=.tools/face-api/node_modules node judge_expressions.js a.png [b.png ...]
 // Prints one JSON line per image: {file, face, score, best, p, expressions{...}}.
 'use strict';
-const fs = require('fs');
 const path = require('path');
-const { PNG } = require('pngjs');
-const tf = require('@tensorflow/tfjs');
 const wasm = require('@tensorflow/tfjs-backend-wasm');
-const faceapi = require('@vladmandic/face-api/dist/face-api.node-wasm.js');
-
-function rgbTensor(file) {
-  const png = PNG.sync.read(fs.readFileSync(file));
-  const rgb = new Uint8Array(png.width * png.height * 3);
-  for (let i = 0, j = 0; i < png.data.length; i += 4) {
-    rgb[j++] = png.data[i];
-    rgb[j++] = png.data[i + 1];
-    rgb[j++] = png.data[i + 2];
-  }
-  return tf.tensor3d(rgb, [png.height, png.width, 3], 'int32');
-}
+const { tf, faceapi, readRgb, loadNetworks } = require('./face_api.js');
 
 async function main() {
   const files = process.argv.slice(2);
@@ -28,12 +14,9 @@ async function main() {
   wasm.setWasmPaths(path.dirname(require.resolve('@tensorflow/tfjs-backend-wasm')) + '/');
   await tf.setBackend('wasm');
   await tf.ready();
-  const models = path.join(path.dirname(require.resolve('@vladmandic/face-api/package.json')), 'model');
-  await faceapi.nets.ssdMobilenetv1.loadFromDisk(models);
-  await faceapi.nets.faceLandmark68Net.loadFromDisk(models);
-  await faceapi.nets.faceExpressionNet.loadFromDisk(models);
+  await loadNetworks();
   for (const file of files) {
-    const t = rgbTensor(file);
+    const t = readRgb(file);
     const found = await faceapi
       .detectSingleFace(t, new faceapi.SsdMobilenetv1Options({ minConfidence: 0.2 }))
       .withFaceLandmarks()
