@@ -1,7 +1,8 @@
-// libFuzzer target: the feature-point file of a loaded face mesh (filters/config/sfaeFeaturePointFile,
-// the "sidecar" of data/feature-points.schema.json). Malformed input must end in
-// sfae::InputError; what it accepts must hold valid feature point codes and finite positions,
-// and must survive being written and read back (the derived rig writes this format).
+// libFuzzer target: the feature-point file of a loaded face mesh
+// (filters/config/sfaeFeaturePointFile, the "sidecar" of data/feature-points.schema.json).
+// Malformed input must end in sfae::InputError; what it accepts must hold valid feature point codes
+// and finite positions, and must survive being written and read back (the derived rig writes this
+// format).
 #include "fuzz_support.h"
 
 #include "sfaeDiagnostics.h"

@@ -1,6 +1,6 @@
 // libFuzzer target: a user's head mesh with a feature-point file, as `sfae render --model
-// head.ply --fp head.fp.json` loads it (filters/io/sfaeModelLoader.cpp loadModel): VTK's PLY, legacy
-// VTK or XML reader in the child process, sfae::checkMeshGeometry, the triangulation and the
+// head.ply --fp head.fp.json` loads it (filters/io/sfaeModelLoader.cpp loadModel): VTK's PLY,
+// legacy VTK or XML reader in the child process, sfae::checkMeshGeometry, the triangulation and the
 // rig derivation, then every FAP deforms the result (fuzz_pipeline.h). The first input byte picks
 // the format (0 PLY, 1 legacy VTK, 2 VTP, by its value modulo 3), the rest is the file; the
 // feature points are those of the tiny test model as positions (head.fp.json), snapped to
