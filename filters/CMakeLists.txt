@@ -11,6 +11,7 @@
 # sfaeFacePipeline.h. Everything else is private to the build of this project.
 set(sfae_filter_classes
   algorithms/vtkSFAEAuxiliaryDeformFilter
+  algorithms/vtkSFAEEffectFilter
   algorithms/vtkSFAEFaceSource
   algorithms/vtkSFAEFapDeformFilter
   algorithms/vtkSFAEFapSequence
@@ -31,6 +32,7 @@ set(sfae_filter_sources
   algorithms/sfaeVtkMessages.cpp
   checks/sfaeFoldCheck.cpp
   checks/sfaeModelCheck.cpp
+  config/sfaeCalibrationSlot.cpp
   config/sfaeFeaturePointFile.cpp
   config/sfaeFxCalibration.cpp
   config/sfaeFxJson.cpp
@@ -54,6 +56,7 @@ set(sfae_filter_sources
   rig/sfaeRigModel.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
+  algorithms/sfaeFilterOutput.h
   algorithms/sfaeFxFoldGuard.h
   algorithms/sfaeFxFurrowLine.h
   algorithms/sfaeFxModel.h
@@ -61,6 +64,7 @@ set(sfae_filter_private_headers
   algorithms/sfaeVtkMessages.h
   checks/sfaeFoldCheck.h
   checks/sfaeModelCheck.h
+  config/sfaeCalibrationSlot.h
   config/sfaeFeaturePointFile.h
   config/sfaeFxCalibration.h
   config/sfaeFxJson.h
@@ -81,8 +85,7 @@ set(sfae_filter_private_headers
   rig/sfaeDerivedRig.h
   rig/sfaeHighLevelFaps.h
   rig/sfaeInfluenceWeight.h
-  rig/sfaeRigModel.h
-  rig/sfaeVec3.h)
+  rig/sfaeRigModel.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}

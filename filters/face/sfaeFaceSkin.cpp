@@ -104,7 +104,7 @@ void Builder::quad(int a, int b, int c, int d)
 void Builder::buildSkin()
 {
   const double earHalf = 0.5 * (P.earBlock[1] - P.earBlock[0]);
-  const double backS = M_PI * P.scaleS;
+  const double backS = kPi * P.scaleS;
 
   // Columns: knots where the blocks need grid lines, dense at the front.
   const std::vector<double> ck =
@@ -133,7 +133,7 @@ void Builder::buildSkin()
     colS[i] = i < half ? -pos[half - i] : pos[i - half];
   std::vector<double> uniformS(Nc);
   for (int i = 0; i < Nc; ++i)
-    uniformS[i] = (-M_PI + 2 * M_PI * i / Nc) * P.scaleS;
+    uniformS[i] = (-kPi + 2 * kPi * i / Nc) * P.scaleS;
 
   // Rows: section rows up to the dome start, then the dome by arc length.
   const std::vector<double> rk = sortedKnots(
@@ -157,18 +157,18 @@ void Builder::buildSkin()
     glm::dvec3 prev = S.dome(0, 0);
     for (int k = 1; k <= n; ++k)
     {
-      const glm::dvec3 q = S.dome(0, 0.5 * M_PI * k / n);
+      const glm::dvec3 q = S.dome(0, 0.5 * kPi * k / n);
       arc[k] = arc[k - 1] + glm::distance(q, prev);
       prev = q;
     }
     auto phiAt = [&](double len)
     {
       const size_t k = std::lower_bound(arc.begin(), arc.end(), len) - arc.begin();
-      return 0.5 * M_PI * std::min<size_t>(k, n) / n;
+      return 0.5 * kPi * std::min<size_t>(k, n) / n;
     };
     double lenHair = 0;
     for (int k = 0; k <= n; ++k)
-      if (S.dome(0, 0.5 * M_PI * k / n).y <= P.hairlineY) lenHair = arc[k];
+      if (S.dome(0, 0.5 * kPi * k / n).y <= P.hairlineY) lenHair = arc[k];
     const int n1 = cellCount(lenHair, P.rowForehead, "dome rows (dome_start_y .. hairline_y)");
     const int n2 =
         std::max(2, cellCount(arc[n] - lenHair, P.rowScalp, "dome rows (hairline_y .. crown_y)"));
@@ -184,7 +184,7 @@ void Builder::buildSkin()
     for (int k = 1; k < n2; ++k)
       domePhi.push_back(phiAt(lenHair + (arc[n] - lenHair) * k / n2));
   }
-  double phiHair = 0.5 * M_PI;
+  double phiHair = 0.5 * kPi;
   for (double ph : domePhi)
     if (S.dome(0, ph).y <= P.hairlineY + 1e-9) phiHair = ph;
   const int J = Js + static_cast<int>(domePhi.size());
@@ -197,7 +197,7 @@ void Builder::buildSkin()
     for (int j = Js; j < J; ++j)
     {
       stride[j] = stride[j - 1];
-      const double circ = 2 * M_PI * r0 * std::pow(std::cos(domePhi[j - Js]), P.domeExponent);
+      const double circ = 2 * kPi * r0 * std::pow(std::cos(domePhi[j - Js]), P.domeExponent);
       const double spacing = circ / (Nc / stride[j]);
       if (domePhi[j - Js] > phiHair && spacing < 0.6 * P.rowScalp && (Nc / stride[j]) % 2 == 0 &&
           Nc / stride[j] / 2 >= 8)
@@ -277,7 +277,7 @@ void Builder::buildSkin()
       else
       {
         const double phi = domePhi[j - Js];
-        const double w = smoothstep(phiHair, 0.5 * M_PI, phi);
+        const double w = smoothstep(phiHair, 0.5 * kPi, phi);
         t.s = colS[i] + w * (uniformS[i] - colS[i]);
         x = S.dome(t.s, phi);
         t.y = x.y;
@@ -290,7 +290,7 @@ void Builder::buildSkin()
     VertexTag t;
     t.dome = true;
     t.y = P.crownY;
-    crownVertex = vertex(S.dome(0, 0.5 * M_PI), PartSkin, t);
+    crownVertex = vertex(S.dome(0, 0.5 * kPi), PartSkin, t);
   }
   foreheadFirstRow = ej1;
   foreheadLastRow = ej1;
@@ -399,7 +399,7 @@ void Builder::buildSkin()
     // ear ends) well shaped: the angle is spread so that ring vertices are evenly spaced near
     // the foci instead of bunching there, and each ring is pushed out beyond the focus by about
     // its own height, so the rings turn round a corner like a fan.
-    auto spread = [](double c) { return 2.0 / M_PI * std::asin(std::clamp(c, -1.0, 1.0)); };
+    auto spread = [](double c) { return 2.0 / kPi * std::asin(std::clamp(c, -1.0, 1.0)); };
     auto ellipse = [&](double mu, double c, double sn, double height, double& u, double& w)
     {
       const double push = 0.7 * height * std::exp(-height / 0.6) * std::pow(1 - std::abs(sn), 2);
@@ -650,7 +650,7 @@ void Builder::buildSkin()
       const double below = std::max(0.0, P.earBlock[2] - ey) / C;
       clear = std::max(smoothstep(0.0, 1.0, std::hypot(std::max(front, behind), below)), overTop);
     }
-    const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
+    const double az = std::abs(S.azimuth(t.s)) * 180.0 / kPi;
     // ease-out: the hair rises fastest at the hairline, where its colour is still blending in,
     // and is level where it is fully hair-coloured (a smoothstep put the steepest, darkest part
     // of the rise inside the dark hair and drew a dark ridge along the hairline)

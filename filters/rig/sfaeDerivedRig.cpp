@@ -4,6 +4,7 @@
 
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
+#include "sfaeMath.h"
 #include "sfaeModelArrays.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
@@ -36,33 +37,8 @@ namespace sfae
 {
 namespace
 {
-using V3 = std::array<double, 3>;
+using namespace vec3;
 using nlohmann::json;
-
-V3 add(const V3& a, const V3& b)
-{
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-V3 sub(const V3& a, const V3& b)
-{
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-V3 mul(const V3& a, double s)
-{
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-double dot(const V3& a, const V3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double dist(const V3& a, const V3& b)
-{
-  return std::sqrt(dot(sub(a, b), sub(a, b)));
-}
-V3 lerp(const V3& a, const V3& b, double t)
-{
-  return add(a, mul(sub(b, a), t));
-}
 
 // Top of the spine (7.1) relative to the mean of the ear contact points (10.7-10.10) when the
 // file does not give it: below them by this many ENS0 and behind them by this many ES0, as in
@@ -118,7 +94,7 @@ std::vector<int> shortestPath(const std::vector<std::vector<int>>& adj, const st
     if (k == b) break;
     for (int m : adj[k])
     {
-      const double dm = dk + dist(pos[k], pos[m]);
+      const double dm = dk + distance(pos[k], pos[m]);
       if (dm < d[m]) d[m] = dm, from[m] = k, heap.emplace(dm, m);
     }
   }
@@ -186,7 +162,7 @@ bool fitSphere(const std::vector<V3>& pts, V3& centre, double& radius)
   V3 mean{0, 0, 0};
   for (const V3& p : pts)
     mean = add(mean, p);
-  mean = mul(mean, 1.0 / pts.size());
+  mean = scale(mean, 1.0 / pts.size());
   double A[4][5] = {};
   for (const V3& q : pts)
   {
@@ -304,8 +280,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     for (int c = 0; c < 3; ++c)
       lo[c] = std::min(lo[c], P[i][c]), hi[c] = std::max(hi[c], P[i][c]);
   }
-  const double diag = dist(lo, hi);
-  const V3 centre = mul(add(lo, hi), 0.5);
+  const double diag = distance(lo, hi);
+  const V3 centre = scale(add(lo, hi), 0.5);
 
   // ---- triangles and groups
   std::vector<std::array<vtkIdType, 3>> tris;
@@ -407,7 +383,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         if (!used[i] || (pass == 0 && part[i] != wantPart && !splitTeeth[i])) continue;
         if (pass == 0 && splitTeeth[i] && wantPart != TeethUpper && wantPart != TeethLower)
           continue;
-        const double d = dist(P[i], p);
+        const double d = distance(P[i], p);
         if (d < bestD) bestD = d, best = i;
       }
     return best;
@@ -435,18 +411,18 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     }
     if (e.position)
     {
-      if (v >= 0 && dist(P[v], *e.position) > snapWarn)
+      if (v >= 0 && distance(P[v], *e.position) > snapWarn)
       {
         const long long s = nearestVertex(*e.position, partOfFp(code));
         warn("FP " + name + ": vertex " + std::to_string(v) + " lies " +
-             std::to_string(dist(P[v], *e.position)) +
+             std::to_string(distance(P[v], *e.position)) +
              " from the given position (renumbered mesh?); snapped to vertex " + std::to_string(s));
         v = s;
       }
       else if (v < 0)
       {
         v = nearestVertex(*e.position, partOfFp(code));
-        const double d = dist(P[v], *e.position);
+        const double d = distance(P[v], *e.position);
         if (d > snapWarn)
           warn("FP " + name + ": the nearest vertex (" + std::to_string(v) + ") is " +
                std::to_string(d) + " from the given position");
@@ -509,11 +485,11 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       if (path.size() < 2) return nearestVertex(lerp(fpPos[a], fpPos[b], 0.5), Skin);
       double total = 0;
       for (size_t k = 1; k < path.size(); ++k)
-        total += dist(P[path[k - 1]], P[path[k]]);
+        total += distance(P[path[k - 1]], P[path[k]]);
       double walked = 0;
       size_t k = 1;
-      for (; k < path.size() && walked + dist(P[path[k - 1]], P[path[k]]) < 0.5 * total; ++k)
-        walked += dist(P[path[k - 1]], P[path[k]]);
+      for (; k < path.size() && walked + distance(P[path[k - 1]], P[path[k]]) < 0.5 * total; ++k)
+        walked += distance(P[path[k - 1]], P[path[k]]);
       return static_cast<long long>(path[k - 1]);
     };
     // Repeated: a mirrored point can complete a midpoint's pair and the other way round.
@@ -588,7 +564,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       std::string how;
       if (has(top) && has(back) && has(lobe))
       {
-        const V3 ear = mul(add(add(fpPos[top], fpPos[back]), fpPos[lobe]), 1.0 / 3);
+        const V3 ear = scale(add(add(fpPos[top], fpPos[back]), fpPos[lobe]), 1.0 / 3);
         p = {ear[0] + out * f.fromEar[0] * es, ear[1] + f.fromEar[1] * es,
              ear[2] + f.fromEar[2] * es};
         how = "from the ear points " + featurePointName(top) + ", " + featurePointName(back) +
@@ -639,7 +615,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     V3 ears{0, 0, 0};
     for (int c : rig.jaw.hingeFps)
       ears = add(ears, *at(c));
-    ears = mul(ears, 1.0 / rig.jaw.hingeFps.size());
+    ears = scale(ears, 1.0 / rig.jaw.hingeFps.size());
     fpPos[spine] = {0.0, ears[1] - kSpineBelowEarsEns * fapu.ENS0,
                     ears[2] - kSpineBehindEarsEs * fapu.ES0};
     virtualFps.push_back(spine);
@@ -749,16 +725,16 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     {
       const V3 c = (*eyeC)[e];
       V3 axis = sub(P3(e == 0 ? fpCode(3, 5) : fpCode(3, 6)), c);
-      const double l = std::sqrt(dot(axis, axis));
+      const double l = norm(axis);
       if (!(l > 1e-9)) throw InputError(file, 0, "a pupil FP lies at its eyeball's centre");
-      axis = mul(axis, 1 / l);
+      axis = scale(axis, 1 / l);
       const int ball = areaId(e == 0 ? "eyeball_l" : "eyeball_r");
       for (vtkIdType i = 0; i < n; ++i)
         if (part[i] == (e == 0 ? EyeL : EyeR))
         {
           const V3 u = sub(P[i], c);
-          const double ul = std::sqrt(dot(u, u));
-          const double ang = ul > 0 ? std::acos(std::clamp(dot(u, axis) / ul, -1.0, 1.0)) : M_PI;
+          const double ul = norm(u);
+          const double ang = ul > 0 ? std::acos(std::clamp(dot(u, axis) / ul, -1.0, 1.0)) : kPi;
           // Pupil: 40% of the iris radius, the middle of rigid.json's dilation range.
           // The margin keeps a ring built exactly at the iris edge on the iris.
           area[i] = ang < 0.4 * irisAngle ? ball + 2 : ang < 1.001 * irisAngle ? ball + 1 : ball;
@@ -823,7 +799,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       double bestD = std::numeric_limits<double>::infinity();
       for (int k = 0; k < numNodes; ++k)
       {
-        const double d = dist(nodePos[k], p);
+        const double d = distance(nodePos[k], p);
         if (d < bestD) bestD = d, best = k;
       }
       return best;
@@ -1065,7 +1041,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         for (size_t j = 0; j < l.size(); ++j)
         {
           const V3 from = l[j], to = j + 1 < l.size() ? l[j + 1] : l[j];
-          const int steps = std::max(1, static_cast<int>(std::ceil(dist(from, to) / (0.02 * es))));
+          const int steps =
+              std::max(1, static_cast<int>(std::ceil(distance(from, to) / (0.02 * es))));
           for (int t = 0; t <= steps; ++t)
           {
             const int k = nearestNode(lerp(from, to, static_cast<double>(t) / steps));
@@ -1095,7 +1072,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       for (int m : adj[k])
         if (owner[m] < 0)
         {
-          const double dm = d + dist(nodePos[k], nodePos[m]);
+          const double dm = d + distance(nodePos[k], nodePos[m]);
           if (dm <= cap[s] && (!allowed[s] || allowed[s](nodePos[m]))) heap.emplace(dm, m, s);
         }
     }
@@ -1107,7 +1084,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       for (int k = 0; k < numNodes; ++k)
         if (owner[k] >= 0)
           for (int m : adj[k])
-            if (owner[m] < 0) heap.emplace(dist(nodePos[k], nodePos[m]), m, owner[k]);
+            if (owner[m] < 0) heap.emplace(distance(nodePos[k], nodePos[m]), m, owner[k]);
       while (!heap.empty())
       {
         const auto [d, k, s] = heap.top();
@@ -1117,7 +1094,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         enclosedNode[k] = 1;
         ++enclosed;
         for (int m : adj[k])
-          if (owner[m] < 0) heap.emplace(d + dist(nodePos[k], nodePos[m]), m, s);
+          if (owner[m] < 0) heap.emplace(d + distance(nodePos[k], nodePos[m]), m, s);
       }
     }
     if (enclosed > 0)
@@ -1141,7 +1118,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
           double bestD = std::numeric_limits<double>::infinity();
           for (int m : owned)
           {
-            const double dd = dist(nodePos[k], nodePos[m]);
+            const double dd = distance(nodePos[k], nodePos[m]);
             if (dd < bestD) bestD = dd, best = m;
           }
           fill[k] = owner[best];
@@ -1154,9 +1131,9 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     // Enclosed skin near the mouth is the mouth's inside: the cavity areas, which the lip FAPs
     // and the jaw move the way they move the built-in face's cavity (rather than the inside
     // being dragged out through the corners with the lip-corner area).
-    const V3 mouthCentre = mul(add(P3(fpCode(2, 2)), P3(fpCode(2, 3))), 0.5);
+    const V3 mouthCentre = scale(add(P3(fpCode(2, 2)), P3(fpCode(2, 3))), 0.5);
     for (int k = 0; k < numNodes; ++k)
-      if (enclosedNode[k] && dist(nodePos[k], mouthCentre) < mw)
+      if (enclosedNode[k] && distance(nodePos[k], mouthCentre) < mw)
         owner[k] = -2 - (nodePos[k][1] >= mouthCentre[1] ? areaId("cavity_upper")
                                                          : areaId("cavity_lower"));
     // Node labels: the owner's area (split where its seed set splits) or a cavity area.

@@ -1,8 +1,8 @@
 #include "sfaeRigModel.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeMath.h"
 #include "sfaeRigJson.h"
-#include "sfaeVec3.h"
 
 #include "vtkSMPTools.h"
 
@@ -59,7 +59,7 @@ V3 rotateAbout(const V3& v, const V3& a, double c, double s)
           v[1] * c + axv[1] * s + a[1] * adv * (1 - c),
           v[2] * c + axv[2] * s + a[2] * adv * (1 - c)};
 }
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kDegree = kPi / 180.0;
 
 int indexOf(const std::vector<std::string>& names, const std::string& name)
 {
@@ -562,7 +562,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         const double u = rigjson::lengthUnit(f.unit, Units);
         const double base = Neutral[fpSampleOf(f.featurePoint)][f.axis];
         const double zero = base + f.zero * u, full = base + f.full * u;
-        w *= smoothRamp((p[f.axis] - zero) / (full - zero));
+        w *= smoothstep(zero, full, p[f.axis]);
       }
       return w;
     };
