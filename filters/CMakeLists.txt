@@ -33,10 +33,8 @@ set(sfae_filter_sources
   checks/sfaeModelCheck.cpp
   config/sfaeFeaturePointFile.cpp
   config/sfaeFxCalibration.cpp
-  config/sfaeFxJson.cpp
   config/sfaeInfluenceConfig.cpp
   config/sfaeRigConfig.cpp
-  config/sfaeRigJson.cpp
   face/sfaeFaceLabels.cpp
   face/sfaeFaceParams.cpp
   face/sfaeFaceParts.cpp
@@ -63,10 +61,8 @@ set(sfae_filter_private_headers
   checks/sfaeModelCheck.h
   config/sfaeFeaturePointFile.h
   config/sfaeFxCalibration.h
-  config/sfaeFxJson.h
   config/sfaeInfluenceConfig.h
   config/sfaeRigConfig.h
-  config/sfaeRigJson.h
   face/sfaeFaceBuild.h
   face/sfaeFaceBuilder.h
   face/sfaeFaceParams.h

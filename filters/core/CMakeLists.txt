@@ -1,6 +1,6 @@
-# The MPEG-4 core: tables, FAPU, FAP sequences and .fap files, JSON parsing with line numbers,
-# diagnostics and the data folder. No VTK here, so the filters, the widgets and the app all ask
-# the same tables. Its headers are public: the algorithms' headers include sfaeFapFrame.h.
+# The MPEG-4 core: tables, FAPU and length units, FAP sequences and .fap files, the reader of the
+# JSON data files (values with their lines, typed accessors), diagnostics and the data folder. No
+# VTK here, so the filters, the widgets and the app all ask the same tables. Its headers are public: the algorithms' headers include sfaeFapFrame.h.
 set(sfae_core_sources
   sfaeDataPath.cpp
   sfaeDiagnostics.cpp
@@ -8,6 +8,7 @@ set(sfae_core_sources
   sfaeFapFileWriter.cpp
   sfaeFapSequence.cpp
   sfaeFapu.cpp
+  sfaeJsonDocument.cpp
   sfaeJsonParse.cpp
   sfaeMpeg4Tables.cpp)
 set(sfae_core_headers
@@ -18,6 +19,7 @@ set(sfae_core_headers
   sfaeFapRecords.h
   sfaeFapSequence.h
   sfaeFapu.h
+  sfaeJsonDocument.h
   sfaeJsonParse.h
   sfaeMpeg4Tables.h)
 add_library(sfae_core STATIC ${sfae_core_sources} ${sfae_core_headers})

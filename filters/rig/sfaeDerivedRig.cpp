@@ -4,10 +4,11 @@
 
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeModelArrays.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
-#include "sfaeRigJson.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkCellArray.h>
@@ -246,7 +247,7 @@ constexpr int kLabelSmoothingPasses = 3;
 std::string mergeInfluence(const std::string& baseInfluenceFile, const std::string& overrides,
                            int smoothingIterations)
 {
-  json base = rigjson::loadFile(baseInfluenceFile);
+  json base = JsonDocument::load(baseInfluenceFile)->json();
   json& faps = base["faps"];
   // Spell out the mirrored right-side entries first, so an override of a left FAP does not
   // silently change its right twin too.
@@ -264,7 +265,7 @@ std::string mergeInfluence(const std::string& baseInfluenceFile, const std::stri
     {
       json areas = json::object();
       for (auto a = m["areas"].begin(); a != m["areas"].end(); ++a)
-        areas[rigjson::mirrorAreaName(a.key())] = *a;
+        areas[mirrorAreaName(a.key())] = *a;
       m["areas"] = areas;
     }
     faps[name] = m;
@@ -274,8 +275,10 @@ std::string mergeInfluence(const std::string& baseInfluenceFile, const std::stri
     const json o = json::parse(overrides);
     for (auto it = o.begin(); it != o.end(); ++it)
     {
-      // Accept the FAP by number too, written back under its name as influence.json wants.
-      const std::string name(fap(rigjson::fapNumber(it.key(), "(overrides)", it.key())).name);
+      // FAP names: the feature-point file's reader checked its keys, the rig writes names.
+      const auto number = fapByName(it.key());
+      if (!number) throw InputError("(overrides)", 0, "'" + it.key() + "' is not a FAP name");
+      const std::string name(fap(*number).name);
       for (auto k = it->begin(); k != it->end(); ++k)
         faps[name][k.key()] = *k;
     }
@@ -328,7 +331,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
         std::string all;
         for (const auto& name : groups.names)
           all += (all.empty() ? "" : ", ") + name;
-        rigjson::fail(file, "parts." + key,
+        fp.lines.fail("parts." + key,
                       "the mesh has no group '" + g + "' (its groups: " + all + ")");
       }
       ids.insert(static_cast<int>(it - groups.names.begin()));
@@ -348,9 +351,8 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     for (const auto& r : sel.ranges)
     {
       if (r[1] >= n)
-        rigjson::fail(file, "parts." + key,
-                      "vertex " + std::to_string(r[1]) + " is beyond the mesh's " +
-                          std::to_string(n) + " vertices");
+        fp.lines.fail("parts." + key, "vertex " + std::to_string(r[1]) + " is beyond the mesh's " +
+                                          std::to_string(n) + " vertices");
       for (long long i = r[0]; i <= r[1]; ++i)
         in[i] = 1;
     }
@@ -380,7 +382,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
       out.notes.push_back("dropped " + std::to_string(tris.size() - kept.size()) +
                           " triangles of the 'drop' groups");
     tris.swap(kept);
-    if (tris.empty()) rigjson::fail(file, "parts.drop", "every triangle of the mesh is dropped");
+    if (tris.empty()) fp.lines.fail("parts.drop", "every triangle of the mesh is dropped");
   }
   std::vector<char> used(n, 0);
   for (const auto& t : tris)
@@ -428,9 +430,9 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
     if (e.vertex)
     {
       if (*e.vertex >= n)
-        rigjson::fail(file, "feature_points." + name,
-                      "vertex " + std::to_string(*e.vertex) + " is beyond the mesh's " +
-                          std::to_string(n) + " vertices");
+        fp.lines.fail("feature_points." + name, "vertex " + std::to_string(*e.vertex) +
+                                                    " is beyond the mesh's " + std::to_string(n) +
+                                                    " vertices");
       v = *e.vertex;
     }
     if (e.position)
@@ -779,11 +781,11 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
   for (const auto& [name, ids] : fp.areas)
   {
     const int a = areaId(name);
-    if (a < 0) rigjson::fail(file, "areas." + name, "not a specific area of the model contract");
+    if (a < 0) fp.lines.fail("areas." + name, "not a specific area of the model contract");
     for (long long i : ids)
     {
       if (i >= n)
-        rigjson::fail(file, "areas." + name,
+        fp.lines.fail("areas." + name,
                       "vertex " + std::to_string(i) + " is beyond the mesh's vertices");
       area[i] = a;
     }

@@ -1,7 +1,6 @@
 #include "sfaeRigModel.h"
 
 #include "sfaeDiagnostics.h"
-#include "sfaeRigJson.h"
 #include "sfaeVec3.h"
 
 #include "vtkSMPTools.h"
@@ -215,10 +214,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   NumPoints = n;
   if (!in.fapu.valid()) throw std::runtime_error("the model's FAPU are not all positive");
   Units = in.fapu;
-  LidClearance = rig.lidClearance * rigjson::lengthUnit(rig.eyeLengthUnit, Units);
+  LidClearance = rig.lidClearance * Units.unitLength(rig.eyeLengthUnit);
   PupilMin = rig.pupilMinFraction;
   PupilMax = rig.pupilMaxFraction;
-  LipClearance = rig.lips.clearance * rigjson::lengthUnit(rig.lips.unit, Units);
+  LipClearance = rig.lips.clearance * Units.unitLength(rig.lips.unit);
   if (in.specificArea.size() != in.points.size() || in.part.size() != in.points.size() ||
       in.featurePoint.size() != in.points.size())
     throw std::runtime_error("the model's point arrays do not match its points");
@@ -340,10 +339,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         RepNbOffsets, RepNb);
   }
 
-  auto requireArea = [&](const std::string& name, const std::string& file, const std::string& key)
+  auto requireArea = [&](const std::string& name, const JsonLines& lines, const std::string& key)
   {
     const int id = indexOf(in.areaNames, name);
-    if (id < 0) rigjson::fail(file, key, "the model has no specific area '" + name + "'");
+    if (id < 0) lines.fail(key, "the model has no specific area '" + name + "'");
     return id;
   };
 
@@ -373,7 +372,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     RigInfluence inf;
     inf.fap = fapNumber;
     inf.centre = Neutral[fpS];
-    const double unitLen = rigjson::lengthUnit(spec.radiiUnit, Units);
+    const double unitLen = Units.unitLength(spec.radiiUnit);
     for (int c = 0; c < 3; ++c)
       inf.radii[c] = spec.radii[c] * unitLen;
     const M3 rot =
@@ -384,7 +383,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
 
     std::vector<double> areaW(in.areaNames.size(), spec.otherAreas);
     for (const auto& [name, w] : spec.areas)
-      areaW[requireArea(name, influence.file, key + ".areas." + name)] = w;
+      areaW[requireArea(name, influence.lines, key + ".areas." + name)] = w;
     // The feature point's own area always has W'k = 1: the FP then moves by exactly v * FAPU.
     if (area[fpS] >= 0) areaW[area[fpS]] = 1.0;
 
@@ -432,7 +431,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       std::vector<char> spillArea(in.areaNames.size(), 0);
       for (const std::string& name : spec.spillAreas)
       {
-        const int id = requireArea(name, influence.file, key + ".spill.areas");
+        const int id = requireArea(name, influence.lines, key + ".spill.areas");
         if (areaW[id] == 0) spillArea[id] = 1;
       }
       spillWeights(raw, cand, rep, area, spillArea, spec.spillWidth * unitLen, nbOffsets, nb);
@@ -542,7 +541,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       h = add(h, Neutral[fpSampleOf(code)]);
     h = scale(h, 1.0 / jaw.hingeFps.size());
     h[0] = 0; // the hinge axis crosses the midline
-    Hinge = add(h, scale(jaw.hingeOffset, rigjson::lengthUnit(jaw.hingeOffsetUnit, Units)));
+    Hinge = add(h, scale(jaw.hingeOffset, Units.unitLength(jaw.hingeOffsetUnit)));
     HingeAxis = jaw.axis;
 
     struct AreaRule
@@ -552,14 +551,14 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     };
     std::vector<AreaRule> rules(in.areaNames.size());
     for (const auto& [name, a] : jaw.areas)
-      rules[requireArea(name, rig.file, "jaw.areas." + name)] = {a.weight, &a};
+      rules[requireArea(name, rig.lines, "jaw.areas." + name)] = {a.weight, &a};
     auto rawJaw = [&](const V3& p, int areaId)
     {
       if (areaId < 0 || !rules[areaId].spec) return 0.0;
       double w = rules[areaId].weight;
       for (const RigFade& f : rules[areaId].spec->fades)
       {
-        const double u = rigjson::lengthUnit(f.unit, Units);
+        const double u = Units.unitLength(f.unit);
         const double base = Neutral[fpSampleOf(f.featurePoint)][f.axis];
         const double zero = base + f.zero * u, full = base + f.full * u;
         w *= smoothRamp((p[f.axis] - zero) / (full - zero));
@@ -580,9 +579,8 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     // No jaw areas at all is a model without a jaw (the test lattice): the jaw moves nothing.
     const bool noJaw = jaw.areas.empty();
     if (!(normaliser > 1e-9) && !noJaw)
-      rigjson::fail(rig.file, "jaw.areas",
-                    "the reference point " + featurePointName(jaw.referenceFp) +
-                        " lies in no area that follows the jaw");
+      rig.lines.fail("jaw.areas", "the reference point " + featurePointName(jaw.referenceFp) +
+                                      " lies in no area that follows the jaw");
     for (int s = 0; s < NumSamples && !noJaw; ++s)
     {
       const double w =
@@ -614,13 +612,12 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       const RigEye& e = rig.eyes[k];
       const std::string key = "eyes.eyeballs[" + std::to_string(k) + "]";
       const int partId = indexOf(in.partNames, e.part);
-      if (partId < 0)
-        rigjson::fail(rig.file, key + ".part", "the model has no part '" + e.part + "'");
-      const int pupilId = requireArea(e.pupilArea, rig.file, key + ".pupil_area");
-      const int irisId = requireArea(e.irisArea, rig.file, key + ".iris_area");
+      if (partId < 0) rig.lines.fail(key + ".part", "the model has no part '" + e.part + "'");
+      const int pupilId = requireArea(e.pupilArea, rig.lines, key + ".pupil_area");
+      const int irisId = requireArea(e.irisArea, rig.lines, key + ".iris_area");
       std::vector<int> lidIds;
       for (const auto& l : e.lidAreas)
-        lidIds.push_back(requireArea(l, rig.file, key + ".lid_areas"));
+        lidIds.push_back(requireArea(l, rig.lines, key + ".lid_areas"));
       Eye eye;
       eye.centre = in.eyeballCenters[e.centreIndex];
       eye.radius = in.eyeballRadius;
@@ -682,7 +679,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
         y0 = std::min(y0, in.points[i][1]), y1 = std::max(y1, in.points[i][1]);
       }
     if (x0 > x1) return;
-    map.cell = rig.lips.cell * rigjson::lengthUnit(rig.lips.unit, Units);
+    map.cell = rig.lips.cell * Units.unitLength(rig.lips.unit);
     map.x0 = x0 - map.cell;
     map.y0 = y0 - map.cell;
     map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;
@@ -725,7 +722,7 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
     }
     std::vector<int> ids;
     for (const auto& a : lipAreas)
-      ids.push_back(requireArea(a, rig.file, key));
+      ids.push_back(requireArea(a, rig.lines, key));
     // A lip vertex keeps at least its neutral depth relative to the teeth (at most the
     // clearance in front of them). The map is conservative (the largest z of a 3 x 3 block of
     // cells), so a lip vertex just in front of the teeth may read a little behind them: those
