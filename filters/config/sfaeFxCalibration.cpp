@@ -283,12 +283,14 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
         c /= n;
     }
     s.intensity = readCombination(d["intensity"], Part::Both);
-    const std::string unit = d["unit"].oneOf({"IRISD", "ES", "ENS", "MNS", "MW"});
-    s.unit = unit == "IRISD" ? FapUnit::IRISD
-             : unit == "ES"  ? FapUnit::ES
-             : unit == "ENS" ? FapUnit::ENS
-             : unit == "MNS" ? FapUnit::MNS
-                             : FapUnit::MW;
+    // The FAPU of the five distances, named as sfaeMpeg4Tables names them.
+    const FapUnit units[] = {FapUnit::IRISD, FapUnit::ES, FapUnit::ENS, FapUnit::MNS, FapUnit::MW};
+    std::vector<std::string> names;
+    for (FapUnit u : units)
+      names.emplace_back(unitName(u));
+    const std::string unit = d["unit"].oneOf(names);
+    for (FapUnit u : units)
+      if (unitName(u) == unit) s.unit = u;
     s.scale = d.has("scale") ? d["scale"].number(-100.0, 100.0) : 1.0;
     cal.deformations.push_back(std::move(s));
   }
