@@ -10,9 +10,16 @@ std::string dataDirectory()
 {
   if (const char* env = std::getenv("SFAE_DATA_DIR"); env && *env) return env;
 #if defined(SFAE_SOURCE_DATA_DIR) && defined(SFAE_INSTALL_DATA_DIR)
-  std::error_code ec;
-  if (std::filesystem::is_directory(SFAE_SOURCE_DATA_DIR, ec)) return SFAE_SOURCE_DATA_DIR;
-  return SFAE_INSTALL_DATA_DIR;
+  // Decided once per process: the filters ask for their default files on every update, and the
+  // source tree does not come or go while a program runs.
+  static const std::string compiledIn = []
+  {
+    std::error_code ec;
+    return std::string(std::filesystem::is_directory(SFAE_SOURCE_DATA_DIR, ec)
+                           ? SFAE_SOURCE_DATA_DIR
+                           : SFAE_INSTALL_DATA_DIR);
+  }();
+  return compiledIn;
 #else
   return "data";
 #endif
