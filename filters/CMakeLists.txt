@@ -72,6 +72,7 @@ set(sfae_filter_private_headers
   face/sfaeFaceBuild.h
   face/sfaeFaceBuilder.h
   face/sfaeFaceLabelSteps.h
+  face/sfaeFaceParamSteps.h
   face/sfaeFaceParams.h
   face/sfaeFaceShape.h
   face/sfaeFaceSkinSteps.h
@@ -87,6 +88,7 @@ set(sfae_filter_private_headers
   rig/sfaeHighLevelFaps.h
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h
+  rig/sfaeRigModelSteps.h
   rig/sfaeVec3.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}

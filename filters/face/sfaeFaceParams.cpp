@@ -1,4 +1,5 @@
 #include "sfaeFaceParams.h"
+#include "sfaeFaceParamSteps.h"
 
 #include "sfaeDiagnostics.h"
 #include "sfaeJsonParse.h"
@@ -43,200 +44,10 @@ double Curve::operator()(double t) const
          (u3 - u2) * h * m1;
 }
 
-namespace
+namespace params
 {
-using json = nlohmann::json;
-
-// The head's superellipse and dome exponents: below 0.25 the sections pinch to a star, above
-// 16 they are boxes, and far beyond, the powers of the section radius under- or overflow (an
-// exponent of 10^6 built NaN points).
-constexpr double kMinExponent = 0.25, kMaxExponent = 16;
-
-// Looks keys up by dotted path and reports problems as "FILE: key 'a.b': ...".
-class Reader
+void readMesh(const Reader& r, Params& p)
 {
-public:
-  Reader(const json& root, std::string file) : Root(root), File(std::move(file)) {}
-
-  const json& at(const std::string& path) const
-  {
-    // Split at dots; a key may itself contain dots (feature point names such as "2.10"), so
-    // the longest run of parts that names an existing key wins.
-    std::vector<std::string> parts;
-    std::stringstream ss(path);
-    for (std::string part; std::getline(ss, part, '.');)
-      parts.push_back(part);
-    const json* node = &Root;
-    for (size_t i = 0; i < parts.size();)
-    {
-      if (node->is_array())
-      {
-        const std::string& part = parts[i];
-        if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
-          fail(path, "expected an object, found an array");
-        const size_t idx = std::stoul(part);
-        if (idx >= node->size()) fail(path, "missing array element");
-        node = &(*node)[idx];
-        ++i;
-        continue;
-      }
-      if (!node->is_object()) fail(path, "missing key");
-      bool found = false;
-      for (size_t j = parts.size(); j > i && !found; --j)
-      {
-        std::string key = parts[i];
-        for (size_t q = i + 1; q < j; ++q)
-          key += "." + parts[q];
-        if (node->contains(key))
-        {
-          node = &(*node)[key];
-          i = j;
-          found = true;
-        }
-      }
-      if (!found) fail(path, "missing key");
-    }
-    return *node;
-  }
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const
-  {
-    throw InputError(File, 0, "key '" + path + "': " + what);
-  }
-  double num(const std::string& path) const
-  {
-    const json& v = at(path);
-    if (!v.is_number()) fail(path, "expected a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(path, "expected a finite number");
-    return d;
-  }
-  /// `fallback` when the key of `section` is absent (parameters added later: older files keep
-  /// their face), else num().
-  double numOr(const std::string& section, const std::string& key, double fallback) const
-  {
-    const json& parent = at(section);
-    if (!parent.is_object() || !parent.contains(key)) return fallback;
-    return num(section + "." + key);
-  }
-  double positive(const std::string& path) const
-  {
-    const double d = num(path);
-    if (d <= 0) fail(path, "expected a positive number");
-    return d;
-  }
-  double within(const std::string& path, double lo, double hi) const
-  {
-    const double d = num(path);
-    if (!(d >= lo && d <= hi)) fail(path, "expected a number within " + range(lo, hi));
-    return d;
-  }
-  int integer(const std::string& path, int lo, int hi) const
-  {
-    const json& v = at(path);
-    if (!v.is_number_integer()) fail(path, "expected an integer");
-    // Compared as a double: get<int>() of 4294967308 would wrap into the range.
-    const double d = v.get<double>();
-    if (d < lo || d > hi)
-      fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-    return static_cast<int>(d);
-  }
-  /// Grid spacing in cm. Bounded below so that a typo (0.0001) cannot ask for billions of
-  /// vertices: at 0.1 cm the head is still under a million.
-  double spacing(const std::string& path) const
-  {
-    const double d = num(path);
-    if (d < 0.1 || d > 10) fail(path, "expected a grid spacing in 0.1..10 cm");
-    return d;
-  }
-  std::vector<double> list(const std::string& path, size_t minSize, bool ascending = false) const
-  {
-    const json& v = at(path);
-    if (!v.is_array()) fail(path, "expected an array of numbers");
-    std::vector<double> out;
-    for (const auto& e : v)
-    {
-      if (!e.is_number()) fail(path, "expected an array of numbers");
-      out.push_back(e.get<double>());
-    }
-    if (out.size() < minSize)
-      fail(path, "expected at least " + std::to_string(minSize) + " numbers");
-    if (ascending)
-      for (size_t i = 1; i < out.size(); ++i)
-        if (!(out[i] > out[i - 1])) fail(path, "expected strictly ascending numbers");
-    return out;
-  }
-  template <size_t N> std::array<double, N> fixed(const std::string& path) const
-  {
-    const auto v = list(path, N);
-    if (v.size() != N) fail(path, "expected exactly " + std::to_string(N) + " numbers");
-    std::array<double, N> a{};
-    std::copy(v.begin(), v.end(), a.begin());
-    return a;
-  }
-  /// [[x, y], ...] with x strictly ascending.
-  Curve curve(const std::string& path) const
-  {
-    const json& v = at(path);
-    if (!v.is_array() || v.size() < 2) fail(path, "expected an array of at least two [x, y] pairs");
-    Curve c;
-    for (const auto& e : v)
-    {
-      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
-        fail(path, "expected [x, y] pairs of numbers");
-      c.x.push_back(e[0].get<double>());
-      c.y.push_back(e[1].get<double>());
-    }
-    for (size_t i = 1; i < c.x.size(); ++i)
-      if (!(c.x[i] > c.x[i - 1])) fail(path, "expected the x values in ascending order");
-    return c;
-  }
-  /// A curve of sizes or exponents: every y above zero. (Between its knots the curve stays
-  /// within their range, so positive knots keep it positive everywhere.)
-  Curve positiveCurve(const std::string& path) const
-  {
-    Curve c = curve(path);
-    for (double y : c.y)
-      if (!(y > 0)) fail(path, "expected every y value above zero");
-    return c;
-  }
-  /// A curve of exponents: every y within lo..hi (beyond, the powers under- or overflow).
-  Curve curveWithin(const std::string& path, double lo, double hi) const
-  {
-    Curve c = curve(path);
-    for (double y : c.y)
-      if (!(y >= lo && y <= hi)) fail(path, "expected every y value within " + range(lo, hi));
-    return c;
-  }
-  Rgb colour(const std::string& path) const
-  {
-    const auto v = fixed<3>(path);
-    for (double c : v)
-      if (c < 0 || c > 255) fail(path, "expected three values in 0..255");
-    return {v[0], v[1], v[2]};
-  }
-
-private:
-  static std::string range(double lo, double hi)
-  {
-    std::ostringstream o;
-    o << lo << ".." << hi;
-    return o.str();
-  }
-  const json& Root;
-  std::string File;
-};
-
-} // namespace
-
-Params loadParams(const std::string& file)
-{
-  const std::string text = readWholeFile(file, "a face parameter file (JSON)");
-  const json root = parseJsonText(text, file);
-  if (!root.is_object()) throw InputError(file, 1, "expected a JSON object");
-  const Reader r(root, file);
-
-  Params p;
-  p.file = file;
   p.colFace = r.spacing("mesh.column_spacing.face");
   p.colSide = r.spacing("mesh.column_spacing.side");
   p.colBack = r.spacing("mesh.column_spacing.back");
@@ -247,7 +58,10 @@ Params loadParams(const std::string& file)
   p.rowForehead = r.spacing("mesh.row_spacing.forehead");
   p.rowScalp = r.spacing("mesh.row_spacing.scalp");
   p.faceBottomY = r.num("mesh.row_spacing.face_from_y");
+}
 
+void readHead(const Reader& r, Params& p)
+{
   p.scaleS = r.positive("head.chart_scale");
   p.neckBottomY = r.num("head.neck_bottom_y");
   p.skullStartY = r.num("head.dome_start_y");
@@ -269,7 +83,10 @@ Params loadParams(const std::string& file)
   // The dome's rows are split at the hairline; a hairline at or above the crown splits nothing
   // and left the scalp's arc with no length (NaN azimuths).
   if (!(p.hairlineY < p.crownY)) r.fail("head.hairline_y", "must lie below crown_y");
+}
 
+void readEyes(const Reader& r, Params& p)
+{
   p.eyeS = r.positive("eyes.centre.0");
   p.eyeY = r.num("eyes.centre.1");
   p.eyeballZ = r.num("eyes.eyeball_centre_z");
@@ -306,7 +123,10 @@ Params loadParams(const std::string& file)
     r.fail("eyes.pupil_to_iris", "must be below 1 (the pupil lies inside the iris)");
   if (p.eyeHalfWidth > p.eyeballRadius + p.lidGap)
     r.fail("eyes.half_width", "the eye corners must lie on the lid sphere (<= radius + lid_gap)");
+}
 
+void readMouth(const Reader& r, Params& p)
+{
   p.mouthY = r.num("mouth.centre_y");
   p.mouthFocus = r.positive("mouth.half_width");
   p.seamGap = r.positive("mouth.seam_gap");
@@ -325,17 +145,28 @@ Params loadParams(const std::string& file)
   p.lipTaper = r.positive("mouth.lip_taper");
   p.seamGroove = r.num("mouth.seam_groove.depth");
   p.seamGrooveWidth = r.positive("mouth.seam_groove.width");
+}
+
+void readNasolabial(const Reader& r, Params& p)
+{
+  const int nm = static_cast<int>(p.mouthRings.size());
   p.nasolabialRing = r.integer("nasolabial.ring", p.vermilionRing + 1, nm - 1);
   p.nasolabialDepth = r.num("nasolabial.depth");
   p.nasolabialWidth = r.positive("nasolabial.width");
   p.nasolabialBulge = r.num("nasolabial.bulge");
   p.nasolabialTop = r.num("nasolabial.from_degrees");
   p.nasolabialBottom = r.num("nasolabial.to_degrees");
+}
 
+void readNose(const Reader& r, Params& p)
+{
   p.noseHeight = r.curve("nose.height_by_y");
   p.noseHalfWidth = r.positiveCurve("nose.half_width_by_y");
   p.noseRoundness = r.positiveCurve("nose.roundness_by_y");
+}
 
+void readEars(const Reader& r, Params& p)
+{
   p.earS = r.positive("ears.centre.0");
   p.earY = r.num("ears.centre.1");
   p.earFocus = r.positive("ears.half_length");
@@ -350,7 +181,10 @@ Params loadParams(const std::string& file)
   p.earAntihelix = r.num("ears.antihelix.height");
   p.earAntihelixAt = r.positive("ears.antihelix.at");
   p.earTragus = r.num("ears.tragus");
+}
 
+void readBumps(const Reader& r, Params& p)
+{
   const json& bumps = r.at("bumps.list");
   if (!bumps.is_array()) r.fail("bumps.list", "expected an array");
   for (size_t i = 0; i < bumps.size(); ++i)
@@ -369,7 +203,10 @@ Params loadParams(const std::string& file)
     b.mirror = b.s != 0;
     p.bumps.push_back(b);
   }
+}
 
+void readInnerParts(const Reader& r, Params& p)
+{
   p.teethFrontZ = r.num("teeth.front_z");
   p.teethArchDepth = r.positive("teeth.arch_depth");
   p.teethHalfWidth = r.positive("teeth.arch_half_width");
@@ -383,7 +220,10 @@ Params loadParams(const std::string& file)
   p.cavityHalfWidth = r.positive("cavity.half_width");
   p.cavityHalfHeight = r.positive("cavity.half_height");
   p.cavityRimZ = r.num("cavity.rim_z");
+}
 
+void readAreas(const Reader& r, Params& p)
+{
   p.browY = r.num("areas.brow.y");
   p.browHalfHeight = r.positive("areas.brow.half_height");
   p.browInnerS = r.positive("areas.brow.inner_s");
@@ -393,7 +233,10 @@ Params loadParams(const std::string& file)
   p.nasolabialZone = r.positive("areas.nasolabial_zone_width");
   p.chinHalfWidth = r.positive("areas.chin_half_width");
   p.foreheadHalfWidth = r.positive("areas.forehead_half_width");
+}
 
+void readFeaturePoints(const Reader& r, Params& p)
+{
   const json& fps = r.at("feature_points.targets");
   if (!fps.is_object()) r.fail("feature_points.targets", "expected an object");
   for (auto it = fps.begin(); it != fps.end(); ++it)
@@ -428,7 +271,10 @@ Params loadParams(const std::string& file)
   }
   p.hairOverCrown = r.positive("feature_points.hair_thickness");
   p.spineTop = r.fixed<3>("feature_points.top_of_spine");
+}
 
+void readPalette(const Reader& r, Params& p)
+{
   p.skin = r.colour("palette.skin");
   p.lips = r.colour("palette.lips");
   p.brow = r.colour("palette.brow");
@@ -464,6 +310,10 @@ Params loadParams(const std::string& file)
   p.lash = r.colour("palette.lash_line.colour");
   p.lashUpper = r.num("palette.lash_line.upper");
   p.lashLower = r.num("palette.lash_line.lower");
+}
+
+void readHairVolume(const Reader& r, Params& p)
+{
   p.hairThickness = r.curve("head.hair_volume.thickness_by_y");
   p.hairRamp = r.curve("head.hair_volume.ramp_by_azimuth");
   p.hairEarClearance = r.positive("head.hair_volume.ear_clearance");
@@ -472,6 +322,33 @@ Params loadParams(const std::string& file)
   p.partBackZ = r.num("head.hair_volume.parting.back_z");
   p.partDepth = r.num("head.hair_volume.parting.depth");
   p.partWidth = r.positive("head.hair_volume.parting.half_width");
+}
+
+} // namespace params
+
+Params loadParams(const std::string& file)
+{
+  const std::string text = readWholeFile(file, "a face parameter file (JSON)");
+  const nlohmann::json root = parseJsonText(text, file);
+  if (!root.is_object()) throw InputError(file, 1, "expected a JSON object");
+  const params::Reader r(root, file);
+
+  Params p;
+  p.file = file;
+  // In the file's order: a section may check its values against an earlier one's.
+  params::readMesh(r, p);
+  params::readHead(r, p);
+  params::readEyes(r, p);
+  params::readMouth(r, p);
+  params::readNasolabial(r, p);
+  params::readNose(r, p);
+  params::readEars(r, p);
+  params::readBumps(r, p);
+  params::readInnerParts(r, p);
+  params::readAreas(r, p);
+  params::readFeaturePoints(r, p);
+  params::readPalette(r, p);
+  params::readHairVolume(r, p);
   return p;
 }
 

@@ -1,4 +1,5 @@
 #include "sfaeRigModel.h"
+#include "sfaeRigModelSteps.h"
 
 #include "sfaeDiagnostics.h"
 #include "sfaeRigJson.h"
@@ -96,8 +97,10 @@ void classGraph(const std::vector<std::array<int64_t, 3>>& triangles, const std:
   }
 }
 
-// Averages the values of the non-pinned candidates with their mesh neighbours, `iterations`
-// times; values of 0 are pinned so an area the table keeps still stays exactly still.
+} // namespace
+
+namespace rigmodel
+{
 std::vector<double> smoothPinned(const std::vector<double>& raw, const std::vector<int>& candidates,
                                  const std::vector<int>& nbOffsets, const std::vector<int>& nb,
                                  int iterations)
@@ -128,12 +131,12 @@ std::vector<double> smoothPinned(const std::vector<double>& raw, const std::vect
   }
   return cur;
 }
-} // namespace
 
-void RigModel::spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
-                            const std::vector<int>& rep, const std::vector<int>& area,
-                            const std::vector<char>& spillArea, double width,
-                            const std::vector<int>& nbOffsets, const std::vector<int>& nb) const
+void spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
+                  const std::vector<int>& rep, const std::vector<int>& area,
+                  const std::vector<char>& spillArea, double width,
+                  const std::vector<int>& nbOffsets, const std::vector<int>& nb,
+                  const std::vector<V3>& neutral, const Classes& classes)
 {
   // A class may take spilled weight only when every labelled point of it lies in a spill area
   // (a class shared with an area the table pins at 0 stays pinned).
@@ -148,7 +151,7 @@ void RigModel::spillWeights(std::vector<double>& raw, const std::vector<int>& ca
   std::vector<char> inCand(raw.size(), 0);
   for (int r : candidates)
     inCand[r] = 1;
-  auto position = [&](int r) { return Neutral[RepPoint[RepPointStart[r]]]; };
+  auto position = [&](int r) { return neutral[classes.point[classes.pointStart[r]]]; };
   // Dijkstra from the weighted classes into the spill areas: each spill class gets the weight
   // of the border class it is nearest to (along the surface), faded by a smoothstep of the
   // distance so the weight field stays continuous.
@@ -189,7 +192,7 @@ void RigModel::spillWeights(std::vector<double>& raw, const std::vector<int>& ca
     }
 }
 
-double RigModel::TeethMap::depthAt(double x, double y) const
+double TeethMap::depthAt(double x, double y) const
 {
   const double none = -std::numeric_limits<double>::infinity();
   if (nx == 0 || !std::isfinite(x) || !std::isfinite(y)) return none;
@@ -207,9 +210,607 @@ double RigModel::TeethMap::depthAt(double x, double y) const
   return z;
 }
 
+Samples sampleFeaturePoints(const RigModelInput& in)
+{
+  const int n = static_cast<int>(in.points.size());
+  Samples out;
+  out.neutral = in.points;
+  out.area = in.specificArea;
+  out.part = in.part;
+  out.nearest.resize(n);
+  for (int i = 0; i < n; ++i)
+    out.nearest[i] = i;
+  std::unordered_map<int, int> fpVertex;
+  for (int i = 0; i < n; ++i)
+    if (in.featurePoint[i] >= 0 && !fpVertex.count(in.featurePoint[i]))
+      fpVertex[in.featurePoint[i]] = i;
+  out.fpSample.assign(in.fpCodes.size(), -1);
+  for (size_t k = 0; k < in.fpCodes.size(); ++k)
+  {
+    auto it = fpVertex.find(in.fpCodes[k]);
+    if (it != fpVertex.end())
+    {
+      out.fpSample[k] = it->second;
+      continue;
+    }
+    const V3& p = in.fpPositions[k];
+    int best = -1;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+    {
+      const double d = dot(sub(in.points[i], p), sub(in.points[i], p));
+      if (d < bestD) bestD = d, best = i;
+    }
+    out.fpSample[k] = static_cast<int>(out.neutral.size());
+    out.neutral.push_back(p);
+    out.nearest.push_back(best);
+    out.area.push_back(best >= 0 ? in.specificArea[best] : -1);
+    out.part.push_back(best >= 0 ? in.part[best] : -1);
+  }
+  return out;
+}
+
+int fpSampleOf(const RigModelInput& in, const std::vector<int>& fpSample, int code)
+{
+  for (size_t k = 0; k < in.fpCodes.size(); ++k)
+    if (in.fpCodes[k] == code) return fpSample[k];
+  throw std::runtime_error("the model has no feature point " + featurePointName(code));
+}
+
+Classes coincidenceClasses(const RigModelInput& in)
+{
+  const int n = static_cast<int>(in.points.size());
+  Classes c;
+  c.rep.resize(n);
+  std::map<std::array<long long, 3>, int> byPos;
+  for (int i = 0; i < n; ++i)
+  {
+    std::array<long long, 3> key;
+    for (int k = 0; k < 3; ++k)
+      key[k] = std::llround(in.points[i][k] * 1e5);
+    auto [it, fresh] = byPos.emplace(key, c.count);
+    if (fresh) ++c.count;
+    c.rep[i] = it->second;
+  }
+  classGraph(
+      in.triangles, c.rep, c.count, [](const std::array<int64_t, 3>&) { return true; }, c.nbOffsets,
+      c.nb);
+  c.pointStart.assign(c.count + 1, 0);
+  for (int i = 0; i < n; ++i)
+    ++c.pointStart[c.rep[i] + 1];
+  for (int r = 0; r < c.count; ++r)
+    c.pointStart[r + 1] += c.pointStart[r];
+  c.point.assign(n, 0);
+  std::vector<int> fill(c.pointStart.begin(), c.pointStart.end() - 1);
+  for (int i = 0; i < n; ++i)
+    c.point[fill[c.rep[i]]++] = i;
+  return c;
+}
+
+SkinSurface skinSurface(const RigModelInput& in, const Classes& classes)
+{
+  const std::vector<int>& rep = classes.rep;
+  const int numReps = classes.count;
+  SkinSurface s;
+  const int skin = indexOf(in.partNames, "skin");
+  for (const auto& t : in.triangles)
+  {
+    if (skin < 0 || in.part[t[0]] != skin || in.part[t[1]] != skin || in.part[t[2]] != skin)
+      continue;
+    const std::array<int, 3> tri{static_cast<int>(t[0]), static_cast<int>(t[1]),
+                                 static_cast<int>(t[2])};
+    const V3 nrm =
+        cross(sub(in.points[tri[1]], in.points[tri[0]]), sub(in.points[tri[2]], in.points[tri[0]]));
+    const double l = norm(nrm);
+    if (!(l > 1e-14)) continue; // degenerate at rest: no normal to keep
+    s.triangles.push_back(tri);
+    s.normal0.push_back(scale(nrm, 1.0 / l));
+  }
+  s.triStart.assign(numReps + 1, 0);
+  for (const auto& tri : s.triangles)
+    for (int c = 0; c < 3; ++c)
+      ++s.triStart[rep[tri[c]] + 1];
+  for (int r = 0; r < numReps; ++r)
+    s.triStart[r + 1] += s.triStart[r];
+  s.tri.assign(s.triStart.back(), 0);
+  {
+    std::vector<int> fill(s.triStart.begin(), s.triStart.end() - 1);
+    for (size_t t = 0; t < s.triangles.size(); ++t)
+      for (int c = 0; c < 3; ++c)
+        s.tri[fill[rep[s.triangles[t][c]]]++] = static_cast<int>(t);
+  }
+  // The relaxation's graph: edges of skin triangles only, so skin never averages with the
+  // teeth, the mouth cavity or the eyeballs it touches.
+  classGraph(
+      in.triangles, rep, numReps,
+      [&](const std::array<int64_t, 3>& t) {
+        return skin >= 0 && in.part[t[0]] == skin && in.part[t[1]] == skin && in.part[t[2]] == skin;
+      },
+      s.nbOffsets, s.nb);
+  return s;
+}
+
+int requireArea(const RigModelInput& in, const std::string& name, const std::string& file,
+                const std::string& key)
+{
+  const int id = indexOf(in.areaNames, name);
+  if (id < 0) rigjson::fail(file, key, "the model has no specific area '" + name + "'");
+  return id;
+}
+
+RigInfluence ellipsoidOf(int fapNumber, const InfluenceSpec& spec, const V3& centre,
+                         const Fapu& units)
+{
+  RigInfluence inf;
+  inf.fap = fapNumber;
+  inf.centre = centre;
+  const double unitLen = rigjson::lengthUnit(spec.radiiUnit, units);
+  for (int c = 0; c < 3; ++c)
+    inf.radii[c] = spec.radii[c] * unitLen;
+  const M3 rot =
+      matmul(rotZ(spec.rotationDeg[2] * kDegree),
+             matmul(rotY(spec.rotationDeg[1] * kDegree), rotX(spec.rotationDeg[0] * kDegree)));
+  for (int a = 0; a < 3; ++a)
+    inf.axes[a] = {rot[0][a], rot[1][a], rot[2][a]}; // column a = rotated axis a
+  return inf;
+}
+
+M3 toUnitFrame(const RigInfluence& inf)
+{
+  M3 toUnit{};
+  for (int a = 0; a < 3; ++a)
+    toUnit[a] = scale(inf.axes[a], 1.0 / inf.radii[a]);
+  return toUnit;
+}
+
+std::vector<double> areaWeights(const RigModelInput& in, const InfluenceSpec& spec, int fpArea,
+                                const std::string& file, const std::string& key)
+{
+  std::vector<double> areaW(in.areaNames.size(), spec.otherAreas);
+  for (const auto& [name, w] : spec.areas)
+    areaW[requireArea(in, name, file, key + ".areas." + name)] = w;
+  // The feature point's own area always has W'k = 1: the FP then moves by exactly v * FAPU.
+  if (fpArea >= 0) areaW[fpArea] = 1.0;
+  return areaW;
+}
+
+std::vector<double> classWeights(const std::vector<int>& area, const Classes& classes, int n,
+                                 const std::vector<double>& areaW, double otherAreas)
+{
+  // Points in no area (a loaded head's dropped lashes and shells lying on its lid margins) do
+  // not hold the skin they touch still.
+  const std::vector<int>& rep = classes.rep;
+  std::vector<double> raw(classes.count, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; ++i)
+    if (area[i] >= 0) raw[rep[i]] = std::min(raw[rep[i]], areaW[area[i]]);
+  for (int i = 0; i < n; ++i)
+    if (area[i] < 0 && !std::isfinite(raw[rep[i]])) raw[rep[i]] = otherAreas;
+  return raw;
+}
+
+Reach reachOf(const RigInfluence& inf, const M3& toUnit, const FapInfo& info, const Fapu& units,
+              const std::vector<V3>& neutral, int n, const std::vector<int>& rep)
+{
+  const V3 dirUnit =
+      scale(V3{info.direction.x, info.direction.y, info.direction.z}, units.unitSize(info.unit));
+  const double reach = std::max(std::abs(info.minValue), std::abs(info.maxValue));
+  const V3 sweep = mul(toUnit, scale(dirUnit, reach));
+  const double sweep2 = dot(sweep, sweep);
+  Reach out;
+  const int numSamples = static_cast<int>(neutral.size());
+  for (int s = 0; s < numSamples; ++s)
+  {
+    const V3 q = mul(toUnit, sub(neutral[s], inf.centre));
+    const double d2 = dot(q, q);
+    double far2 = d2;
+    if (d2 >= 1 && sweep2 > 0)
+    {
+      const double t = std::max(-1.0, std::min(1.0, dot(q, sweep) / sweep2));
+      const V3 r = sub(q, scale(sweep, t));
+      far2 = dot(r, r);
+    }
+    if (far2 >= 1) continue;
+    out.inside.emplace_back(s, std::sqrt(d2));
+    if (s < n) out.candidates.push_back(rep[s]);
+  }
+  std::sort(out.candidates.begin(), out.candidates.end());
+  out.candidates.erase(std::unique(out.candidates.begin(), out.candidates.end()),
+                       out.candidates.end());
+  return out;
+}
+
+std::vector<int> pinnedClasses(const Reach& reach, const RigInfluence& inf, int fpS,
+                               const std::vector<V3>& neutral, int n, const std::vector<int>& rep,
+                               double pinFraction)
+{
+  const double pinRadius = pinFraction * std::min({inf.radii[0], inf.radii[1], inf.radii[2]});
+  std::vector<int> pins;
+  for (const auto& [ps, d] : reach.inside)
+    if (ps < n && (ps == fpS || norm(sub(neutral[ps], inf.centre)) < pinRadius))
+      pins.push_back(rep[ps]);
+  std::sort(pins.begin(), pins.end());
+  pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
+  return pins;
+}
+
+InfluenceSlot influenceSlot(const RigModelInput& in, const Samples& samples, const Classes& classes,
+                            int fapNumber, const InfluenceSpec& spec,
+                            const InfluenceConfig& influence, const RigConfig& rig,
+                            const Fapu& units, InfluenceWeight weightKind)
+{
+  const int n = static_cast<int>(in.points.size());
+  const std::vector<int>& rep = classes.rep;
+  const std::vector<int>& nearest = samples.nearest;
+  const FapInfo& info = fap(fapNumber);
+  const std::string key = "faps." + std::string(info.name);
+  const int fpS = fpSampleOf(in, samples.fpSample, info.featurePoint);
+  InfluenceSlot slot;
+  slot.fpSample = fpS;
+  slot.influence = ellipsoidOf(fapNumber, spec, samples.neutral[fpS], units);
+  RigInfluence& inf = slot.influence;
+  const double unitLen = rigjson::lengthUnit(spec.radiiUnit, units);
+  const std::vector<double> areaW = areaWeights(in, spec, samples.area[fpS], influence.file, key);
+  // Coincident points share the smallest weight of their areas.
+  std::vector<double> raw = classWeights(samples.area, classes, n, areaW, spec.otherAreas);
+  slot.toUnit = toUnitFrame(inf);
+  const Reach reach = reachOf(inf, slot.toUnit, info, units, samples.neutral, n, rep);
+  const std::vector<int>& cand = reach.candidates;
+  if (!spec.spillAreas.empty() && spec.spillWidth > 0)
+  {
+    std::vector<char> spillArea(in.areaNames.size(), 0);
+    for (const std::string& name : spec.spillAreas)
+    {
+      const int id = requireArea(in, name, influence.file, key + ".spill.areas");
+      if (areaW[id] == 0) spillArea[id] = 1;
+    }
+    spillWeights(raw, cand, rep, samples.area, spillArea, spec.spillWidth * unitLen,
+                 classes.nbOffsets, classes.nb, samples.neutral, classes);
+  }
+  const std::vector<double> smooth =
+      smoothPinned(raw, cand, classes.nbOffsets, classes.nb, influence.smoothingIterations);
+  double normaliser = nearest[fpS] >= 0 ? smooth[rep[nearest[fpS]]] : 1.0;
+  if (!(normaliser > 1e-9)) normaliser = 1.0;
+
+  for (const auto& [s, d] : reach.inside)
+  {
+    const int r = nearest[s] >= 0 ? rep[nearest[s]] : -1;
+    // Renormalising may lift a neighbour of the FP above its own weight; capping at the
+    // larger of 1 and the area's table weight keeps the FP the peak of its area.
+    const double a =
+        r >= 0 ? std::min(smooth[r] / normaliser, std::max(1.0, raw[r])) : spec.otherAreas;
+    const double w =
+        s == fpS ? 1.0 : blendedWeight(influenceWeight(weightKind, d), a, influence.fpAreaBlend);
+    if (s != fpS && !(a > 1e-7)) continue;
+    // The feature point's own entry has area factor -1: weight 1 whatever the flow does.
+    slot.entries.push_back({s, static_cast<float>(w), s == fpS ? -1.0f : static_cast<float>(a)});
+    if (s < n && w > 1e-7)
+    {
+      inf.pointIds.push_back(s);
+      inf.weights.push_back(static_cast<float>(w));
+    }
+  }
+  slot.pins = pinnedClasses(reach, inf, fpS, samples.neutral, n, rep, rig.relaxation.pinFraction);
+  return slot;
+}
+
+std::vector<double> slotCoupling(const std::vector<int>& eqFaps, const std::vector<int>& eqFpSample,
+                                 const std::vector<V3>& eqDir, const std::vector<int>& offsets,
+                                 const std::vector<int>& slotOf, const std::vector<float>& weight,
+                                 const InfluenceConfig& influence)
+{
+  // Only FAPs of one feature are solved together (influence.json "overlap_groups"): a small
+  // puff must not hold its cheek point against the stretched lip corners' pull, which would
+  // pull the cheek back hard.
+  const size_t m = eqFaps.size();
+  auto featureOf = [&](size_t slot)
+  {
+    const int group = fap(eqFaps[slot]).featurePoint / 100;
+    for (size_t k = 0; k < influence.overlapGroups.size(); ++k)
+      for (int g : influence.overlapGroups[k])
+        if (g == group) return 100 + static_cast<int>(k); // merged groups
+    return group;
+  };
+  const bool everyPair = influence.overlapGroups.empty();
+  std::vector<double> coupling(m * m, 0.0);
+  for (size_t f = 0; f < m; ++f)
+  {
+    const int fpS = eqFpSample[f];
+    const double lenF = norm(eqDir[f]);
+    for (int e = offsets[fpS]; e < offsets[fpS + 1]; ++e)
+    {
+      const size_t g = static_cast<size_t>(slotOf[e]);
+      if (g != f && !everyPair && featureOf(g) != featureOf(f)) continue;
+      coupling[f * m + g] = g == f ? 1.0 : weight[e] * dot(eqDir[g], eqDir[f]) / (lenF * lenF);
+    }
+  }
+  return coupling;
+}
+
+V3 jawHinge(const RigModelInput& in, const Samples& samples, const RigJaw& jaw, const Fapu& units)
+{
+  V3 h{0, 0, 0};
+  for (int code : jaw.hingeFps)
+    h = add(h, samples.neutral[fpSampleOf(in, samples.fpSample, code)]);
+  h = scale(h, 1.0 / jaw.hingeFps.size());
+  h[0] = 0; // the hinge axis crosses the midline
+  return add(h, scale(jaw.hingeOffset, rigjson::lengthUnit(jaw.hingeOffsetUnit, units)));
+}
+
+JawRig jawRig(const RigModelInput& in, const Samples& samples, const Classes& classes,
+              const RigConfig& rig, const Fapu& units)
+{
+  const RigJaw& jaw = rig.jaw;
+  const int n = static_cast<int>(in.points.size());
+  const int numSamples = static_cast<int>(samples.neutral.size());
+  const std::vector<int>& rep = classes.rep;
+  const std::vector<int>& nearest = samples.nearest;
+  auto fpSample = [&](int code) { return fpSampleOf(in, samples.fpSample, code); };
+  JawRig out;
+  const int refS = fpSample(jaw.referenceFp);
+  out.reference = samples.neutral[refS];
+  out.referenceSample = refS;
+  out.hinge = jawHinge(in, samples, jaw, units);
+
+  struct AreaRule
+  {
+    double weight = 0;
+    const RigJawArea* spec = nullptr;
+  };
+  std::vector<AreaRule> rules(in.areaNames.size());
+  for (const auto& [name, a] : jaw.areas)
+    rules[requireArea(in, name, rig.file, "jaw.areas." + name)] = {a.weight, &a};
+  auto rawJaw = [&](const V3& p, int areaId)
+  {
+    if (areaId < 0 || !rules[areaId].spec) return 0.0;
+    double w = rules[areaId].weight;
+    for (const RigFade& f : rules[areaId].spec->fades)
+    {
+      const double u = rigjson::lengthUnit(f.unit, units);
+      const double base = samples.neutral[fpSample(f.featurePoint)][f.axis];
+      const double zero = base + f.zero * u, full = base + f.full * u;
+      w *= smoothRamp((p[f.axis] - zero) / (full - zero));
+    }
+    return w;
+  };
+  std::vector<double> raw(classes.count, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < n; ++i)
+    if (samples.area[i] >= 0)
+      raw[rep[i]] = std::min(raw[rep[i]], rawJaw(in.points[i], samples.area[i]));
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(raw[rep[i]])) raw[rep[i]] = 0.0;
+  std::vector<int> cand;
+  for (int r = 0; r < classes.count; ++r)
+    if (raw[r] > 0) cand.push_back(r);
+  const std::vector<double> smooth =
+      smoothPinned(raw, cand, classes.nbOffsets, classes.nb, jaw.smoothingIterations);
+  double normaliser = nearest[refS] >= 0 ? smooth[rep[nearest[refS]]] : 0.0;
+  // No jaw areas at all is a model without a jaw (the test lattice): the jaw moves nothing.
+  const bool noJaw = jaw.areas.empty();
+  if (!(normaliser > 1e-9) && !noJaw)
+    rigjson::fail(rig.file, "jaw.areas",
+                  "the reference point " + featurePointName(jaw.referenceFp) +
+                      " lies in no area that follows the jaw");
+  for (int s = 0; s < numSamples && !noJaw; ++s)
+  {
+    const double w =
+        s == refS ? 1.0 : std::min(1.0, std::max(0.0, smooth[rep[nearest[s]]] / normaliser));
+    if (w > 1e-6)
+    {
+      out.samples.push_back(s);
+      out.weight.push_back(static_cast<float>(w));
+    }
+  }
+  return out;
+}
+
+std::pair<std::vector<double>, std::vector<int>> distinctWeights(const std::vector<float>& weights)
+{
+  // Many jaw samples share a weight (the rigid chin and teeth all have 1): a frame evaluates
+  // cos and sin of w * theta once per distinct weight.
+  std::vector<float> distinct = weights;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::vector<int> index(weights.size());
+  for (size_t k = 0; k < weights.size(); ++k)
+    index[k] = static_cast<int>(std::lower_bound(distinct.begin(), distinct.end(), weights[k]) -
+                                distinct.begin());
+  return {std::vector<double>(distinct.begin(), distinct.end()), index};
+}
+
+std::vector<Eye> eyeRigs(const RigModelInput& in, const Samples& samples, const RigConfig& rig,
+                         double lidClearance)
+{
+  std::vector<Eye> eyes;
+  if (!(in.eyeballCenters.size() >= 2 && in.eyeballRadius > 0)) return eyes;
+  const int n = static_cast<int>(in.points.size());
+  const int numSamples = static_cast<int>(samples.neutral.size());
+  const std::vector<V3>& Neutral = samples.neutral;
+  for (size_t k = 0; k < rig.eyes.size(); ++k)
+  {
+    const RigEye& e = rig.eyes[k];
+    const std::string key = "eyes.eyeballs[" + std::to_string(k) + "]";
+    const int partId = indexOf(in.partNames, e.part);
+    if (partId < 0)
+      rigjson::fail(rig.file, key + ".part", "the model has no part '" + e.part + "'");
+    const int pupilId = requireArea(in, e.pupilArea, rig.file, key + ".pupil_area");
+    const int irisId = requireArea(in, e.irisArea, rig.file, key + ".iris_area");
+    std::vector<int> lidIds;
+    for (const auto& l : e.lidAreas)
+      lidIds.push_back(requireArea(in, l, rig.file, key + ".lid_areas"));
+    Eye eye;
+    eye.centre = in.eyeballCenters[e.centreIndex];
+    eye.radius = in.eyeballRadius;
+    const V3 toPupil = sub(Neutral[fpSampleOf(in, samples.fpSample, e.pupilFp)], eye.centre);
+    if (!(norm(toPupil) > 1e-9))
+      throw std::runtime_error("pupil centre coincides with the eyeball centre");
+    eye.axis = scale(toPupil, 1.0 / norm(toPupil));
+    eye.yawFap = e.yawFap;
+    eye.pitchFap = e.pitchFap;
+    eye.thrustFap = e.thrustFap;
+    eye.dilateFap = e.dilateFap;
+    auto angleOf = [&](const V3& p)
+    {
+      const V3 u = sub(p, eye.centre);
+      const double l = norm(u);
+      return l > 0 ? std::acos(std::max(-1.0, std::min(1.0, dot(u, eye.axis) / l))) : 0.0;
+    };
+    for (int s = 0; s < numSamples; ++s)
+    {
+      if (samples.part[s] == partId)
+      {
+        eye.samples.push_back(s);
+        if (samples.area[s] == pupilId)
+        {
+          eye.pupil.push_back(s);
+          if (s < n) eye.pupilAngle = std::max(eye.pupilAngle, angleOf(Neutral[s]));
+        }
+        else if (samples.area[s] == irisId)
+        {
+          eye.iris.push_back(s);
+          if (s < n) eye.irisAngle = std::max(eye.irisAngle, angleOf(Neutral[s]));
+        }
+      }
+      if (s < n && std::find(lidIds.begin(), lidIds.end(), samples.area[s]) != lidIds.end())
+      {
+        eye.lids.push_back(s);
+        // A lid keeps the clearance, or its own neutral distance when that is smaller: a
+        // loaded head's lids may lie inside the fitted sphere at rest, and pushing them out
+        // would move them with every FAP at zero (neutral in, neutral out).
+        const double neutralGap = norm(sub(Neutral[s], eye.centre)) - eye.radius;
+        eye.lidRadius.push_back(std::max(0.0, eye.radius + std::min(lidClearance, neutralGap)));
+      }
+    }
+    eyes.push_back(std::move(eye));
+  }
+  return eyes;
+}
+
+TeethMap teethMap(const RigModelInput& in, const Samples& samples, const RigConfig& rig,
+                  const std::string& partName, const std::vector<std::string>& lipAreas,
+                  const std::string& key, const Fapu& units, double lipClearance)
+{
+  TeethMap map;
+  const int n = static_cast<int>(in.points.size());
+  const std::vector<int>& part = samples.part;
+  const int partId = indexOf(in.partNames, partName);
+  if (partId < 0) return map; // a model without teeth has nothing to collide with
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int i = 0; i < n; ++i)
+    if (part[i] == partId)
+    {
+      x0 = std::min(x0, in.points[i][0]), x1 = std::max(x1, in.points[i][0]);
+      y0 = std::min(y0, in.points[i][1]), y1 = std::max(y1, in.points[i][1]);
+    }
+  if (x0 > x1) return map;
+  map.cell = rig.lips.cell * rigjson::lengthUnit(rig.lips.unit, units);
+  map.x0 = x0 - map.cell;
+  map.y0 = y0 - map.cell;
+  map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;
+  map.ny = static_cast<int>((y1 - map.y0) / map.cell) + 2;
+  map.zmax.assign(static_cast<size_t>(map.nx) * map.ny, -std::numeric_limits<float>::infinity());
+  auto raise = [&](double x, double y, double zNew)
+  {
+    const int ci = static_cast<int>((x - map.x0) / map.cell);
+    const int cj = static_cast<int>((y - map.y0) / map.cell);
+    if (ci < 0 || cj < 0 || ci >= map.nx || cj >= map.ny) return;
+    float& z = map.zmax[cj * map.nx + ci];
+    z = std::max(z, static_cast<float>(zNew));
+  };
+  for (int i = 0; i < n; ++i)
+    if (part[i] == partId) raise(in.points[i][0], in.points[i][1], in.points[i][2]);
+  // The teeth's triangles too, at the cell centres they cover: a tooth whose triangles are
+  // larger than a cell leaves no cell under its face empty (a lip there would not be held).
+  for (const auto& t : in.triangles)
+  {
+    if (part[t[0]] != partId || part[t[1]] != partId || part[t[2]] != partId) continue;
+    const V3& a = in.points[t[0]];
+    const V3& b = in.points[t[1]];
+    const V3& c = in.points[t[2]];
+    const double d = (b[1] - c[1]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[1] - c[1]);
+    if (std::abs(d) < 1e-14) continue;
+    const int i0 = static_cast<int>((std::min({a[0], b[0], c[0]}) - map.x0) / map.cell);
+    const int i1 = static_cast<int>((std::max({a[0], b[0], c[0]}) - map.x0) / map.cell);
+    const int j0 = static_cast<int>((std::min({a[1], b[1], c[1]}) - map.y0) / map.cell);
+    const int j1 = static_cast<int>((std::max({a[1], b[1], c[1]}) - map.y0) / map.cell);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+      {
+        const double x = map.x0 + (i + 0.5) * map.cell, y = map.y0 + (j + 0.5) * map.cell;
+        const double l0 = ((b[1] - c[1]) * (x - c[0]) + (c[0] - b[0]) * (y - c[1])) / d;
+        const double l1 = ((c[1] - a[1]) * (x - c[0]) + (a[0] - c[0]) * (y - c[1])) / d;
+        const double l2 = 1 - l0 - l1;
+        if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+        raise(x, y, l0 * a[2] + l1 * b[2] + l2 * c[2]);
+      }
+  }
+  std::vector<int> ids;
+  for (const auto& a : lipAreas)
+    ids.push_back(requireArea(in, a, rig.file, key));
+  // A lip vertex keeps at least its neutral depth relative to the teeth (at most the clearance
+  // in front of them). The map is conservative (the largest z of a 3 x 3 block of cells), so a
+  // lip vertex just in front of the teeth may read a little behind them: those within three
+  // cells are kept at that (negative) offset, so the teeth moving forward push them too, and at
+  // rest nothing moves.
+  const double behind = 3 * map.cell;
+  for (int i = 0; i < n; ++i)
+  {
+    if (std::find(ids.begin(), ids.end(), samples.area[i]) == ids.end()) continue;
+    const double z = map.depthAt(in.points[i][0], in.points[i][1]);
+    if (!std::isfinite(z) || in.points[i][2] < z - behind) continue;
+    map.lipSamples.push_back(i);
+    map.lipGap.push_back(std::min(lipClearance, samples.neutral[i][2] - z));
+  }
+  return map;
+}
+
+std::vector<char> lipClasses(const RigModelInput& in, const Samples& samples,
+                             const Classes& classes, const RigConfig& rig)
+{
+  // A lip the frame does not move is not dragged by the other when folds are untangled.
+  const int n = static_cast<int>(in.points.size());
+  std::vector<char> isLip(classes.count, 0);
+  for (const auto* names : {&rig.lips.upperAreas, &rig.lips.lowerAreas})
+    for (const std::string& a : *names)
+      if (const int id = indexOf(in.areaNames, a); id >= 0)
+        for (int i = 0; i < n; ++i)
+          if (samples.area[i] == id) isLip[classes.rep[i]] = 1;
+  return isLip;
+}
+
+std::vector<LipPair> lipContactPairs(const RigModelInput& in, const Samples& samples,
+                                     const RigConfig& rig, const Fapu& units)
+{
+  // The room each pair has at rest (lips in contact: about 0).
+  std::vector<LipPair> pairs;
+  for (const auto& [top, bottom] : rig.lips.contactPairs)
+  {
+    const double gap =
+        samples.neutral[fpSampleOf(in, samples.fpSample, fap(top).featurePoint)][1] -
+        samples.neutral[fpSampleOf(in, samples.fpSample, fap(bottom).featurePoint)][1];
+    pairs.push_back({top, bottom, std::max(0.0, gap) / units.unitSize(fap(top).unit)});
+  }
+  return pairs;
+}
+
+TongueRig tongueRig(const RigModelInput& in, const Samples& samples, const RigConfig& rig)
+{
+  TongueRig t;
+  const int tongueId = indexOf(in.areaNames, rig.tongue.area);
+  if (tongueId < 0) return t;
+  for (int s = 0; s < static_cast<int>(samples.neutral.size()); ++s)
+    if (samples.area[s] == tongueId) t.samples.push_back(s);
+  t.axisSample = fpSampleOf(in, samples.fpSample, rig.tongue.axisFp);
+  t.halfWidth =
+      0.5 * std::abs(samples.neutral[fpSampleOf(in, samples.fpSample, rig.tongue.leftFp)][0] -
+                     samples.neutral[fpSampleOf(in, samples.fpSample, rig.tongue.rightFp)][0]);
+  return t;
+}
+} // namespace rigmodel
+
 void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
                      const RigConfig& rig, InfluenceWeight weightKind)
 {
+  using namespace rigmodel;
   *this = RigModel();
   const int n = static_cast<int>(in.points.size());
   NumPoints = n;
@@ -225,135 +826,28 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   if (in.fpCodes.size() != in.fpPositions.size())
     throw std::runtime_error("FeaturePointCodes and FeaturePointPositions differ in length");
 
-  // Samples: the mesh points, then the feature points that are no vertex.
-  Neutral = in.points;
-  std::vector<int> area = in.specificArea, part = in.part;
-  std::vector<int> nearest(n);
-  for (int i = 0; i < n; ++i)
-    nearest[i] = i;
-  std::unordered_map<int, int> fpVertex;
-  for (int i = 0; i < n; ++i)
-    if (in.featurePoint[i] >= 0 && !fpVertex.count(in.featurePoint[i]))
-      fpVertex[in.featurePoint[i]] = i;
-  FpSample.assign(in.fpCodes.size(), -1);
-  for (size_t k = 0; k < in.fpCodes.size(); ++k)
-  {
-    auto it = fpVertex.find(in.fpCodes[k]);
-    if (it != fpVertex.end())
-    {
-      FpSample[k] = it->second;
-      continue;
-    }
-    const V3& p = in.fpPositions[k];
-    int best = -1;
-    double bestD = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i)
-    {
-      const double d = dot(sub(in.points[i], p), sub(in.points[i], p));
-      if (d < bestD) bestD = d, best = i;
-    }
-    FpSample[k] = static_cast<int>(Neutral.size());
-    Neutral.push_back(p);
-    nearest.push_back(best);
-    area.push_back(best >= 0 ? in.specificArea[best] : -1);
-    part.push_back(best >= 0 ? in.part[best] : -1);
-  }
+  // The samples and the classes of coincident points; the skin's triangles for the relaxation
+  // of folds (step 7 of a frame).
+  const Samples samples = sampleFeaturePoints(in);
+  Neutral = samples.neutral;
+  FpSample = samples.fpSample;
   NumSamples = static_cast<int>(Neutral.size());
-  auto fpSampleOf = [&](int code)
-  {
-    for (size_t k = 0; k < in.fpCodes.size(); ++k)
-      if (in.fpCodes[k] == code) return FpSample[k];
-    throw std::runtime_error("the model has no feature point " + featurePointName(code));
-  };
-
-  // Coincident points (duplicated seams) share one representative, so they move together.
-  std::vector<int> rep(n);
-  int numReps = 0;
-  {
-    std::map<std::array<long long, 3>, int> byPos;
-    for (int i = 0; i < n; ++i)
-    {
-      std::array<long long, 3> key;
-      for (int c = 0; c < 3; ++c)
-        key[c] = std::llround(in.points[i][c] * 1e5);
-      auto [it, fresh] = byPos.emplace(key, numReps);
-      if (fresh) ++numReps;
-      rep[i] = it->second;
-    }
-  }
-  std::vector<int> nbOffsets, nb;
-  classGraph(
-      in.triangles, rep, numReps, [](const std::array<int64_t, 3>&) { return true; }, nbOffsets,
-      nb);
-  // Kept for the relaxation of folds (step 7 of a frame).
-  RepCount = numReps;
-  RepOf = rep;
-  RepPointStart.assign(numReps + 1, 0);
-  for (int i = 0; i < n; ++i)
-    ++RepPointStart[rep[i] + 1];
-  for (int r = 0; r < numReps; ++r)
-    RepPointStart[r + 1] += RepPointStart[r];
-  RepPoint.assign(n, 0);
-  {
-    std::vector<int> fill(RepPointStart.begin(), RepPointStart.end() - 1);
-    for (int i = 0; i < n; ++i)
-      RepPoint[fill[rep[i]]++] = i;
-  }
+  const Classes classes = coincidenceClasses(in);
+  RepCount = classes.count;
+  RepOf = classes.rep;
+  RepPointStart = classes.pointStart;
+  RepPoint = classes.point;
   Relax = rig.relaxation.enabled ? rig.relaxation : RigRelaxation{};
   if (!rig.relaxation.enabled) Relax.maxIterations = 0;
-  {
-    const int skin = indexOf(in.partNames, "skin");
-    for (const auto& t : in.triangles)
-    {
-      if (skin < 0 || in.part[t[0]] != skin || in.part[t[1]] != skin || in.part[t[2]] != skin)
-        continue;
-      const std::array<int, 3> tri{static_cast<int>(t[0]), static_cast<int>(t[1]),
-                                   static_cast<int>(t[2])};
-      const V3 nrm = cross(sub(in.points[tri[1]], in.points[tri[0]]),
-                           sub(in.points[tri[2]], in.points[tri[0]]));
-      const double l = norm(nrm);
-      if (!(l > 1e-14)) continue; // degenerate at rest: no normal to keep
-      SkinTriangles.push_back(tri);
-      SkinNormal0.push_back(scale(nrm, 1.0 / l));
-    }
-    RepTriStart.assign(numReps + 1, 0);
-    for (const auto& tri : SkinTriangles)
-      for (int c = 0; c < 3; ++c)
-        ++RepTriStart[rep[tri[c]] + 1];
-    for (int r = 0; r < numReps; ++r)
-      RepTriStart[r + 1] += RepTriStart[r];
-    RepTri.assign(RepTriStart.back(), 0);
-    {
-      std::vector<int> fill(RepTriStart.begin(), RepTriStart.end() - 1);
-      for (size_t t = 0; t < SkinTriangles.size(); ++t)
-        for (int c = 0; c < 3; ++c)
-          RepTri[fill[rep[SkinTriangles[t][c]]]++] = static_cast<int>(t);
-    }
-    // The relaxation's graph: edges of skin triangles only, so skin never averages with the
-    // teeth, the mouth cavity or the eyeballs it touches.
-    classGraph(
-        in.triangles, rep, numReps,
-        [&](const std::array<int64_t, 3>& t) {
-          return skin >= 0 && in.part[t[0]] == skin && in.part[t[1]] == skin &&
-                 in.part[t[2]] == skin;
-        },
-        RepNbOffsets, RepNb);
-  }
+  SkinSurface skin = skinSurface(in, classes);
+  SkinTriangles = std::move(skin.triangles);
+  SkinNormal0 = std::move(skin.normal0);
+  RepTriStart = std::move(skin.triStart);
+  RepTri = std::move(skin.tri);
+  RepNbOffsets = std::move(skin.nbOffsets);
+  RepNb = std::move(skin.nb);
 
-  auto requireArea = [&](const std::string& name, const std::string& file, const std::string& key)
-  {
-    const int id = indexOf(in.areaNames, name);
-    if (id < 0) rigjson::fail(file, key, "the model has no specific area '" + name + "'");
-    return id;
-  };
-
-  // ---- eq. 3: one slot per FAP with an area of influence.
-  struct Entry
-  {
-    int slot;
-    float weight, area;
-  };
-  std::vector<std::vector<Entry>> perSample(NumSamples);
+  // eq. 3: one slot per FAP with an area of influence, then per sample its slots' entries.
   WeightKind = weightKind;
   SlotOfFap.fill(-1);
   FpAreaBlend = influence.fpAreaBlend;
@@ -365,125 +859,34 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   CoupledLimits = influence.coupledLimits;
   FlowStep = influence.flowStep;
   FlowMaxSteps = influence.flowMaxSteps;
+  struct Entry
+  {
+    int slot;
+    float weight, area;
+  };
+  std::vector<std::vector<Entry>> perSample(NumSamples);
   for (const auto& [fapNumber, spec] : influence.faps)
   {
-    const FapInfo& info = fap(fapNumber);
-    const std::string key = "faps." + std::string(info.name);
-    const int fpS = fpSampleOf(info.featurePoint);
-    RigInfluence inf;
-    inf.fap = fapNumber;
-    inf.centre = Neutral[fpS];
-    const double unitLen = rigjson::lengthUnit(spec.radiiUnit, Units);
-    for (int c = 0; c < 3; ++c)
-      inf.radii[c] = spec.radii[c] * unitLen;
-    const M3 rot =
-        matmul(rotZ(spec.rotationDeg[2] * kDegree),
-               matmul(rotY(spec.rotationDeg[1] * kDegree), rotX(spec.rotationDeg[0] * kDegree)));
-    for (int a = 0; a < 3; ++a)
-      inf.axes[a] = {rot[0][a], rot[1][a], rot[2][a]}; // column a = rotated axis a
-
-    std::vector<double> areaW(in.areaNames.size(), spec.otherAreas);
-    for (const auto& [name, w] : spec.areas)
-      areaW[requireArea(name, influence.file, key + ".areas." + name)] = w;
-    // The feature point's own area always has W'k = 1: the FP then moves by exactly v * FAPU.
-    if (area[fpS] >= 0) areaW[area[fpS]] = 1.0;
-
-    // Coincident points share the smallest weight of their areas. Points in no area (a loaded
-    // head's dropped lashes and shells lying on its lid margins) do not hold the skin they
-    // touch still: they count only where no point of the class has an area.
-    std::vector<double> raw(numReps, std::numeric_limits<double>::infinity());
-    for (int i = 0; i < n; ++i)
-      if (area[i] >= 0) raw[rep[i]] = std::min(raw[rep[i]], areaW[area[i]]);
-    for (int i = 0; i < n; ++i)
-      if (area[i] < 0 && !std::isfinite(raw[rep[i]])) raw[rep[i]] = spec.otherAreas;
-    // The ellipsoid in its own normalised frame: q = M (x - centre), inside when |q| < 1.
-    M3 toUnit{};
-    for (int a = 0; a < 3; ++a)
-      toUnit[a] = scale(inf.axes[a], 1.0 / inf.radii[a]);
-    // A large value moves the area of influence with its feature point (the flow below), so the
-    // points it can reach lie within the ellipsoid swept along the FAP's direction over the
-    // largest value of its typical range.
-    const V3 dirUnit =
-        scale(V3{info.direction.x, info.direction.y, info.direction.z}, Units.unitSize(info.unit));
-    const double reach = std::max(std::abs(info.minValue), std::abs(info.maxValue));
-    const V3 sweep = mul(toUnit, scale(dirUnit, reach));
-    const double sweep2 = dot(sweep, sweep);
-    std::vector<int> cand;
-    std::vector<std::pair<int, double>> inside; // sample, d at rest (>= 1: reached by the sweep)
-    for (int s = 0; s < NumSamples; ++s)
-    {
-      const V3 q = mul(toUnit, sub(Neutral[s], inf.centre));
-      const double d2 = dot(q, q);
-      double far2 = d2;
-      if (d2 >= 1 && sweep2 > 0)
-      {
-        const double t = std::max(-1.0, std::min(1.0, dot(q, sweep) / sweep2));
-        const V3 r = sub(q, scale(sweep, t));
-        far2 = dot(r, r);
-      }
-      if (far2 >= 1) continue;
-      inside.emplace_back(s, std::sqrt(d2));
-      if (s < n) cand.push_back(rep[s]);
-    }
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-    if (!spec.spillAreas.empty() && spec.spillWidth > 0)
-    {
-      std::vector<char> spillArea(in.areaNames.size(), 0);
-      for (const std::string& name : spec.spillAreas)
-      {
-        const int id = requireArea(name, influence.file, key + ".spill.areas");
-        if (areaW[id] == 0) spillArea[id] = 1;
-      }
-      spillWeights(raw, cand, rep, area, spillArea, spec.spillWidth * unitLen, nbOffsets, nb);
-    }
-    const std::vector<double> smooth =
-        smoothPinned(raw, cand, nbOffsets, nb, influence.smoothingIterations);
-    double normaliser = nearest[fpS] >= 0 ? smooth[rep[nearest[fpS]]] : 1.0;
-    if (!(normaliser > 1e-9)) normaliser = 1.0;
-
+    InfluenceSlot s =
+        influenceSlot(in, samples, classes, fapNumber, spec, influence, rig, Units, weightKind);
     const int slot = static_cast<int>(EqFaps.size());
-    for (const auto& [s, d] : inside)
-    {
-      const int r = nearest[s] >= 0 ? rep[nearest[s]] : -1;
-      // Renormalising may lift a neighbour of the FP above its own weight; capping at the
-      // larger of 1 and the area's table weight keeps the FP the peak of its area.
-      const double a =
-          r >= 0 ? std::min(smooth[r] / normaliser, std::max(1.0, raw[r])) : spec.otherAreas;
-      const double w = s == fpS ? 1.0 : blendedWeight(influenceWeight(weightKind, d), a);
-      if (s != fpS && !(a > 1e-7)) continue;
-      // The feature point's own entry has area factor -1: weight 1 whatever the flow does.
-      perSample[s].push_back(
-          {slot, static_cast<float>(w), s == fpS ? -1.0f : static_cast<float>(a)});
-      if (s < n && w > 1e-7)
-      {
-        inf.pointIds.push_back(s);
-        inf.weights.push_back(static_cast<float>(w));
-      }
-    }
-    EqCentre.push_back(inf.centre);
-    EqFpSample.push_back(fpS);
-    {
-      const double pinRadius =
-          rig.relaxation.pinFraction * std::min({inf.radii[0], inf.radii[1], inf.radii[2]});
-      std::vector<int> pins;
-      for (const auto& [ps, d] : inside)
-        if (ps < n && (ps == fpS || norm(sub(Neutral[ps], inf.centre)) < pinRadius))
-          pins.push_back(rep[ps]);
-      std::sort(pins.begin(), pins.end());
-      pins.erase(std::unique(pins.begin(), pins.end()), pins.end());
-      if (EqPinStart.empty()) EqPinStart.push_back(0);
-      EqPin.insert(EqPin.end(), pins.begin(), pins.end());
-      EqPinStart.push_back(static_cast<int>(EqPin.size()));
-    }
-    EqToUnit.push_back(toUnit);
-    EqMinRadius.push_back(std::min({inf.radii[0], inf.radii[1], inf.radii[2]}));
-    SlotOfFap[fapNumber - 1] = static_cast<int>(EqFaps.size());
+    for (const InfluenceSlot::Entry& e : s.entries)
+      perSample[e.sample].push_back({slot, e.weight, e.area});
+    const FapInfo& info = fap(fapNumber);
+    EqCentre.push_back(s.influence.centre);
+    EqFpSample.push_back(s.fpSample);
+    if (EqPinStart.empty()) EqPinStart.push_back(0);
+    EqPin.insert(EqPin.end(), s.pins.begin(), s.pins.end());
+    EqPinStart.push_back(static_cast<int>(EqPin.size()));
+    EqToUnit.push_back(s.toUnit);
+    const auto& radii = s.influence.radii;
+    EqMinRadius.push_back(std::min({radii[0], radii[1], radii[2]}));
+    SlotOfFap[fapNumber - 1] = slot;
     EqFaps.push_back(fapNumber);
     EqDir.push_back(
         scale(V3{info.direction.x, info.direction.y, info.direction.z}, Units.unitSize(info.unit)));
     EqNeutralRelative.push_back(rig.jaw.neutralRelative[fapNumber - 1] ? 1 : 0);
-    Influences.push_back(std::move(inf));
+    Influences.push_back(std::move(s.influence));
   }
   Offsets.assign(NumSamples + 1, 0);
   for (int s = 0; s < NumSamples; ++s)
@@ -498,281 +901,35 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
       Weight[Offsets[s] + k] = perSample[s][k].weight;
       AreaFactor[Offsets[s] + k] = perSample[s][k].area;
     }
+  Coupling = slotCoupling(EqFaps, EqFpSample, EqDir, Offsets, Slot, Weight, influence);
 
-  // Coupling[f][g]: how far slot g's unit amplitude moves slot f's feature point along f's
-  // own direction, in f's FAP units (1 on the diagonal). Only FAPs of one feature are solved
-  // together (influence.json "overlap_groups"): a small puff must not hold its cheek point
-  // against the stretched lip corners' pull, which would pull the cheek back hard.
-  {
-    const size_t m = EqFaps.size();
-    auto featureOf = [&](size_t slot)
-    {
-      const int group = fap(EqFaps[slot]).featurePoint / 100;
-      for (size_t k = 0; k < influence.overlapGroups.size(); ++k)
-        for (int g : influence.overlapGroups[k])
-          if (g == group) return 100 + static_cast<int>(k); // merged groups
-      return group;
-    };
-    const bool everyPair = influence.overlapGroups.empty();
-    Coupling.assign(m * m, 0.0);
-    for (size_t f = 0; f < m; ++f)
-    {
-      const int fpS = EqFpSample[f];
-      const double lenF = norm(EqDir[f]);
-      for (int e = Offsets[fpS]; e < Offsets[fpS + 1]; ++e)
-      {
-        const size_t g = static_cast<size_t>(Slot[e]);
-        if (g != f && !everyPair && featureOf(g) != featureOf(f)) continue;
-        Coupling[f * m + g] = g == f ? 1.0 : Weight[e] * dot(EqDir[g], EqDir[f]) / (lenF * lenF);
-      }
-    }
-  }
-
-  // ---- jaw
-  {
-    const RigJaw& jaw = rig.jaw;
-    OpenFap = jaw.openFap;
-    ThrustFap = jaw.thrustFap;
-    ShiftFap = jaw.shiftFap;
-    const int refS = fpSampleOf(jaw.referenceFp);
-    JawReference = Neutral[refS];
-    JawReferenceSample = refS;
-    V3 h{0, 0, 0};
-    for (int code : jaw.hingeFps)
-      h = add(h, Neutral[fpSampleOf(code)]);
-    h = scale(h, 1.0 / jaw.hingeFps.size());
-    h[0] = 0; // the hinge axis crosses the midline
-    Hinge = add(h, scale(jaw.hingeOffset, rigjson::lengthUnit(jaw.hingeOffsetUnit, Units)));
-    HingeAxis = jaw.axis;
-
-    struct AreaRule
-    {
-      double weight = 0;
-      const RigJawArea* spec = nullptr;
-    };
-    std::vector<AreaRule> rules(in.areaNames.size());
-    for (const auto& [name, a] : jaw.areas)
-      rules[requireArea(name, rig.file, "jaw.areas." + name)] = {a.weight, &a};
-    auto rawJaw = [&](const V3& p, int areaId)
-    {
-      if (areaId < 0 || !rules[areaId].spec) return 0.0;
-      double w = rules[areaId].weight;
-      for (const RigFade& f : rules[areaId].spec->fades)
-      {
-        const double u = rigjson::lengthUnit(f.unit, Units);
-        const double base = Neutral[fpSampleOf(f.featurePoint)][f.axis];
-        const double zero = base + f.zero * u, full = base + f.full * u;
-        w *= smoothRamp((p[f.axis] - zero) / (full - zero));
-      }
-      return w;
-    };
-    std::vector<double> raw(numReps, std::numeric_limits<double>::infinity());
-    for (int i = 0; i < n; ++i)
-      if (area[i] >= 0) raw[rep[i]] = std::min(raw[rep[i]], rawJaw(in.points[i], area[i]));
-    for (int i = 0; i < n; ++i)
-      if (!std::isfinite(raw[rep[i]])) raw[rep[i]] = 0.0;
-    std::vector<int> cand;
-    for (int r = 0; r < numReps; ++r)
-      if (raw[r] > 0) cand.push_back(r);
-    const std::vector<double> smooth =
-        smoothPinned(raw, cand, nbOffsets, nb, jaw.smoothingIterations);
-    double normaliser = nearest[refS] >= 0 ? smooth[rep[nearest[refS]]] : 0.0;
-    // No jaw areas at all is a model without a jaw (the test lattice): the jaw moves nothing.
-    const bool noJaw = jaw.areas.empty();
-    if (!(normaliser > 1e-9) && !noJaw)
-      rigjson::fail(rig.file, "jaw.areas",
-                    "the reference point " + featurePointName(jaw.referenceFp) +
-                        " lies in no area that follows the jaw");
-    for (int s = 0; s < NumSamples && !noJaw; ++s)
-    {
-      const double w =
-          s == refS ? 1.0 : std::min(1.0, std::max(0.0, smooth[rep[nearest[s]]] / normaliser));
-      if (w > 1e-6)
-      {
-        JawSamples.push_back(s);
-        JawWeight.push_back(static_cast<float>(w));
-      }
-    }
-    SampleJawWeight.assign(NumSamples, 0.0f);
-    for (size_t k = 0; k < JawSamples.size(); ++k)
-      SampleJawWeight[JawSamples[k]] = JawWeight[k];
-    std::vector<float> distinct = JawWeight;
-    std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    JawDistinct.assign(distinct.begin(), distinct.end());
-    JawWeightIndex.resize(JawWeight.size());
-    for (size_t k = 0; k < JawWeight.size(); ++k)
-      JawWeightIndex[k] = static_cast<int>(
-          std::lower_bound(distinct.begin(), distinct.end(), JawWeight[k]) - distinct.begin());
-  }
-
-  // ---- eyes
-  if (in.eyeballCenters.size() >= 2 && in.eyeballRadius > 0)
-  {
-    for (size_t k = 0; k < rig.eyes.size(); ++k)
-    {
-      const RigEye& e = rig.eyes[k];
-      const std::string key = "eyes.eyeballs[" + std::to_string(k) + "]";
-      const int partId = indexOf(in.partNames, e.part);
-      if (partId < 0)
-        rigjson::fail(rig.file, key + ".part", "the model has no part '" + e.part + "'");
-      const int pupilId = requireArea(e.pupilArea, rig.file, key + ".pupil_area");
-      const int irisId = requireArea(e.irisArea, rig.file, key + ".iris_area");
-      std::vector<int> lidIds;
-      for (const auto& l : e.lidAreas)
-        lidIds.push_back(requireArea(l, rig.file, key + ".lid_areas"));
-      Eye eye;
-      eye.centre = in.eyeballCenters[e.centreIndex];
-      eye.radius = in.eyeballRadius;
-      const V3 toPupil = sub(Neutral[fpSampleOf(e.pupilFp)], eye.centre);
-      if (!(norm(toPupil) > 1e-9))
-        throw std::runtime_error("pupil centre coincides with the eyeball centre");
-      eye.axis = scale(toPupil, 1.0 / norm(toPupil));
-      eye.yawFap = e.yawFap;
-      eye.pitchFap = e.pitchFap;
-      eye.thrustFap = e.thrustFap;
-      eye.dilateFap = e.dilateFap;
-      auto angleOf = [&](const V3& p)
-      {
-        const V3 u = sub(p, eye.centre);
-        const double l = norm(u);
-        return l > 0 ? std::acos(std::max(-1.0, std::min(1.0, dot(u, eye.axis) / l))) : 0.0;
-      };
-      for (int s = 0; s < NumSamples; ++s)
-      {
-        if (part[s] == partId)
-        {
-          eye.samples.push_back(s);
-          if (area[s] == pupilId)
-          {
-            eye.pupil.push_back(s);
-            if (s < n) eye.pupilAngle = std::max(eye.pupilAngle, angleOf(Neutral[s]));
-          }
-          else if (area[s] == irisId)
-          {
-            eye.iris.push_back(s);
-            if (s < n) eye.irisAngle = std::max(eye.irisAngle, angleOf(Neutral[s]));
-          }
-        }
-        if (s < n && std::find(lidIds.begin(), lidIds.end(), area[s]) != lidIds.end())
-        {
-          eye.lids.push_back(s);
-          // A lid keeps the clearance, or its own neutral distance when that is smaller: a
-          // loaded head's lids may lie inside the fitted sphere at rest, and pushing them out
-          // would move them with every FAP at zero (neutral in, neutral out).
-          const double neutralGap = norm(sub(Neutral[s], eye.centre)) - eye.radius;
-          eye.lidRadius.push_back(std::max(0.0, eye.radius + std::min(LidClearance, neutralGap)));
-        }
-      }
-      Eyes.push_back(std::move(eye));
-    }
-  }
-
-  // ---- lips against teeth
-  auto buildTeeth = [&](TeethMap& map, const std::string& partName,
-                        const std::vector<std::string>& lipAreas, const std::string& key)
-  {
-    const int partId = indexOf(in.partNames, partName);
-    if (partId < 0) return; // a model without teeth has nothing to collide with
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (int i = 0; i < n; ++i)
-      if (part[i] == partId)
-      {
-        x0 = std::min(x0, in.points[i][0]), x1 = std::max(x1, in.points[i][0]);
-        y0 = std::min(y0, in.points[i][1]), y1 = std::max(y1, in.points[i][1]);
-      }
-    if (x0 > x1) return;
-    map.cell = rig.lips.cell * rigjson::lengthUnit(rig.lips.unit, Units);
-    map.x0 = x0 - map.cell;
-    map.y0 = y0 - map.cell;
-    map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;
-    map.ny = static_cast<int>((y1 - map.y0) / map.cell) + 2;
-    map.zmax.assign(static_cast<size_t>(map.nx) * map.ny, -std::numeric_limits<float>::infinity());
-    auto raise = [&](double x, double y, double zNew)
-    {
-      const int ci = static_cast<int>((x - map.x0) / map.cell);
-      const int cj = static_cast<int>((y - map.y0) / map.cell);
-      if (ci < 0 || cj < 0 || ci >= map.nx || cj >= map.ny) return;
-      float& z = map.zmax[cj * map.nx + ci];
-      z = std::max(z, static_cast<float>(zNew));
-    };
-    for (int i = 0; i < n; ++i)
-      if (part[i] == partId) raise(in.points[i][0], in.points[i][1], in.points[i][2]);
-    // The teeth's triangles too, at the cell centres they cover: a tooth whose triangles are
-    // larger than a cell leaves no cell under its face empty (a lip there would not be held).
-    for (const auto& t : in.triangles)
-    {
-      if (part[t[0]] != partId || part[t[1]] != partId || part[t[2]] != partId) continue;
-      const V3& a = in.points[t[0]];
-      const V3& b = in.points[t[1]];
-      const V3& c = in.points[t[2]];
-      const double d = (b[1] - c[1]) * (a[0] - c[0]) + (c[0] - b[0]) * (a[1] - c[1]);
-      if (std::abs(d) < 1e-14) continue;
-      const int i0 = static_cast<int>((std::min({a[0], b[0], c[0]}) - map.x0) / map.cell);
-      const int i1 = static_cast<int>((std::max({a[0], b[0], c[0]}) - map.x0) / map.cell);
-      const int j0 = static_cast<int>((std::min({a[1], b[1], c[1]}) - map.y0) / map.cell);
-      const int j1 = static_cast<int>((std::max({a[1], b[1], c[1]}) - map.y0) / map.cell);
-      for (int j = j0; j <= j1; ++j)
-        for (int i = i0; i <= i1; ++i)
-        {
-          const double x = map.x0 + (i + 0.5) * map.cell, y = map.y0 + (j + 0.5) * map.cell;
-          const double l0 = ((b[1] - c[1]) * (x - c[0]) + (c[0] - b[0]) * (y - c[1])) / d;
-          const double l1 = ((c[1] - a[1]) * (x - c[0]) + (a[0] - c[0]) * (y - c[1])) / d;
-          const double l2 = 1 - l0 - l1;
-          if (l0 < 0 || l1 < 0 || l2 < 0) continue;
-          raise(x, y, l0 * a[2] + l1 * b[2] + l2 * c[2]);
-        }
-    }
-    std::vector<int> ids;
-    for (const auto& a : lipAreas)
-      ids.push_back(requireArea(a, rig.file, key));
-    // A lip vertex keeps at least its neutral depth relative to the teeth (at most the
-    // clearance in front of them). The map is conservative (the largest z of a 3 x 3 block of
-    // cells), so a lip vertex just in front of the teeth may read a little behind them: those
-    // within three cells are kept at that (negative) offset, so the teeth moving forward push
-    // them too, and at rest nothing moves.
-    const double behind = 3 * map.cell;
-    for (int i = 0; i < n; ++i)
-    {
-      if (std::find(ids.begin(), ids.end(), area[i]) == ids.end()) continue;
-      const double z = map.depthAt(in.points[i][0], in.points[i][1]);
-      if (!std::isfinite(z) || in.points[i][2] < z - behind) continue;
-      map.lipSamples.push_back(i);
-      map.lipGap.push_back(std::min(LipClearance, Neutral[i][2] - z));
-    }
-  };
-  buildTeeth(UpperTeeth, rig.lips.upperTeethPart, rig.lips.upperAreas, "lips.upper_areas");
-  buildTeeth(LowerTeeth, rig.lips.lowerTeethPart, rig.lips.lowerAreas, "lips.lower_areas");
-  // The lips part: a lip the frame does not move is not dragged by the other when folds are
-  // untangled (step 7).
-  RepIsLip.assign(RepCount, 0);
-  for (const auto* names : {&rig.lips.upperAreas, &rig.lips.lowerAreas})
-    for (const std::string& a : *names)
-      if (const int id = indexOf(in.areaNames, a); id >= 0)
-        for (int i = 0; i < n; ++i)
-          if (area[i] == id) RepIsLip[RepOf[i]] = 1;
-  // The room each pair has at rest (lips in contact: about 0), in the FAPs' own unit.
-  LipContactPairs.clear();
-  for (const auto& [top, bottom] : rig.lips.contactPairs)
-  {
-    const double gap = Neutral[fpSampleOf(fap(top).featurePoint)][1] -
-                       Neutral[fpSampleOf(fap(bottom).featurePoint)][1];
-    LipContactPairs.push_back({top, bottom, std::max(0.0, gap) / Units.unitSize(fap(top).unit)});
-  }
-
-  // ---- tongue roll
-  {
-    const int tongueId = indexOf(in.areaNames, rig.tongue.area);
-    TongueRollFap = rig.tongue.rollFap;
-    if (tongueId >= 0)
-    {
-      for (int s = 0; s < NumSamples; ++s)
-        if (area[s] == tongueId) TongueSamples.push_back(s);
-      TongueAxisSample = fpSampleOf(rig.tongue.axisFp);
-      TongueHalfWidth = 0.5 * std::abs(Neutral[fpSampleOf(rig.tongue.leftFp)][0] -
-                                       Neutral[fpSampleOf(rig.tongue.rightFp)][0]);
-    }
-  }
+  // The jaw, the eyes, the lips against the teeth, the tongue.
+  OpenFap = rig.jaw.openFap;
+  ThrustFap = rig.jaw.thrustFap;
+  ShiftFap = rig.jaw.shiftFap;
+  const JawRig jaw = jawRig(in, samples, classes, rig, Units);
+  JawReference = jaw.reference;
+  JawReferenceSample = jaw.referenceSample;
+  Hinge = jaw.hinge;
+  HingeAxis = rig.jaw.axis;
+  JawSamples = jaw.samples;
+  JawWeight = jaw.weight;
+  SampleJawWeight.assign(NumSamples, 0.0f);
+  for (size_t k = 0; k < JawSamples.size(); ++k)
+    SampleJawWeight[JawSamples[k]] = JawWeight[k];
+  std::tie(JawDistinct, JawWeightIndex) = distinctWeights(JawWeight);
+  Eyes = eyeRigs(in, samples, rig, LidClearance);
+  UpperTeeth = teethMap(in, samples, rig, rig.lips.upperTeethPart, rig.lips.upperAreas,
+                        "lips.upper_areas", Units, LipClearance);
+  LowerTeeth = teethMap(in, samples, rig, rig.lips.lowerTeethPart, rig.lips.lowerAreas,
+                        "lips.lower_areas", Units, LipClearance);
+  RepIsLip = lipClasses(in, samples, classes, rig);
+  LipContactPairs = lipContactPairs(in, samples, rig, Units);
+  TongueRollFap = rig.tongue.rollFap;
+  const TongueRig tongue = tongueRig(in, samples, rig);
+  TongueSamples = tongue.samples;
+  TongueAxisSample = tongue.axisSample;
+  TongueHalfWidth = tongue.halfWidth;
 }
 
 double RigModel::jawAngleFor(double down) const

@@ -75,6 +75,45 @@ struct RigInfluence
   std::array<std::array<double, 3>, 3> axes{}; ///< axes[i] = direction of radii[i]
 };
 
+namespace rigmodel
+{
+/// An eyeball's rig: its pivot, axis and radius, its pupil, iris and lid samples.
+struct Eye
+{
+  std::array<double, 3> centre{}, axis{};
+  double radius = 0, pupilAngle = 0, irisAngle = 0;
+  std::vector<int> samples, pupil, iris, lids;
+  std::vector<double> lidRadius; ///< per lid: radius + its neutral clearance (frame-invariant)
+  int yawFap = 0, pitchFap = 0, thrustFap = 0, dilateFap = 0;
+};
+/// A row of teeth as a depth map (largest z per cell) and the lip samples kept in front of it.
+struct TeethMap
+{
+  double x0 = 0, y0 = 0, cell = 1;
+  int nx = 0, ny = 0;
+  std::vector<float> zmax; ///< -inf where no tooth
+  std::vector<int> lipSamples;
+  std::vector<double> lipGap; ///< per lip sample: its neutral gap, at most the clearance
+  double depthAt(double x, double y) const;
+};
+/// Two lip FAPs that push the lips towards each other.
+struct LipPair
+{
+  int top, bottom; ///< FAP numbers
+  double room;     ///< top + bottom may reach this before the lips touch (FAP units)
+};
+/// W(d) * W'k, with W'k drawn towards 1 near the feature point: W'k + (1 - W'k) W^p
+/// (p = influence.json fp_area_blend, 0: W'k as given).
+inline double blendedWeight(double w, double a, double fpAreaBlend)
+{
+  if (!(a > 0) || fpAreaBlend <= 0 || a >= 1) return w * a;
+  const double p = fpAreaBlend == 0.5 ? std::sqrt(w)
+                   : fpAreaBlend == 1 ? w
+                                      : std::pow(w, fpAreaBlend);
+  return w * (a + (1 - a) * p);
+}
+} // namespace rigmodel
+
 class RigModel
 {
 public:
@@ -131,23 +170,8 @@ public:
   int numberOfFeaturePoints() const { return static_cast<int>(FpSample.size()); }
 
 private:
-  struct Eye
-  {
-    std::array<double, 3> centre{}, axis{};
-    double radius = 0, pupilAngle = 0, irisAngle = 0;
-    std::vector<int> samples, pupil, iris, lids;
-    std::vector<double> lidRadius; ///< per lid: radius + its neutral clearance (frame-invariant)
-    int yawFap = 0, pitchFap = 0, thrustFap = 0, dilateFap = 0;
-  };
-  struct TeethMap
-  {
-    double x0 = 0, y0 = 0, cell = 1;
-    int nx = 0, ny = 0;
-    std::vector<float> zmax; ///< -inf where no tooth
-    std::vector<int> lipSamples;
-    std::vector<double> lipGap; ///< per lip sample: its neutral gap, at most the clearance
-    double depthAt(double x, double y) const;
-  };
+  using Eye = rigmodel::Eye;
+  using TeethMap = rigmodel::TeethMap;
 
   int NumPoints = 0;
   int NumSamples = 0;
@@ -177,11 +201,7 @@ private:
   /// stretched far does not run into the slower area beside it; areas of weight 0 stay still.
   double blendedWeight(double w, double a) const
   {
-    if (!(a > 0) || FpAreaBlend <= 0 || a >= 1) return w * a;
-    const double p = FpAreaBlend == 0.5 ? std::sqrt(w)
-                     : FpAreaBlend == 1 ? w
-                                        : std::pow(w, FpAreaBlend);
-    return w * (a + (1 - a) * p);
+    return rigmodel::blendedWeight(w, a, FpAreaBlend);
   }
   double FlowStep = 0; ///< largest step, as a fraction of the smallest semi-axis (0: one step)
   int FlowMaxSteps = 1;
@@ -201,11 +221,7 @@ private:
 
   std::vector<Eye> Eyes;
   TeethMap UpperTeeth, LowerTeeth;
-  struct LipPair
-  {
-    int top, bottom; ///< FAP numbers
-    double room;     ///< top + bottom may reach this before the lips touch (FAP units)
-  };
+  using LipPair = rigmodel::LipPair;
   std::vector<LipPair> LipContactPairs;
 
   // tongue roll
@@ -222,11 +238,6 @@ private:
   // relaxation of folds; `contacts` applies the lip and lid contact rules to a set of positions
   bool relaxFolds(std::vector<std::array<double, 3>>& pos,
                   const std::function<void(std::vector<std::array<double, 3>>&)>& contacts) const;
-  // W'k of the classes of an influence's spill areas (influence.json "spill"), in place.
-  void spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
-                    const std::vector<int>& rep, const std::vector<int>& area,
-                    const std::vector<char>& spillArea, double width,
-                    const std::vector<int>& nbOffsets, const std::vector<int>& nb) const;
   RigRelaxation Relax;
   std::vector<char> RepIsLip; ///< per representative: in a lip area (lips.upper/lower_areas)
   int RepCount = 0;
