@@ -1157,96 +1157,217 @@ std::vector<double> RigModel::overlapAmplitudes(const FapVector& faps, bool* sol
   return c;
 }
 
-void RigModel::deform(const FapVector& sent, float* points, float* displacement,
-                      float* fpPositions) const
+namespace rigmodel
 {
-  std::vector<double> amplitude;
-  const FapVector faps = withLipContact(sent, &amplitude);
-  const int S = NumSamples;
-  Pos.resize(S);
-  SlotVec.resize(EqFaps.size());
-  std::vector<V3>& pos = Pos;
-  SlotCentreVec.resize(EqFaps.size());
-  const std::vector<V3>& slotVec = SlotVec;
+void rollTongue(std::vector<V3>& pos, const std::vector<int>& samples, int axisSample,
+                double halfWidth, double roll)
+{
+  const V3 a = pos[axisSample];
+  for (int s : samples)
   {
-    Applied = faps;
-    for (size_t k = 0; k < EqFaps.size(); ++k)
-      Applied[EqFaps[k] - 1] = amplitude[k];
-    for (size_t k = 0; k < EqFaps.size(); ++k)
+    V3& p = pos[s];
+    const double dx = p[0] - a[0], dy = p[1] - a[1];
+    const double phi = roll * std::max(-1.0, std::min(1.0, dx / halfWidth));
+    const double c = std::cos(phi), sn = std::sin(phi);
+    p[0] = a[0] + dx * c - dy * sn;
+    p[1] = a[1] + dx * sn + dy * c;
+  }
+}
+
+void upperLipContact(const TeethMap& teeth, std::vector<V3>& pos)
+{
+  for (size_t k = 0; k < teeth.lipSamples.size(); ++k)
+  {
+    V3& p = pos[teeth.lipSamples[k]];
+    const double z = teeth.depthAt(p[0], p[1]);
+    if (!std::isfinite(z)) continue;
+    const double gap = teeth.lipGap[k];
+    if (p[2] < z + gap) p[2] = z + gap;
+  }
+}
+
+void dilatePupil(const Eye& e, double dil, double pupilMin, double pupilMax, std::vector<V3>& pos)
+{
+  const double rp = e.radius * std::sin(e.pupilAngle), ri = e.radius * std::sin(e.irisAngle);
+  const double lo = std::min(pupilMin * ri, rp), hi = std::max(pupilMax * ri, rp);
+  const double rp2 = std::max(lo, std::min(hi, rp + 0.5 * dil));
+  const double ap2 = std::asin(std::min(1.0, rp2 / e.radius));
+  auto moveTo = [&](V3& p, double scaleAngle(double a, double ap, double ap2, double ai))
+  {
+    const V3 u = sub(p, e.centre);
+    const double l = norm(u);
+    const double along = dot(u, e.axis);
+    const V3 perp = sub(u, scale(e.axis, along));
+    const double sLen = norm(perp);
+    if (!(sLen > 1e-12) || !(l > 0)) return;
+    const double a = std::atan2(sLen, along);
+    const double a2 = scaleAngle(a, e.pupilAngle, ap2, e.irisAngle);
+    const V3 dir = scale(perp, 1.0 / sLen);
+    p = add(e.centre, add(scale(e.axis, l * std::cos(a2)), scale(dir, l * std::sin(a2))));
+  };
+  for (int s : e.pupil)
+    moveTo(pos[s], [](double a, double ap, double ap2, double) { return a * ap2 / ap; });
+  for (int s : e.iris)
+    moveTo(pos[s],
+           [](double a, double ap, double ap2, double ai)
+           {
+             if (a >= ai) return a;
+             return ai - (ai - a) * (ai - ap2) / (ai - ap);
+           });
+}
+
+V3 turnEye(const Eye& e, const FapVector& faps, const Fapu& units, std::vector<V3>& pos)
+{
+  const double yaw = faps[e.yawFap - 1] * kAngleUnit;
+  const double pitch = faps[e.pitchFap - 1] * kAngleUnit;
+  const FapInfo& thrustInfo = fap(e.thrustFap);
+  const double thrust = faps[e.thrustFap - 1] * units.unitSize(thrustInfo.unit);
+  const V3 t = scale(V3{thrustInfo.direction.x, thrustInfo.direction.y, thrustInfo.direction.z},
+                     std::isfinite(thrust) ? thrust : 0.0);
+  if ((yaw != 0 || pitch != 0 || thrust != 0) && std::isfinite(yaw) && std::isfinite(pitch))
+  {
+    const M3 R = matmul(rotY(yaw), rotX(pitch));
+    for (int s : e.samples)
+      pos[s] = add(add(e.centre, t), mul(R, sub(pos[s], e.centre)));
+  }
+  return add(e.centre, t);
+}
+
+void lidContact(const std::vector<Eye>& eyes, const std::array<V3, 2>& centres,
+                std::vector<V3>& pos)
+{
+  for (size_t i = 0; i < eyes.size(); ++i)
+  {
+    const Eye& e = eyes[i];
+    const V3& c = centres[i];
+    for (size_t k = 0; k < e.lids.size(); ++k)
     {
-      const double v = faps[EqFaps[k] - 1];
-      SlotVec[k] = scale(EqDir[k], amplitude[k]);
-      SlotCentreVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+      V3& p = pos[e.lids[k]];
+      const double rs = e.lidRadius[k];
+      const double dx = p[0] - c[0], dy = p[1] - c[1];
+      const double h2 = dx * dx + dy * dy;
+      if (h2 >= rs * rs || p[2] < c[2]) continue;
+      const double zs = c[2] + std::sqrt(rs * rs - h2);
+      // The tolerance keeps a lid at rest exactly where it is (zs is its own z, up to
+      // rounding).
+      if (p[2] < zs - 1e-9 * rs) p[2] = zs;
+    }
+    // Behind the centre plane (the corners of a lid that wraps round the eyeball) a push along
+    // z cannot get out: out along the radius there.
+    for (size_t k = 0; k < e.lids.size(); ++k)
+    {
+      V3& p = pos[e.lids[k]];
+      if (p[2] >= c[2]) continue;
+      const double rs = e.lidRadius[k];
+      const V3 u = sub(p, c);
+      const double l = norm(u);
+      if (l > 0 && l < rs * (1 - 1e-9)) p = add(c, scale(u, rs / l));
     }
   }
+}
 
-  // 1. eq. 3. A value small against its area of influence is one step of eq. 3 from the neutral
-  // face (the paper's formula exactly). A larger one is applied as a flow: `steps` increments of
-  // eq. 3, each evaluated where the points are and with the area of influence moved along with
-  // its feature point, so the displacement field never folds the skin over itself (a smooth
-  // flow is one-to-one) while every feature point still moves by exactly value x FAPU (its own
-  // weight stays 1). Each sample follows its own path: no write conflicts.
+V3 jawTranslation(const FapVector& faps, int thrustFap, int shiftFap, const Fapu& units)
+{
+  V3 jawT{0, 0, 0};
+  for (int f : {thrustFap, shiftFap})
+  {
+    const FapInfo& info = fap(f);
+    const double v = faps[f - 1] * units.unitSize(info.unit);
+    if (std::isfinite(v))
+      jawT = add(jawT, scale(V3{info.direction.x, info.direction.y, info.direction.z}, v));
+  }
+  return jawT;
+}
+
+void lowerLipContact(const TeethMap& teeth, const V3& hinge, const V3& axis, double jc, double js,
+                     const V3& jawT, std::vector<V3>& pos)
+{
+  for (size_t k = 0; k < teeth.lipSamples.size(); ++k)
+  {
+    V3& p = pos[teeth.lipSamples[k]];
+    V3 q = add(hinge, rotateAbout(sub(sub(p, jawT), hinge), axis, jc, -js));
+    const double z = teeth.depthAt(q[0], q[1]);
+    if (!std::isfinite(z)) continue;
+    const double gap = teeth.lipGap[k];
+    if (q[2] >= z + gap) continue;
+    q[2] = z + gap;
+    p = add(add(hinge, rotateAbout(sub(q, hinge), axis, jc, js)), jawT);
+  }
+}
+} // namespace rigmodel
+
+int RigModel::flowSteps() const
+{
+  // A value small against its area of influence is one step; a larger one as many as keep each
+  // step below FlowStep of the smallest semi-axis.
   int steps = 1;
   for (size_t k = 0; k < EqFaps.size(); ++k)
     if (FlowStep > 0)
       steps = std::max(
           steps, static_cast<int>(std::ceil(std::max(norm(SlotVec[k]), norm(SlotCentreVec[k])) /
                                             (FlowStep * EqMinRadius[k]))));
-  steps = std::min(steps, std::max(1, FlowMaxSteps));
-  const double inv = 1.0 / steps;
-  // One increment of eq. 3 for sample s at p; `centres` are where the areas of influence are
-  // at this step (null: at rest, the precomputed weights).
-  auto increment = [&](int s, const V3& p, const V3* centres)
+  return std::min(steps, std::max(1, FlowMaxSteps));
+}
+
+V3 RigModel::eq3Increment(int s, const V3& p, const V3* centres) const
+{
+  const double free = 1.0 - SampleJawWeight[s];
+  V3 d{0, 0, 0};
+  for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
   {
-    const double free = 1.0 - SampleJawWeight[s];
-    V3 d{0, 0, 0};
-    for (int k = Offsets[s]; k < Offsets[s + 1]; ++k)
+    const int slot = Slot[k];
+    const V3& v = SlotVec[slot];
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;
+    double w = Weight[k];
+    if (centres && AreaFactor[k] >= 0)
     {
-      const int slot = Slot[k];
-      const V3& v = slotVec[slot];
-      if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;
-      double w = Weight[k];
-      if (centres && AreaFactor[k] >= 0)
-      {
-        const V3& c = centres[slot];
-        const V3 q = mul(EqToUnit[slot], V3{p[0] - c[0], p[1] - c[1], p[2] - c[2]});
-        w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))), AreaFactor[k]);
-      }
-      if (EqNeutralRelative[slot]) w *= free;
-      d[0] += w * v[0];
-      d[1] += w * v[1];
-      d[2] += w * v[2];
+      const V3& c = centres[slot];
+      const V3 q = mul(EqToUnit[slot], V3{p[0] - c[0], p[1] - c[1], p[2] - c[2]});
+      w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))), AreaFactor[k]);
     }
-    return d;
-  };
-  // The areas of influence move with their feature points: the feature points' own paths are
-  // integrated first (a few dozen samples), and every step of every other sample is evaluated
-  // about where the feature points are at that step. (An area that ran ahead of its feature
-  // point, as a centre moved by the sent value while the solved amplitude moves the point
-  // less, gave the point weight 1 and its neighbours much less: the skin right ahead of a
-  // stretched lip corner was overtaken and folded.)
-  const size_t slots = EqFaps.size();
-  FlowCentres.resize(steps * slots);
-  if (steps > 1)
-  {
-    std::vector<V3> fp(slots);
-    for (size_t k = 0; k < slots; ++k)
-      fp[k] = Neutral[EqFpSample[k]];
-    for (int step = 0; step < steps; ++step)
-    {
-      std::copy(fp.begin(), fp.end(), FlowCentres.begin() + step * slots);
-      const V3* centres = step > 0 ? &FlowCentres[step * slots] : nullptr;
-      std::vector<V3> next = fp;
-      for (size_t k = 0; k < slots; ++k)
-      {
-        const V3 d = increment(EqFpSample[k], fp[k], centres);
-        for (int c = 0; c < 3; ++c)
-          next[k][c] += d[c] * inv;
-      }
-      fp.swap(next);
-    }
+    if (EqNeutralRelative[slot]) w *= free;
+    d[0] += w * v[0];
+    d[1] += w * v[1];
+    d[2] += w * v[2];
   }
-  vtkSMPTools::For(0, S,
+  return d;
+}
+
+void RigModel::flowFeaturePoints(int steps) const
+{
+  // The feature points' own paths first (a few dozen samples): every step of every other
+  // sample is then evaluated about where the feature points are at that step. (An area that ran
+  // ahead of its feature point, as a centre moved by the sent value while the solved amplitude
+  // moves the point less, gave the point weight 1 and its neighbours much less: the skin right
+  // ahead of a stretched lip corner was overtaken and folded.)
+  const size_t slots = EqFaps.size();
+  const double inv = 1.0 / steps;
+  FlowCentres.resize(steps * slots);
+  if (steps <= 1) return;
+  std::vector<V3> fp(slots);
+  for (size_t k = 0; k < slots; ++k)
+    fp[k] = Neutral[EqFpSample[k]];
+  for (int step = 0; step < steps; ++step)
+  {
+    std::copy(fp.begin(), fp.end(), FlowCentres.begin() + step * slots);
+    const V3* centres = step > 0 ? &FlowCentres[step * slots] : nullptr;
+    std::vector<V3> next = fp;
+    for (size_t k = 0; k < slots; ++k)
+    {
+      const V3 d = eq3Increment(EqFpSample[k], fp[k], centres);
+      for (int c = 0; c < 3; ++c)
+        next[k][c] += d[c] * inv;
+    }
+    fp.swap(next);
+  }
+}
+
+void RigModel::flowSamples(int steps, std::vector<V3>& pos, float* displacement) const
+{
+  // Each sample follows its own path: no write conflicts.
+  const size_t slots = EqFaps.size();
+  const double inv = 1.0 / steps;
+  vtkSMPTools::For(0, NumSamples,
                    [&](int begin, int end)
                    {
                      for (int s = begin; s < end; ++s)
@@ -1255,7 +1376,7 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
                        for (int step = 0; step < steps; ++step)
                        {
                          const V3 d =
-                             increment(s, p, step > 0 ? &FlowCentres[step * slots] : nullptr);
+                             eq3Increment(s, p, step > 0 ? &FlowCentres[step * slots] : nullptr);
                          for (int c = 0; c < 3; ++c)
                            p[c] += d[c] * inv;
                        }
@@ -1265,181 +1386,98 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
                        pos[s] = p;
                      }
                    });
+}
+
+void RigModel::moveJaw(std::vector<V3>& pos, double theta, const V3& jawT) const
+{
+  // Blended rotation about the hinge by w * theta plus translation w * t.
+  JawCosSin.resize(JawDistinct.size());
+  for (size_t j = 0; j < JawDistinct.size(); ++j)
+    JawCosSin[j] = {std::cos(JawDistinct[j] * theta), std::sin(JawDistinct[j] * theta)};
+  const std::vector<std::array<double, 2>>& cosSin = JawCosSin;
+  vtkSMPTools::For(0, static_cast<int>(JawSamples.size()),
+                   [&](int begin, int end)
+                   {
+                     for (int k = begin; k < end; ++k)
+                     {
+                       const double w = JawWeight[k];
+                       const auto& [c, sn] = cosSin[JawWeightIndex[k]];
+                       V3& p = pos[JawSamples[k]];
+                       p = add(add(Hinge, rotateAbout(sub(p, Hinge), HingeAxis, c, sn)),
+                               scale(jawT, w));
+                     }
+                   });
+}
+
+void RigModel::deform(const FapVector& sent, float* points, float* displacement,
+                      float* fpPositions) const
+{
+  using namespace rigmodel;
+  std::vector<double> amplitude;
+  const FapVector faps = withLipContact(sent, &amplitude);
+  Pos.resize(NumSamples);
+  SlotVec.resize(EqFaps.size());
+  std::vector<V3>& pos = Pos;
+  SlotCentreVec.resize(EqFaps.size());
+  Applied = faps;
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+    Applied[EqFaps[k] - 1] = amplitude[k];
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+  {
+    const double v = faps[EqFaps[k] - 1];
+    SlotVec[k] = scale(EqDir[k], amplitude[k]);
+    SlotCentreVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+  }
+
+  // 1. eq. 3. A value small against its area of influence is one step of eq. 3 from the neutral
+  // face (the paper's formula exactly). A larger one is applied as a flow: `steps` increments of
+  // eq. 3, each evaluated where the points are and with the area of influence moved along with
+  // its feature point, so the displacement field never folds the skin over itself (a smooth
+  // flow is one-to-one) while every feature point still moves by exactly value x FAPU (its own
+  // weight stays 1).
+  const int steps = flowSteps();
+  flowFeaturePoints(steps);
+  flowSamples(steps, pos, displacement);
 
   // 2. tongue roll: the borders turn up about the long axis, the midline stays (a U).
   const double roll = faps[TongueRollFap - 1] * kAngleUnit;
   if (roll != 0 && std::isfinite(roll) && TongueHalfWidth > 0 && TongueAxisSample >= 0)
-  {
-    const V3 a = pos[TongueAxisSample];
-    for (int s : TongueSamples)
-    {
-      V3& p = pos[s];
-      const double dx = p[0] - a[0], dy = p[1] - a[1];
-      const double phi = roll * std::max(-1.0, std::min(1.0, dx / TongueHalfWidth));
-      const double c = std::cos(phi), sn = std::sin(phi);
-      p[0] = a[0] + dx * c - dy * sn;
-      p[1] = a[1] + dx * sn + dy * c;
-    }
-  }
+    rollTongue(pos, TongueSamples, TongueAxisSample, TongueHalfWidth, roll);
 
   // 3. the upper lip stays in front of the upper teeth (by the neutral gap, at most the
   // clearance).
-  auto upperLipContact = [&]()
-  {
-    for (size_t k = 0; k < UpperTeeth.lipSamples.size(); ++k)
-    {
-      V3& p = pos[UpperTeeth.lipSamples[k]];
-      const double z = UpperTeeth.depthAt(p[0], p[1]);
-      if (!std::isfinite(z)) continue;
-      const double gap = UpperTeeth.lipGap[k];
-      if (p[2] < z + gap) p[2] = z + gap;
-    }
-  };
-  upperLipContact();
+  upperLipContact(UpperTeeth, pos);
 
-  // 4. eyes
+  // 4. eyes: pupils, then the eyeballs turn; the lids slide over them, pushed forward (z only)
+  // out of the (thrust-moved) sphere.
   std::array<V3, 2> eyeCentres{};
   const double irisdUnit = Units.unitSize(FapUnit::IRISD);
   for (const Eye& e : Eyes)
   {
     const double dil = faps[e.dilateFap - 1] * irisdUnit; // change of the pupil diameter
     if (dil != 0 && std::isfinite(dil) && e.pupilAngle > 0 && e.irisAngle > e.pupilAngle)
-    {
-      const double rp = e.radius * std::sin(e.pupilAngle), ri = e.radius * std::sin(e.irisAngle);
-      const double lo = std::min(PupilMin * ri, rp), hi = std::max(PupilMax * ri, rp);
-      const double rp2 = std::max(lo, std::min(hi, rp + 0.5 * dil));
-      const double ap2 = std::asin(std::min(1.0, rp2 / e.radius));
-      auto moveTo = [&](V3& p, double scaleAngle(double a, double ap, double ap2, double ai))
-      {
-        const V3 u = sub(p, e.centre);
-        const double l = norm(u);
-        const double along = dot(u, e.axis);
-        const V3 perp = sub(u, scale(e.axis, along));
-        const double sLen = norm(perp);
-        if (!(sLen > 1e-12) || !(l > 0)) return;
-        const double a = std::atan2(sLen, along);
-        const double a2 = scaleAngle(a, e.pupilAngle, ap2, e.irisAngle);
-        const V3 dir = scale(perp, 1.0 / sLen);
-        p = add(e.centre, add(scale(e.axis, l * std::cos(a2)), scale(dir, l * std::sin(a2))));
-      };
-      for (int s : e.pupil)
-        moveTo(pos[s], [](double a, double ap, double ap2, double) { return a * ap2 / ap; });
-      for (int s : e.iris)
-        moveTo(pos[s],
-               [](double a, double ap, double ap2, double ai)
-               {
-                 if (a >= ai) return a;
-                 return ai - (ai - a) * (ai - ap2) / (ai - ap);
-               });
-    }
-    const double yaw = faps[e.yawFap - 1] * kAngleUnit;
-    const double pitch = faps[e.pitchFap - 1] * kAngleUnit;
-    const FapInfo& thrustInfo = fap(e.thrustFap);
-    const double thrust = faps[e.thrustFap - 1] * Units.unitSize(thrustInfo.unit);
-    const V3 t = scale(V3{thrustInfo.direction.x, thrustInfo.direction.y, thrustInfo.direction.z},
-                       std::isfinite(thrust) ? thrust : 0.0);
-    if ((yaw != 0 || pitch != 0 || thrust != 0) && std::isfinite(yaw) && std::isfinite(pitch))
-    {
-      const M3 R = matmul(rotY(yaw), rotX(pitch));
-      for (int s : e.samples)
-        pos[s] = add(add(e.centre, t), mul(R, sub(pos[s], e.centre)));
-    }
-    eyeCentres[&e - Eyes.data()] = add(e.centre, t);
+      dilatePupil(e, dil, PupilMin, PupilMax, pos);
+    eyeCentres[&e - Eyes.data()] = turnEye(e, faps, Units, pos);
   }
-  // Lids slide over the eyeball: pushed forward (z only) out of the (thrust-moved) sphere.
-  auto lidContact = [&]()
-  {
-    for (size_t i = 0; i < Eyes.size(); ++i)
-    {
-      const Eye& e = Eyes[i];
-      const V3& c = eyeCentres[i];
-      for (size_t k = 0; k < e.lids.size(); ++k)
-      {
-        V3& p = pos[e.lids[k]];
-        const double rs = e.lidRadius[k];
-        const double dx = p[0] - c[0], dy = p[1] - c[1];
-        const double h2 = dx * dx + dy * dy;
-        if (h2 >= rs * rs || p[2] < c[2]) continue;
-        const double zs = c[2] + std::sqrt(rs * rs - h2);
-        // The tolerance keeps a lid at rest exactly where it is (zs is its own z, up to
-        // rounding).
-        if (p[2] < zs - 1e-9 * rs) p[2] = zs;
-      }
-      // Behind the centre plane (the corners of a lid that wraps round the eyeball) a push
-      // along z cannot get out: out along the radius there.
-      for (size_t k = 0; k < e.lids.size(); ++k)
-      {
-        V3& p = pos[e.lids[k]];
-        if (p[2] >= c[2]) continue;
-        const double rs = e.lidRadius[k];
-        const V3 u = sub(p, c);
-        const double l = norm(u);
-        if (l > 0 && l < rs * (1 - 1e-9)) p = add(c, scale(u, rs / l));
-      }
-    }
-  };
-  lidContact();
+  lidContact(Eyes, eyeCentres, pos);
 
   // 5. jaw
   const double theta = jawAngleOf(faps);
-  V3 jawT{0, 0, 0};
-  for (int f : {ThrustFap, ShiftFap})
-  {
-    const FapInfo& info = fap(f);
-    const double v = faps[f - 1] * Units.unitSize(info.unit);
-    if (std::isfinite(v))
-      jawT = add(jawT, scale(V3{info.direction.x, info.direction.y, info.direction.z}, v));
-  }
-  if (theta != 0 || jawT[0] != 0 || jawT[1] != 0 || jawT[2] != 0)
-  {
-    JawCosSin.resize(JawDistinct.size());
-    for (size_t j = 0; j < JawDistinct.size(); ++j)
-      JawCosSin[j] = {std::cos(JawDistinct[j] * theta), std::sin(JawDistinct[j] * theta)};
-    const std::vector<std::array<double, 2>>& cosSin = JawCosSin;
-    vtkSMPTools::For(0, static_cast<int>(JawSamples.size()),
-                     [&](int begin, int end)
-                     {
-                       for (int k = begin; k < end; ++k)
-                       {
-                         const double w = JawWeight[k];
-                         const auto& [c, sn] = cosSin[JawWeightIndex[k]];
-                         V3& p = pos[JawSamples[k]];
-                         p = add(add(Hinge, rotateAbout(sub(p, Hinge), HingeAxis, c, sn)),
-                                 scale(jawT, w));
-                       }
-                     });
-  }
+  const V3 jawT = jawTranslation(faps, ThrustFap, ShiftFap, Units);
+  if (theta != 0 || jawT[0] != 0 || jawT[1] != 0 || jawT[2] != 0) moveJaw(pos, theta, jawT);
 
   // 6. the lower lip stays in front of the lower teeth where the jaw has taken them: tested in
   // the teeth's own frame (the jaw's motion undone), pushed forward there, moved back.
   const double jc = std::cos(theta), js = std::sin(theta);
-  auto lowerLipContact = [&]()
-  {
-    for (size_t k = 0; k < LowerTeeth.lipSamples.size(); ++k)
-    {
-      V3& p = pos[LowerTeeth.lipSamples[k]];
-      V3 q = add(Hinge, rotateAbout(sub(sub(p, jawT), Hinge), HingeAxis, jc, -js));
-      const double z = LowerTeeth.depthAt(q[0], q[1]);
-      if (!std::isfinite(z)) continue;
-      const double gap = LowerTeeth.lipGap[k];
-      if (q[2] >= z + gap) continue;
-      q[2] = z + gap;
-      p = add(add(Hinge, rotateAbout(sub(q, Hinge), HingeAxis, jc, js)), jawT);
-    }
-  };
-  lowerLipContact();
+  lowerLipContact(LowerTeeth, Hinge, HingeAxis, jc, js, jawT, pos);
 
-  // 7. skin about to fold is relaxed; the contact rules hold in what it returns. They act on
-  // `pos`, so a candidate is swapped in for them (a swap of two vectors moves no element).
+  // 7. skin about to fold is relaxed; the contact rules hold in what it returns.
   relaxFolds(pos,
              [&](std::vector<V3>& at)
              {
-               const bool other = &at != &pos;
-               if (other) std::swap(at, pos);
-               upperLipContact();
-               lidContact();
-               lowerLipContact();
-               if (other) std::swap(at, pos);
+               upperLipContact(UpperTeeth, at);
+               lidContact(Eyes, eyeCentres, at);
+               lowerLipContact(LowerTeeth, Hinge, HingeAxis, jc, js, jawT, at);
              });
 
   vtkSMPTools::For(0, NumPoints,
@@ -1454,338 +1492,332 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
       fpPositions[3 * k + c] = static_cast<float>(pos[FpSample[k]][c]);
 }
 
-bool RigModel::relaxFolds(std::vector<V3>& pos,
-                          const std::function<void(std::vector<V3>&)>& contacts) const
+namespace rigmodel
 {
-  if (Relax.maxIterations <= 0 || SkinTriangles.empty()) return false;
-  const double cosLimit = std::cos(Relax.maxTurnDegrees * kDegree);
-  auto turned = [&](size_t t)
-  {
-    const auto& tri = SkinTriangles[t];
-    const V3& a = pos[tri[0]];
-    const V3 nrm = cross(sub(pos[tri[1]], a), sub(pos[tri[2]], a));
-    const double l = norm(nrm);
-    return !(l > 0) || dot(nrm, SkinNormal0[t]) < cosLimit * l;
-  };
-  auto moved = [&](int i) { return pos[i] != Neutral[i]; };
-  // Turned triangles, found where something moved.
-  std::vector<char> inRegion(RepCount, 0);
-  std::vector<int> region;
+FoldRelaxation::FoldRelaxation(const FoldMesh& mesh, const RigRelaxation& relax,
+                               std::vector<V3>& pos)
+    : M(mesh), Relax(relax), Pos(pos), CosLimit(std::cos(relax.maxTurnDegrees * kDegree)),
+      InRegion(mesh.classes, 0), Hit(mesh.triangles.size(), 0)
+{
+}
+
+bool FoldRelaxation::turned(size_t t) const
+{
+  const auto& tri = M.triangles[t];
+  const V3& a = Pos[tri[0]];
+  const V3 nrm = cross(sub(Pos[tri[1]], a), sub(Pos[tri[2]], a));
+  const double l = norm(nrm);
+  return !(l > 0) || dot(nrm, M.normal0[t]) < CosLimit * l;
+}
+
+bool FoldRelaxation::moved(int i) const
+{
+  return Pos[i] != M.neutral[i];
+}
+
+void FoldRelaxation::regionTriangles()
+{
+  Candidates.clear();
+  for (int r : Region)
+    for (int j = M.triStart[r]; j < M.triStart[r + 1]; ++j)
+      if (!Hit[M.tri[j]]) Hit[M.tri[j]] = 2, Candidates.push_back(M.tri[j]);
+  for (int t : Candidates)
+    Hit[t] = 0;
+}
+
+bool FoldRelaxation::addTurned()
+{
   // The first search looks at every skin triangle where something moved; later ones only at
   // the triangles of the region (nothing else moves while it relaxes).
-  std::vector<char> hit(SkinTriangles.size(), 0);
-  std::vector<int> candidates;
-  // `candidates` := the skin triangles of the region's vertices, each once.
-  auto regionTriangles = [&]()
+  std::vector<int> found;
+  if (First)
   {
-    candidates.clear();
-    for (int r : region)
-      for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-        if (!hit[RepTri[j]]) hit[RepTri[j]] = 2, candidates.push_back(RepTri[j]);
-    for (int t : candidates)
-      hit[t] = 0;
-  };
-  bool first = true;
-  int lastFound = 0;
-  auto addTurned = [&]()
-  {
-    std::vector<int> found;
-    if (first)
-    {
-      vtkSMPTools::For(0, static_cast<int>(SkinTriangles.size()),
-                       [&](int begin, int end)
+    vtkSMPTools::For(0, static_cast<int>(M.triangles.size()),
+                     [&](int begin, int end)
+                     {
+                       for (int t = begin; t < end; ++t)
                        {
-                         for (int t = begin; t < end; ++t)
-                         {
-                           const auto& tri = SkinTriangles[t];
-                           hit[t] = (moved(tri[0]) || moved(tri[1]) || moved(tri[2])) && turned(t);
-                         }
-                       });
-      for (size_t t = 0; t < hit.size(); ++t)
-        if (hit[t]) found.push_back(static_cast<int>(t));
-      first = false;
-    }
-    else
-    {
-      regionTriangles();
-      for (int t : candidates)
-      {
-        if (turned(t)) found.push_back(t);
-      }
-    }
-    std::vector<int> fresh;
-    for (int t : found)
-      for (int c = 0; c < 3; ++c)
-      {
-        const int r = RepOf[SkinTriangles[t][c]];
-        if (!inRegion[r]) inRegion[r] = 1, region.push_back(r), fresh.push_back(r);
-      }
-    lastFound = static_cast<int>(found.size());
-    const bool any = !found.empty();
-    if (any)
-      for (int t : found)
-        hit[t] = 0;
-    // Grow by `rings` rings around what was added.
-    for (int ring = 0; ring < Relax.rings; ++ring)
-    {
-      std::vector<int> next;
-      for (int r : fresh)
-        for (int j = RepNbOffsets[r]; j < RepNbOffsets[r + 1]; ++j)
-        {
-          const int q = RepNb[j];
-          if (!inRegion[q]) inRegion[q] = 1, region.push_back(q), next.push_back(q);
-        }
-      fresh.swap(next);
-    }
-    return any;
-  };
-  if (!addTurned()) return false;
-  // Relaxation mends local folds; a frame that turns skin everywhere (every FAP at the end of
-  // its range at once) is not one, and would only cost time.
-  if (lastFound > Relax.maxTriangles) return false;
-  // What is judged: triangles folded over (turned more than 90 degrees), then the worst turn,
-  // over the triangles of the region (only they can change), at the given positions.
-  auto countTurned = [&](const std::vector<V3>& at)
+                         const auto& tri = M.triangles[t];
+                         Hit[t] = (moved(tri[0]) || moved(tri[1]) || moved(tri[2])) && turned(t);
+                       }
+                     });
+    for (size_t t = 0; t < Hit.size(); ++t)
+      if (Hit[t]) found.push_back(static_cast<int>(t));
+    First = false;
+  }
+  else
   {
-    int count = 0;
-    double worst = 1;
     regionTriangles();
-    for (int t : candidates)
+    for (int t : Candidates)
     {
-      const auto& tri = SkinTriangles[t];
-      const V3& a = at[tri[0]];
-      const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
-      const double l = norm(nrm);
-      const double c = l > 0 ? dot(nrm, SkinNormal0[t]) / l : -1.0;
-      if (c < 0) ++count;
-      worst = std::min(worst, c);
+      if (turned(t)) found.push_back(t);
     }
-    return std::make_pair(count, -worst);
-  };
-  const std::vector<V3> before = pos; // a relaxation that does not help is taken back
-  // Pinned: the feature points of the FAPs this frame sends (they must move exactly); the
-  // others may give way.
+  }
+  std::vector<int> fresh;
+  for (int t : found)
+    for (int c = 0; c < 3; ++c)
+    {
+      const int r = M.repOf[M.triangles[t][c]];
+      if (!InRegion[r]) InRegion[r] = 1, Region.push_back(r), fresh.push_back(r);
+    }
+  LastFound = static_cast<int>(found.size());
+  const bool any = !found.empty();
+  if (any)
+    for (int t : found)
+      Hit[t] = 0;
+  // Grow by `rings` rings around what was added.
+  for (int ring = 0; ring < Relax.rings; ++ring)
+  {
+    std::vector<int> next;
+    for (int r : fresh)
+      for (int j = M.nbOffsets[r]; j < M.nbOffsets[r + 1]; ++j)
+      {
+        const int q = M.nb[j];
+        if (!InRegion[q]) InRegion[q] = 1, Region.push_back(q), next.push_back(q);
+      }
+    fresh.swap(next);
+  }
+  return any;
+}
+
+void FoldRelaxation::pin(const std::vector<char>& sent, const std::vector<int>& fpSamples,
+                         int numPoints, const std::vector<char>& isLip)
+{
   // A feature point is pinned with the small disc around it where eq. 3 is nearly a
   // translation: a single pinned vertex would pull a spike out of the relaxed skin.
-  std::vector<char> pinned(RepCount, 0);
-  for (size_t k = 0; k < EqFaps.size(); ++k)
-    if (SlotCentreVec[k][0] != 0 || SlotCentreVec[k][1] != 0 || SlotCentreVec[k][2] != 0)
-      for (int j = EqPinStart[k]; j < EqPinStart[k + 1]; ++j)
-        pinned[EqPin[j]] = 1;
+  Pinned = sent;
   // Every feature point keeps where the frame's FAPs put it (sent or not: lips the frame does
   // not move stay where the neutral face has them).
-  for (int s : FpSample)
-    if (s >= 0 && s < NumPoints) pinned[RepOf[s]] = 1;
+  for (int s : fpSamples)
+    if (s >= 0 && s < numPoints) Pinned[M.repOf[s]] = 1;
   // Skin the frame has not moved stays still while the region is smoothed (areas a FAP does not
   // weigh stay at rest, as the tables say): the smoothing reshapes the moving skin only. The
-  // untangling below keeps the feature points and a still lip only.
-  std::vector<char> anchored = pinned;
-  for (int i = 0; i < NumPoints; ++i)
+  // untangling keeps the feature points and a still lip only.
+  Anchored = Pinned;
+  for (int i = 0; i < numPoints; ++i)
     if (!moved(i))
     {
-      pinned[RepOf[i]] = 1;
-      if (RepIsLip[RepOf[i]]) anchored[RepOf[i]] = 1;
+      Pinned[M.repOf[i]] = 1;
+      if (isLip[M.repOf[i]]) Anchored[M.repOf[i]] = 1;
     }
+}
 
-  std::vector<V3> disp(RepCount), next;
-  for (int r = 0; r < RepCount; ++r)
-    disp[r] = sub(pos[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
+void FoldRelaxation::smooth()
+{
+  Disp.resize(M.classes);
+  std::vector<V3> next;
+  for (int r = 0; r < M.classes; ++r)
+    Disp[r] = sub(Pos[M.point[M.pointStart[r]]], M.neutral[M.point[M.pointStart[r]]]);
   int iterations = 0, grown = 0;
   while (iterations < Relax.maxIterations)
   {
     // Jacobi passes over the region: each free vertex halfway to its neighbours' mean.
     for (int pass = 0; pass < 4 && iterations < Relax.maxIterations; ++pass, ++iterations)
     {
-      next.assign(region.size(), V3{0, 0, 0});
-      for (size_t k = 0; k < region.size(); ++k)
+      next.assign(Region.size(), V3{0, 0, 0});
+      for (size_t k = 0; k < Region.size(); ++k)
       {
-        const int r = region[k];
-        if (pinned[r] || RepNbOffsets[r] == RepNbOffsets[r + 1])
+        const int r = Region[k];
+        if (Pinned[r] || M.nbOffsets[r] == M.nbOffsets[r + 1])
         {
-          next[k] = disp[r];
+          next[k] = Disp[r];
           continue;
         }
         V3 m{0, 0, 0};
-        for (int j = RepNbOffsets[r]; j < RepNbOffsets[r + 1]; ++j)
-          m = add(m, disp[RepNb[j]]);
-        m = scale(m, 1.0 / (RepNbOffsets[r + 1] - RepNbOffsets[r]));
-        next[k] = scale(add(disp[r], m), 0.5);
+        for (int j = M.nbOffsets[r]; j < M.nbOffsets[r + 1]; ++j)
+          m = add(m, Disp[M.nb[j]]);
+        m = scale(m, 1.0 / (M.nbOffsets[r + 1] - M.nbOffsets[r]));
+        next[k] = scale(add(Disp[r], m), 0.5);
       }
-      for (size_t k = 0; k < region.size(); ++k)
-        disp[region[k]] = next[k];
+      for (size_t k = 0; k < Region.size(); ++k)
+        Disp[Region[k]] = next[k];
     }
-    for (int r : region)
-      for (int j = RepPointStart[r]; j < RepPointStart[r + 1]; ++j)
-        pos[RepPoint[j]] = add(Neutral[RepPoint[j]], disp[r]);
+    for (int r : Region)
+      for (int j = M.pointStart[r]; j < M.pointStart[r + 1]; ++j)
+        Pos[M.point[j]] = add(M.neutral[M.point[j]], Disp[r]);
     const bool more = addTurned();
     if (more && ++grown > Relax.maxExtraRings) break; // the fold is not a local one
     if (more)
     {
       // Still folded: the fold reaches further than the region; let one more ring give way.
-      const size_t before = region.size();
+      const size_t before = Region.size();
       for (size_t k = 0; k < before; ++k)
-        for (int j = RepNbOffsets[region[k]]; j < RepNbOffsets[region[k] + 1]; ++j)
+        for (int j = M.nbOffsets[Region[k]]; j < M.nbOffsets[Region[k] + 1]; ++j)
         {
-          const int q = RepNb[j];
-          if (!inRegion[q]) inRegion[q] = 1, region.push_back(q);
+          const int q = M.nb[j];
+          if (!InRegion[q]) InRegion[q] = 1, Region.push_back(q);
         }
     }
     if (!more) break;
   }
-  // Untangling, where the smoothing leaves a fold (a spike at a pinned feature point, skin
-  // pressed against still skin): each free vertex of a triangle still turned over moves halfway
-  // to the mean of the other corners of its turned triangles (a triangle whose corners move
-  // alike keeps its neutral orientation). Only those vertices move, still skin among them:
-  // skin pressed by a moving neighbour gives way where it would otherwise fold.
-  auto untangle = [&](std::vector<V3>& at, int maxIt)
+}
+
+void FoldRelaxation::untangle(std::vector<V3>& at, int maxIt,
+                              const std::function<void(std::vector<V3>&)>& contacts)
+{
+  for (int r : Region)
+    Disp[r] = sub(at[M.point[M.pointStart[r]]], M.neutral[M.point[M.pointStart[r]]]);
+  auto isTurned = [&](int t)
   {
-    for (int r : region)
-      disp[r] = sub(at[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
-    auto isTurned = [&](int t)
+    const auto& tri = M.triangles[t];
+    const V3& a = at[tri[0]];
+    return dot(cross(sub(at[tri[1]], a), sub(at[tri[2]], a)), M.normal0[t]) < 0;
+  };
+  // The turned triangles, all of the region's rescanned after the contact rules (which may
+  // move any lip or lid vertex); between them only the triangles around moved vertices.
+  std::vector<int> turnedList;
+  auto rescan = [&]()
+  {
+    turnedList.clear();
+    regionTriangles();
+    for (int t : Candidates)
     {
-      const auto& tri = SkinTriangles[t];
-      const V3& a = at[tri[0]];
-      return dot(cross(sub(at[tri[1]], a), sub(at[tri[2]], a)), SkinNormal0[t]) < 0;
-    };
-    // The turned triangles, all of the region's rescanned after the contact rules (which may
-    // move any lip or lid vertex); between them only the triangles around moved vertices.
-    std::vector<int> turnedList;
-    auto rescan = [&]()
+      if (isTurned(t)) turnedList.push_back(t);
+    }
+  };
+  rescan();
+  std::vector<V3> acc(M.classes, V3{0, 0, 0});
+  std::vector<int> cnt(M.classes, 0);
+  std::vector<int> touched;
+  size_t fewest = turnedList.size();
+  int sinceFewer = 0;
+  bool held = true; // the contact rules hold at `at`
+  // The contact rules every few steps (each is a pass over the lips and lids); an untangling
+  // that has not reduced the turned triangles for kPatience steps is stuck.
+  constexpr int kContactEvery = 4, kPatience = 100;
+  // The turned list again after `moved` representatives moved: only the triangles around them
+  // can have turned or come back.
+  std::vector<int> next;
+  auto recheck = [&](const std::vector<int>& moved)
+  {
+    next.clear();
+    for (int t : turnedList)
+      Hit[t] = 3;
+    for (int r : moved)
+      for (int j = M.triStart[r]; j < M.triStart[r + 1]; ++j)
+        if (!Hit[M.tri[j]]) Hit[M.tri[j]] = 2;
+    for (int t : turnedList)
     {
-      turnedList.clear();
-      regionTriangles();
-      for (int t : candidates)
+      Hit[t] = 0;
+      if (isTurned(t)) next.push_back(t);
+    }
+    for (int r : moved)
+      for (int j = M.triStart[r]; j < M.triStart[r + 1]; ++j)
       {
-        if (isTurned(t)) turnedList.push_back(t);
-      }
-    };
-    rescan();
-    std::vector<V3> acc(RepCount, V3{0, 0, 0});
-    std::vector<int> cnt(RepCount, 0);
-    std::vector<int> touched;
-    size_t fewest = turnedList.size();
-    int sinceFewer = 0;
-    bool held = true; // the contact rules hold at `at`
-    // The contact rules every few steps (each is a pass over the lips and lids); an untangling
-    // that has not reduced the turned triangles for kPatience steps is stuck.
-    constexpr int kContactEvery = 4, kPatience = 100;
-    // The turned list again after `moved` representatives moved: only the triangles around
-    // them can have turned or come back.
-    std::vector<int> next;
-    auto recheck = [&](const std::vector<int>& moved)
-    {
-      next.clear();
-      for (int t : turnedList)
-        hit[t] = 3;
-      for (int r : moved)
-        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-          if (!hit[RepTri[j]]) hit[RepTri[j]] = 2;
-      for (int t : turnedList)
-      {
-        hit[t] = 0;
+        const int t = M.tri[j];
+        if (Hit[t] != 2) continue;
+        Hit[t] = 0;
         if (isTurned(t)) next.push_back(t);
       }
-      for (int r : moved)
-        for (int j = RepTriStart[r]; j < RepTriStart[r + 1]; ++j)
-        {
-          const int t = RepTri[j];
-          if (hit[t] != 2) continue;
-          hit[t] = 0;
-          if (isTurned(t)) next.push_back(t);
-        }
-      turnedList.swap(next);
-    };
-    std::vector<int> changed;
-    auto holdContacts = [&]()
-    {
-      contacts(at);
-      changed.clear();
-      for (int r : region)
-      {
-        const V3 d = sub(at[RepPoint[RepPointStart[r]]], Neutral[RepPoint[RepPointStart[r]]]);
-        if (d != disp[r]) disp[r] = d, changed.push_back(r);
-      }
-      recheck(changed);
-      held = true;
-    };
-    for (int it = 1; it <= maxIt; ++it)
-    {
-      if (turnedList.empty())
-      {
-        if (held) break;
-        holdContacts(); // mended; does it stay mended with the lips and lids held?
-        if (turnedList.empty()) break;
-      }
-      touched.clear();
-      for (int t : turnedList)
-      {
-        const auto& tri = SkinTriangles[t];
-        const int rr[3] = {RepOf[tri[0]], RepOf[tri[1]], RepOf[tri[2]]};
-        for (int c = 0; c < 3; ++c)
-        {
-          if (anchored[rr[c]]) continue;
-          if (!inRegion[rr[c]])
-          {
-            inRegion[rr[c]] = 1, region.push_back(rr[c]);
-            disp[rr[c]] =
-                sub(at[RepPoint[RepPointStart[rr[c]]]], Neutral[RepPoint[RepPointStart[rr[c]]]]);
-          }
-          if (!cnt[rr[c]]) touched.push_back(rr[c]);
-          acc[rr[c]] = add(acc[rr[c]], add(disp[rr[(c + 1) % 3]], disp[rr[(c + 2) % 3]]));
-          cnt[rr[c]] += 2;
-        }
-      }
-      if (touched.empty()) break; // every turned triangle is held by feature points
-      for (int r : touched)
-      {
-        disp[r] = scale(add(disp[r], scale(acc[r], 1.0 / cnt[r])), 0.5);
-        acc[r] = V3{0, 0, 0};
-        cnt[r] = 0;
-        for (int j = RepPointStart[r]; j < RepPointStart[r + 1]; ++j)
-          at[RepPoint[j]] = add(Neutral[RepPoint[j]], disp[r]);
-      }
-      held = false;
-      // The contact rules hold along the way (and at the end), so what is mended stays mended
-      // after them.
-      recheck(touched);
-      if (it % kContactEvery == 0) holdContacts();
-      if (turnedList.size() < fewest)
-        fewest = turnedList.size(), sinceFewer = 0;
-      else if (++sinceFewer >= kPatience)
-        break; // stuck
-    }
-    if (!held) contacts(at);
+    turnedList.swap(next);
   };
-  // Three ways out, the best kept: the smoothing alone, the smoothing then the untangling, the
-  // untangling alone (from the frame as eq. 3 left it); if none folds less, the frame stays.
-  contacts(pos);
-  std::vector<V3> mended = pos, direct = before;
-  untangle(mended, Relax.untangleIterations);
-  if (countTurned(mended).first > 0) untangle(direct, Relax.untangleIterations);
-  // How each way out is judged, over the triangles of the final region (only they can differ):
-  // fewest triangles turned over first; among equals the least stretched (the largest stretch
-  // of an edge against its neutral length: an untangling that mends a fold by pulling a vertex
-  // far, skin torn into a long thin sliver, is not taken), then the least turned. One pass per
-  // candidate; the region and the neutral edge lengths are the same for all four.
-  regionTriangles();
-  std::vector<std::array<double, 3>> neutralEdge(candidates.size());
-  for (size_t k = 0; k < candidates.size(); ++k)
+  std::vector<int> changed;
+  auto holdContacts = [&]()
   {
-    const auto& tri = SkinTriangles[candidates[k]];
+    contacts(at);
+    changed.clear();
+    for (int r : Region)
+    {
+      const V3 d = sub(at[M.point[M.pointStart[r]]], M.neutral[M.point[M.pointStart[r]]]);
+      if (d != Disp[r]) Disp[r] = d, changed.push_back(r);
+    }
+    recheck(changed);
+    held = true;
+  };
+  for (int it = 1; it <= maxIt; ++it)
+  {
+    if (turnedList.empty())
+    {
+      if (held) break;
+      holdContacts(); // mended; does it stay mended with the lips and lids held?
+      if (turnedList.empty()) break;
+    }
+    touched.clear();
+    for (int t : turnedList)
+    {
+      const auto& tri = M.triangles[t];
+      const int rr[3] = {M.repOf[tri[0]], M.repOf[tri[1]], M.repOf[tri[2]]};
+      for (int c = 0; c < 3; ++c)
+      {
+        if (Anchored[rr[c]]) continue;
+        if (!InRegion[rr[c]])
+        {
+          InRegion[rr[c]] = 1, Region.push_back(rr[c]);
+          Disp[rr[c]] =
+              sub(at[M.point[M.pointStart[rr[c]]]], M.neutral[M.point[M.pointStart[rr[c]]]]);
+        }
+        if (!cnt[rr[c]]) touched.push_back(rr[c]);
+        acc[rr[c]] = add(acc[rr[c]], add(Disp[rr[(c + 1) % 3]], Disp[rr[(c + 2) % 3]]));
+        cnt[rr[c]] += 2;
+      }
+    }
+    if (touched.empty()) break; // every turned triangle is held by feature points
+    for (int r : touched)
+    {
+      Disp[r] = scale(add(Disp[r], scale(acc[r], 1.0 / cnt[r])), 0.5);
+      acc[r] = V3{0, 0, 0};
+      cnt[r] = 0;
+      for (int j = M.pointStart[r]; j < M.pointStart[r + 1]; ++j)
+        at[M.point[j]] = add(M.neutral[M.point[j]], Disp[r]);
+    }
+    held = false;
+    // The contact rules hold along the way (and at the end), so what is mended stays mended
+    // after them.
+    recheck(touched);
+    if (it % kContactEvery == 0) holdContacts();
+    if (turnedList.size() < fewest)
+      fewest = turnedList.size(), sinceFewer = 0;
+    else if (++sinceFewer >= kPatience)
+      break; // stuck
+  }
+  if (!held) contacts(at);
+}
+
+int FoldRelaxation::countFoldedOver(const std::vector<V3>& at)
+{
+  int count = 0;
+  regionTriangles();
+  for (int t : Candidates)
+  {
+    const auto& tri = M.triangles[t];
+    const V3& a = at[tri[0]];
+    const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
+    const double l = norm(nrm);
+    const double c = l > 0 ? dot(nrm, M.normal0[t]) / l : -1.0;
+    if (c < 0) ++count;
+  }
+  return count;
+}
+
+const std::vector<V3>* FoldRelaxation::best(const std::vector<V3>& before,
+                                            const std::vector<V3>& smoothed,
+                                            const std::vector<V3>& mended,
+                                            const std::vector<V3>& direct)
+{
+  // Judged over the triangles of the final region (only they can differ): fewest triangles
+  // turned over first; among equals the least stretched (the largest stretch of an edge against
+  // its neutral length: an untangling that mends a fold by pulling a vertex far, skin torn into
+  // a long thin sliver, is not taken), then the least turned. One pass per candidate; the
+  // region and the neutral edge lengths are the same for all four.
+  regionTriangles();
+  std::vector<std::array<double, 3>> neutralEdge(Candidates.size());
+  for (size_t k = 0; k < Candidates.size(); ++k)
+  {
+    const auto& tri = M.triangles[Candidates[k]];
     for (int c = 0; c < 3; ++c)
-      neutralEdge[k][c] = norm(sub(Neutral[tri[c]], Neutral[tri[(c + 1) % 3]]));
+      neutralEdge[k][c] = norm(sub(M.neutral[tri[c]], M.neutral[tri[(c + 1) % 3]]));
   }
   auto score = [&](const std::vector<V3>& at)
   {
     int count = 0;
     double worst = 1, stretched = 0;
-    for (size_t k = 0; k < candidates.size(); ++k)
+    for (size_t k = 0; k < Candidates.size(); ++k)
     {
-      const auto& tri = SkinTriangles[candidates[k]];
+      const auto& tri = M.triangles[Candidates[k]];
       const V3& a = at[tri[0]];
       const V3 nrm = cross(sub(at[tri[1]], a), sub(at[tri[2]], a));
       const double l = norm(nrm);
-      const double c = l > 0 ? dot(nrm, SkinNormal0[candidates[k]]) / l : -1.0;
+      const double c = l > 0 ? dot(nrm, M.normal0[Candidates[k]]) / l : -1.0;
       if (c < 0) ++count;
       worst = std::min(worst, c);
       for (int e = 0; e < 3; ++e)
@@ -1795,12 +1827,49 @@ bool RigModel::relaxFolds(std::vector<V3>& pos,
     }
     return std::make_tuple(count, stretched, -worst);
   };
-  auto best = score(before);
-  const double stretchLimit = std::max(Relax.maxStretch, std::get<1>(best));
+  auto bestScore = score(before);
+  const double stretchLimit = std::max(Relax.maxStretch, std::get<1>(bestScore));
   const std::vector<V3>* chosen = &before;
-  for (const std::vector<V3>* c : {&pos, &mended, &direct})
-    if (const auto k = score(*c); k < best && (c == &pos || std::get<1>(k) <= stretchLimit))
-      best = k, chosen = c;
+  for (const std::vector<V3>* c : {&smoothed, &mended, &direct})
+    if (const auto k = score(*c);
+        k < bestScore && (c == &smoothed || std::get<1>(k) <= stretchLimit))
+      bestScore = k, chosen = c;
+  return chosen;
+}
+} // namespace rigmodel
+
+bool RigModel::relaxFolds(std::vector<V3>& pos,
+                          const std::function<void(std::vector<V3>&)>& contacts) const
+{
+  using namespace rigmodel;
+  if (Relax.maxIterations <= 0 || SkinTriangles.empty()) return false;
+  const FoldMesh mesh{Neutral,      SkinTriangles, SkinNormal0, RepOf,  RepPointStart, RepPoint,
+                      RepNbOffsets, RepNb,         RepTriStart, RepTri, RepCount};
+  // The region: the turned triangles where something moved, and rings round them.
+  FoldRelaxation fold(mesh, Relax, pos);
+  if (!fold.addTurned()) return false;
+  // Relaxation mends local folds; a frame that turns skin everywhere (every FAP at the end of
+  // its range at once) is not one, and would only cost time.
+  if (fold.lastFound() > Relax.maxTriangles) return false;
+  const std::vector<V3> before = pos; // a relaxation that does not help is taken back
+  // Pinned: the feature points of the FAPs this frame sends (they must move exactly); the
+  // others may give way.
+  std::vector<char> sent(RepCount, 0);
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+    if (SlotCentreVec[k][0] != 0 || SlotCentreVec[k][1] != 0 || SlotCentreVec[k][2] != 0)
+      for (int j = EqPinStart[k]; j < EqPinStart[k + 1]; ++j)
+        sent[EqPin[j]] = 1;
+  fold.pin(sent, FpSample, NumPoints, RepIsLip);
+  fold.smooth();
+  // Untangling, where the smoothing leaves a fold (a spike at a pinned feature point, skin
+  // pressed against still skin). Three ways out, the best kept: the smoothing alone, the
+  // smoothing then the untangling, the untangling alone (from the frame as eq. 3 left it); if
+  // none folds less, the frame stays.
+  contacts(pos);
+  std::vector<V3> mended = pos, direct = before;
+  fold.untangle(mended, Relax.untangleIterations, contacts);
+  if (fold.countFoldedOver(mended) > 0) fold.untangle(direct, Relax.untangleIterations, contacts);
+  const std::vector<V3>* chosen = fold.best(before, pos, mended, direct);
   if (chosen == &before)
   {
     pos = before;

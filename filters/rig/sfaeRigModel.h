@@ -235,6 +235,16 @@ private:
   bool ApplyLimits = true;
   bool LipContact = true;
 
+  // The steps of a frame's eq. 3 (deform): how many flow steps the values need, the feature
+  // points' paths over them (FlowCentres), every sample's path (into Pos and `displacement`).
+  int flowSteps() const;
+  std::array<double, 3> eq3Increment(int sample, const std::array<double, 3>& p,
+                                     const std::array<double, 3>* centres) const;
+  void flowFeaturePoints(int steps) const;
+  void flowSamples(int steps, std::vector<std::array<double, 3>>& pos, float* displacement) const;
+  // Step 5 of a frame: the jaw's samples rotated about the hinge and moved by `jawT`, by weight.
+  void moveJaw(std::vector<std::array<double, 3>>& pos, double theta,
+               const std::array<double, 3>& jawT) const;
   // relaxation of folds; `contacts` applies the lip and lid contact rules to a set of positions
   bool relaxFolds(std::vector<std::array<double, 3>>& pos,
                   const std::function<void(std::vector<std::array<double, 3>>&)>& contacts) const;

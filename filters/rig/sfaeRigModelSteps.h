@@ -8,6 +8,7 @@
 #include "sfaeRigModel.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -163,5 +164,101 @@ struct TongueRig
   double halfWidth = 0;
 };
 TongueRig tongueRig(const RigModelInput& in, const Samples& samples, const RigConfig& rig);
+
+// The per-frame steps of RigModel::deform that act on the samples' positions `pos`.
+
+/// Step 2: the tongue's borders turn up about its long axis (through the axis sample, along z)
+/// by up to `roll`, the midline stays (a U).
+void rollTongue(std::vector<V3>& pos, const std::vector<int>& samples, int axisSample,
+                double halfWidth, double roll);
+/// Step 3 (and after the relaxation): the upper lip stays in front of the upper teeth, by its
+/// neutral gap at most the clearance.
+void upperLipContact(const TeethMap& teeth, std::vector<V3>& pos);
+/// Step 4: the pupil's diameter changes by `dil` (within pupilMin..pupilMax of the iris); the
+/// iris ring gives way, the sclera stays.
+void dilatePupil(const Eye& e, double dil, double pupilMin, double pupilMax, std::vector<V3>& pos);
+/// Step 4: the eyeball turns (R = Ry(yaw) Rx(pitch) about its centre) and is thrust; returns
+/// its moved centre.
+V3 turnEye(const Eye& e, const FapVector& faps, const Fapu& units, std::vector<V3>& pos);
+/// Step 4 (and after the relaxation): the lids slide over the eyeballs centred at `centres`.
+void lidContact(const std::vector<Eye>& eyes, const std::array<V3, 2>& centres,
+                std::vector<V3>& pos);
+/// Step 5: the jaw's translation by its thrust and shift FAPs.
+V3 jawTranslation(const FapVector& faps, int thrustFap, int shiftFap, const Fapu& units);
+/// Step 6 (and after the relaxation): the lower lip stays in front of the lower teeth where the
+/// jaw (rotated by the angle of cosine jc and sine js about the hinge, moved by jawT) has taken
+/// them.
+void lowerLipContact(const TeethMap& teeth, const V3& hinge, const V3& axis, double jc, double js,
+                     const V3& jawT, std::vector<V3>& pos);
+
+/// What the relaxation of folds reads of the rig: the neutral samples, the skin's triangles and
+/// the coincidence classes with their points, neighbours and skin triangles.
+struct FoldMesh
+{
+  const std::vector<V3>& neutral;
+  const std::vector<std::array<int, 3>>& triangles;
+  const std::vector<V3>& normal0;
+  const std::vector<int>& repOf;
+  const std::vector<int>&pointStart, &point;
+  const std::vector<int>&nbOffsets, &nb;
+  const std::vector<int>&triStart, &tri;
+  int classes;
+};
+
+/// Step 7 of a frame, the relaxation of the skin where triangles turned over, as the steps
+/// RigModel::relaxFolds takes on the positions `pos` (mesh points first): find the turned
+/// triangles and the region round them (addTurned), pin what must not move (pin), smooth the
+/// region's displacement (smooth), untangle what stays folded (untangle), keep the best of the
+/// ways out (best).
+class FoldRelaxation
+{
+public:
+  FoldRelaxation(const FoldMesh& mesh, const RigRelaxation& relax, std::vector<V3>& pos);
+  /// Adds the triangles turned beyond relax.maxTurnDegrees, with relax.rings rings of classes
+  /// round them, to the region (the first time over all the skin where something moved, then
+  /// over the region's triangles); whether it found any.
+  bool addTurned();
+  int lastFound() const { return LastFound; } ///< triangles the last addTurned found
+  const std::vector<int>& region() const { return Region; }
+  /// The classes that stay while the region is smoothed: `sent` (the pins of the FAPs this
+  /// frame sends), the feature points, everything the frame has not moved. The untangling keeps
+  /// the sent pins, the feature points and the still lips (`isLip` per class) only.
+  void pin(const std::vector<char>& sent, const std::vector<int>& fpSamples, int numPoints,
+           const std::vector<char>& isLip);
+  const std::vector<char>& pinned() const { return Pinned; }
+  /// Jacobi passes over the region's displacement, the region growing while a fold persists
+  /// (at most relax.maxExtraRings rings); moves `pos`.
+  void smooth();
+  /// Each free vertex of a triangle still turned over moves halfway to the mean of the other
+  /// corners of its turned triangles, at most `maxIt` times, the contact rules held along the
+  /// way; moves `at`.
+  void untangle(std::vector<V3>& at, int maxIt,
+                const std::function<void(std::vector<V3>&)>& contacts);
+  /// The region's triangles turned over (more than 90 degrees) at `at`.
+  int countFoldedOver(const std::vector<V3>& at);
+  /// The way out that folds least (then stretches least, then turns least); `before` unless
+  /// one folds less.
+  const std::vector<V3>* best(const std::vector<V3>& before, const std::vector<V3>& smoothed,
+                              const std::vector<V3>& mended, const std::vector<V3>& direct);
+
+private:
+  bool turned(size_t t) const;
+  bool moved(int i) const;
+  /// Candidates := the skin triangles of the region's classes, each once.
+  void regionTriangles();
+
+  const FoldMesh& M;
+  const RigRelaxation& Relax;
+  std::vector<V3>& Pos;
+  double CosLimit;
+  std::vector<char> InRegion;
+  std::vector<int> Region;
+  std::vector<char> Hit; ///< per triangle: scratch marks, 0 between the steps
+  std::vector<int> Candidates;
+  bool First = true;
+  int LastFound = 0;
+  std::vector<char> Pinned, Anchored;
+  std::vector<V3> Disp; ///< per class: its displacement, shared by smoothing and untangling
+};
 
 } // namespace sfae::rigmodel

@@ -496,3 +496,188 @@ TEST(RigModelSteps, TongueRollsAboutItsAxis)
   EXPECT_TRUE(none.samples.empty());
   EXPECT_EQ(none.axisSample, -1);
 }
+
+TEST(RigModelSteps, TongueRollTurnsTheBordersUpAndKeepsTheMidline)
+{
+  std::vector<V3> pos = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 0.5, 0}};
+  const double roll = 0.3;
+  rm::rollTongue(pos, {1, 2, 3}, 0, 1.0, roll);
+  EXPECT_NEAR(pos[1][0], std::cos(roll), 1e-15);
+  EXPECT_NEAR(pos[1][1], std::sin(roll), 1e-15); // the left border up
+  EXPECT_NEAR(pos[2][1], std::sin(roll), 1e-15); // and the right one
+  EXPECT_EQ(pos[3], (V3{0, 0.5, 0}));            // on the midline: no turn
+}
+
+TEST(RigModelSteps, LipsArePushedOutOfTheTeethOnly)
+{
+  rm::TeethMap teeth;
+  teeth.x0 = -1, teeth.y0 = -1, teeth.cell = 1, teeth.nx = 2, teeth.ny = 2;
+  teeth.zmax = {0, 0, 0, 0}; // the teeth's front at z = 0
+  teeth.lipSamples = {0, 1};
+  teeth.lipGap = {0.1, 0.1};
+  std::vector<V3> pos = {{0, 0, -0.5}, {0, 0, 2}};
+  rm::upperLipContact(teeth, pos);
+  EXPECT_EQ(pos[0][2], 0.1); // pushed to the gap
+  EXPECT_EQ(pos[1][2], 2.0); // in front already
+  // The lower lip: the same in the teeth's frame, here moved by the jaw.
+  std::vector<V3> low = {{0, 0, -0.5 + 3}};
+  rm::TeethMap lower = teeth;
+  lower.lipSamples = {0};
+  lower.lipGap = {0.1};
+  rm::lowerLipContact(lower, {0, 0, 0}, {1, 0, 0}, 1, 0, {0, 0, 3}, low);
+  EXPECT_NEAR(low[0][2], 3.1, 1e-12);
+}
+
+TEST(RigModelSteps, EyesTurnDilateAndHoldTheLids)
+{
+  rm::Eye e;
+  e.centre = {0, 0, 0};
+  e.axis = {0, 0, 1};
+  e.radius = 1;
+  e.pupilAngle = 0.2;
+  e.irisAngle = 0.5;
+  e.yawFap = 23;
+  e.pitchFap = 25;
+  e.thrustFap = 27;
+  e.dilateFap = 29;
+  e.samples = {0, 1};
+  e.pupil = {0};
+  e.iris = {1};
+  std::vector<V3> pos = {{std::sin(0.1), 0, std::cos(0.1)}, {std::sin(0.5), 0, std::cos(0.5)}};
+  // Dilating moves the pupil's point outward in angle; the iris edge stays.
+  std::vector<V3> dilated = pos;
+  rm::dilatePupil(e, 0.1, 0.2, 0.8, dilated);
+  EXPECT_GT(std::atan2(dilated[0][0], dilated[0][2]), 0.1);
+  EXPECT_NEAR(std::atan2(dilated[1][0], dilated[1][2]), 0.5, 1e-12);
+  // Turning with no FAPs leaves it; yaw turns it about y.
+  sfae::FapVector faps{};
+  const sfae::Fapu units{1, 6, 4, 3, 5};
+  std::vector<V3> turned = pos;
+  EXPECT_EQ(rm::turnEye(e, faps, units, turned), e.centre);
+  EXPECT_EQ(turned, pos);
+  faps[e.yawFap - 1] = 1e4;
+  rm::turnEye(e, faps, units, turned);
+  EXPECT_NEAR(std::hypot(turned[0][0], turned[0][1], turned[0][2]), 1, 1e-12);
+  EXPECT_NE(turned[0], pos[0]);
+  // A lid inside the sphere is pushed forward onto it.
+  e.lids = {0};
+  e.lidRadius = {1.2};
+  std::vector<V3> lid = {{0, 0, 0.5}};
+  rm::lidContact({e}, {V3{0, 0, 0}, V3{0, 0, 0}}, lid);
+  EXPECT_NEAR(lid[0][2], 1.2, 1e-12);
+}
+
+TEST(RigModelSteps, JawTranslationFollowsThrustAndShift)
+{
+  sfae::FapVector faps{};
+  const sfae::Fapu units{1, 6, 4, 3, 5};
+  EXPECT_EQ(rm::jawTranslation(faps, 14, 15, units), (V3{0, 0, 0}));
+  faps[14 - 1] = 1024; // thrust_jaw by one MNS0 forward
+  const V3 t = rm::jawTranslation(faps, 14, 15, units);
+  EXPECT_NEAR(std::hypot(t[0], t[1], t[2]), 1024 * units.unitSize(sfae::fap(14).unit), 1e-12);
+  EXPECT_GT(t[2], 0);
+}
+
+namespace
+{
+// A flat 5 x 5 grid of skin facing +z, each point its own class, as the relaxation reads it.
+struct Grid
+{
+  std::vector<V3> neutral;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<V3> normal0;
+  std::vector<int> repOf, pointStart, point, nbOffsets, nb, triStart, tri;
+  rm::FoldMesh mesh() const
+  {
+    return {neutral,
+            triangles,
+            normal0,
+            repOf,
+            pointStart,
+            point,
+            nbOffsets,
+            nb,
+            triStart,
+            tri,
+            static_cast<int>(neutral.size())};
+  }
+};
+Grid grid()
+{
+  Grid g;
+  const int N = 5;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i)
+      g.neutral.push_back({double(i), double(j), 0});
+  for (int j = 0; j + 1 < N; ++j)
+    for (int i = 0; i + 1 < N; ++i)
+    {
+      const int a = j * N + i, b = a + 1, c = a + N + 1, d = a + N;
+      g.triangles.push_back({a, b, c});
+      g.triangles.push_back({a, c, d});
+    }
+  g.normal0.assign(g.triangles.size(), V3{0, 0, 1});
+  const int n = N * N;
+  std::vector<std::set<int>> adj(n);
+  std::vector<std::vector<int>> tris(n);
+  for (size_t t = 0; t < g.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c)
+    {
+      adj[g.triangles[t][c]].insert(g.triangles[t][(c + 1) % 3]);
+      adj[g.triangles[t][(c + 1) % 3]].insert(g.triangles[t][c]);
+      tris[g.triangles[t][c]].push_back(static_cast<int>(t));
+    }
+  g.nbOffsets.push_back(0);
+  g.triStart.push_back(0);
+  for (int r = 0; r < n; ++r)
+  {
+    g.repOf.push_back(r);
+    g.pointStart.push_back(r);
+    g.point.push_back(r);
+    g.nb.insert(g.nb.end(), adj[r].begin(), adj[r].end());
+    g.nbOffsets.push_back(static_cast<int>(g.nb.size()));
+    g.tri.insert(g.tri.end(), tris[r].begin(), tris[r].end());
+    g.triStart.push_back(static_cast<int>(g.tri.size()));
+  }
+  g.pointStart.push_back(n);
+  return g;
+}
+} // namespace
+
+TEST(RigModelSteps, FoldRelaxationFindsSmoothsAndUntanglesAFold)
+{
+  const Grid g = grid();
+  const rm::FoldMesh mesh = g.mesh();
+  sfae::RigRelaxation relax;
+  relax.enabled = true;
+  relax.untangleIterations = 50;
+  const int centre = 12;
+  std::vector<V3> pos = g.neutral;
+  pos[centre][0] = 3.5; // past its right neighbour: the triangles round it turn over
+  rm::FoldRelaxation fold(mesh, relax, pos);
+  ASSERT_TRUE(fold.addTurned());
+  EXPECT_GT(fold.lastFound(), 0);
+  const auto& region = fold.region();
+  EXPECT_NE(std::find(region.begin(), region.end(), centre), region.end());
+  EXPECT_GT(fold.countFoldedOver(pos), 0);
+  const std::vector<V3> before = pos;
+  // Only the moved centre is free; everything the frame left stays.
+  fold.pin(std::vector<char>(25, 0), {}, 25, std::vector<char>(25, 0));
+  for (int r = 0; r < 25; ++r)
+  {
+    EXPECT_EQ(fold.pinned()[r] != 0, r != centre) << r;
+  }
+  fold.smooth();
+  EXPECT_EQ(fold.countFoldedOver(pos), 0);
+  for (int r = 0; r < 25; ++r)
+    if (r != centre)
+    {
+      EXPECT_EQ(pos[r], g.neutral[r]);
+    }
+  // The untangling alone mends it too; the best way out is not the frame as it was.
+  std::vector<V3> direct = before, mended = pos;
+  const auto noContacts = [](std::vector<V3>&) {};
+  fold.untangle(direct, relax.untangleIterations, noContacts);
+  EXPECT_EQ(fold.countFoldedOver(direct), 0);
+  EXPECT_NE(fold.best(before, pos, mended, direct), &before);
+}
