@@ -1,8 +1,10 @@
-// The steps of RigModel::build (sfaeRigModel.h), in its order: the samples (mesh points, then
-// the feature points that are no vertex), the coincidence classes and the skin's triangles, one
-// eq.-3 slot per FAP with an area of influence, the slots' coupling, the jaw, the eyes, the lips
-// against the teeth and the tongue. Private to the rig: declared here so the unit tests can
-// check each step on its own.
+// The steps of RigModel (sfaeRigModel.h). Of build, in its order: the samples (mesh points,
+// then the feature points that are no vertex), the coincidence classes and the skin's triangles,
+// one eq.-3 slot per FAP with an area of influence, the slots' coupling, the jaw, the eyes, the
+// lips against the teeth and the tongue. Of a frame (deform): the steps after eq. 3 that move
+// the samples (tongue, lips against the teeth, eyes and lids, jaw), and the relaxation of folds
+// (FoldRelaxation). Private to the rig: declared here so the unit tests can check each step on
+// its own.
 #pragma once
 
 #include "sfaeRigModel.h"

@@ -1,6 +1,5 @@
-// The sections of loadParams (sfaeFaceParamSteps.h) one by one, on
-// data/face.json and on variations of it: each section reads its keys and
-// refuses the values it promises to refuse.
+// The sections of loadParams (sfaeFaceParamSteps.h) one by one, on data/face.json and on
+// variations of it: each section reads its keys and refuses the values it promises to refuse.
 #include "sfaeDataPath.h"
 #include "sfaeDiagnostics.h"
 #include "sfaeFaceParamSteps.h"
@@ -19,117 +18,118 @@ namespace pr = sfae::face::params;
 using nlohmann::json;
 using sfae::face::Params;
 
-namespace {
-const json &faceJson() {
+namespace
+{
+const json& faceJson()
+{
   static const json j = json::parse(std::ifstream(sfae::dataFile("face.json")));
   return j;
 }
 
-// Params with every section of face.json read up to (not including) `last`,
-// then `last` read from `root`.
-Params readUpTo(const json &root, void (*last)(const pr::Reader &, Params &)) {
+// Params with the sections of `root` read in loadParams' order, up to and including `last`.
+Params readUpTo(const json& root, void (*last)(const pr::Reader&, Params&))
+{
   const pr::Reader r(root, "face.json");
   Params p;
-  for (auto step :
-       {pr::readMesh, pr::readHead, pr::readEyes, pr::readMouth,
-        pr::readNasolabial, pr::readNose, pr::readEars, pr::readBumps,
-        pr::readInnerParts, pr::readAreas, pr::readFeaturePoints,
-        pr::readPalette, pr::readHairVolume}) {
+  for (auto step : {pr::readMesh, pr::readHead, pr::readEyes, pr::readMouth, pr::readNasolabial,
+                    pr::readNose, pr::readEars, pr::readBumps, pr::readInnerParts, pr::readAreas,
+                    pr::readFeaturePoints, pr::readPalette, pr::readHairVolume})
+  {
     step(r, p);
-    if (step == last)
-      break;
+    if (step == last) break;
   }
   return p;
 }
 
-// face.json with one value changed, read up to `last`: the error's message (""
-// when none).
-std::string errorWith(const std::function<void(json &)> &change,
-                      void (*last)(const pr::Reader &, Params &)) {
+// face.json with one value changed, read up to `last`: the error's message ("" when none).
+std::string errorWith(const std::function<void(json&)>& change,
+                      void (*last)(const pr::Reader&, Params&))
+{
   json j = faceJson();
   change(j);
-  try {
+  try
+  {
     readUpTo(j, last);
-  } catch (const sfae::InputError &e) {
+  }
+  catch (const sfae::InputError& e)
+  {
     return e.what();
   }
   return "";
 }
 } // namespace
 
-TEST(FaceParamSteps, ReaderFollowsDottedPathsAndNamesTheKey) {
-  const json j =
-      json::parse(R"({"a": {"2.10": [1, 2], "b": {"c": 3}}, "n": "x"})");
+TEST(FaceParamSteps, ReaderFollowsDottedPathsAndNamesTheKey)
+{
+  const json j = json::parse(R"({"a": {"2.10": [1, 2], "b": {"c": 3}}, "n": "x"})");
   const pr::Reader r(j, "f.json");
   EXPECT_EQ(r.num("a.2.10.1"), 2); // a key with a dot in it
   EXPECT_EQ(r.num("a.b.c"), 3);
   EXPECT_EQ(r.numOr("a", "missing", 7.0), 7.0);
-  try {
+  try
+  {
     r.num("n");
     FAIL() << "no error";
-  } catch (const sfae::InputError &e) {
-    EXPECT_NE(std::string(e.what()).find("key 'n': expected a number"),
-              std::string::npos)
+  }
+  catch (const sfae::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("key 'n': expected a number"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(r.positive("a.missing"), sfae::InputError);
   EXPECT_THROW(r.fixed<3>("a.2.10"), sfae::InputError);
 }
 
-TEST(FaceParamSteps, MeshSpacingStaysInItsRange) {
+TEST(FaceParamSteps, MeshSpacingStaysInItsRange)
+{
   const Params p = readUpTo(faceJson(), pr::readMesh);
   EXPECT_GE(p.colFace, 0.1);
   EXPECT_LE(p.colBack, 10);
-  EXPECT_NE(
-      errorWith([](json &j) { j["mesh"]["column_spacing"]["face"] = 0.001; },
-                pr::readMesh)
-          .find("mesh.column_spacing.face"),
-      std::string::npos);
+  EXPECT_NE(errorWith([](json& j) { j["mesh"]["column_spacing"]["face"] = 0.001; }, pr::readMesh)
+                .find("mesh.column_spacing.face"),
+            std::string::npos);
 }
 
-TEST(FaceParamSteps, HeadKeepsItsHeightsInOrder) {
+TEST(FaceParamSteps, HeadKeepsItsHeightsInOrder)
+{
   const Params p = readUpTo(faceJson(), pr::readHead);
   EXPECT_LT(p.neckBottomY, p.skullStartY);
   EXPECT_LT(p.hairlineY, p.crownY);
-  EXPECT_NE(
-      errorWith([](json &j) { j["head"]["hairline_y"] = 1000; }, pr::readHead)
-          .find("head.hairline_y"),
-      std::string::npos);
-  EXPECT_NE(
-      errorWith([](json &j) { j["head"]["dome_exponent"] = 100; }, pr::readHead)
-          .find("head.dome_exponent"),
-      std::string::npos);
+  EXPECT_NE(errorWith([](json& j) { j["head"]["hairline_y"] = 1000; }, pr::readHead)
+                .find("head.hairline_y"),
+            std::string::npos);
+  EXPECT_NE(errorWith([](json& j) { j["head"]["dome_exponent"] = 100; }, pr::readHead)
+                .find("head.dome_exponent"),
+            std::string::npos);
 }
 
-TEST(FaceParamSteps, EyesRefuseLidsThatCrossAndPupilsWiderThanTheIris) {
+TEST(FaceParamSteps, EyesRefuseLidsThatCrossAndPupilsWiderThanTheIris)
+{
   const Params p = readUpTo(faceJson(), pr::readEyes);
   EXPECT_LT(p.irisRadius, p.eyeballRadius);
-  EXPECT_EQ(p.upperLidCover,
-            faceJson()["eyes"]["upper_lid_cover"].get<double>());
-  EXPECT_NE(errorWith([](json &j) { j["eyes"]["upper_lid_cover"] = 0.6; },
-                      pr::readEyes)
+  EXPECT_EQ(p.upperLidCover, faceJson()["eyes"]["upper_lid_cover"].get<double>());
+  EXPECT_NE(errorWith([](json& j) { j["eyes"]["upper_lid_cover"] = 0.6; }, pr::readEyes)
                 .find("eyes.upper_lid_cover"),
             std::string::npos);
-  EXPECT_NE(
-      errorWith([](json &j) { j["eyes"]["pupil_to_iris"] = 1.0; }, pr::readEyes)
-          .find("eyes.pupil_to_iris"),
-      std::string::npos);
+  EXPECT_NE(errorWith([](json& j) { j["eyes"]["pupil_to_iris"] = 1.0; }, pr::readEyes)
+                .find("eyes.pupil_to_iris"),
+            std::string::npos);
   // Files written before the lid cover read as lids tangent to the iris.
   json j = faceJson();
   j["eyes"].erase("lower_lid_cover");
   EXPECT_EQ(readUpTo(j, pr::readEyes).lowerLidCover, 0.0);
 }
 
-TEST(FaceParamSteps, MouthsVermilionRingIsOneOfItsRings) {
+TEST(FaceParamSteps, MouthsVermilionRingIsOneOfItsRings)
+{
   const Params p = readUpTo(faceJson(), pr::readMouth);
   EXPECT_GE(p.vermilionRing, 1);
   EXPECT_LT(p.vermilionRing, static_cast<int>(p.mouthRings.size()));
-  EXPECT_NE(errorWith([](json &j) { j["mouth"]["vermilion_ring"] = 99; },
-                      pr::readMouth)
+  EXPECT_NE(errorWith([](json& j) { j["mouth"]["vermilion_ring"] = 99; }, pr::readMouth)
                 .find("mouth.vermilion_ring"),
             std::string::npos);
   EXPECT_NE(errorWith(
-                [](json &j) {
+                [](json& j) {
                   j["mouth"]["ring_heights"] = {1, 0.5, 2, 3};
                 },
                 pr::readMouth)
@@ -137,75 +137,76 @@ TEST(FaceParamSteps, MouthsVermilionRingIsOneOfItsRings) {
             std::string::npos);
 }
 
-TEST(FaceParamSteps, NasolabialRingLiesBeyondTheVermilion) {
+TEST(FaceParamSteps, NasolabialRingLiesBeyondTheVermilion)
+{
   const Params p = readUpTo(faceJson(), pr::readNasolabial);
   EXPECT_GT(p.nasolabialRing, p.vermilionRing);
-  EXPECT_NE(errorWith(
-                [](json &j) {
-                  j["nasolabial"]["ring"] = j["mouth"]["vermilion_ring"];
-                },
-                pr::readNasolabial)
+  EXPECT_NE(errorWith([](json& j) { j["nasolabial"]["ring"] = j["mouth"]["vermilion_ring"]; },
+                      pr::readNasolabial)
                 .find("nasolabial.ring"),
             std::string::npos);
 }
 
-TEST(FaceParamSteps, NoseCurvesArePositive) {
+TEST(FaceParamSteps, NoseCurvesArePositive)
+{
   const Params p = readUpTo(faceJson(), pr::readNose);
   EXPECT_GE(p.noseHalfWidth.x.size(), 2u);
-  EXPECT_NE(errorWith([](json &j) { j["nose"]["half_width_by_y"][0][1] = 0; },
-                      pr::readNose)
+  EXPECT_NE(errorWith([](json& j) { j["nose"]["half_width_by_y"][0][1] = 0; }, pr::readNose)
                 .find("nose.half_width_by_y"),
             std::string::npos);
 }
 
-TEST(FaceParamSteps, EarsAreReadWithTheirRelief) {
+TEST(FaceParamSteps, EarsAreReadWithTheirRelief)
+{
   const Params p = readUpTo(faceJson(), pr::readEars);
   EXPECT_GT(p.earS, 0);
   EXPECT_GT(p.earProtrusion, 0);
   EXPECT_GE(p.earRings.size(), 3u);
-  EXPECT_NE(errorWith([](json &j) { j["ears"].erase("tragus"); }, pr::readEars)
-                .find("ears.tragus"),
+  EXPECT_NE(errorWith([](json& j) { j["ears"].erase("tragus"); }, pr::readEars).find("ears.tragus"),
             std::string::npos);
 }
 
-TEST(FaceParamSteps, BumpsOffTheMidlineAreMirrored) {
+TEST(FaceParamSteps, BumpsOffTheMidlineAreMirrored)
+{
   const Params p = readUpTo(faceJson(), pr::readBumps);
-  const json &list = faceJson()["bumps"]["list"];
+  const json& list = faceJson()["bumps"]["list"];
   ASSERT_EQ(p.bumps.size(), list.size());
-  for (size_t i = 0; i < list.size(); ++i) {
+  for (size_t i = 0; i < list.size(); ++i)
+  {
     EXPECT_EQ(p.bumps[i].name, list[i]["name"].get<std::string>());
     EXPECT_EQ(p.bumps[i].mirror, list[i]["centre"][0].get<double>() != 0);
-    EXPECT_EQ(p.bumps[i].angle,
-              list[i].contains("angle") ? list[i]["angle"].get<double>() : 0.0);
+    EXPECT_EQ(p.bumps[i].angle, list[i].contains("angle") ? list[i]["angle"].get<double>() : 0.0);
   }
-  EXPECT_NE(errorWith([](json &j) { j["bumps"]["list"][0]["name"] = 3; },
-                      pr::readBumps)
+  EXPECT_NE(errorWith([](json& j) { j["bumps"]["list"][0]["name"] = 3; }, pr::readBumps)
                 .find("bumps.list.0.name"),
             std::string::npos);
 }
 
-TEST(FaceParamSteps, InnerPartsHavePositiveSizes) {
+TEST(FaceParamSteps, InnerPartsHavePositiveSizes)
+{
   const Params p = readUpTo(faceJson(), pr::readInnerParts);
   EXPECT_GT(p.teethHeight, 0);
   EXPECT_GT(p.tongueLength, 0);
   EXPECT_GT(p.cavityDepth, 0);
-  EXPECT_NE(
-      errorWith([](json &j) { j["cavity"]["depth"] = -1; }, pr::readInnerParts)
-          .find("cavity.depth"),
-      std::string::npos);
+  EXPECT_NE(errorWith([](json& j) { j["cavity"]["depth"] = -1; }, pr::readInnerParts)
+                .find("cavity.depth"),
+            std::string::npos);
 }
 
-TEST(FaceParamSteps, AreasPlaceTheBrowBetweenItsEnds) {
+TEST(FaceParamSteps, AreasPlaceTheBrowBetweenItsEnds)
+{
   const Params p = readUpTo(faceJson(), pr::readAreas);
   EXPECT_LT(p.browInnerS, p.browOuterS);
   EXPECT_GT(p.foreheadHalfWidth, 0);
 }
 
-TEST(FaceParamSteps, FeaturePointTargetsStayOnTheHead) {
+TEST(FaceParamSteps, FeaturePointTargetsStayOnTheHead)
+{
   const Params p = readUpTo(faceJson(), pr::readFeaturePoints);
   EXPECT_EQ(p.targets.size(), faceJson()["feature_points"]["targets"].size());
   bool azimuth = false;
-  for (const auto &t : p.targets) {
+  for (const auto& t : p.targets)
+  {
     EXPECT_GE(t.y, p.neckBottomY);
     EXPECT_LE(t.y, p.crownY);
     azimuth |= t.azimuth;
@@ -213,14 +214,14 @@ TEST(FaceParamSteps, FeaturePointTargetsStayOnTheHead) {
   EXPECT_TRUE(azimuth);
   EXPECT_GT(p.hairOverCrown, 0);
   EXPECT_NE(errorWith(
-                [](json &j) {
+                [](json& j) {
                   j["feature_points"]["targets"]["2.1"] = {0, 1e6};
                 },
                 pr::readFeaturePoints)
                 .find("feature_points.targets.2.1"),
             std::string::npos);
   EXPECT_NE(errorWith(
-                [](json &j) {
+                [](json& j) {
                   j["feature_points"]["targets"]["99.1"] = {0, 0};
                 },
                 pr::readFeaturePoints)
@@ -228,29 +229,31 @@ TEST(FaceParamSteps, FeaturePointTargetsStayOnTheHead) {
             std::string::npos);
 }
 
-TEST(FaceParamSteps, PaletteColoursAreBytes) {
+TEST(FaceParamSteps, PaletteColoursAreBytes)
+{
   const Params p = readUpTo(faceJson(), pr::readPalette);
-  for (const auto &c : {p.skin, p.lips, p.sclera, p.scalp})
-    for (double v : {c.r, c.g, c.b}) {
+  for (const auto& c : {p.skin, p.lips, p.sclera, p.scalp})
+    for (double v : {c.r, c.g, c.b})
+    {
       EXPECT_GE(v, 0);
       EXPECT_LE(v, 255);
     }
   EXPECT_LT(p.browPeakAt, 1);
   EXPECT_NE(errorWith(
-                [](json &j) {
+                [](json& j) {
                   j["palette"]["skin"] = {300, 0, 0};
                 },
                 pr::readPalette)
                 .find("palette.skin"),
             std::string::npos);
   EXPECT_NE(
-      errorWith([](json &j) { j["palette"]["brow_stroke"]["peak_at"] = 1.5; },
-                pr::readPalette)
+      errorWith([](json& j) { j["palette"]["brow_stroke"]["peak_at"] = 1.5; }, pr::readPalette)
           .find("palette.brow_stroke.peak_at"),
       std::string::npos);
 }
 
-TEST(FaceParamSteps, HairVolumeAndTheWholeFile) {
+TEST(FaceParamSteps, HairVolumeAndTheWholeFile)
+{
   const Params p = readUpTo(faceJson(), pr::readHairVolume);
   EXPECT_GT(p.hairEarClearance, 0);
   EXPECT_GT(p.partWidth, 0);

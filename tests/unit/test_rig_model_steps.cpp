@@ -1,5 +1,5 @@
-// The steps of RigModel::build (sfaeRigModelSteps.h) one by one, on the built-in face and on
-// small hand-made inputs: each test checks what its step promises to the next one.
+// The steps of RigModel::build, deform and relaxFolds (sfaeRigModelSteps.h) one by one, on the
+// built-in face and on small hand-made inputs: each test checks what its step promises.
 #include "sfaeDataPath.h"
 #include "sfaeFaceBuilder.h"
 #include "sfaeFaceParams.h"
