@@ -7,7 +7,6 @@ add_executable(sfae
   cmd_render.cpp
   cmd_view.cpp
   info_model.cpp
-  model_build.cpp
   sfaeFrameOptions.cpp
   sfaeFrameWriter.cpp
   sfaeGltfExport.cpp

@@ -1,9 +1,9 @@
 // `sfae info --fap FILE [--json]`: what a .fap file holds, as a player would decode it. The text
 // and JSON forms are printed from one report, so they always say the same; the JSON shape is
 // documented in the README (section "sfae info --fap").
-#include "sfaeDiagnostics.h"
 #include "info_model.h"
 #include "sfaeCommand.h"
+#include "sfaeDiagnostics.h"
 #include "sfaeFapFile.h"
 #include "sfaeMpeg4Tables.h"
 
@@ -30,7 +30,7 @@ struct InfoOptions
   bool interpolateLeftRight = false;
   bool interpolateLips = false;
   bool model = false;
-  std::string parameters; ///< --params: the face parameter file --model builds from
+  sfae::app::ModelOption face; ///< --params: the parameter file of the face --model describes
 };
 
 /// How many frames select each viseme / expression code (select1 or select2).
@@ -181,12 +181,12 @@ void runInfo(const InfoOptions& opt)
   {
     if (!opt.fapPath.empty())
       throw std::runtime_error("info: give either --model or --fap FILE, not both");
-    if (!opt.parameters.empty())
-      sfae::checkReadableFile(opt.parameters, "a face parameter file (JSON)");
-    sfae::app::exitStatus() = printModelInfo(std::cout, opt.json, opt.parameters);
+    if (!opt.face.parameters.empty())
+      sfae::checkReadableFile(opt.face.parameters, "a face parameter file (JSON)");
+    sfae::app::exitStatus() = printModelInfo(std::cout, opt.json, opt.face);
     return;
   }
-  if (!opt.parameters.empty())
+  if (!opt.face.parameters.empty())
     throw std::runtime_error("info: --params describes a built-in face: give it with --model");
   if (opt.fapPath.empty())
     throw std::runtime_error("info: nothing to report on; give --fap FILE or --model");
@@ -212,7 +212,7 @@ sfae::app::CommandRegistrar reg(
       cmd->add_flag("--model", opt->model,
                     "Describe the built-in face: vertices, triangles, parts, areas, FPs, FAPU");
       cmd->add_option(
-          "--params", opt->parameters,
+          "--params", opt->face.parameters,
           "with --model: the face parameter file to build from (default data/face.json)");
       cmd->add_flag("--json", opt->json, "Print the report as JSON (shape: see README)");
       cmd->add_option("--unmasked", opt->unmasked,

@@ -1,12 +1,13 @@
 #include "info_model.h"
 
-#include "model_build.h"
 #include "sfaeMpeg4Tables.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
 #include <nlohmann/json.hpp>
@@ -17,12 +18,12 @@
 #include <map>
 #include <set>
 
-int printModelInfo(std::ostream& out, bool json, const std::string& parameterFile)
+int printModelInfo(std::ostream& out, bool json, const sfae::app::ModelOption& face)
 {
   vtkSmartPointer<vtkPolyData> model;
   try
   {
-    model = sfae::app::buildModel({parameterFile});
+    model = face.neutralModel();
   }
   catch (const std::exception& e)
   {

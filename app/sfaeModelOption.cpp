@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
 namespace sfae::app
@@ -56,7 +57,7 @@ void ModelOption::addTo(CLI::App* cmd)
       ->default_str(dataFile("lattice.json"));
 }
 
-std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
+std::unique_ptr<FacePipeline> ModelOption::assemble() const
 {
   std::unique_ptr<FacePipeline> p;
   if (!lattice.empty())
@@ -97,6 +98,12 @@ std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
     if (!loaded.influenceFile.empty())
       p->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
   }
+  return p;
+}
+
+std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
+{
+  std::unique_ptr<FacePipeline> p = assemble();
   // One neutral update now, so a calibration file or a model the filters cannot use stops the
   // command with its message before a window opens or a file is written.
   try
@@ -109,6 +116,19 @@ std::unique_ptr<FacePipeline> ModelOption::makePipeline() const
     throw InputError(path, 0, std::string("cannot be used as a face model: ") + e.what());
   }
   return p;
+}
+
+vtkSmartPointer<vtkPolyData> ModelOption::neutralModel() const
+{
+  std::unique_ptr<FacePipeline> p = assemble();
+  vtkPolyData* model = p->neutral();
+  if (!model || model->GetNumberOfPoints() == 0)
+    throw std::runtime_error(path.empty() ? "the face source produced no mesh"
+                                          : path + ": the model has no points");
+  // A copy that outlives the pipeline (its producer's output goes with it).
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(model);
+  return out;
 }
 
 std::string ModelOption::displayName() const

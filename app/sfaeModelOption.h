@@ -1,9 +1,11 @@
-// --model: which face the command works on (the generated one unless a file is given).
+// --model: which face the command works on (the generated one unless a file is given), for every
+// command that works on a face model.
 #pragma once
 
 #include "sfaeFacePipeline.h"
 
 #include <CLI/CLI.hpp>
+#include <vtkSmartPointer.h>
 
 #include <memory>
 #include <string>
@@ -22,10 +24,18 @@ struct ModelOption
   std::string lattice;
 
   void addTo(CLI::App* cmd);
-  /// The pipeline on the chosen model. Throws InputError for a missing or unreadable model.
-  /// Warnings and notes of a derived rig go to stderr.
+  /// The pipeline on the chosen model, updated once so that a model or calibration it cannot
+  /// use stops the command here. Throws InputError for a missing or unreadable model, and
+  /// std::runtime_error with the failing stage's message. Warnings and notes of a derived rig go
+  /// to stderr.
   std::unique_ptr<FacePipeline> makePipeline() const;
+  /// The chosen model, neutral, with every array of the model contract; no deformation runs.
+  /// Throws like makePipeline().
+  vtkSmartPointer<vtkPolyData> neutralModel() const;
   std::string displayName() const;
+
+private:
+  std::unique_ptr<FacePipeline> assemble() const;
 };
 
 } // namespace sfae::app

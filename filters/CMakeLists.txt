@@ -12,6 +12,7 @@
 # is private to the build of this project.
 set(sfae_filter_classes
   algorithms/vtkSFAEAuxiliaryDeformFilter
+  algorithms/vtkSFAEEffectFilter
   algorithms/vtkSFAEFaceSource
   algorithms/vtkSFAEFacePipeline
   algorithms/vtkSFAEFapDeformFilter
@@ -33,6 +34,7 @@ set(sfae_filter_sources
   algorithms/sfaeVtkMessages.cpp
   checks/sfaeFoldCheck.cpp
   checks/sfaeModelCheck.cpp
+  config/sfaeCalibrationSlot.cpp
   config/sfaeFeaturePointFile.cpp
   config/sfaeFxCalibration.cpp
   config/sfaeFxJson.cpp
@@ -56,6 +58,7 @@ set(sfae_filter_sources
   rig/sfaeRigModel.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
+  algorithms/sfaeFilterOutput.h
   algorithms/sfaeFxFoldGuard.h
   algorithms/sfaeFxFurrowLine.h
   algorithms/sfaeFxModel.h
@@ -63,6 +66,7 @@ set(sfae_filter_private_headers
   algorithms/sfaeVtkMessages.h
   checks/sfaeFoldCheck.h
   checks/sfaeModelCheck.h
+  config/sfaeCalibrationSlot.h
   config/sfaeFeaturePointFile.h
   config/sfaeFxCalibration.h
   config/sfaeFxJson.h
@@ -88,8 +92,7 @@ set(sfae_filter_private_headers
   rig/sfaeHighLevelFaps.h
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h
-  rig/sfaeRigModelSteps.h
-  rig/sfaeVec3.h)
+  rig/sfaeRigModelSteps.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}

@@ -1,6 +1,7 @@
 #include "sfaeFaceScene.h"
 
 #include "sfaeBackgroundCache.h"
+#include "sfaeMath.h"
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
@@ -388,7 +389,7 @@ void FaceScene::setCamera(CameraPreset preset)
   double frame = 1.1 * height, fy = cy;
   if (preset == CameraPreset::Closeup) frame = 0.55 * height, fy = cy - 0.02 * height;
   if (preset == CameraPreset::Forehead) frame = 0.6 * height, fy = cy + 0.16 * height;
-  const double dist = 0.5 * frame / std::tan(0.5 * 30 * M_PI / 180.0);
+  const double dist = 0.5 * frame / std::tan(0.5 * 30 * kPi / 180.0);
   double dx = 0, dy = 0, dz = 1;
   switch (preset)
   {
@@ -401,8 +402,8 @@ void FaceScene::setCamera(CameraPreset preset)
     dz = 0;
     break;
   case CameraPreset::ThreeQuarter:
-    dx = std::sin(35 * M_PI / 180.0);
-    dz = std::cos(35 * M_PI / 180.0);
+    dx = std::sin(35 * kPi / 180.0);
+    dz = std::cos(35 * kPi / 180.0);
     dy = 0.12;
     break;
   }

@@ -12,55 +12,19 @@
 #include "vtkSFAEWrinkleFilter.h"
 
 #include <vtkAlgorithmOutput.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
-#include <cctype>
 #include <initializer_list>
 #include <stdexcept>
 
 namespace sfae
 {
 
-// The first error any stage reported during an update, without VTK's "vtkX (0x...): " prefix.
-struct FacePipeline::ErrorLog
-{
-  std::string First;
-};
-
-void FacePipeline::watch(vtkAlgorithm* algorithm)
-{
-  if (!this->Errors) this->Errors = std::make_shared<ErrorLog>();
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(this->Errors.get());
-  onError->SetCallback(
-      [](vtkObject*, unsigned long, void* client, void* call)
-      {
-        auto* log = static_cast<ErrorLog*>(client);
-        if (!log->First.empty()) return;
-        std::string msg = call ? static_cast<const char*>(call) : "unknown error";
-        if (const auto p = msg.find("): "); p != std::string::npos) msg = msg.substr(p + 3);
-        while (!msg.empty() && std::isspace(static_cast<unsigned char>(msg.back())))
-          msg.pop_back();
-        log->First = msg;
-      });
-  algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
-  // The executive's own "algorithm returned failure" adds nothing to the stage's message.
-  vtkNew<vtkCallbackCommand> quiet;
-  quiet->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
-  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
-}
-
 void FacePipeline::throwIfFailed()
 {
-  if (this->Errors && !this->Errors->First.empty())
-  {
-    const std::string msg = this->Errors->First;
-    this->Errors->First.clear();
-    throw std::runtime_error(msg);
-  }
+  const std::string message = this->Errors->takeFirstError();
+  if (!message.empty()) throw std::runtime_error(message);
 }
 
 FacePipeline::FacePipeline()
@@ -106,10 +70,11 @@ void FacePipeline::connect(vtkAlgorithmOutput* model)
   this->Wrinkle = vtkSmartPointer<vtkSFAEWrinkleFilter>::New();
   this->HeadPose = vtkSmartPointer<vtkSFAEHeadPoseFilter>::New();
   this->Deform->SetInputConnection(model);
+  this->Errors = std::make_unique<VtkErrorCapture>(VtkErrorCapture::WatchedOnly);
   for (vtkAlgorithm* a : std::initializer_list<vtkAlgorithm*>{
            this->ModelProducer, this->Deform, this->Auxiliary, this->Furrow, this->Normals,
            this->Wrinkle, this->HeadPose})
-    if (a) this->watch(a);
+    if (a) this->Errors->watch(a);
   this->rewire();
 }
 

@@ -37,6 +37,7 @@ class vtkSFAEWrinkleFilter;
 
 namespace sfae
 {
+class VtkErrorCapture;
 
 class SFAEFILTERS_EXPORT FacePipeline
 {
@@ -81,11 +82,11 @@ public:
 private:
   void connect(vtkAlgorithmOutput* model);
   void rewire();
-  void watch(vtkAlgorithm* algorithm);
   void throwIfFailed();
 
-  struct ErrorLog;
-  std::shared_ptr<ErrorLog> Errors;
+  // The first error any stage reported since the last update that threw it (the stages' errors
+  // are recorded instead of printed, also when a renderer drives the update).
+  std::unique_ptr<VtkErrorCapture> Errors;
 
   vtkSmartPointer<vtkSFAEFaceSource> Source;
   vtkSmartPointer<vtkAlgorithm> ModelProducer;

@@ -1,11 +1,14 @@
 #include "sfaeFxModel.h"
 
+#include "sfaeMath.h"
+
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 #include <cmath>
@@ -89,14 +92,8 @@ std::vector<std::array<double, 3>> neutralPositions(vtkPolyData* model)
   return out;
 }
 
-std::optional<std::array<double, 3>>
-neutralFeaturePoint(vtkPolyData* model, int code, const std::vector<std::array<double, 3>>& neutral)
+std::optional<std::array<double, 3>> featurePointPosition(vtkPolyData* model, int code)
 {
-  if (vtkDataArray* fp = model->GetPointData()->GetArray("FeaturePoint"))
-  {
-    for (vtkIdType i = 0; i < fp->GetNumberOfTuples(); ++i)
-      if (static_cast<int>(fp->GetComponent(i, 0)) == code) return neutral[i];
-  }
   vtkDataArray* codes = model->GetFieldData()->GetArray("FeaturePointCodes");
   vtkDataArray* pos = model->GetFieldData()->GetArray("FeaturePointPositions");
   if (codes && pos && pos->GetNumberOfComponents() == 3)
@@ -110,6 +107,17 @@ neutralFeaturePoint(vtkPolyData* model, int code, const std::vector<std::array<d
       }
   }
   return std::nullopt;
+}
+
+std::optional<std::array<double, 3>>
+neutralFeaturePoint(vtkPolyData* model, int code, const std::vector<std::array<double, 3>>& neutral)
+{
+  if (vtkDataArray* fp = model->GetPointData()->GetArray("FeaturePoint"))
+  {
+    for (vtkIdType i = 0; i < fp->GetNumberOfTuples(); ++i)
+      if (static_cast<int>(fp->GetComponent(i, 0)) == code) return neutral[i];
+  }
+  return featurePointPosition(model, code);
 }
 
 ModelKey ModelKey::of(vtkPolyData* model, vtkMTimeType calibrationTime)
@@ -136,18 +144,12 @@ bool ModelKey::operator==(const ModelKey& o) const
          polysTime == o.polysTime && calibrationTime == o.calibrationTime;
 }
 
-} // namespace fx
-} // namespace sfae
-
-namespace sfae
-{
-namespace fx
-{
 std::vector<std::array<double, 3>> neutralNormals(vtkPolyData* model,
                                                   const std::vector<std::array<double, 3>>& neutral)
 {
+  using namespace vec3;
   const vtkIdType n = model->GetNumberOfPoints();
-  std::vector<std::array<double, 3>> out(n, {0.0, 0.0, 0.0});
+  std::vector<V3> out(n, {0.0, 0.0, 0.0});
   if (vtkDataArray* normals = vectorArray(model, "Normals"))
   {
     for (vtkIdType i = 0; i < n; ++i)
@@ -161,26 +163,42 @@ std::vector<std::array<double, 3>> neutralNormals(vtkPolyData* model,
     for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
-        const auto& a = neutral[ids[0]];
-        const auto& b = neutral[ids[k]];
-        const auto& c = neutral[ids[k + 1]];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const double f[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                             u[0] * v[1] - u[1] * v[0]};
+        const V3& a = neutral[ids[0]];
+        const V3 f = cross(sub(neutral[ids[k]], a), sub(neutral[ids[k + 1]], a));
         for (vtkIdType p : {ids[0], ids[k], ids[k + 1]})
           for (int j = 0; j < 3; ++j)
             out[p][j] += f[j];
       }
   }
-  for (auto& v : out)
+  for (V3& v : out)
   {
-    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double len = norm(v);
     if (len > 0)
       for (double& c : v)
         c /= len;
   }
   return out;
 }
+
+void addDisplacement(const std::vector<vtkIdType>& ids, const double* delta, float* points,
+                     float* displacement)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ids.size()),
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType k = begin; k < end; ++k)
+                     {
+                       const vtkIdType i = ids[k];
+                       for (int c = 0; c < 3; ++c)
+                       {
+                         points[3 * i + c] =
+                             static_cast<float>(points[3 * i + c] + delta[3 * k + c]);
+                         displacement[3 * i + c] =
+                             static_cast<float>(displacement[3 * i + c] + delta[3 * k + c]);
+                       }
+                     }
+                   });
+}
+
 } // namespace fx
 } // namespace sfae

@@ -37,6 +37,10 @@ std::optional<Fapu> readFapu(vtkPolyData* model);
 /// upper and middle face, where only the local FAP displacement reaches.
 std::vector<std::array<double, 3>> neutralPositions(vtkPolyData* model);
 
+/// The position of feature point `code` in the FeaturePointCodes/FeaturePointPositions field
+/// arrays (the current one: the deformation filter writes the moved positions), or nullopt.
+std::optional<std::array<double, 3>> featurePointPosition(vtkPolyData* model, int code);
+
 /// The neutral position of a feature point: the neutral position of the vertex whose FeaturePoint
 /// value is `code` when there is one, else the FeaturePointPositions field entry.
 std::optional<std::array<double, 3>>
@@ -61,17 +65,18 @@ struct ModelKey
 /// The point array `name` as 3-component data, or nullptr.
 vtkDataArray* vectorArray(vtkPolyData* model, const char* name);
 
-} // namespace fx
-} // namespace sfae
-
-namespace sfae
-{
-namespace fx
-{
 /// Neutral normals: the model's Normals array when it has one (the face source's normals pass
 /// down the pipeline untouched until vtkSFAEPointNormals), else area-weighted normals of the
 /// neutral positions.
 std::vector<std::array<double, 3>>
 neutralNormals(vtkPolyData* model, const std::vector<std::array<double, 3>>& neutral);
+
+/// Adds `delta` (3 per vertex of `ids`, in their order) to those vertices in `points` and in
+/// `displacement` alike (3 floats per point each): an effect's motion is part of the frame's
+/// local displacement, which the furrows downstream bulge and neutralPositions() takes off.
+/// `ids` names each vertex once, so the vertices are written in parallel.
+void addDisplacement(const std::vector<vtkIdType>& ids, const double* delta, float* points,
+                     float* displacement);
+
 } // namespace fx
 } // namespace sfae

@@ -6,7 +6,6 @@
 
 #include "vtkSFAEPointNormals.h"
 
-#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -25,14 +24,13 @@ inline vtkNew<vtkIntArray> intArray(const char* name, const std::vector<int>& va
   return a;
 }
 
-/// `output` = `mesh` with point normals computed the way the per-frame path does it (the field
-/// data kept: the normals filter passes only point and cell data).
+/// `output` = `mesh` (every array, the field data too) with point normals computed the way the
+/// per-frame path does it.
 inline void setOutputWithNormals(vtkPolyData* mesh, vtkPolyData* output)
 {
   vtkNew<vtkSFAEPointNormals> normals;
   normals->SetInputData(mesh);
   normals->Update();
   output->ShallowCopy(normals->GetOutput());
-  output->GetFieldData()->ShallowCopy(mesh->GetFieldData());
 }
 } // namespace sfae

@@ -3,8 +3,7 @@
 // mean of some feature points plus an offset, or around a position; a raised-cosine falloff
 // 0.5 (1 + cos(pi r)) of the ellipsoidal radius r; optionally one side of the face only, faded in
 // from the midline so that motions toward it do not cross it), per-area weights (areas by name),
-// a direction
-// (a fixed unit vector or the vertex's neutral normal) and an intensity
+// a direction (a fixed unit vector or the vertex's neutral normal) and an intensity
 //
 //     I = clamp( sum_i w_i * part_i(FAP_i) )   in FAP units, then * FAPU(unit) * scale  (cm)
 //
@@ -14,41 +13,34 @@
 // input is never modified), so vtkSFAEFurrowFilter downstream bulges it too; a Displacement array
 // is created when the input has none. Weights are computed once per model from the neutral
 // positions (points - Displacement); per frame only the entries whose intensity is non-zero run.
+// Calibration: data/auxiliary.json, read and re-read as vtkSFAEEffectFilter says. The input needs
+// the SpecificArea point array and the FAPU field array.
 #pragma once
 
 #include "SFAEFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSFAEEffectFilter.h"
 
 #include <memory>
 
-class SFAEFILTERS_EXPORT vtkSFAEAuxiliaryDeformFilter : public vtkPolyDataAlgorithm
+class SFAEFILTERS_EXPORT vtkSFAEAuxiliaryDeformFilter : public vtkSFAEEffectFilter
 {
 public:
   static vtkSFAEAuxiliaryDeformFilter* New();
-  vtkTypeMacro(vtkSFAEAuxiliaryDeformFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSFAEAuxiliaryDeformFilter, vtkSFAEEffectFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The calibration (default sfae::dataFile("auxiliary.json")). Read again when the name
-  /// changes or after ReloadCalibration().
-  vtkSetStringMacro(CalibrationFile);
-  vtkGetStringMacro(CalibrationFile);
-  void ReloadCalibration();
 
   /// Multiplies every auxiliary displacement (0 switches them off). Default 1.
   vtkSetClampMacro(Scale, double, 0.0, 100.0);
   vtkGetMacro(Scale, double);
 
-  /// How many times the per-model precomputation ran.
-  vtkGetMacro(PrecomputeCount, int);
-
 protected:
   vtkSFAEAuxiliaryDeformFilter();
   ~vtkSFAEAuxiliaryDeformFilter() override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ReadCalibration(const std::string& file) override;
+  int Precompute(vtkPolyData* input) override;
+  int Execute(vtkPolyData* input, const double* faps, vtkPolyData* output) override;
 
-  char* CalibrationFile = nullptr;
   double Scale = 1.0;
-  int PrecomputeCount = 0;
 
 private:
   struct Cache;

@@ -3,6 +3,7 @@
 #include "sfaeDataPath.h"
 #include "sfaeDiagnostics.h"
 #include "sfaeFaceBuilder.h"
+#include "sfaeFilterOutput.h"
 #include "sfaeModelArrays.h"
 
 #include "vtkCellArray.h"
@@ -64,7 +65,7 @@ int vtkSFAEFaceSource::RequestData(vtkInformation*, vtkInformationVector**,
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
-    return 0;
+    return sfae::failRequest(output);
   }
 
   const vtkIdType n = static_cast<vtkIdType>(m.points.size());

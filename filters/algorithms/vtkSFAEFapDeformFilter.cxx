@@ -1,14 +1,15 @@
 #include "vtkSFAEFapDeformFilter.h"
 
 #include "sfaeArrayRecycler.h"
+#include "sfaeCalibrationSlot.h"
 #include "sfaeDataPath.h"
+#include "sfaeFilterOutput.h"
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
 #include "sfaeRigConfig.h"
 #include "sfaeRigModel.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -23,7 +24,6 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <stdexcept>
 
@@ -32,19 +32,16 @@ vtkStandardNewMacro(vtkSFAEFapDeformFilter);
 struct vtkSFAEFapDeformFilter::Internals
 {
   sfae::ArrayRecycler Arrays; // output points and displacements, reused once no one holds them
-  // Calibration, keyed by the resolved file names it was read from.
-  std::string InfluencePath, RigidPath, VisemePath, ExpressionPath;
-  std::string Stamp; // modification times of the four files when they were read
-  bool ConfigLoaded = false;
+  // The four calibration files (influence, rigid, visemes, expressions), read together.
+  sfae::CalibrationSlot Calibration;
   sfae::InfluenceConfig InfluenceCfg;
   sfae::RigConfig Rig;
   sfae::HighLevelLibrary HighLevel;
-  int ConfigGeneration = 0;
 
   // The model the rig was built for.
   vtkPolyData* ModelPointer = nullptr;
   vtkMTimeType ModelTime = 0;
-  int ModelGeneration = -1;
+  unsigned long ModelCalibration = 0; // the calibration's stamp
   int ModelWeight = -1;
   bool ModelBuilt = false;
   sfae::RigModel Model;
@@ -58,21 +55,6 @@ struct vtkSFAEFapDeformFilter::Internals
 
 namespace
 {
-// The files' modification times, so an edited calibration is picked up on the next update
-// (the viewer's live tuning) for the price of four stat calls per frame.
-std::string stampOf(const std::vector<std::string>& files)
-{
-  std::string stamp;
-  for (const auto& f : files)
-  {
-    std::error_code ec;
-    const auto t = std::filesystem::last_write_time(f, ec);
-    stamp += ec ? std::string("-") : std::to_string(t.time_since_epoch().count());
-    stamp += ";";
-  }
-  return stamp;
-}
-
 std::string resolve(const char* name, const char* fallback)
 {
   return name && *name ? std::string(name) : sfae::dataFile(fallback);
@@ -177,6 +159,12 @@ vtkSFAEFapDeformFilter::~vtkSFAEFapDeformFilter()
   this->SetRigidFile(nullptr);
   this->SetVisemeFile(nullptr);
   this->SetExpressionFile(nullptr);
+}
+
+void vtkSFAEFapDeformFilter::ReloadCalibration()
+{
+  this->Impl->Calibration.reload();
+  this->Modified();
 }
 
 void vtkSFAEFapDeformFilter::SetFap(int n, double value)
@@ -302,45 +290,39 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro(<< "no input face model");
-    return 0;
+    return sfae::failRequest(output);
   }
 
-  // Calibration: read again only when a file name changed (or the last read failed).
+  // The calibration, read again by the rule of sfaeCalibrationSlot.h.
   const std::string inf = resolve(this->CalibrationFile, "influence.json");
   const std::string rig = resolve(this->RigidFile, "rigid.json");
   const std::string vis = resolve(this->VisemeFile, "visemes.json");
   const std::string exp = resolve(this->ExpressionFile, "expressions.json");
-  const std::string stamp = stampOf({inf, rig, vis, exp});
-  if (!I.ConfigLoaded || inf != I.InfluencePath || rig != I.RigidPath || vis != I.VisemePath ||
-      exp != I.ExpressionPath || stamp != I.Stamp)
+  const auto error = I.Calibration.ensure({inf, rig, vis, exp},
+                                          [&]
+                                          {
+                                            I.ModelBuilt = false;
+                                            // Into locals first, so a bad file leaves none of the
+                                            // four half replaced.
+                                            sfae::RigConfig rigid = sfae::loadRigConfig(rig);
+                                            sfae::InfluenceConfig influence =
+                                                sfae::loadInfluenceConfig(inf, rigid.rigidFaps);
+                                            sfae::HighLevelLibrary highLevel;
+                                            sfae::loadVisemes(vis, highLevel);
+                                            sfae::loadExpressions(exp, highLevel);
+                                            I.Rig = std::move(rigid);
+                                            I.InfluenceCfg = std::move(influence);
+                                            I.HighLevel = std::move(highLevel);
+                                          });
+  if (error)
   {
-    I.ConfigLoaded = false;
-    I.ModelBuilt = false;
-    try
-    {
-      I.Rig = sfae::loadRigConfig(rig);
-      I.InfluenceCfg = sfae::loadInfluenceConfig(inf, I.Rig.rigidFaps);
-      I.HighLevel = sfae::HighLevelLibrary{};
-      sfae::loadVisemes(vis, I.HighLevel);
-      sfae::loadExpressions(exp, I.HighLevel);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro(<< e.what());
-      return 0;
-    }
-    I.InfluencePath = inf;
-    I.RigidPath = rig;
-    I.VisemePath = vis;
-    I.ExpressionPath = exp;
-    I.Stamp = stamp;
-    I.ConfigLoaded = true;
-    ++I.ConfigGeneration;
+    vtkErrorMacro(<< *error);
+    return sfae::failRequest(output);
   }
 
   // The rig: rebuilt when the model, the calibration or the weight function changed.
   if (!I.ModelBuilt || I.ModelPointer != input || I.ModelTime != input->GetMTime() ||
-      I.ModelGeneration != I.ConfigGeneration || I.ModelWeight != this->WeightFunction)
+      I.ModelCalibration != I.Calibration.stamp() || I.ModelWeight != this->WeightFunction)
   {
     I.ModelBuilt = false;
     I.Influences.clear();
@@ -352,7 +334,7 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
     catch (const std::exception& e)
     {
       vtkErrorMacro(<< e.what());
-      return 0;
+      return sfae::failRequest(output);
     }
     I.Neutral = vtkSmartPointer<vtkFloatArray>::New();
     I.Neutral->SetName("NeutralPoints");
@@ -362,7 +344,7 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
       I.Neutral->SetTuple(i, input->GetPoint(i));
     I.ModelPointer = input;
     I.ModelTime = input->GetMTime();
-    I.ModelGeneration = I.ConfigGeneration;
+    I.ModelCalibration = I.Calibration.stamp();
     I.ModelWeight = this->WeightFunction;
     I.ModelBuilt = true;
   }
@@ -387,14 +369,11 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   I.Model.deform(I.Effective, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0),
                  displacement->GetPointer(0), fps->GetPointer(0));
 
-  output->CopyStructure(input);
+  sfae::passInputThrough(input, output);
   output->SetPoints(points);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
   output->GetPointData()->AddArray(displacement);
   output->GetPointData()->AddArray(I.Neutral);
 
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
   vtkNew<vtkDoubleArray> values;
   values->SetName("FAPValues");
   values->SetNumberOfTuples(sfae::kNumFaps);

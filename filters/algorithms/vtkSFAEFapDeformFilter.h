@@ -17,10 +17,13 @@
 // FAPs 1 and 2) = the effective values after FAP 1/2 blending, read by every filter
 // downstream; field "FeaturePointPositions" replaced by the moved positions.
 //
-// The per-model work (who is influenced, by how much) is done once and redone only when the
-// input model (pointer or MTime), a calibration file (its name or its modification time on
-// disk) or the weight function changes. Note that editing a file on disk does not Modified()
-// the filter: call Modified() (or change a FAP) to make the pipeline re-execute.
+// The four calibration files are read again when a file name changes, when a file's
+// modification time on disk changes, or after ReloadCalibration() (the rule of every filter that
+// reads calibration, sfaeCalibrationSlot.h). The per-model work (who is influenced, by how much)
+// is done once and redone only when the input model (pointer or MTime), the calibration or the
+// weight function changes. Editing a file on disk does not Modified() the filter: call
+// Modified() (or change a FAP) to make the pipeline re-execute. A failed update (a bad file, a
+// model the rig cannot use) reports why, leaves the output empty and returns 0.
 #pragma once
 
 #include "SFAEFiltersModule.h"
@@ -75,6 +78,8 @@ public:
   vtkGetStringMacro(VisemeFile);
   vtkSetStringMacro(ExpressionFile);
   vtkGetStringMacro(ExpressionFile);
+  /// Reads the four files again on the next update, even if they look unchanged.
+  void ReloadCalibration();
 
   /// Low-level FAP n (3..68), marked as sent (and so defined) in the frame. Modified() only on
   /// change.

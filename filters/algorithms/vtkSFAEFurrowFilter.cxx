@@ -1,19 +1,15 @@
 #include "vtkSFAEFurrowFilter.h"
 
 #include "sfaeArrayRecycler.h"
-#include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxFoldGuard.h"
 #include "sfaeFxFurrowLine.h"
 #include "sfaeFxModel.h"
+#include "sfaeMath.h"
 
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkIdTypeArray.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -22,14 +18,11 @@
 
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 
 vtkStandardNewMacro(vtkSFAEFurrowFilter);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 // One furrow as it applies to one model: the zone-B vertices with their static factor
 // K1 * areaWeight * 0.5 (1 + cos(pi d)) * (1 - exp(-d'/K2)) and their neutral normal.
 struct FurrowVertices
@@ -46,26 +39,29 @@ struct vtkSFAEFurrowFilter::Cache
 {
   sfae::ArrayRecycler arrays; // output points and arrays, reused once no one holds them
   sfae::fx::FoldGuard guard;  // the model's triangles, so no bulge turns skin over
-  sfae::fx::CalibrationSlot<sfae::fx::FurrowCalibration> slot;
-  sfae::fx::ModelKey key;
+  std::optional<sfae::fx::FurrowCalibration> calibration;
   int smoothing = -1; // LineSmoothingIterations the cache was built with
   std::vector<FurrowVertices> furrows;
 };
 
-vtkSFAEFurrowFilter::vtkSFAEFurrowFilter() : State(std::make_unique<Cache>())
+vtkSFAEFurrowFilter::vtkSFAEFurrowFilter()
+    : vtkSFAEEffectFilter("furrows.json"), State(std::make_unique<Cache>())
 {
-  this->SetCalibrationFile(sfae::dataFile("furrows.json").c_str());
+  this->PassThroughWithout("Displacement", 3);
+  this->RequirePointArray("SpecificArea");
+  this->RequireFieldArray("FAPU");
 }
 
-vtkSFAEFurrowFilter::~vtkSFAEFurrowFilter()
+vtkSFAEFurrowFilter::~vtkSFAEFurrowFilter() = default;
+
+void vtkSFAEFurrowFilter::ReadCalibration(const std::string& file)
 {
-  this->SetCalibrationFile(nullptr);
+  this->State->calibration = sfae::fx::loadFurrowCalibration(file);
 }
 
-void vtkSFAEFurrowFilter::ReloadCalibration()
+bool vtkSFAEFurrowFilter::PrecomputeSettingsChanged()
 {
-  this->State->slot.calibration.reset();
-  this->Modified();
+  return this->State->smoothing != this->LineSmoothingIterations;
 }
 
 namespace
@@ -148,13 +144,10 @@ FurrowVertices precomputeFurrow(const sfae::fx::FurrowSpec& spec, const ModelGeo
       if (g.area[i] == id) w = weight;
     if (w <= 0) continue;
     const auto& p = g.neutral[i];
-    const double dist =
-        std::sqrt((p[0] - (*fp)[0]) * (p[0] - (*fp)[0]) + (p[1] - (*fp)[1]) * (p[1] - (*fp)[1]) +
-                  (p[2] - (*fp)[2]) * (p[2] - (*fp)[2]));
-    const double d = dist / radius;
+    const double d = sfae::vec3::distance(p, *fp) / radius;
     if (d >= 1) continue;
     const double dLine = sfae::fx::distanceToSegments(p, line);
-    const double f = spec.K1 * w * 0.5 * (1 + std::cos(kPi * d)) * (1 - std::exp(-dLine / k2));
+    const double f = spec.K1 * w * sfae::raisedCosine(d) * (1 - std::exp(-dLine / k2));
     if (!(f > 0)) continue;
     fv.ids.push_back(i);
     fv.factor.push_back(static_cast<float>(f));
@@ -166,87 +159,54 @@ FurrowVertices precomputeFurrow(const sfae::fx::FurrowSpec& spec, const ModelGeo
 
 } // namespace
 
-int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-                                     vtkInformationVector* outputVector)
+int vtkSFAEFurrowFilter::Precompute(vtkPolyData* input)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
-
-  std::array<double, sfae::kNumFaps> faps{};
-  vtkDataArray* inDisp = sfae::fx::vectorArray(input, "Displacement");
-  if (!sfae::fx::readFapValues(input, faps) || !inDisp || input->GetNumberOfPoints() == 0)
-  {
-    vtkDebugMacro(<< "no FAPValues or Displacement: nothing to bulge, input passed through");
-    return 1;
-  }
-
   Cache& st = *this->State;
-  if (const auto error = st.slot.ensure(this->CalibrationFile ? this->CalibrationFile : "",
-                                        &sfae::fx::loadFurrowCalibration))
+  st.furrows.clear();
+  vtkDataArray* areaArray = input->GetPointData()->GetArray("SpecificArea");
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<int> area(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    area[i] = static_cast<int>(areaArray->GetComponent(i, 0));
+  const sfae::Fapu fapu = *sfae::fx::readFapu(input);
+  const auto neutral = sfae::fx::neutralPositions(input);
+  const auto normals = sfae::fx::neutralNormals(input, neutral);
+
+  const ModelGeometry geometry{input, area, neutral, normals, fapu, this->LineSmoothingIterations};
+  for (const sfae::fx::FurrowSpec& spec : st.calibration->furrows)
   {
-    vtkErrorMacro(<< *error);
-    output->Initialize(); // never a partial result
-    return 0;
+    std::string problem;
+    FurrowVertices fv = precomputeFurrow(spec, geometry, problem);
+    if (!problem.empty())
+      vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' " << problem);
+    if (fv.spec) st.furrows.push_back(std::move(fv));
   }
+  st.guard.build(input, neutral);
+  for (FurrowVertices& fv : st.furrows)
+    fv.guarded = st.guard.watch(fv.ids);
+  st.smoothing = this->LineSmoothingIterations;
+  return 1;
+}
 
-  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.slot.stamp);
-  if (key != st.key || st.smoothing != this->LineSmoothingIterations)
-  {
-    st.furrows.clear();
-    st.key = sfae::fx::ModelKey();
-    vtkDataArray* areaArray = input->GetPointData()->GetArray("SpecificArea");
-    const auto fapu = sfae::fx::readFapu(input);
-    if (!areaArray || !fapu)
-    {
-      vtkErrorMacro(<< "the input lacks the model arrays the furrows need ("
-                    << (!areaArray ? "point array SpecificArea" : "field array FAPU") << ")");
-      output->Initialize(); // never a partial result
-      return 0;
-    }
-    const vtkIdType n = input->GetNumberOfPoints();
-    std::vector<int> area(n);
-    for (vtkIdType i = 0; i < n; ++i)
-      area[i] = static_cast<int>(areaArray->GetComponent(i, 0));
-    const auto neutral = sfae::fx::neutralPositions(input);
-    const auto normals = sfae::fx::neutralNormals(input, neutral);
-
-    const ModelGeometry geometry{input,   area,  neutral,
-                                 normals, *fapu, this->LineSmoothingIterations};
-    for (const sfae::fx::FurrowSpec& spec : st.slot.calibration->furrows)
-    {
-      std::string problem;
-      FurrowVertices fv = precomputeFurrow(spec, geometry, problem);
-      if (!problem.empty())
-        vtkWarningMacro(<< spec.source << ": furrow '" << spec.name << "' " << problem);
-      if (fv.spec) st.furrows.push_back(std::move(fv));
-    }
-    st.guard.build(input, neutral);
-    for (FurrowVertices& fv : st.furrows)
-      fv.guarded = st.guard.watch(fv.ids);
-    st.key = key;
-    st.smoothing = this->LineSmoothingIterations;
-    ++this->PrecomputeCount;
-  }
-
+int vtkSFAEFurrowFilter::Execute(vtkPolyData* input, const double* faps, vtkPolyData* output)
+{
+  Cache& st = *this->State;
+  vtkDataArray* inDisp = sfae::fx::vectorArray(input, "Displacement");
   // Per frame: h = |dx| * factor * gate along the neutral normal.
   vtkSmartPointer<vtkPoints> points = st.arrays.pointsCopyOf(input->GetPoints());
-  vtkSmartPointer<vtkDataArray> disp = st.arrays.copyOf(inDisp);
+  vtkSmartPointer<vtkFloatArray> disp = st.arrays.copyOf(inDisp);
   vtkSmartPointer<vtkFloatArray> bulge =
       st.arrays.floats("FurrowBulge", 1, input->GetNumberOfPoints());
   bulge->Fill(0);
+  float* p = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
 
   for (const FurrowVertices& fv : st.furrows)
   {
-    const double drive = fv.spec->drive.evaluate(faps.data());
+    const double drive = fv.spec->drive.evaluate(faps);
     const double gate = std::min(1.0, std::max(0.0, drive / fv.spec->driveFull));
     const double scale = gate * this->BulgeScale;
     if (scale <= 0) continue;
-    // The heights in parallel (the hot part reads the displacement), then one serial pass that
-    // writes them, so no two threads ever touch the same VTK array.
+    // The heights in parallel: reading the displacement is the hot part.
     std::vector<double> height(fv.ids.size(), 0.0);
     vtkSMPTools::For(0, static_cast<vtkIdType>(fv.ids.size()),
                      [&](vtkIdType begin, vtkIdType end)
@@ -266,25 +226,16 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     for (size_t k = 0; k < fv.ids.size(); ++k)
       for (int c = 0; c < 3; ++c)
         delta[3 * k + c] = height[k] * fv.normal[3 * k + c];
-    const std::vector<double> kept = st.guard.keep(
-        fv.guarded, static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0), delta);
-    for (size_t k = 0; k < fv.ids.size(); ++k)
-      height[k] *= kept[k];
+    const std::vector<double> kept = st.guard.keep(fv.guarded, p, delta);
     for (size_t k = 0; k < fv.ids.size(); ++k)
     {
-      const vtkIdType i = fv.ids[k];
-      double p[3], d[3];
-      points->GetPoint(i, p);
-      disp->GetTuple(i, d);
+      height[k] *= kept[k];
       for (int c = 0; c < 3; ++c)
-      {
-        p[c] += height[k] * fv.normal[3 * k + c];
-        d[c] += height[k] * fv.normal[3 * k + c];
-      }
-      points->SetPoint(i, p);
-      disp->SetTuple(i, d);
-      bulge->SetValue(i, bulge->GetValue(i) + static_cast<float>(height[k]));
+        delta[3 * k + c] = height[k] * fv.normal[3 * k + c];
     }
+    sfae::fx::addDisplacement(fv.ids, delta.data(), p, disp->GetPointer(0));
+    for (size_t k = 0; k < fv.ids.size(); ++k)
+      bulge->SetValue(fv.ids[k], bulge->GetValue(fv.ids[k]) + static_cast<float>(height[k]));
   }
   output->SetPoints(points);
   output->GetPointData()->AddArray(disp);
@@ -295,12 +246,9 @@ int vtkSFAEFurrowFilter::RequestData(vtkInformation*, vtkInformationVector** inp
 void vtkSFAEFurrowFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(none)")
-     << "\n";
   os << indent << "BulgeScale: " << this->BulgeScale << "\n";
   os << indent << "LineSmoothingIterations: " << this->LineSmoothingIterations << "\n";
-  os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
-  if (this->State->slot.calibration)
-    os << indent << "Furrows: " << this->State->slot.calibration->furrows.size() << " loaded, "
+  if (this->State->calibration)
+    os << indent << "Furrows: " << this->State->calibration->furrows.size() << " loaded, "
        << this->State->furrows.size() << " on the current model\n";
 }

@@ -23,27 +23,23 @@
 //
 // Output: the points moved, the Displacement array with the bulge added (a new array; the input
 // is never modified) and a point array FurrowBulge (float, h in cm; 0 outside zone B).
-// Calibration: data/furrows.json (see its comments and sfaeFxCalibration.h).
+// Calibration: data/furrows.json (see its comments and sfaeFxCalibration.h), read and re-read as
+// vtkSFAEEffectFilter says. An input without a Displacement array has nothing to bulge and passes
+// through; the input needs the SpecificArea point array and the FAPU field array.
 #pragma once
 
 #include "SFAEFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSFAEEffectFilter.h"
 
 #include <memory>
 #include <string>
 
-class SFAEFILTERS_EXPORT vtkSFAEFurrowFilter : public vtkPolyDataAlgorithm
+class SFAEFILTERS_EXPORT vtkSFAEFurrowFilter : public vtkSFAEEffectFilter
 {
 public:
   static vtkSFAEFurrowFilter* New();
-  vtkTypeMacro(vtkSFAEFurrowFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSFAEFurrowFilter, vtkSFAEEffectFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The calibration (default sfae::dataFile("furrows.json")). Read again when the name changes
-  /// or after ReloadCalibration().
-  vtkSetStringMacro(CalibrationFile);
-  vtkGetStringMacro(CalibrationFile);
-  void ReloadCalibration();
 
   /// Multiplies every bulge (0 switches the furrows off, 1 is the calibration). Default 1.
   vtkSetClampMacro(BulgeScale, double, 0.0, 100.0);
@@ -54,18 +50,16 @@ public:
   vtkSetClampMacro(LineSmoothingIterations, int, 0, 1000);
   vtkGetMacro(LineSmoothingIterations, int);
 
-  /// How many times the per-model precomputation ran (tests check it runs once per model).
-  vtkGetMacro(PrecomputeCount, int);
-
 protected:
   vtkSFAEFurrowFilter();
   ~vtkSFAEFurrowFilter() override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ReadCalibration(const std::string& file) override;
+  int Precompute(vtkPolyData* input) override;
+  int Execute(vtkPolyData* input, const double* faps, vtkPolyData* output) override;
+  bool PrecomputeSettingsChanged() override;
 
-  char* CalibrationFile = nullptr;
   double BulgeScale = 1.0;
   int LineSmoothingIterations = 8;
-  int PrecomputeCount = 0;
 
 private:
   struct Cache;

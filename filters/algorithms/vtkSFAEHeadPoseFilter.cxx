@@ -1,16 +1,16 @@
 #include "vtkSFAEHeadPoseFilter.h"
 
 #include "sfaeArrayRecycler.h"
-#include "sfaeInfluenceWeight.h"
+#include "sfaeFilterOutput.h"
+#include "sfaeFxModel.h"
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -135,50 +135,32 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  sfae::passInputThrough(input, output);
   const vtkIdType n = input->GetNumberOfPoints();
-  if (n == 0) return 1;
-
-  vtkFieldData* fd = input->GetFieldData();
-  vtkDataArray* faps = fd->GetArray("FAPValues");
-  if (!faps || faps->GetNumberOfValues() < sfae::kNumFaps)
+  std::array<double, sfae::kNumFaps> faps{};
+  if (n == 0 || !sfae::fx::readFapValues(input, faps))
   {
-    vtkDebugMacro(<< "no FAPValues field: the head stays at rest");
+    vtkDebugMacro(<< "no points or no FAPValues field: the head stays at rest");
     return 1;
   }
   auto value = [&](const char* name)
-  {
-    const int number = *sfae::fapByName(name);
-    const double v = faps->GetComponent(number - 1, 0) * sfae::kAngleUnit;
-    return std::isfinite(v) ? v : 0.0;
-  };
+  { return faps[*sfae::fapByName(name) - 1] * sfae::kAngleUnit; };
   const double pitch = value("head_pitch"), yaw = value("head_yaw"), roll = value("head_roll");
   if (pitch == 0 && yaw == 0 && roll == 0) return 1;
 
-  vtkDataArray* codes = fd->GetArray("FeaturePointCodes");
-  vtkDataArray* positions = fd->GetArray("FeaturePointPositions");
   auto featurePoint = [&](int code, double p[3])
   {
-    if (!codes || !positions || positions->GetNumberOfComponents() != 3) return false;
-    for (vtkIdType k = 0; k < codes->GetNumberOfTuples(); ++k)
-      if (static_cast<int>(codes->GetComponent(k, 0)) == code)
-      {
-        positions->GetTuple(k, p);
-        return true;
-      }
-    return false;
+    const auto at = sfae::fx::featurePointPosition(input, code);
+    if (at) std::copy(at->begin(), at->end(), p);
+    return at.has_value();
   };
   double pivot[3] = {0, 0, 0};
   const int spine = sfae::fap(*sfae::fapByName("head_pitch")).featurePoint;
-  const bool found = featurePoint(spine, pivot);
-  if (!found)
+  if (!featurePoint(spine, pivot))
   {
     vtkErrorMacro(<< "the model has no feature point " << sfae::featurePointName(spine)
                   << " (FeaturePointCodes/FeaturePointPositions): no centre of head rotation");
-    return 0;
+    return sfae::failRequest(output);
   }
 
   double full[3][3];
@@ -220,7 +202,7 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
     const double top = edgeHeight(z);
     if (this->NeckFadeLength <= 0 || y >= top) return 1.0;
     if (y <= bottom || top <= bottom) return 0.0;
-    return sfae::smoothRamp((y - bottom) / (top - bottom));
+    return sfae::smoothstep(bottom, top, y);
   };
   // The weights follow the neutral face (an open jaw does not take the chin out of the head).
   vtkDataArray* neutral = input->GetPointData()->GetArray("NeutralPoints");
@@ -315,6 +297,8 @@ int vtkSFAEHeadPoseFilter::RequestData(vtkInformation*, vtkInformationVector** i
   output->SetPoints(outPts);
   if (inNormals) output->GetPointData()->SetNormals(outNormals);
 
+  vtkDataArray* codes = input->GetFieldData()->GetArray("FeaturePointCodes");
+  vtkDataArray* positions = input->GetFieldData()->GetArray("FeaturePointPositions");
   if (codes && positions)
   {
     vtkNew<vtkFloatArray> fps;

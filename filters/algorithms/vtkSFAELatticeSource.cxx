@@ -1,6 +1,7 @@
 #include "vtkSFAELatticeSource.h"
 
 #include "sfaeDataPath.h"
+#include "sfaeFilterOutput.h"
 #include "sfaeFxJson.h"
 #include "sfaeModelArrays.h"
 
@@ -124,7 +125,7 @@ int vtkSFAELatticeSource::RequestData(vtkInformation*, vtkInformationVector**,
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
-    return 0;
+    return sfae::failRequest(output);
   }
 
   const int cells = spec.cells, side = cells + 1;

@@ -1,8 +1,9 @@
 #include "vtkSFAEPointNormals.h"
 
 #include "sfaeArrayRecycler.h"
+#include "sfaeFilterOutput.h"
+
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -80,14 +81,9 @@ int vtkSFAEPointNormals::RequestData(vtkInformation*, vtkInformationVector** inp
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
+  sfae::passInputThrough(input, output);
   const vtkIdType n = input->GetNumberOfPoints();
-  if (n == 0 || !input->GetPolys())
-  {
-    return 1;
-  }
+  if (n == 0 || !input->GetPolys()) return 1;
   if (this->Cache->Stale(input))
   {
     // The incidence tables use 32-bit ids (fanned polygons give at most 3 per connectivity id).
@@ -96,7 +92,7 @@ int vtkSFAEPointNormals::RequestData(vtkInformation*, vtkInformationVector** inp
             std::numeric_limits<std::int32_t>::max() / 3)
     {
       vtkErrorMacro(<< "the mesh is too large for 32-bit vertex ids (" << n << " points)");
-      return 0;
+      return sfae::failRequest(output);
     }
     this->Cache->Build(input);
   }

@@ -1,17 +1,12 @@
 #include "vtkSFAEWrinkleFilter.h"
 
 #include "sfaeArrayRecycler.h"
-#include "sfaeDataPath.h"
 #include "sfaeFxCalibration.h"
 #include "sfaeFxModel.h"
-#include "sfaeVec3.h"
+#include "sfaeMath.h"
 
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -27,14 +22,8 @@ vtkStandardNewMacro(vtkSFAEWrinkleFilter);
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
-double smoothstep(double edge0, double edge1, double x)
-{
-  if (edge1 <= edge0) return x < edge0 ? 0.0 : 1.0;
-  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
-}
+using sfae::kPi;
+using sfae::smoothstep;
 
 // The tilt profile of a row: the calibration's waves summed, divided by the sum of their |weight|
 // so it stays within -1..1 (one wave of weight 1 is a plain sine).
@@ -88,7 +77,7 @@ PatchOnModel placePatch(vtkPolyData* input, const sfae::fx::WrinkleCalibration::
   const V3 across{axis[1], -axis[0], 0.0};
   const double acrossLen = std::hypot(across[0], across[1]);
   if (!(len > 1e-9) || !(acrossLen > 1e-9 * len)) return out;
-  // Divided, not scaled by the reciprocal: the bits the patch had before it used sfaeVec3.
+  // Divided, not scaled by the reciprocal, which rounds differently.
   const V3 a{axis[0] / len, axis[1] / len, axis[2] / len};
   const V3 side{across[0] / acrossLen, across[1] / acrossLen, 0.0};
   std::vector<double> areaWeight;
@@ -141,8 +130,7 @@ void tiltToward(float* nrm, const double dir[3], double theta)
 struct vtkSFAEWrinkleFilter::Cache
 {
   sfae::ArrayRecycler arrays; // the output normals, reused once no one holds them
-  sfae::fx::CalibrationSlot<sfae::fx::WrinkleCalibration> slot;
-  sfae::fx::ModelKey key;
+  std::optional<sfae::fx::WrinkleCalibration> calibration;
   // Forehead vertices with a non-zero fade: id, fade * sin(...), and the left-side blend s(u).
   std::vector<vtkIdType> ids;
   std::vector<float> wave;
@@ -150,112 +138,76 @@ struct vtkSFAEWrinkleFilter::Cache
   std::vector<PatchOnModel> patches; // one per calibration patch
 };
 
-vtkSFAEWrinkleFilter::vtkSFAEWrinkleFilter() : State(std::make_unique<Cache>())
+vtkSFAEWrinkleFilter::vtkSFAEWrinkleFilter()
+    : vtkSFAEEffectFilter("wrinkles.json"), State(std::make_unique<Cache>())
 {
-  this->SetCalibrationFile(sfae::dataFile("wrinkles.json").c_str());
+  this->RequirePointArray("Normals", 3, "run vtkSFAEPointNormals first");
 }
 
-vtkSFAEWrinkleFilter::~vtkSFAEWrinkleFilter()
+vtkSFAEWrinkleFilter::~vtkSFAEWrinkleFilter() = default;
+
+void vtkSFAEWrinkleFilter::ReadCalibration(const std::string& file)
 {
-  this->SetCalibrationFile(nullptr);
+  this->State->calibration = sfae::fx::loadWrinkleCalibration(file);
 }
 
-void vtkSFAEWrinkleFilter::ReloadCalibration()
+int vtkSFAEWrinkleFilter::Precompute(vtkPolyData* input)
 {
-  this->State->slot.calibration.reset();
-  this->Modified();
-}
-
-int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-                                      vtkInformationVector* outputVector)
-{
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  // The points are shared with the input: the wrinkles never move a vertex.
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
-
-  std::array<double, sfae::kNumFaps> faps{};
+  Cache& st = *this->State;
+  const sfae::fx::WrinkleCalibration& cal = *st.calibration;
   vtkDataArray* rowArray = input->GetPointData()->GetArray("ForeheadRow");
   vtkDataArray* uArray = input->GetPointData()->GetArray("ForeheadU");
   const bool grid = rowArray && uArray;
-  if (!sfae::fx::readFapValues(input, faps) || input->GetNumberOfPoints() == 0)
-  {
-    vtkDebugMacro(<< "no FAPValues: input passed through");
-    return 1;
-  }
-  vtkDataArray* inNormals = sfae::fx::vectorArray(input, "Normals");
-  if (!inNormals)
-  {
-    if (!grid) return 1; // nothing that could hold forehead wrinkles, no normals for the patches
-    vtkErrorMacro(
-        << "the input has no point normals named Normals (run vtkSFAEPointNormals first)");
-    output->Initialize(); // never a partial result
-    return 0;
-  }
-
-  Cache& st = *this->State;
-  if (const auto error = st.slot.ensure(this->CalibrationFile ? this->CalibrationFile : "",
-                                        &sfae::fx::loadWrinkleCalibration))
-  {
-    vtkErrorMacro(<< *error);
-    output->Initialize(); // never a partial result
-    return 0;
-  }
-  const sfae::fx::WrinkleCalibration& cal = *st.slot.calibration;
-
   const vtkIdType n = input->GetNumberOfPoints();
-  const sfae::fx::ModelKey key = sfae::fx::ModelKey::of(input, st.slot.stamp);
-  if (key != st.key)
+  st.ids.clear();
+  st.wave.clear();
+  st.leftBlend.clear();
+  // The grid's extent, and which sign of u is the face's left (+x): the sign of sum(u * x).
+  int topRow = -1;
+  double ux = 0;
+  for (vtkIdType i = 0; i < n && grid; ++i)
   {
-    st.ids.clear();
-    st.wave.clear();
-    st.leftBlend.clear();
-    // The grid's extent, and which sign of u is the face's left (+x): the sign of sum(u * x).
-    int topRow = -1;
-    double ux = 0;
-    for (vtkIdType i = 0; i < n && grid; ++i)
-    {
-      const int r = static_cast<int>(rowArray->GetComponent(i, 0));
-      if (r < 0) continue;
-      topRow = std::max(topRow, r);
-      double p[3];
-      input->GetPoint(i, p);
-      ux += uArray->GetComponent(i, 0) * p[0];
-    }
-    const double leftSign = ux < 0 ? -1.0 : 1.0;
-    for (vtkIdType i = 0; i < n && topRow > 0; ++i)
-    {
-      const int r = static_cast<int>(rowArray->GetComponent(i, 0));
-      if (r < 0) continue;
-      const double u = std::clamp(uArray->GetComponent(i, 0), -1.0, 1.0);
-      const double fade = smoothstep(0.0, cal.fadeRowsBottom, r) *
-                          smoothstep(0.0, cal.fadeRowsTop, topRow - r) *
-                          smoothstep(0.0, cal.fadeSideU, 1.0 - std::abs(u));
-      const double wave = fade * profile(cal, r);
-      if (wave == 0) continue;
-      st.ids.push_back(i);
-      st.wave.push_back(static_cast<float>(wave));
-      st.leftBlend.push_back(
-          static_cast<float>(smoothstep(-cal.midlineBlendU, cal.midlineBlendU, leftSign * u)));
-    }
-    st.patches.clear();
-    if (!cal.patches.empty())
-    {
-      const auto neutral = sfae::fx::neutralPositions(input);
-      for (const auto& patch : cal.patches)
-        st.patches.push_back(placePatch(input, patch, neutral));
-    }
-    st.key = key;
-    ++this->PrecomputeCount;
+    const int r = static_cast<int>(rowArray->GetComponent(i, 0));
+    if (r < 0) continue;
+    topRow = std::max(topRow, r);
+    double p[3];
+    input->GetPoint(i, p);
+    ux += uArray->GetComponent(i, 0) * p[0];
   }
+  const double leftSign = ux < 0 ? -1.0 : 1.0;
+  for (vtkIdType i = 0; i < n && topRow > 0; ++i)
+  {
+    const int r = static_cast<int>(rowArray->GetComponent(i, 0));
+    if (r < 0) continue;
+    const double u = std::clamp(uArray->GetComponent(i, 0), -1.0, 1.0);
+    const double fade = smoothstep(0.0, cal.fadeRowsBottom, r) *
+                        smoothstep(0.0, cal.fadeRowsTop, topRow - r) *
+                        smoothstep(0.0, cal.fadeSideU, 1.0 - std::abs(u));
+    const double wave = fade * profile(cal, r);
+    if (wave == 0) continue;
+    st.ids.push_back(i);
+    st.wave.push_back(static_cast<float>(wave));
+    st.leftBlend.push_back(
+        static_cast<float>(smoothstep(-cal.midlineBlendU, cal.midlineBlendU, leftSign * u)));
+  }
+  st.patches.clear();
+  if (!cal.patches.empty())
+  {
+    const auto neutral = sfae::fx::neutralPositions(input);
+    for (const auto& patch : cal.patches)
+      st.patches.push_back(placePatch(input, patch, neutral));
+  }
+  return 1;
+}
 
-  double ampLeft = std::min(cal.maxTilt, cal.tiltPerUnit * cal.left.evaluate(faps.data())) *
-                   this->AmplitudeScale;
-  double ampRight = std::min(cal.maxTilt, cal.tiltPerUnit * cal.right.evaluate(faps.data())) *
-                    this->AmplitudeScale;
+int vtkSFAEWrinkleFilter::Execute(vtkPolyData* input, const double* faps, vtkPolyData* output)
+{
+  Cache& st = *this->State;
+  const sfae::fx::WrinkleCalibration& cal = *st.calibration;
+  double ampLeft =
+      std::min(cal.maxTilt, cal.tiltPerUnit * cal.left.evaluate(faps)) * this->AmplitudeScale;
+  double ampRight =
+      std::min(cal.maxTilt, cal.tiltPerUnit * cal.right.evaluate(faps)) * this->AmplitudeScale;
   // Brows neutral or lowered: the forehead's normals as they are.
   if (st.ids.empty()) ampLeft = ampRight = 0;
   std::vector<double> patchAmp(st.patches.size(), 0.0);
@@ -263,9 +215,8 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
   for (std::size_t k = 0; k < st.patches.size(); ++k)
   {
     const auto& patch = cal.patches[k];
-    patchAmp[k] =
-        std::min(patch.maxTilt, patch.tiltPerUnit * patch.intensity.evaluate(faps.data())) *
-        this->AmplitudeScale;
+    patchAmp[k] = std::min(patch.maxTilt, patch.tiltPerUnit * patch.intensity.evaluate(faps)) *
+                  this->AmplitudeScale;
     anyPatch = anyPatch || (patchAmp[k] > 0 && !st.patches[k].ids.empty());
   }
 
@@ -279,7 +230,6 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
     {
       vtkErrorMacro(<< cal.file << ": mask_array " << cal.maskArray
                     << " is not a point array of the input (the furrow filter writes FurrowBulge)");
-      output->Initialize(); // never a partial result
       return 0;
     }
     for (vtkIdType id : st.ids)
@@ -288,7 +238,8 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
   }
   if (!(ampLeft > 0) && !(ampRight > 0) && !anyPatch) return 1; // normals as they are, bit for bit
 
-  vtkSmartPointer<vtkFloatArray> normals = st.arrays.copyOf(inNormals, "Normals");
+  vtkSmartPointer<vtkFloatArray> normals =
+      st.arrays.copyOf(sfae::fx::vectorArray(input, "Normals"), "Normals");
   const double aL = std::max(0.0, ampLeft), aR = std::max(0.0, ampRight);
   if (aL > 0 || aR > 0)
   {
@@ -328,10 +279,7 @@ int vtkSFAEWrinkleFilter::RequestData(vtkInformation*, vtkInformationVector** in
 void vtkSFAEWrinkleFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CalibrationFile: " << (this->CalibrationFile ? this->CalibrationFile : "(none)")
-     << "\n";
   os << indent << "AmplitudeScale: " << this->AmplitudeScale << "\n";
-  os << indent << "PrecomputeCount: " << this->PrecomputeCount << "\n";
   os << indent << "Forehead vertices with wrinkles: " << this->State->ids.size() << "\n";
   for (std::size_t k = 0; k < this->State->patches.size(); ++k)
     os << indent << "Wrinkle patch " << k << ": " << this->State->patches[k].ids.size()

@@ -27,42 +27,34 @@
 // axis and to z) has its normal tilted toward the axis by A * fade * sin(2 pi (s / period +
 // phase)); A = min(max_tilt, tilt_per_unit * I), I the positive part of the patch's FAP sum. A
 // model without the points, the FAPU or the areas gets no patch. Calibration:
-// data/wrinkles.json. Runs after vtkSFAEPointNormals (it needs fresh normals).
+// data/wrinkles.json, read and re-read as vtkSFAEEffectFilter says. Runs after
+// vtkSFAEPointNormals: the input needs point normals named Normals (it tilts fresh ones).
 #pragma once
 
 #include "SFAEFiltersModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSFAEEffectFilter.h"
 
 #include <memory>
 
-class SFAEFILTERS_EXPORT vtkSFAEWrinkleFilter : public vtkPolyDataAlgorithm
+class SFAEFILTERS_EXPORT vtkSFAEWrinkleFilter : public vtkSFAEEffectFilter
 {
 public:
   static vtkSFAEWrinkleFilter* New();
-  vtkTypeMacro(vtkSFAEWrinkleFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSFAEWrinkleFilter, vtkSFAEEffectFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// The calibration (default sfae::dataFile("wrinkles.json")). Read again when the name changes
-  /// or after ReloadCalibration().
-  vtkSetStringMacro(CalibrationFile);
-  vtkGetStringMacro(CalibrationFile);
-  void ReloadCalibration();
 
   /// Multiplies the tilt (0 switches the wrinkles off). Default 1.
   vtkSetClampMacro(AmplitudeScale, double, 0.0, 10.0);
   vtkGetMacro(AmplitudeScale, double);
 
-  /// How many times the per-model precomputation ran.
-  vtkGetMacro(PrecomputeCount, int);
-
 protected:
   vtkSFAEWrinkleFilter();
   ~vtkSFAEWrinkleFilter() override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void ReadCalibration(const std::string& file) override;
+  int Precompute(vtkPolyData* input) override;
+  int Execute(vtkPolyData* input, const double* faps, vtkPolyData* output) override;
 
-  char* CalibrationFile = nullptr;
   double AmplitudeScale = 1.0;
-  int PrecomputeCount = 0;
 
 private:
   struct Cache;

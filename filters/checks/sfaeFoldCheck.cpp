@@ -1,6 +1,6 @@
 #include "sfaeFoldCheck.h"
 
-#include "sfaeVec3.h"
+#include "sfaeMath.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -211,7 +211,7 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
   FoldReport report;
   // ---- flipped skin triangles
   const int skin = nameId(neutral, "PartNames", "skin");
-  const double cosMax = std::cos(options.maxTurnDegrees * vtkMath::Pi() / 180.0);
+  const double cosMax = std::cos(options.maxTurnDegrees * kPi / 180.0);
   vtkCellArray* polys = neutral->GetPolys();
   vtkIdType cellId = neutral->GetNumberOfVerts() + neutral->GetNumberOfLines();
   vtkIdType npts = 0;
@@ -224,7 +224,7 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
     const double la = norm(a), lb = norm(b);
     if (!(la > 1e-14)) continue; // degenerate at rest: no normal to compare with
     const double c = lb > 1e-14 ? dot(a, b) / (la * lb) : -1.0; // collapsed counts as folded
-    const double turn = std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / vtkMath::Pi();
+    const double turn = std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / kPi;
     report.worstTurnDegrees = std::max(report.worstTurnDegrees, turn);
     if (c < cosMax)
     {

@@ -1,6 +1,7 @@
 # The MPEG-4 core: tables, FAPU, FAP sequences and .fap files, JSON parsing with line numbers,
-# diagnostics and the data folder. No VTK here, so the filters, the widgets and the app all ask
-# the same tables. Its headers are public: the algorithms' headers include sfaeFapFrame.h.
+# diagnostics, the data folder, and the small maths every layer uses (sfaeMath.h). No VTK here,
+# so the filters, the widgets and the app all ask the same tables. Its headers are public: the
+# algorithms' headers include sfaeFapFrame.h.
 set(sfae_core_sources
   sfaeDataPath.cpp
   sfaeDiagnostics.cpp
@@ -19,6 +20,7 @@ set(sfae_core_headers
   sfaeFapSequence.h
   sfaeFapu.h
   sfaeJsonParse.h
+  sfaeMath.h
   sfaeMpeg4Tables.h)
 add_library(sfae_core STATIC ${sfae_core_sources} ${sfae_core_headers})
 set_target_properties(sfae_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -156,7 +156,7 @@ int skinArea(const Params& P, const Shape& S, double muNL, const VertexTag& t, c
 {
   const double s = t.s, y = t.y, as = std::abs(s);
   const bool left = s > 0 || (s == 0 && x.x >= 0);
-  const double azDeg = std::abs(S.azimuth(s)) * 180.0 / M_PI;
+  const double azDeg = std::abs(S.azimuth(s)) * 180.0 / kPi;
   const double yj = P.jawLine(azDeg);
   if (t.region == RegionEar) return t.side > 0 ? EarL : EarR;
   if (t.region == RegionEye && t.ring <= P.lidRings)
@@ -177,7 +177,7 @@ int faceArea(const Params& P, const Shape& S, double muNL, double s, double y, b
   const double k = sn >= 0 ? P.mouthStretchUp : P.mouthStretchDown;
   const double scale = P.mouthFocus * std::sqrt(std::pow(std::sinh(mu), 2) + sn * sn) * k;
   const double dNL = (mu - muNL) * scale;
-  const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / M_PI;
+  const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / kPi;
   const double rho = S.lipCoordinate(s, y);
   const bool nose = (P.noseHeight(y) > 0.02 && as < 1.1 * P.noseHalfWidth(y)) ||
                     std::hypot((as - 1.0) / 0.8, (y - (P.mouthY + 2.45)) / 0.6) < 1;
@@ -263,7 +263,7 @@ Rgb skinColour(const Params& P, const Shape& S, const VertexTag& t, const glm::d
     // a stroke that rises to its arch two thirds of the way out and thins to the tail
     const double u = std::clamp((as - P.browInnerS) / (P.browOuterS - P.browInnerS), 0.0, 1.0);
     const double k = std::log(0.5) / std::log(P.browPeakAt);
-    const double yc = P.browY + P.browStrokeArch * std::sin(M_PI * std::pow(u, k));
+    const double yc = P.browY + P.browStrokeArch * std::sin(kPi * std::pow(u, k));
     const double hh = P.browHead + (P.browTail - P.browHead) * std::pow(u, 0.8);
     const double d = std::abs(t.y - yc) / hh;
     const double along = smoothstep(P.browInnerS - 0.4, P.browInnerS + 0.4, as) *
@@ -456,7 +456,7 @@ void chartTargetFeaturePoints(const Params& P, const FaceMesh& M,
   for (const auto& t : P.targets)
   {
     if (fpVertex.count(t.code) || fpPosition.count(t.code)) continue;
-    const double s = t.azimuth ? t.s * M_PI / 180.0 * P.scaleS : t.s;
+    const double s = t.azimuth ? t.s * kPi / 180.0 * P.scaleS : t.s;
     for (int code : {t.code, mirrorFeaturePoint(t.code)})
     {
       if (fpVertex.count(code)) continue;
@@ -534,7 +534,7 @@ void nasolabialLines(const Params& P, FaceMesh& M, const RingBlock& mouth)
     for (size_t k = 0; k < mouth.cn.size(); ++k)
     {
       if ((side == 0) != (mouth.cn[k] > 0) || mouth.cn[k] == 0) continue;
-      const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / M_PI;
+      const double nu = std::atan2(mouth.sn[k], std::abs(mouth.cn[k])) * 180.0 / kPi;
       if (nu >= P.nasolabialBottom && nu <= P.nasolabialTop)
         line.push_back({-nu, mouth.ring[nl][k]});
     }
@@ -550,7 +550,7 @@ void textureChart(const Params& P, FaceMesh& M, const std::vector<VertexTag>& ta
   M.tcoords.resize(n);
   for (size_t v = 0; v < n; ++v)
   {
-    const double u = 0.5 + tags[v].s / (2 * M_PI * P.scaleS);
+    const double u = 0.5 + tags[v].s / (2 * kPi * P.scaleS);
     const double w = (M.points[v].y - P.neckBottomY) / (P.crownY - P.neckBottomY);
     M.tcoords[v] = {static_cast<float>(u), static_cast<float>(w)};
   }

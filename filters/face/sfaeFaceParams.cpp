@@ -3,6 +3,7 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeJsonParse.h"
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <nlohmann/json.hpp>
@@ -263,7 +264,7 @@ void readFeaturePoints(const Reader& r, Params& p)
     // none the search could rank): keep it on the chart, the azimuth within a half turn.
     if (!(t.y >= p.neckBottomY && t.y <= p.crownY))
       r.fail(k, "y must lie between head.neck_bottom_y and head.crown_y");
-    const double halfTurn = t.azimuth ? 180.0 : M_PI * p.scaleS;
+    const double halfTurn = t.azimuth ? 180.0 : kPi * p.scaleS;
     if (!(std::abs(t.s) <= halfTurn))
       r.fail(k, t.azimuth ? "azimuth must lie within -180..180 degrees"
                           : "s must lie within a half turn of the chart (pi x head.chart_scale)");

@@ -57,7 +57,7 @@ void Builder::buildEyeballs()
   const double R = P.eyeballRadius;
   const double tp = std::asin(P.irisRadius * P.pupilRatio / R), ti = std::asin(P.irisRadius / R);
   std::vector<double> theta{0.5 * tp, tp, 0.5 * (tp + ti), ti, ti + 0.04};
-  const double step = (M_PI - theta.back()) / 9.0;
+  const double step = (kPi - theta.back()) / 9.0;
   for (int k = 1; k < 9; ++k)
     theta.push_back(ti + 0.04 + step * k);
   const int n = P.eyeballSegments;
@@ -80,7 +80,7 @@ void Builder::buildEyeballs()
       std::vector<int> ring;
       for (int k = 0; k < n; ++k)
       {
-        const double ph = 2 * M_PI * k / n;
+        const double ph = 2 * kPi * k / n;
         const glm::dvec3 d{std::sin(theta[r]) * std::cos(ph), std::sin(theta[r]) * std::sin(ph),
                            std::cos(theta[r])};
         const int v = vertex(C + R * d, part, tag);
@@ -169,7 +169,7 @@ void Builder::buildTeeth()
       std::vector<int> ring;
       for (int k = 0; k < nSec; ++k)
       {
-        const double ang = 2 * M_PI * k / nSec;
+        const double ang = 2 * kPi * k / nSec;
         const double cx = std::cos(ang), sy = std::sin(ang);
         const double fx = std::copysign(std::pow(std::abs(cx), 0.6), cx);
         const double fy = std::copysign(std::pow(std::abs(sy), 0.6), sy);
@@ -234,15 +234,15 @@ void Builder::buildTongue()
     {
       std::vector<double> arc(fine + 1, 0.0);
       auto cs = [&](double ph)
-      { return glm::dvec2(at(0.5 * M_PI, sign * ph).x, at(0.5 * M_PI, sign * ph).y); };
+      { return glm::dvec2(at(0.5 * kPi, sign * ph).x, at(0.5 * kPi, sign * ph).y); };
       for (int k = 1; k <= fine; ++k)
         arc[k] =
-            arc[k - 1] + glm::distance(cs(0.5 * M_PI * (k - 1) / fine), cs(0.5 * M_PI * k / fine));
+            arc[k - 1] + glm::distance(cs(0.5 * kPi * (k - 1) / fine), cs(0.5 * kPi * k / fine));
       std::vector<double> a(q);
       for (int k = 0; k < q; ++k)
       {
         const size_t i = std::lower_bound(arc.begin(), arc.end(), arc[fine] * k / q) - arc.begin();
-        a[k] = 0.5 * M_PI * std::min<size_t>(i, fine) / fine;
+        a[k] = 0.5 * kPi * std::min<size_t>(i, fine) / fine;
       }
       return a;
     };
@@ -250,12 +250,12 @@ void Builder::buildTongue()
     for (int k = 0; k < q; ++k)
     {
       phis[k] = up[k];
-      phis[2 * q - k] = M_PI - up[k];
-      phis[2 * q + k] = M_PI + down[k];
-      phis[(4 * q - k) % nPhi] = k == 0 ? 0.0 : 2 * M_PI - down[k];
+      phis[2 * q - k] = kPi - up[k];
+      phis[2 * q + k] = kPi + down[k];
+      phis[(4 * q - k) % nPhi] = k == 0 ? 0.0 : 2 * kPi - down[k];
     }
-    phis[q] = 0.5 * M_PI;
-    phis[3 * q] = 1.5 * M_PI;
+    phis[q] = 0.5 * kPi;
+    phis[3 * q] = 1.5 * kPi;
   }
   const int tip = vertex(at(0, 0), PartTongue, tag);
   M.area[tip] = Tongue;
@@ -265,13 +265,13 @@ void Builder::buildTongue()
     std::vector<int> ring;
     for (int k = 0; k < nPhi; ++k)
     {
-      const int v = vertex(at(M_PI * r / nTheta, phis[k]), PartTongue, tag);
+      const int v = vertex(at(kPi * r / nTheta, phis[k]), PartTongue, tag);
       M.area[v] = Tongue;
       ring.push_back(v);
     }
     rings.push_back(ring);
   }
-  const int back = vertex(at(M_PI, 0), PartTongue, tag);
+  const int back = vertex(at(kPi, 0), PartTongue, tag);
   M.area[back] = Tongue;
   for (int k = 0; k < nPhi; ++k)
   {
@@ -297,7 +297,7 @@ void Builder::buildCavity()
   std::vector<double> rimZ(nPhi);
   for (int k = 0; k < nPhi; ++k)
   {
-    const double ph = 2 * M_PI * k / nPhi;
+    const double ph = 2 * kPi * k / nPhi;
     const double x = W * std::cos(ph), y = P.mouthY + H * std::sin(ph);
     rimZ[k] = std::min(P.cavityRimZ, S.section(x, y).z - 0.4);
   }
@@ -309,7 +309,7 @@ void Builder::buildCavity()
     std::vector<int> ring;
     for (int k = 0; k < nPhi; ++k)
     {
-      const double ph = 2 * M_PI * k / nPhi;
+      const double ph = 2 * kPi * k / nPhi;
       const glm::dvec3 x{W * f * std::cos(ph), P.mouthY + H * f * std::sin(ph), rimZ[k] - D * tau};
       const int v = vertex(x, PartCavity, tag);
       M.area[v] = x.y >= P.mouthY ? CavityUpper : CavityLower;

@@ -9,13 +9,7 @@ namespace sfae::face
 double bell(double t)
 {
   t = std::abs(t);
-  return t >= 1 ? 0.0 : 0.5 * (1.0 + std::cos(M_PI * t));
-}
-
-double smoothstep(double e0, double e1, double x)
-{
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
+  return t >= 1 ? 0.0 : raisedCosine(t);
 }
 
 void EllipticFrame::local(double s, double y, double& u, double& w) const
@@ -146,7 +140,7 @@ double Shape::sectionRadius(double alpha, double y) const
   const double C = zc * zc / (Dn * Dn) - 1;
   const double rn = (-B + std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);
   // the jaw line (mandible border, skull base at the back) separates the two
-  const double yj = P.jawLine(std::abs(alpha) * 180.0 / M_PI);
+  const double yj = P.jawLine(std::abs(alpha) * 180.0 / kPi);
   const double m = smoothstep(yj - P.jawSoftness, yj + P.jawSoftness, y);
   return m * rf + (1 - m) * rn;
 }
@@ -196,8 +190,8 @@ double Shape::hairDistance(double s, double y) const
 {
   // distance in the chart (cm) to the sampled hairline; a local slope correction would shrink
   // the distance far above the steep runs behind the ear
-  const double az = std::abs(azimuth(s)) * 180.0 / M_PI;
-  const double cmPerDegree = P.scaleS * M_PI / 180.0;
+  const double az = std::abs(azimuth(s)) * 180.0 / kPi;
+  const double cmPerDegree = P.scaleS * kPi / 180.0;
   const double h = P.hairline(az);
   double best = std::abs(y - h);
   const int n = static_cast<int>(Hairline.size());
@@ -235,7 +229,7 @@ double Shape::nasolabial(double s, double y) const
 {
   double mu, cn, sn;
   Mouth.coords(s, y, mu, cn, sn);
-  const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / M_PI; // from the corner, + up
+  const double nu = std::atan2(sn, std::abs(cn)) * 180.0 / kPi; // from the corner, + up
   const double along = smoothstep(P.nasolabialBottom - 15, P.nasolabialBottom + 10, nu) *
                        (1 - smoothstep(P.nasolabialTop - 10, P.nasolabialTop + 5, nu));
   if (along <= 0) return 0.0;
@@ -258,7 +252,7 @@ double Shape::relief(double s, double y) const
     {
       const double sign = m == 0 ? 1.0 : -1.0;
       const double ds = s - sign * b.s, dy = y - b.y;
-      const double ang = sign * b.angle * M_PI / 180.0;
+      const double ang = sign * b.angle * kPi / 180.0;
       const double u = std::cos(ang) * ds + std::sin(ang) * dy;
       const double v = -std::sin(ang) * ds + std::cos(ang) * dy;
       const double t = std::hypot(u / b.rs, v / b.ry);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sfaeFaceParams.h"
+#include "sfaeMath.h"
 
 #include <glm/vec3.hpp>
 
@@ -79,6 +80,5 @@ private:
 
 /// Raised cosine: 1 at 0, 0 from |t| >= 1, smooth.
 double bell(double t);
-double smoothstep(double e0, double e1, double x);
 
 } // namespace sfae::face

@@ -77,7 +77,7 @@ int indexOf(const std::vector<double>& v, double x, const char* what)
 // height, so the rings turn round a corner like a fan.
 double spread(double c)
 {
-  return 2.0 / M_PI * std::asin(std::clamp(c, -1.0, 1.0));
+  return 2.0 / kPi * std::asin(std::clamp(c, -1.0, 1.0));
 }
 void ellipse(const EllipticFrame& f, double mu, double c, double sn, double height, double& u,
              double& w)
@@ -147,7 +147,7 @@ void ringOffset(const Params& P, const Shape& S, const EllipticFrame& f, RingKin
 Columns layoutColumns(const Params& P)
 {
   const double earHalf = 0.5 * (P.earBlock[1] - P.earBlock[0]);
-  const double backS = M_PI * P.scaleS;
+  const double backS = kPi * P.scaleS;
   const std::vector<double> ck =
       sortedKnots({0, P.eyeBlock[0], P.eyeS, P.eyeBlock[1], P.mouthBlock[1], P.earS - earHalf,
                    P.earS, P.earS + earHalf, backS});
@@ -176,7 +176,7 @@ Columns layoutColumns(const Params& P)
     c.s[i] = i < half ? -pos[half - i] : pos[i - half];
   c.uniformS.resize(Nc);
   for (int i = 0; i < Nc; ++i)
-    c.uniformS[i] = (-M_PI + 2 * M_PI * i / Nc) * P.scaleS;
+    c.uniformS[i] = (-kPi + 2 * kPi * i / Nc) * P.scaleS;
   return c;
 }
 
@@ -202,18 +202,18 @@ DomeRows layoutDomeRows(const Params& P, const Shape& S, const BuildLimits& L, i
   glm::dvec3 prev = S.dome(0, 0);
   for (int k = 1; k <= n; ++k)
   {
-    const glm::dvec3 q = S.dome(0, 0.5 * M_PI * k / n);
+    const glm::dvec3 q = S.dome(0, 0.5 * kPi * k / n);
     arc[k] = arc[k - 1] + glm::distance(q, prev);
     prev = q;
   }
   auto phiAt = [&](double len)
   {
     const size_t k = std::lower_bound(arc.begin(), arc.end(), len) - arc.begin();
-    return 0.5 * M_PI * std::min<size_t>(k, n) / n;
+    return 0.5 * kPi * std::min<size_t>(k, n) / n;
   };
   double lenHair = 0;
   for (int k = 0; k <= n; ++k)
-    if (S.dome(0, 0.5 * M_PI * k / n).y <= P.hairlineY) lenHair = arc[k];
+    if (S.dome(0, 0.5 * kPi * k / n).y <= P.hairlineY) lenHair = arc[k];
   const int n1 = cellCount(lenHair, P.rowForehead, "dome rows (dome_start_y .. hairline_y)");
   const int n2 =
       std::max(2, cellCount(arc[n] - lenHair, P.rowScalp, "dome rows (hairline_y .. crown_y)"));
@@ -228,7 +228,7 @@ DomeRows layoutDomeRows(const Params& P, const Shape& S, const BuildLimits& L, i
     d.phi.push_back(phiAt(lenHair * k / n1));
   for (int k = 1; k < n2; ++k)
     d.phi.push_back(phiAt(lenHair + (arc[n] - lenHair) * k / n2));
-  d.phiHair = 0.5 * M_PI;
+  d.phiHair = 0.5 * kPi;
   for (double ph : d.phi)
     if (S.dome(0, ph).y <= P.hairlineY + 1e-9) d.phiHair = ph;
   return d;
@@ -243,7 +243,7 @@ std::vector<int> columnStrides(const Params& P, const DomeRows& dome, int Js, in
   for (int j = Js; j < J; ++j)
   {
     stride[j] = stride[j - 1];
-    const double circ = 2 * M_PI * r0 * std::pow(std::cos(dome.phi[j - Js]), P.domeExponent);
+    const double circ = 2 * kPi * r0 * std::pow(std::cos(dome.phi[j - Js]), P.domeExponent);
     const double spacing = circ / (Nc / stride[j]);
     if (dome.phi[j - Js] > dome.phiHair && spacing < 0.6 * P.rowScalp &&
         (Nc / stride[j]) % 2 == 0 && Nc / stride[j] / 2 >= 8)
@@ -347,7 +347,7 @@ std::vector<std::vector<int>> gridVertices(Builder& b, const GridLayout& layout,
       else
       {
         const double phi = layout.dome.phi[j - Js];
-        const double w = smoothstep(layout.dome.phiHair, 0.5 * M_PI, phi);
+        const double w = smoothstep(layout.dome.phiHair, 0.5 * kPi, phi);
         t.s = colS[i] + w * (uniformS[i] - colS[i]);
         x = S.dome(t.s, phi);
         t.y = x.y;
@@ -364,7 +364,7 @@ int addCrownVertex(Builder& b)
   VertexTag t;
   t.dome = true;
   t.y = b.P.crownY;
-  return b.vertex(b.S.dome(0, 0.5 * M_PI), PartSkin, t);
+  return b.vertex(b.S.dome(0, 0.5 * kPi), PartSkin, t);
 }
 
 int lastForeheadRow(const FaceMesh& M, const Params& P, const std::vector<std::vector<int>>& grid,
@@ -695,7 +695,7 @@ void raiseHair(const Params& P, const Shape& S, FaceMesh& M, const std::vector<V
       const double below = std::max(0.0, P.earBlock[2] - ey) / C;
       clear = std::max(smoothstep(0.0, 1.0, std::hypot(std::max(front, behind), below)), overTop);
     }
-    const double az = std::abs(S.azimuth(t.s)) * 180.0 / M_PI;
+    const double az = std::abs(S.azimuth(t.s)) * 180.0 / kPi;
     // ease-out: the hair rises fastest at the hairline, where its colour is still blending in,
     // and is level where it is fully hair-coloured (a smoothstep put the steepest, darkest part
     // of the rise inside the dark hair and drew a dark ridge along the hairline)

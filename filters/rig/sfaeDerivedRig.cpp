@@ -5,6 +5,7 @@
 
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
+#include "sfaeMath.h"
 #include "sfaeModelArrays.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
@@ -39,32 +40,8 @@ namespace derivedrig
 {
 namespace
 {
+using namespace vec3;
 using nlohmann::json;
-
-V3 add(const V3& a, const V3& b)
-{
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-V3 sub(const V3& a, const V3& b)
-{
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-V3 mul(const V3& a, double s)
-{
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-double dot(const V3& a, const V3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double dist(const V3& a, const V3& b)
-{
-  return std::sqrt(dot(sub(a, b), sub(a, b)));
-}
-V3 lerp(const V3& a, const V3& b, double t)
-{
-  return add(a, mul(sub(b, a), t));
-}
 
 // Top of the spine (7.1) relative to the mean of the ear contact points
 // (10.7-10.10) when the file does not give it: below them by this many ENS0 and
@@ -122,7 +99,7 @@ std::vector<int> shortestPath(const std::vector<std::vector<int>>& adj, const st
     if (k == b) break;
     for (int m : adj[k])
     {
-      const double dm = dk + dist(pos[k], pos[m]);
+      const double dm = dk + distance(pos[k], pos[m]);
       if (dm < d[m]) d[m] = dm, from[m] = k, heap.emplace(dm, m);
     }
   }
@@ -186,11 +163,11 @@ long long contourMidpoint(const std::vector<std::vector<int>>& skinAdj, const Sn
   if (path.size() < 2) return mesh.nearest(lerp(fps.position.at(a), fps.position.at(b), 0.5), Skin);
   double total = 0;
   for (size_t k = 1; k < path.size(); ++k)
-    total += dist(P[path[k - 1]], P[path[k]]);
+    total += distance(P[path[k - 1]], P[path[k]]);
   double walked = 0;
   size_t k = 1;
-  for (; k < path.size() && walked + dist(P[path[k - 1]], P[path[k]]) < 0.5 * total; ++k)
-    walked += dist(P[path[k - 1]], P[path[k]]);
+  for (; k < path.size() && walked + distance(P[path[k - 1]], P[path[k]]) < 0.5 * total; ++k)
+    walked += distance(P[path[k - 1]], P[path[k]]);
   return static_cast<long long>(path[k - 1]);
 }
 } // namespace
@@ -242,7 +219,7 @@ bool fitSphere(const std::vector<V3>& pts, V3& centre, double& radius)
   V3 mean{0, 0, 0};
   for (const V3& p : pts)
     mean = add(mean, p);
-  mean = mul(mean, 1.0 / pts.size());
+  mean = scale(mean, 1.0 / pts.size());
   double A[4][5] = {};
   for (const V3& q : pts)
   {
@@ -298,8 +275,8 @@ Surface readSurface(vtkPolyData* mesh, const FeaturePointFile& fp)
     for (int c = 0; c < 3; ++c)
       lo[c] = std::min(lo[c], P[i][c]), hi[c] = std::max(hi[c], P[i][c]);
   }
-  s.diagonal = dist(lo, hi);
-  s.centre = mul(add(lo, hi), 0.5);
+  s.diagonal = distance(lo, hi);
+  s.centre = scale(add(lo, hi), 0.5);
   vtkIdType npts = 0;
   const vtkIdType* ids = nullptr;
   vtkCellArray* polys = mesh->GetPolys();
@@ -405,7 +382,7 @@ long long SnapMesh::nearest(const V3& p, int wantPart) const
     {
       if (!used[i] || (pass == 0 && part[i] != wantPart && !splitTeeth[i])) continue;
       if (pass == 0 && splitTeeth[i] && wantPart != TeethUpper && wantPart != TeethLower) continue;
-      const double d = dist(points[i], p);
+      const double d = distance(points[i], p);
       if (d < bestD) bestD = d, best = i;
     }
   return best;
@@ -456,11 +433,11 @@ FeaturePoints snapFeaturePoints(const FeaturePointFile& fp, const SnapMesh& mesh
     }
     if (e.position)
     {
-      if (v >= 0 && dist(P[v], *e.position) > snapWarn)
+      if (v >= 0 && distance(P[v], *e.position) > snapWarn)
       {
         const long long s = mesh.nearest(*e.position, partOfFeaturePoint(code));
         log.warn("FP " + name + ": vertex " + std::to_string(v) + " lies " +
-                 std::to_string(dist(P[v], *e.position)) +
+                 std::to_string(distance(P[v], *e.position)) +
                  " from the given position (renumbered mesh?); snapped to vertex " +
                  std::to_string(s));
         v = s;
@@ -468,7 +445,7 @@ FeaturePoints snapFeaturePoints(const FeaturePointFile& fp, const SnapMesh& mesh
       else if (v < 0)
       {
         v = mesh.nearest(*e.position, partOfFeaturePoint(code));
-        const double d = dist(P[v], *e.position);
+        const double d = distance(P[v], *e.position);
         if (d > snapWarn)
           log.warn("FP " + name + ": the nearest vertex (" + std::to_string(v) + ") is " +
                    std::to_string(d) + " from the given position");
@@ -584,7 +561,7 @@ void estimateEarContacts(FeaturePoints& fps, const SnapMesh& mesh, const Fapu& f
       std::string how;
       if (fps.has(top) && fps.has(back) && fps.has(lobe))
       {
-        const V3 ear = mul(add(add(fpPos[top], fpPos[back]), fpPos[lobe]), 1.0 / 3);
+        const V3 ear = scale(add(add(fpPos[top], fpPos[back]), fpPos[lobe]), 1.0 / 3);
         p = {ear[0] + out * f.fromEar[0] * es, ear[1] + f.fromEar[1] * es,
              ear[2] + f.fromEar[2] * es};
         how = "from the ear points " + featurePointName(top) + ", " + featurePointName(back) +
@@ -647,7 +624,7 @@ void estimateSpine(FeaturePoints& fps, const RigConfig& rig, const Fapu& fapu,
   V3 ears{0, 0, 0};
   for (int c : rig.jaw.hingeFps)
     ears = add(ears, *fps.at(c));
-  ears = mul(ears, 1.0 / rig.jaw.hingeFps.size());
+  ears = scale(ears, 1.0 / rig.jaw.hingeFps.size());
   fpPos[spine] = {0.0, ears[1] - kSpineBelowEarsEns * fapu.ENS0,
                   ears[2] - kSpineBehindEarsEs * fapu.ES0};
   virtualFps.push_back(spine);
@@ -779,16 +756,16 @@ std::vector<int> innerPartAreas(const std::vector<V3>& P, const std::vector<int>
     {
       const V3 c = (*eyes.centres)[e];
       V3 axis = sub(fps.position.at(e == 0 ? fpCode(3, 5) : fpCode(3, 6)), c);
-      const double l = std::sqrt(dot(axis, axis));
+      const double l = norm(axis);
       if (!(l > 1e-9)) throw InputError(file, 0, "a pupil FP lies at its eyeball's centre");
-      axis = mul(axis, 1 / l);
+      axis = scale(axis, 1 / l);
       const int ball = areaId(e == 0 ? "eyeball_l" : "eyeball_r");
       for (vtkIdType i = 0; i < n; ++i)
         if (part[i] == (e == 0 ? EyeL : EyeR))
         {
           const V3 u = sub(P[i], c);
-          const double ul = std::sqrt(dot(u, u));
-          const double ang = ul > 0 ? std::acos(std::clamp(dot(u, axis) / ul, -1.0, 1.0)) : M_PI;
+          const double ul = norm(u);
+          const double ang = ul > 0 ? std::acos(std::clamp(dot(u, axis) / ul, -1.0, 1.0)) : kPi;
           // Pupil: 40% of the iris radius, the middle of rigid.json's dilation
           // range. The margin keeps a ring built exactly at the iris edge on
           // the iris.
@@ -832,7 +809,7 @@ int SkinGraph::nearest(const V3& p) const
   double bestD = std::numeric_limits<double>::infinity();
   for (int k = 0; k < size(); ++k)
   {
-    const double d = dist(position[k], p);
+    const double d = distance(position[k], p);
     if (d < bestD) bestD = d, best = k;
   }
   return best;
@@ -1173,7 +1150,7 @@ Growth growAreas(const SkinGraph& graph, const std::vector<AreaSeeds>& seeds,
       for (size_t j = 0; j < l.size(); ++j)
       {
         const V3 from = l[j], to = j + 1 < l.size() ? l[j + 1] : l[j];
-        const int steps = std::max(1, static_cast<int>(std::ceil(dist(from, to) / (0.02 * es))));
+        const int steps = std::max(1, static_cast<int>(std::ceil(distance(from, to) / (0.02 * es))));
         for (int t = 0; t <= steps; ++t)
         {
           const int k = graph.nearest(lerp(from, to, static_cast<double>(t) / steps));
@@ -1205,7 +1182,7 @@ Growth growAreas(const SkinGraph& graph, const std::vector<AreaSeeds>& seeds,
     for (int m : graph.adjacent[k])
       if (owner[m] < 0)
       {
-        const double dm = d + dist(nodePos[k], nodePos[m]);
+        const double dm = d + distance(nodePos[k], nodePos[m]);
         if (dm <= cap[s] && (!allowed[s] || allowed[s](nodePos[m]))) heap.emplace(dm, m, s);
       }
   }
@@ -1223,7 +1200,7 @@ std::vector<char> fillEnclosed(const SkinGraph& graph, std::vector<int>& owner)
   for (int k = 0; k < numNodes; ++k)
     if (owner[k] >= 0)
       for (int m : graph.adjacent[k])
-        if (owner[m] < 0) heap.emplace(dist(nodePos[k], nodePos[m]), m, owner[k]);
+        if (owner[m] < 0) heap.emplace(distance(nodePos[k], nodePos[m]), m, owner[k]);
   while (!heap.empty())
   {
     const auto [d, k, s] = heap.top();
@@ -1232,7 +1209,7 @@ std::vector<char> fillEnclosed(const SkinGraph& graph, std::vector<int>& owner)
     owner[k] = s;
     enclosedNode[k] = 1;
     for (int m : graph.adjacent[k])
-      if (owner[m] < 0) heap.emplace(d + dist(nodePos[k], nodePos[m]), m, s);
+      if (owner[m] < 0) heap.emplace(d + distance(nodePos[k], nodePos[m]), m, s);
   }
   return enclosedNode;
 }
@@ -1257,7 +1234,7 @@ int fillUnreached(const SkinGraph& graph, std::vector<int>& owner)
       double bestD = std::numeric_limits<double>::infinity();
       for (int m : owned)
       {
-        const double dd = dist(nodePos[k], nodePos[m]);
+        const double dd = distance(nodePos[k], nodePos[m]);
         if (dd < bestD) bestD = dd, best = m;
       }
       fill[k] = owner[best];
@@ -1275,7 +1252,7 @@ void mouthInsideToCavity(const SkinGraph& graph, std::vector<int>& owner,
   // the corners with the lip-corner area).
   const std::vector<V3>& nodePos = graph.position;
   for (int k = 0; k < graph.size(); ++k)
-    if (enclosed[k] && dist(nodePos[k], mouthCentre) < mw)
+    if (enclosed[k] && distance(nodePos[k], mouthCentre) < mw)
       owner[k] =
           -2 - (nodePos[k][1] >= mouthCentre[1] ? areaId("cavity_upper") : areaId("cavity_lower"));
 }
@@ -1423,7 +1400,7 @@ void labelSkinAreas(std::vector<int>& area, const Surface& surface,
   if (const int unreached = fillUnreached(graph, growth.owner); unreached > 0)
     log.notes.push_back(std::to_string(unreached) +
                         " skin points are not connected to the face: labelled by proximity");
-  const V3 mouthCentre = mul(add(pts.at(fpCode(2, 2)), pts.at(fpCode(2, 3))), 0.5);
+  const V3 mouthCentre = scale(add(pts.at(fpCode(2, 2)), pts.at(fpCode(2, 3))), 0.5);
   mouthInsideToCavity(graph, growth.owner, enclosed, mouthCentre, fapu.MW0);
   std::vector<int> label = nodeLabels(graph, growth);
   if (!fileHasAreas) separateLids(label, graph, pts.fps);

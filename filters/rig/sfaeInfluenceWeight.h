@@ -4,7 +4,7 @@
 // feature point itself moves by exactly the FAP's amount.
 #pragma once
 
-#include <cmath>
+#include "sfaeMath.h"
 
 namespace sfae
 {
@@ -23,7 +23,7 @@ inline double influenceWeight(InfluenceWeight kind, double d)
   switch (kind)
   {
   case InfluenceWeight::SmoothStep:
-    return 1.0 - d * d * (3.0 - 2.0 * d);
+    return 1.0 - smoothstep(0.0, 1.0, d);
   case InfluenceWeight::Wendland:
   {
     const double a = 1.0 - d;
@@ -31,16 +31,8 @@ inline double influenceWeight(InfluenceWeight kind, double d)
   }
   case InfluenceWeight::RaisedCosine:
   default:
-    return 0.5 * (1.0 + std::cos(3.14159265358979323846 * d));
+    return raisedCosine(d);
   }
-}
-
-/// Smoothstep ramp 0..1 for t in [0, 1] (clamped), zero slope at both ends.
-inline double smoothRamp(double t)
-{
-  if (t <= 0) return 0.0;
-  if (t >= 1) return 1.0;
-  return t * t * (3.0 - 2.0 * t);
 }
 
 } // namespace sfae

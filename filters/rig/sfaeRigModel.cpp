@@ -2,8 +2,8 @@
 #include "sfaeRigModelSteps.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeMath.h"
 #include "sfaeRigJson.h"
-#include "sfaeVec3.h"
 
 #include "vtkSMPTools.h"
 
@@ -60,7 +60,7 @@ V3 rotateAbout(const V3& v, const V3& a, double c, double s)
           v[1] * c + axv[1] * s + a[1] * adv * (1 - c),
           v[2] * c + axv[2] * s + a[2] * adv * (1 - c)};
 }
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kDegree = kPi / 180.0;
 
 int indexOf(const std::vector<std::string>& names, const std::string& name)
 {
@@ -568,7 +568,7 @@ JawRig jawRig(const RigModelInput& in, const Samples& samples, const Classes& cl
       const double u = rigjson::lengthUnit(f.unit, units);
       const double base = samples.neutral[fpSample(f.featurePoint)][f.axis];
       const double zero = base + f.zero * u, full = base + f.full * u;
-      w *= smoothRamp((p[f.axis] - zero) / (full - zero));
+      w *= smoothstep(zero, full, p[f.axis]);
     }
     return w;
   };

@@ -5,6 +5,7 @@
 //
 //   sfae_bench_batch --sfae PATH [--quick] [--frames N] [--runs N] [--work DIR] [--json FILE]
 #include "bench_common.h"
+#include "sfaeMath.h"
 
 #include "sfaeFapFile.h"
 #include "sfaeFapSequence.h"
@@ -84,7 +85,7 @@ sfae::FapSequence animation(int frames)
     {
       const sfae::FapInfo& info = sfae::fap(n);
       const double top = info.maxValue > 0 ? info.maxValue : info.minValue;
-      const double s = 0.5 + 0.5 * std::sin(2 * 3.14159265358979 * (0.8 * t + 0.37 * n));
+      const double s = 0.5 + 0.5 * std::sin(2 * sfae::kPi * (0.8 * t + 0.37 * n));
       frame.set(n, std::round(0.33 * top * (info.bidirectional ? 2 * s - 1 : s)));
     }
     seq.frames.push_back(frame);

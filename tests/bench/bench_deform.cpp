@@ -8,6 +8,7 @@
 //   Deform/Floor   baseline B: the bytes a frame must move, copied with memcpy: the neutral
 //                  points and the weight table read once, the output points written
 #include "bench_common.h"
+#include "sfaeMath.h"
 
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
@@ -113,7 +114,6 @@ DirectModel makeDirectModel(vtkSFAEFapDeformFilter* filter)
 // Baseline A, one frame.
 void directFrame(const DirectModel& m, const sfae::FapFrame& frame, std::vector<float>& out)
 {
-  constexpr double kPi = 3.14159265358979323846;
   const size_t n = m.area.size();
   out = m.neutral;
   for (const DirectFap& f : m.faps)
@@ -132,7 +132,7 @@ void directFrame(const DirectModel& m, const sfae::FapFrame& frame, std::vector<
         d2 += t * t;
       }
       if (d2 >= 1) continue;
-      const double w = 0.5 * (1 + std::cos(kPi * std::sqrt(d2)));
+      const double w = 0.5 * (1 + std::cos(sfae::kPi * std::sqrt(d2)));
       const double wk = m.area[i] >= 0 ? f.areaWeight[m.area[i]] : f.otherAreas;
       for (int c = 0; c < 3; ++c)
         out[3 * i + c] += static_cast<float>(w * wk * v * f.step[c]);

@@ -4,6 +4,7 @@
 // rendering: the face is there and the expression changed the region it should.
 #include "../unit/test_fap_deform_mesh.h"
 #include "sfaeDiagnostics.h"
+#include "sfaeMath.h"
 #include "sfaeShading.h"
 #include "vtkSFAEFapDeformFilter.h"
 #include "vtkSFAEHeadPoseFilter.h"
@@ -135,7 +136,7 @@ Shot render(const Setup& setup, const std::string& png, double azimuth = 0)
   cam->SetFocalPoint(0, cy, nose[2] - 3.0);
   cam->SetPosition(0, cy, nose[2] - 3.0 + 60);
   cam->SetViewUp(0, 1, 0);
-  cam->SetViewAngle(2 * std::atan(0.5 * h / 60) * 180 / M_PI);
+  cam->SetViewAngle(2 * std::atan(0.5 * h / 60) * 180 / sfae::kPi);
   cam->Azimuth(azimuth);
   ren->ResetCameraClippingRange();
 

@@ -6,6 +6,7 @@
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceScene.h"
 #include "sfaeFaceViewer.h"
+#include "sfaeMath.h"
 #include "sfaeShading.h"
 
 #include "window_shot.h"
@@ -71,7 +72,7 @@ struct TriangleScene
     colors->SetNumberOfComponents(3);
     for (int k = 0; k < 3; ++k)
     {
-      const double a = (90 + 120 * k) * M_PI / 180;
+      const double a = (90 + 120 * k) * sfae::kPi / 180;
       pts->InsertNextPoint(std::cos(a), std::sin(a), 0);
       normals->InsertNextTuple3(0, 0, 1);
       colors->InsertNextTuple3(k == 0 ? 255 : 0, k == 1 ? 255 : 0, k == 2 ? 255 : 0);
@@ -121,7 +122,7 @@ struct TriangleScene
   std::vector<std::pair<int, int>> disc(double radius)
   {
     // World (x, y, 0) is at pixel centre + (x, y) * kSize / (2 * 2 * tan(30 deg)).
-    const double scale = kSize / (4 * std::tan(M_PI / 6));
+    const double scale = kSize / (4 * std::tan(sfae::kPi / 6));
     std::vector<std::pair<int, int>> out;
     const int r = int(radius * scale);
     for (int dy = -r; dy <= r; ++dy)
@@ -189,7 +190,7 @@ TEST(Shading, GouraudBlendsTheLitVertexColours)
     EXPECT_GT(phong.at(c, c)[ch], 240) << "channel " << ch;
   }
   // Saturation: a grey at the centre, the pure vertex colour near each vertex.
-  const unsigned char* nearTop = gouraud.at(c, c + int(0.8 * (c / (2 * std::tan(M_PI / 6)))));
+  const unsigned char* nearTop = gouraud.at(c, c + int(0.8 * (c / (2 * std::tan(sfae::kPi / 6)))));
   EXPECT_GT(int(nearTop[0]) - int(nearTop[1]), 60) << "red near the red vertex";
 }
 

@@ -28,6 +28,18 @@ class Import(unittest.TestCase):
             self.assertIsInstance(obj, vtkPolyDataAlgorithm, name)
             self.assertEqual(obj.GetClassName(), name)
 
+    def test_effect_filters_share_their_abstract_base(self):
+        for name in ("vtkSFAEAuxiliaryDeformFilter", "vtkSFAEFurrowFilter", "vtkSFAEWrinkleFilter"):
+            obj = getattr(sfae, name)()
+            self.assertIsInstance(obj, sfae.vtkSFAEEffectFilter, name)
+            self.assertTrue(obj.GetCalibrationFile().endswith(".json"), name)
+            self.assertEqual(obj.GetPrecomputeCount(), 0)
+            t = obj.GetMTime()
+            obj.ReloadCalibration()
+            self.assertGreater(obj.GetMTime(), t, name)
+        with self.assertRaises(TypeError):
+            sfae.vtkSFAEEffectFilter()
+
     def test_clamped_setters_clamp(self):
         f = sfae.vtkSFAEFapDeformFilter()
         f.SetWeightFunction(99)

@@ -1,5 +1,6 @@
 // vtkSFAEAuxiliaryDeformFilter on the synthetic face patch: the intensity formula, the falloff
 // and area weights at chosen vertices, Displacement accumulating, the built-in frown and smile.
+#include "sfaeMath.h"
 #include "test_fx_model.h"
 
 #include "sfaeDiagnostics.h"
@@ -16,7 +17,6 @@
 namespace
 {
 using namespace fxtest;
-constexpr double kPi = 3.14159265358979323846;
 
 std::array<double, 3> pointOf(vtkPolyData* pd, vtkIdType i)
 {
@@ -102,7 +102,7 @@ TEST(Auxiliary, DisplacementFollowsIntensityFalloffAndAreaWeight)
   const double r = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
                              (a[2] - b[2]) * (a[2] - b[2])) /
                    2;
-  EXPECT_NEAR(moved(frame, out, off)[1], atCentre * 0.5 * (1 + std::cos(kPi * r)), 1e-6);
+  EXPECT_NEAR(moved(frame, out, off)[1], atCentre * 0.5 * (1 + std::cos(sfae::kPi * r)), 1e-6);
   // Areas not listed do not move, even inside the ellipsoid (the outer nasolabial area at 3, -2).
   const vtkIdType other = vertexNear(3.0, -2.0);
   ASSERT_EQ(model->GetPointData()->GetArray("SpecificArea")->GetComponent(other, 0),

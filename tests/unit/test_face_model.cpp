@@ -3,6 +3,7 @@
 #include "sfaeDataPath.h"
 #include "sfaeFaceBuilder.h"
 #include "sfaeFaceParams.h"
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 #include "vtkSFAEFaceSource.h"
 
@@ -160,7 +161,7 @@ TEST_F(FaceModel, NoDegenerateOrNeedleTriangles)
     {
       const V3 u = sub(p[(k + 1) % 3], p[k]), v = sub(p[(k + 2) % 3], p[k]);
       const double c = dot(u, v) / (norm(u) * norm(v));
-      const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
+      const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180 / sfae::kPi;
       if (ang < worst)
       {
         worst = ang;

@@ -1,6 +1,7 @@
 // vtkSFAEFapDeformFilter on the face model: conformance of every translational FAP, the jaw,
 // symmetry, area isolation, continuity, robustness, collisions, eyes, tongue, caching, errors.
 #include "fap_limits.h"
+#include "sfaeMath.h"
 #include "test_fap_deform_util.h"
 
 #include "sfaeDataPath.h"
@@ -559,13 +560,13 @@ TEST(FapDeform, TongueRollAtTheTopOfItsRangeTurnsTheBordersUpright)
     // The turn of the point about the long axis (z), positive for either side curling up.
     const double turn = std::abs(std::atan2(x0 * y - y0 * x, x0 * x + y0 * y));
     largest = std::max(largest, turn);
-    upright += turn > 0.95 * M_PI / 2;
+    upright += turn > 0.95 * sfae::kPi / 2;
     if (std::abs(x0) > 0.8 * half)
     {
       EXPECT_GE(x * x0, -1e-9) << "no border crosses the midline (point " << i << ")";
     }
   }
-  EXPECT_NEAR(largest, M_PI / 2, 0.02) << "the borders turn by the range's pi/2";
+  EXPECT_NEAR(largest, sfae::kPi / 2, 0.02) << "the borders turn by the range's pi/2";
   EXPECT_GT(upright, 4);
 }
 

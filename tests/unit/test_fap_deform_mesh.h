@@ -6,6 +6,7 @@
 #pragma once
 
 #include "sfaeFapu.h"
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <vtkCellArray.h>
@@ -25,9 +26,9 @@
 #define SFAE_TEST_HAS_FACE_SOURCE 1
 #endif
 
+#include "contract_names.h"
 #include <cmath>
 #include <map>
-#include "contract_names.h"
 
 #include <string>
 #include <vector>
@@ -173,10 +174,10 @@ inline vtkSmartPointer<vtkPolyData> makeSyntheticFace()
     pupilPole[side] = pole;
     for (int k = 1; k < nPhi; ++k)
     {
-      const double phi = M_PI * k / nPhi;
+      const double phi = sfae::kPi * k / nPhi;
       for (int t = 0; t < nTheta; ++t)
       {
-        const double th = 2 * M_PI * t / nTheta;
+        const double th = 2 * sfae::kPi * t / nTheta;
         const double px = cx + kEyeR * std::sin(phi) * std::cos(th);
         const double py = kEyeR * std::sin(phi) * std::sin(th);
         const double pz = cz + kEyeR * std::cos(phi);

@@ -1,5 +1,6 @@
 // vtkSFAEFurrowFilter on the synthetic face patch: eq. 2 at chosen vertices, zone A flat, zone B
 // rising, the line found without the field arrays, monotonic in the FAP, robust at extremes.
+#include "sfaeMath.h"
 #include "test_fx_model.h"
 
 #include "sfaeDiagnostics.h"
@@ -18,7 +19,6 @@
 namespace
 {
 using namespace fxtest;
-constexpr double kPi = 3.14159265358979323846;
 
 // K1 = 0.8, K2 = 0.5 cm, radius 4 cm around 8.3, the outer area at weight 1, the cheek at 0.5;
 // only FAP 12 drives it, in full from 50 units.
@@ -94,8 +94,8 @@ double expectedBulge(vtkPolyData* neutral, vtkPolyData* frame, vtkIdType i, doub
   frame->GetPointData()->GetArray("Displacement")->GetTuple(i, dx);
   const double mag = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
   const double dLine = sampledLineDistance(neutral, p);
-  return mag * 0.8 * areaWeight * 0.5 * (1 + std::cos(kPi * d)) * (1 - std::exp(-dLine / 0.5)) *
-         gate;
+  return mag * 0.8 * areaWeight * 0.5 * (1 + std::cos(sfae::kPi * d)) *
+         (1 - std::exp(-dLine / 0.5)) * gate;
 }
 
 struct FurrowRun

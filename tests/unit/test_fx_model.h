@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "sfaeMath.h"
 #include "vtkSFAEPointNormals.h"
 
 #include "vtkCellArray.h"
@@ -229,7 +230,6 @@ inline void applySmile(vtkPolyData* pd, double amount, double fapValue)
 {
   vtkPoints* pts = pd->GetPoints();
   vtkDataArray* disp = pd->GetPointData()->GetArray("Displacement");
-  const double pi = 3.14159265358979323846;
   for (int side : {1, -1})
   {
     const auto& xy = featurePointSpots().at(side > 0 ? 803 : 804);
@@ -241,7 +241,7 @@ inline void applySmile(vtkPolyData* pd, double amount, double fapValue)
       const double n[3] = {p[0] - d[0], p[1] - d[1], p[2] - d[2]};
       const double r = std::hypot(n[0] - xy[0], n[1] - xy[1]) / 3.5;
       if (r >= 1) continue;
-      const double w = amount * 0.5 * (1 + std::cos(pi * r));
+      const double w = amount * 0.5 * (1 + std::cos(sfae::kPi * r));
       const double delta[3] = {side * 0.5 * w, 0.8 * w, 0.1 * w};
       for (int k = 0; k < 3; ++k)
       {

@@ -198,4 +198,7 @@ TEST(HeadPose, MissingSpineIsAnError)
   head->SetInputData(broken);
   head->Update();
   EXPECT_NE(errors->Messages.find("7.1"), std::string::npos) << errors->Messages;
+  // Nothing half made: not the input passed through, not its field data.
+  EXPECT_EQ(head->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(head->GetOutput()->GetFieldData()->GetNumberOfArrays(), 0);
 }

@@ -3,6 +3,7 @@
 // zone-B side of the furrow line, wrinkles that tilt normals only and only on the bulge, and the
 // command line's --lattice.
 #include "cli_runner.h"
+#include "sfaeMath.h"
 
 #include "sfaeDataPath.h"
 #include "sfaeFacePipeline.h"
@@ -20,7 +21,6 @@
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 // data/lattice.json and data/lattice/*.json, as documented there.
 constexpr int kCells = 40;
@@ -34,7 +34,7 @@ constexpr int kPushBLip = 16, kRaiseLCornerlipO = 59;
 
 double raisedCosine(double d)
 {
-  return d < 1 ? 0.5 * (1 + std::cos(kPi * d)) : 0.0;
+  return d < 1 ? 0.5 * (1 + std::cos(sfae::kPi * d)) : 0.0;
 }
 
 struct Vec
@@ -203,7 +203,7 @@ TEST(Lattice, WrinklesLieOnTheBulgeAndMoveNoPoint)
     const double cx = u.y * v.z - u.z * v.y, cy = u.z * v.x - u.x * v.z, cz = u.x * v.y - u.y * v.x;
     const double angle =
         std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), u.x * v.x + u.y * v.y + u.z * v.z) *
-        180 / kPi;
+        180 / sfae::kPi;
     if (bulge->GetComponent(i, 0) <= 0)
       ASSERT_LT(angle, 1e-3) << "a wrinkle off the bulge at vertex " << i;
     tilted += angle > 1;

@@ -1,6 +1,7 @@
 // Pins the MPEG-4 tables to the fact sheet (../shared/docs/mpeg4-fba.md §3, §4, §7, §8) and the
 // decisions written beside them in filters/core/sfaeMpeg4Tables.cpp.
 #include "sfaeFapu.h"
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <gtest/gtest.h>
@@ -169,7 +170,7 @@ TEST(Mpeg4Tables, UnidirectionalFapsAndRanges)
   // D8: tongue_roll is in AU, its range pi/2 (the quantiser's 1080 x 512 AU would be 5.5 rad).
   EXPECT_EQ(fap(47).unit, FapUnit::AU);
   EXPECT_EQ(fap(47).minValue, 0.0);
-  EXPECT_NEAR(fap(47).maxValue * kAngleUnit, M_PI / 2, 1e-5);
+  EXPECT_NEAR(fap(47).maxValue * kAngleUnit, sfae::kPi / 2, 1e-5);
   EXPECT_EQ(fap(47).quantStep * fap(47).intraRange, 552960) << "the facts stay as they are";
 }
 

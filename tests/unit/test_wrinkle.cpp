@@ -1,5 +1,6 @@
 // vtkSFAEWrinkleFilter on the synthetic face patch: normals tilt in bands over the forehead rows,
 // points never move, nothing happens with neutral or lowered brows, each side follows its brows.
+#include "sfaeMath.h"
 #include "test_fx_model.h"
 
 #include "cli_runner.h"
@@ -271,7 +272,7 @@ TEST(Wrinkle, SeveralWavesAddUpNormalisedByTheirWeights)
   for (int r : {5, 6, 7, 9})
   {
     const double profile =
-        (std::sin(2 * M_PI * r / 4.0) + 0.5 * std::sin(2 * M_PI * r / 8.0)) / 1.5;
+        (std::sin(2 * sfae::kPi * r / 4.0) + 0.5 * std::sin(2 * sfae::kPi * r / 8.0)) / 1.5;
     EXPECT_NEAR(w.tilt(foreheadVertex(0.3, r)), 0.3 * profile, 1e-4) << "row " << r;
   }
 }
@@ -334,7 +335,7 @@ TEST(Wrinkle, APatchOnFeaturePointsWrinklesAcrossItsAxis)
   int checked = 0;
   for (double s = 0.0; s <= 1.0 + 1e-9; s += 0.25)
   {
-    const double expected = 0.3 * std::sin(2 * M_PI * s / 0.75);
+    const double expected = 0.3 * std::sin(2 * sfae::kPi * s / 0.75);
     EXPECT_NEAR(tiltDown(w, vertexNear(0.0, 2.5 - s)), expected, 0.02 + 0.05 * std::abs(expected))
         << "s = " << s;
     ++checked;
@@ -355,7 +356,7 @@ TEST(Wrinkle, APatchOnFeaturePointsWrinklesAcrossItsAxis)
   setFap(frame, 63, 5000);
   frame->Modified();
   const Wrinkled capped = run(filter, frame);
-  EXPECT_NEAR(tiltDown(capped, vertexNear(0.0, 2.25)), 0.5 * std::sin(2 * M_PI * 0.25 / 0.75),
+  EXPECT_NEAR(tiltDown(capped, vertexNear(0.0, 2.25)), 0.5 * std::sin(2 * sfae::kPi * 0.25 / 0.75),
               0.03);
 
   // A model without 9.15: the patch has nowhere to go, the frame passes unchanged.
