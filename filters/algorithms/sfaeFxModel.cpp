@@ -41,7 +41,7 @@ bool readFapValues(vtkPolyData* model, std::array<double, kNumFaps>& values)
   return true;
 }
 
-std::optional<Fapu> readFapu(vtkPolyData* model)
+std::optional<Fapu> fapuValues(vtkPolyData* model)
 {
   vtkDataArray* a = model->GetFieldData()->GetArray("FAPU");
   if (!a || a->GetNumberOfComponents() * a->GetNumberOfTuples() < 5) return std::nullopt;
@@ -53,7 +53,13 @@ std::optional<Fapu> readFapu(vtkPolyData* model)
   f.ENS0 = c(2);
   f.MNS0 = c(3);
   f.MW0 = c(4);
-  if (!f.valid()) return std::nullopt;
+  return f;
+}
+
+std::optional<Fapu> readFapu(vtkPolyData* model)
+{
+  const std::optional<Fapu> f = fapuValues(model);
+  if (!f || !f->valid()) return std::nullopt;
   return f;
 }
 

@@ -1,7 +1,7 @@
-// What the effects filters read from a face model (the model contract of the deformation
-// pipeline): areas by name, the frame's FAP values, the FAPU, neutral positions and feature points,
-// and a key that tells when the model (not just the frame) changed, so precomputed vertex lists
-// are rebuilt only then.
+// What the filters read from a face model (the model contract of the deformation pipeline),
+// read one way everywhere: areas by name, the frame's FAP values, the FAPU, neutral positions and
+// feature points, and a key that tells when the model (not just the frame) changed, so the
+// effects' precomputed vertex lists are rebuilt only then.
 #pragma once
 
 #include "sfaeFapu.h"
@@ -29,7 +29,10 @@ std::optional<int> areaId(vtkPolyData* model, const std::string& name);
 /// False when the model has none (no FAP deform filter upstream).
 bool readFapValues(vtkPolyData* model, std::array<double, kNumFaps>& values);
 
-/// The neutral face distances from the FAPU field array; nullopt when absent or not valid.
+/// The five neutral face distances of the FAPU field array (5 tuples of one component, or one
+/// tuple of five), as they are; nullopt when the array is absent or shorter.
+std::optional<Fapu> fapuValues(vtkPolyData* model);
+/// fapuValues() when they are valid (finite and > 0), else nullopt.
 std::optional<Fapu> readFapu(vtkPolyData* model);
 
 /// Neutral positions: the points minus the Displacement array (the points themselves when there

@@ -4,6 +4,7 @@
 #include "sfaeCalibrationSlot.h"
 #include "sfaeDataPath.h"
 #include "sfaeFilterOutput.h"
+#include "sfaeFxModel.h"
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
 #include "sfaeRigConfig.h"
@@ -126,14 +127,10 @@ sfae::RigModelInput extractModel(vtkPolyData* pd)
     positions->GetTuple(k, p.data());
     in.fpPositions.push_back(p);
   }
-  vtkDataArray* fapu = fd->GetArray("FAPU");
-  if (!fapu || fapu->GetNumberOfValues() < 5) throw std::runtime_error("the model has no FAPU");
-  in.fapu = sfae::Fapu{fapu->GetComponent(0, 0), fapu->GetComponent(1, 0), fapu->GetComponent(2, 0),
-                       fapu->GetComponent(3, 0), fapu->GetComponent(4, 0)};
-  if (fapu->GetNumberOfComponents() == 5)
-    in.fapu =
-        sfae::Fapu{fapu->GetComponent(0, 0), fapu->GetComponent(0, 1), fapu->GetComponent(0, 2),
-                   fapu->GetComponent(0, 3), fapu->GetComponent(0, 4)};
+  // Read as it is: the rig tells invalid distances apart with its own message.
+  const std::optional<sfae::Fapu> fapu = sfae::fx::fapuValues(pd);
+  if (!fapu) throw std::runtime_error("the model has no FAPU");
+  in.fapu = *fapu;
   vtkDataArray* centres = fd->GetArray("EyeballCenters");
   vtkDataArray* radius = fd->GetArray("EyeballRadius");
   if (centres && radius && centres->GetNumberOfComponents() == 3 &&
@@ -298,23 +295,20 @@ int vtkSFAEFapDeformFilter::RequestData(vtkInformation*, vtkInformationVector** 
   const std::string rig = resolve(this->RigidFile, "rigid.json");
   const std::string vis = resolve(this->VisemeFile, "visemes.json");
   const std::string exp = resolve(this->ExpressionFile, "expressions.json");
-  const auto error = I.Calibration.ensure({inf, rig, vis, exp},
-                                          [&]
-                                          {
-                                            I.ModelBuilt = false;
-                                            // Into locals first, so a bad file leaves none of the
-                                            // four half replaced.
-                                            sfae::RigConfig rigid = sfae::loadRigConfig(rig);
-                                            sfae::InfluenceConfig influence =
-                                                sfae::loadInfluenceConfig(inf, rigid.rigidFaps);
-                                            sfae::HighLevelLibrary highLevel;
-                                            sfae::loadVisemes(vis, highLevel);
-                                            sfae::loadExpressions(exp, highLevel);
-                                            I.Rig = std::move(rigid);
-                                            I.InfluenceCfg = std::move(influence);
-                                            I.HighLevel = std::move(highLevel);
-                                          });
-  if (error)
+  const auto read = [&]
+  {
+    I.ModelBuilt = false;
+    // Into locals first, so a bad file leaves none of the four half replaced.
+    sfae::RigConfig rigid = sfae::loadRigConfig(rig);
+    sfae::InfluenceConfig influence = sfae::loadInfluenceConfig(inf, rigid.rigidFaps);
+    sfae::HighLevelLibrary highLevel;
+    sfae::loadVisemes(vis, highLevel);
+    sfae::loadExpressions(exp, highLevel);
+    I.Rig = std::move(rigid);
+    I.InfluenceCfg = std::move(influence);
+    I.HighLevel = std::move(highLevel);
+  };
+  if (const auto error = I.Calibration.ensure({inf, rig, vis, exp}, read))
   {
     vtkErrorMacro(<< *error);
     return sfae::failRequest(output);

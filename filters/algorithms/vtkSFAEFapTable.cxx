@@ -1,14 +1,14 @@
 #include "vtkSFAEFapTable.h"
 
 #include "sfaeFapu.h"
+#include "sfaeFxModel.h"
 #include "sfaeMpeg4Tables.h"
 
-#include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,16 +95,9 @@ double vtkSFAEFapTable::GetFapUnitSize(vtkPolyData* model, int fap)
 {
   const sfae::FapInfo* f = info(fap);
   if (!f || f->unit == sfae::FapUnit::None) return 0;
-  sfae::Fapu fapu;
-  if (f->unit != sfae::FapUnit::AU)
-  {
-    vtkDataArray* a = model ? model->GetFieldData()->GetArray("FAPU") : nullptr;
-    if (!a || a->GetNumberOfValues() < 5) return 0;
-    fapu = sfae::Fapu{a->GetComponent(0, 0), a->GetComponent(1, 0), a->GetComponent(2, 0),
-                      a->GetComponent(3, 0), a->GetComponent(4, 0)};
-    if (!fapu.valid()) return 0;
-  }
-  return fapu.unitSize(f->unit);
+  if (f->unit == sfae::FapUnit::AU) return sfae::Fapu{}.unitSize(f->unit);
+  const std::optional<sfae::Fapu> fapu = model ? sfae::fx::readFapu(model) : std::nullopt;
+  return fapu ? fapu->unitSize(f->unit) : 0;
 }
 
 const char* vtkSFAEFapTable::GetFeaturePointName(int code)

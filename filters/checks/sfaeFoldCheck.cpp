@@ -1,5 +1,6 @@
 #include "sfaeFoldCheck.h"
 
+#include "sfaeFxModel.h"
 #include "sfaeMath.h"
 
 #include <vtkCellArray.h>
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -183,11 +185,9 @@ FoldReport checkFolds(vtkPolyData* neutral, vtkPolyData* deformed, const FoldChe
     throw std::runtime_error("fold check: the deformed mesh does not match its neutral model");
   vtkDataArray* areaArray = requireArray(neutral, "SpecificArea");
   vtkDataArray* partArray = requireArray(neutral, "Part");
-  vtkDataArray* fapuArray = neutral->GetFieldData()->GetArray("FAPU");
-  if (!fapuArray || fapuArray->GetNumberOfTuples() < 5)
-    throw std::runtime_error("fold check: the neutral model has no FAPU");
-  // FAPU field: IRISD0, ES0, ENS0, MNS0, MW0 (neutral distances).
-  const double irisd0 = fapuArray->GetComponent(0, 0), mns0 = fapuArray->GetComponent(3, 0);
+  const std::optional<Fapu> fapu = fx::fapuValues(neutral);
+  if (!fapu) throw std::runtime_error("fold check: the neutral model has no FAPU");
+  const double irisd0 = fapu->IRISD0, mns0 = fapu->MNS0;
 
   const vtkIdType n = neutral->GetNumberOfPoints();
   const std::vector<V3> p0 = pointsOf(neutral), p1raw = pointsOf(deformed);
