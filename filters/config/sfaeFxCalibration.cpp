@@ -1,6 +1,7 @@
 #include "sfaeFxCalibration.h"
 
 #include "sfaeFxJson.h"
+#include "sfaeMath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -322,8 +323,7 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
     else
     {
       s.direction = dir.vec3();
-      const double n = std::sqrt(s.direction[0] * s.direction[0] + s.direction[1] * s.direction[1] +
-                                 s.direction[2] * s.direction[2]);
+      const double n = vec3::norm(s.direction);
       if (!(n > 0)) dir.fail("a non-zero vector or \"normal\"");
       for (double& c : s.direction)
         c /= n;

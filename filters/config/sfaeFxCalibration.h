@@ -1,17 +1,16 @@
 // The calibration of the "effects" filters (furrows, forehead wrinkles, auxiliary deformations):
 // what data/furrows.json, data/wrinkles.json and data/auxiliary.json hold, loaded and validated in
 // one place. Every loader throws sfae::InputError naming the file, the line and the key.
-// VTK-free on purpose: the filters translate area names into ids when they meet a model.
+// VTK-free on purpose: the filters translate area names into ids when they meet a model. When a
+// filter reads its file again: sfaeCalibrationSlot.h.
 #pragma once
 
 #include "sfaeFapu.h"
 #include "sfaeMpeg4Tables.h"
 
 #include <array>
-#include <exception>
 #include <limits>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -163,35 +162,6 @@ struct AuxiliaryCalibration
 FurrowCalibration loadFurrowCalibration(const std::string& path);
 WrinkleCalibration loadWrinkleCalibration(const std::string& path);
 AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path);
-
-/// One effect filter's calibration, read once per file name. `stamp` changes with every load, so
-/// the per-model caches keyed by it (ModelKey) rebuild when the file does.
-template <class Calibration> struct CalibrationSlot
-{
-  std::optional<Calibration> calibration;
-  std::string loadedFile;
-  unsigned long stamp = 0;
-
-  /// Reads `file` unless it is the one held. On failure nothing is held and the message (file,
-  /// line, what was expected) is returned for the filter to report.
-  std::optional<std::string> ensure(const std::string& file,
-                                    Calibration (*load)(const std::string&))
-  {
-    if (calibration && loadedFile == file) return std::nullopt;
-    try
-    {
-      calibration = load(file);
-      loadedFile = file;
-      ++stamp;
-      return std::nullopt;
-    }
-    catch (const std::exception& e)
-    {
-      calibration.reset();
-      return std::string(e.what());
-    }
-  }
-};
 
 } // namespace fx
 } // namespace sfae

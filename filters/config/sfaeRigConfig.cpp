@@ -1,5 +1,6 @@
 #include "sfaeRigConfig.h"
 
+#include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigJson.h"
 
@@ -71,8 +72,7 @@ void readJaw(RigConfig& cfg, const json& j)
   }
   jaw.axis =
       rigjson::vec3(rigjson::member(hinge, "axis", file, "jaw.hinge"), file, "jaw.hinge.axis");
-  const double len =
-      std::sqrt(jaw.axis[0] * jaw.axis[0] + jaw.axis[1] * jaw.axis[1] + jaw.axis[2] * jaw.axis[2]);
+  const double len = vec3::norm(jaw.axis);
   if (!(len > 1e-9)) rigjson::fail(file, "jaw.hinge.axis", "must not be zero");
   for (double& a : jaw.axis)
     a /= len;

@@ -186,10 +186,7 @@ void spillWeights(std::vector<double>& raw, const std::vector<int>& candidates,
   }
   for (int r : candidates)
     if (spillable[r] == 1 && raw[r] == 0 && dist[r] < width)
-    {
-      const double t = dist[r] / width;
-      raw[r] = source[r] * (1 - t * t * (3 - 2 * t));
-    }
+      raw[r] = source[r] * (1 - smoothstep(0.0, width, dist[r]));
 }
 
 double TeethMap::depthAt(double x, double y) const
