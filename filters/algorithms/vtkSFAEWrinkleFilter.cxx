@@ -202,6 +202,7 @@ int vtkSFAEWrinkleFilter::Precompute(vtkPolyData* input)
 
 int vtkSFAEWrinkleFilter::Execute(vtkPolyData* input, const double* faps, vtkPolyData* output)
 {
+  // The output's points stay the input's: the wrinkles never move a vertex.
   Cache& st = *this->State;
   const sfae::fx::WrinkleCalibration& cal = *st.calibration;
   double ampLeft =
