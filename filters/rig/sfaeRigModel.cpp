@@ -1320,7 +1320,7 @@ V3 RigModel::eq3Increment(int s, const V3& p, const V3* centres) const
     {
       const V3& c = centres[slot];
       const V3 q = mul(EqToUnit[slot], V3{p[0] - c[0], p[1] - c[1], p[2] - c[2]});
-      w = blendedWeight(influenceWeight(WeightKind, std::sqrt(dot(q, q))), AreaFactor[k]);
+      w = blendedWeight(influenceWeight(WeightKind, norm(q)), AreaFactor[k]);
     }
     if (EqNeutralRelative[slot]) w *= free;
     d[0] += w * v[0];
