@@ -1,5 +1,6 @@
 #include "info_model.h"
 
+#include "sfaeFapu.h"
 #include "sfaeMpeg4Tables.h"
 
 #include "vtkDataArray.h"
@@ -52,7 +53,10 @@ int printModelInfo(std::ostream& out, bool json, const sfae::app::ModelOption& f
   for (vtkIdType i = 0; i < codes->GetNumberOfValues(); ++i)
     if (!onVertex.count(codes->GetValue(i)))
       positionOnly.push_back(sfae::featurePointName(codes->GetValue(i)));
-  const char* fapuNames[5] = {"IRISD0", "ES0", "ENS0", "MNS0", "MW0"};
+  // The FAPU array holds the five distances in this order.
+  std::string fapuNames[5];
+  for (int k = 0; k < 5; ++k)
+    fapuNames[k] = sfae::lengthUnitName(sfae::kNeutralDistances[k]);
 
   if (json)
   {

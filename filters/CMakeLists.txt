@@ -37,10 +37,8 @@ set(sfae_filter_sources
   config/sfaeCalibrationSlot.cpp
   config/sfaeFeaturePointFile.cpp
   config/sfaeFxCalibration.cpp
-  config/sfaeFxJson.cpp
   config/sfaeInfluenceConfig.cpp
   config/sfaeRigConfig.cpp
-  config/sfaeRigJson.cpp
   face/sfaeFaceLabels.cpp
   face/sfaeFaceParams.cpp
   face/sfaeFaceParts.cpp
@@ -69,10 +67,8 @@ set(sfae_filter_private_headers
   config/sfaeCalibrationSlot.h
   config/sfaeFeaturePointFile.h
   config/sfaeFxCalibration.h
-  config/sfaeFxJson.h
   config/sfaeInfluenceConfig.h
   config/sfaeRigConfig.h
-  config/sfaeRigJson.h
   face/sfaeFaceBuild.h
   face/sfaeFaceBuilder.h
   face/sfaeFaceLabelSteps.h

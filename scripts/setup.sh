@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkgconf git
-  libvtk9-dev python3-vtk9 python3-numpy
+  libvtk9-dev python3-vtk9 python3-numpy python3-jsonschema
   libopenimageio-dev libpng-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-utils libx11-dev

@@ -21,6 +21,9 @@ gtest_discover_tests(sfae_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 60
 # Soak and extreme-value tests (tests/reliability), with a longer time limit.
 add_subdirectory(reliability)
 
+# The data files against their JSON Schemas (tests/schema).
+add_subdirectory(schema)
+
 # Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
 if(sfae_gui_sources)

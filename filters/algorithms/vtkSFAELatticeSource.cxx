@@ -2,7 +2,7 @@
 
 #include "sfaeDataPath.h"
 #include "sfaeFilterOutput.h"
-#include "sfaeFxJson.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeModelArrays.h"
 
 #include "vtkCellArray.h"
@@ -53,8 +53,8 @@ struct LatticeSpec
 
 LatticeSpec readSpec(const std::string& path)
 {
-  const auto file = sfae::fx::JsonFile::load(path);
-  const sfae::fx::JsonNode root = file->root();
+  const auto file = sfae::JsonDocument::load(path);
+  const sfae::JsonValue root = file->root();
   root.allowOnly({"format", "version", "size", "cells", "fapu", "furrow_line_y", "feature_points",
                   "colour", "calibration"});
   if (root["format"].string() != "sfae-lattice") root["format"].fail("\"sfae-lattice\"");
@@ -65,14 +65,14 @@ LatticeSpec readSpec(const std::string& path)
   s.cells = root["cells"].integer(2, 2000);
   s.fapu = root["fapu"].number(1e-6, 1000.0);
   s.furrowLineY = root["furrow_line_y"].number(-0.5 * s.size, 0.5 * s.size);
-  const sfae::fx::JsonNode fps = root["feature_points"];
+  const sfae::JsonValue fps = root["feature_points"];
   for (size_t i = 0; i < fps.size(); ++i)
   {
-    const sfae::fx::JsonNode f = fps[i];
+    const sfae::JsonValue f = fps[i];
     f.allowOnly({"fp", "at"});
     FeaturePointSpec fp;
     fp.code = f["fp"].featurePoint();
-    const sfae::fx::JsonNode at = f["at"];
+    const sfae::JsonValue at = f["at"];
     if (!at.isArray() || at.size() != 2) at.fail("[x, y] in cm");
     fp.x = at[size_t(0)].number(-0.5 * s.size, 0.5 * s.size);
     fp.y = at[size_t(1)].number(-0.5 * s.size, 0.5 * s.size);
@@ -80,11 +80,11 @@ LatticeSpec readSpec(const std::string& path)
       if (other.code == fp.code) f["fp"].fail("a feature point not listed before");
     s.featurePoints.push_back(fp);
   }
-  const sfae::fx::JsonNode colour = root["colour"];
+  const sfae::JsonValue colour = root["colour"];
   if (!colour.isArray() || colour.size() != 3) colour.fail("[r, g, b], each 0..255");
   for (size_t c = 0; c < 3; ++c)
     s.colour[c] = colour[c].number(0.0, 255.0);
-  const sfae::fx::JsonNode cal = root["calibration"];
+  const sfae::JsonValue cal = root["calibration"];
   cal.allowOnly({std::begin(kCalibrationKinds), std::end(kCalibrationKinds)});
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   for (const char* kind : kCalibrationKinds)

@@ -2,7 +2,6 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeMpeg4Tables.h"
-#include "sfaeRigJson.h"
 
 #include <nlohmann/json.hpp>
 
@@ -16,35 +15,32 @@ namespace
 {
 using nlohmann::json;
 
-long long vertexId(const json& v, const std::string& file, const std::string& key)
+long long vertexId(const JsonValue& v)
 {
-  if (!v.is_number_integer() || v.get<long long>() < 0)
-    rigjson::fail(file, key, "expected a vertex id (an integer >= 0)");
-  return v.get<long long>();
+  if (!v.isInteger() || v.json().get<long long>() < 0) v.fail("a vertex id (an integer >= 0)");
+  return v.json().get<long long>();
 }
 
-// A list of ids where [a, b] (two integers) stands for the inclusive range a..b.
-std::vector<std::array<long long, 2>> idRanges(const json& v, const std::string& file,
-                                               const std::string& key)
+// A vertex id, or [a, b] (two integers) for the inclusive range a..b.
+std::array<long long, 2> idRange(const JsonValue& v)
 {
-  if (!v.is_array()) rigjson::fail(file, key, "expected a list of vertex ids or [first, last]");
-  std::vector<std::array<long long, 2>> out;
-  for (size_t i = 0; i < v.size(); ++i)
+  if (!v.isArray())
   {
-    const std::string k = key + "[" + std::to_string(i) + "]";
-    if (v[i].is_array())
-    {
-      if (v[i].size() != 2) rigjson::fail(file, k, "a range is [first, last]");
-      const long long a = vertexId(v[i][0], file, k), b = vertexId(v[i][1], file, k);
-      if (b < a) rigjson::fail(file, k, "range [first, last] with last < first");
-      out.push_back({a, b});
-    }
-    else
-    {
-      const long long a = vertexId(v[i], file, k);
-      out.push_back({a, a});
-    }
+    const long long a = vertexId(v);
+    return {a, a};
   }
+  if (v.size() != 2) v.error("a range is [first, last]");
+  const long long a = vertexId(v[std::size_t(0)]), b = vertexId(v[std::size_t(1)]);
+  if (b < a) v.error("range [first, last] with last < first");
+  return {a, b};
+}
+
+std::vector<std::array<long long, 2>> idRanges(const JsonValue& v)
+{
+  if (!v.isArray()) v.fail("a list of vertex ids or [first, last]");
+  std::vector<std::array<long long, 2>> out;
+  for (const JsonValue& e : v.elements())
+    out.push_back(idRange(e));
   return out;
 }
 
@@ -113,139 +109,116 @@ const std::vector<std::string>& featurePointFilePartKeys()
 
 FeaturePointFile readFeaturePointFile(const std::string& path)
 {
-  const json root = rigjson::loadFile(path);
+  const auto document = JsonDocument::load(path, "a feature-point file (JSON)");
+  const JsonValue root = document->root();
+  root.allowOnly({"$schema", "format", "version", "mesh", "vertex_count", "snap_warning_distance",
+                  "feature_points", "parts", "areas", "faps", "area_smoothing_iterations", "fapu",
+                  "eyeballs", "license"});
   FeaturePointFile f;
   f.path = path;
-  if (!root.is_object()) rigjson::fail(path, "(root)", "expected an object");
-  for (auto it = root.begin(); it != root.end(); ++it)
+  f.lines = document->lines();
+  if (const auto format = root.optional("format"))
+    if (format->string() != "sfae-feature-points") format->fail("\"sfae-feature-points\"");
+  if (const auto version = root.optional("version")) version->integer(1, 1);
+  if (const auto v = root.optional("mesh")) f.mesh = v->string();
+  if (const auto v = root.optional("license")) f.license = v->string();
+  if (const auto v = root.optional("vertex_count")) f.vertexCount = vertexId(*v);
+  if (const auto v = root.optional("snap_warning_distance"))
+    f.snapWarningDistance = v->number(0.0, 1e300);
+  if (const auto v = root.optional("feature_points"))
   {
-    const std::string& k = it.key();
-    const json& v = *it;
-    if (k == "_doc" || k == "$schema" || k == "format" || k == "version")
-      continue;
-    else if (k == "mesh")
-      f.mesh = rigjson::text(v, path, k);
-    else if (k == "license")
-      f.license = rigjson::text(v, path, k);
-    else if (k == "vertex_count")
-      f.vertexCount = vertexId(v, path, k);
-    else if (k == "snap_warning_distance")
-      f.snapWarningDistance = rigjson::number(v, path, k, 0.0);
-    else if (k == "feature_points")
+    if (!v->isObject()) v->fail("an object keyed by FP (\"2.1\")");
+    std::map<int, std::string> keyOfCode; // "2.1" and "2.01" are two keys, one point
+    for (const JsonValue& p : v->members())
     {
-      if (!v.is_object()) rigjson::fail(path, k, "expected an object keyed by FP (\"2.1\")");
-      std::map<int, std::string> keyOfCode; // "2.1" and "2.01" are two keys, one point
-      for (auto p = v.begin(); p != v.end(); ++p)
+      const int code = p.keyFeaturePoint();
+      FeaturePointEntry e;
+      if (p.isInteger())
+        e.vertex = vertexId(p);
+      else if (p.isArray())
+        e.position = p.vec3();
+      else if (p.isObject())
       {
-        const std::string key = k + "." + p.key();
-        if (p.key() == "_doc") continue;
-        const int code = rigjson::featurePointCode(json(p.key()), path, key);
-        FeaturePointEntry e;
-        if (p->is_number_integer())
-          e.vertex = vertexId(*p, path, key);
-        else if (p->is_array())
-          e.position = rigjson::vec3(*p, path, key);
-        else if (p->is_object())
-        {
-          for (auto q = p->begin(); q != p->end(); ++q)
-          {
-            if (q.key() == "vertex")
-              e.vertex = vertexId(*q, path, key + ".vertex");
-            else if (q.key() == "position")
-              e.position = rigjson::vec3(*q, path, key + ".position");
-            else if (q.key() != "_doc")
-              rigjson::fail(path, key + "." + q.key(), "unknown key (expected vertex, position)");
-          }
-          if (!e.vertex && !e.position)
-            rigjson::fail(path, key, "give a vertex id, a position or both");
-        }
-        else
-          rigjson::fail(path, key,
-                        "expected a vertex id, a position [x, y, z] or {vertex, position}");
-        const auto [first, fresh] = keyOfCode.emplace(code, p.key());
-        if (!fresh)
-          rigjson::fail(path, key,
-                        "feature point " + featurePointName(code) + " is given twice (as '" +
-                            first->second + "' and '" + p.key() + "')");
-        f.points[code] = e;
+        p.allowOnly({"vertex", "position"});
+        if (const auto q = p.optional("vertex")) e.vertex = vertexId(*q);
+        if (const auto q = p.optional("position")) e.position = q->vec3();
+        if (!e.vertex && !e.position) p.error("give a vertex id, a position or both");
       }
+      else
+        p.fail("a vertex id, a position [x, y, z] or {vertex, position}");
+      const auto [first, fresh] = keyOfCode.emplace(code, p.key());
+      if (!fresh)
+        p.error("feature point " + featurePointName(code) + " is given twice (as '" +
+                first->second + "' and '" + p.key() + "')");
+      f.points[code] = e;
     }
-    else if (k == "parts")
-    {
-      if (!v.is_object()) rigjson::fail(path, k, "expected an object keyed by part");
-      const auto& keys = featurePointFilePartKeys();
-      for (auto p = v.begin(); p != v.end(); ++p)
-      {
-        const std::string key = k + "." + p.key();
-        if (std::find(keys.begin(), keys.end(), p.key()) == keys.end())
-          rigjson::fail(path, key,
-                        "unknown part (expected skin, eyeball_l, eyeball_r, teeth_upper, "
-                        "teeth_lower, tongue, cavity, teeth or drop)");
-        if (!p->is_array()) rigjson::fail(path, key, "expected a list of group names and ranges");
-        PartSelection sel;
-        for (size_t i = 0; i < p->size(); ++i)
-        {
-          const json& e = (*p)[i];
-          const std::string ek = key + "[" + std::to_string(i) + "]";
-          if (e.is_string())
-            sel.groups.push_back(e.get<std::string>());
-          else
-          {
-            auto r = idRanges(json::array({e}), path, ek);
-            sel.ranges.push_back(r[0]);
-          }
-        }
-        f.parts[p.key()] = sel;
-      }
-    }
-    else if (k == "areas")
-    {
-      if (!v.is_object()) rigjson::fail(path, k, "expected an object keyed by specific area");
-      for (auto a = v.begin(); a != v.end(); ++a)
-      {
-        std::vector<long long> ids;
-        for (const auto& r : idRanges(*a, path, k + "." + a.key()))
-          for (long long i = r[0]; i <= r[1]; ++i)
-            ids.push_back(i);
-        f.areas[a.key()] = ids;
-      }
-    }
-    else if (k == "faps")
-    {
-      if (!v.is_object()) rigjson::fail(path, k, "expected an object keyed by FAP name");
-      for (auto p = v.begin(); p != v.end(); ++p)
-      {
-        rigjson::fapNumber(p.key(), path, k + "." + p.key());
-        if (!p->is_object()) rigjson::fail(path, k + "." + p.key(), "expected an object");
-      }
-      f.fapOverrides = v.dump();
-    }
-    else if (k == "area_smoothing_iterations")
-      f.areaSmoothingIterations = static_cast<int>(rigjson::number(v, path, k, 0, 100));
-    else if (k == "fapu")
-    {
-      const json& u = v;
-      if (!u.is_object()) rigjson::fail(path, k, "expected {IRISD0, ES0, ENS0, MNS0, MW0}");
-      auto get = [&](const char* name)
-      { return rigjson::number(rigjson::member(u, name, path, k), path, k + "." + name, 1e-9); };
-      f.fapu = Fapu{get("IRISD0"), get("ES0"), get("ENS0"), get("MNS0"), get("MW0")};
-    }
-    else if (k == "eyeballs")
-    {
-      if (!v.is_object()) rigjson::fail(path, k, "expected {centre_l, centre_r, radius}");
-      f.eyeballCenters = {
-          rigjson::vec3(rigjson::member(v, "centre_l", path, k), path, k + ".centre_l"),
-          rigjson::vec3(rigjson::member(v, "centre_r", path, k), path, k + ".centre_r")};
-      f.eyeballRadius =
-          rigjson::number(rigjson::member(v, "radius", path, k), path, k + ".radius", 1e-9);
-    }
-    else
-      rigjson::fail(path, k,
-                    "unknown key (expected mesh, vertex_count, snap_warning_distance, "
-                    "feature_points, parts, areas, faps, area_smoothing_iterations, fapu, "
-                    "eyeballs, license)");
   }
-  if (f.points.empty()) rigjson::fail(path, "feature_points", "missing or empty");
+  if (const auto v = root.optional("parts"))
+  {
+    if (!v->isObject()) v->fail("an object keyed by part");
+    v->allowOnly(featurePointFilePartKeys());
+    for (const JsonValue& p : v->members())
+    {
+      if (!p.isArray()) p.fail("a list of group names and ranges");
+      PartSelection sel;
+      for (const JsonValue& e : p.elements())
+      {
+        if (e.isString())
+          sel.groups.push_back(e.string());
+        else
+          sel.ranges.push_back(idRange(e));
+      }
+      f.parts[p.key()] = sel;
+    }
+  }
+  if (const auto v = root.optional("areas"))
+  {
+    if (!v->isObject()) v->fail("an object keyed by specific area");
+    for (const JsonValue& a : v->members())
+    {
+      std::vector<long long> ids;
+      for (const auto& r : idRanges(a))
+        for (long long i = r[0]; i <= r[1]; ++i)
+          ids.push_back(i);
+      f.areas[a.key()] = ids;
+    }
+  }
+  if (const auto v = root.optional("faps"))
+  {
+    if (!v->isObject()) v->fail("an object keyed by FAP name");
+    nlohmann::json overrides = nlohmann::json::object();
+    for (const JsonValue& p : v->members())
+    {
+      p.keyFapNumber();
+      if (!p.isObject()) p.fail("an object");
+      overrides[p.key()] = p.json();
+    }
+    f.fapOverrides = overrides.dump();
+  }
+  if (const auto v = root.optional("area_smoothing_iterations"))
+    f.areaSmoothingIterations = v->integer(0, 100);
+  if (const auto u = root.optional("fapu"))
+  {
+    std::vector<std::string> names;
+    for (LengthUnit d : kNeutralDistances)
+      names.emplace_back(lengthUnitName(d));
+    if (!u->isObject())
+      u->fail("{" + names[0] + ", " + names[1] + ", " + names[2] + ", " + names[3] + ", " +
+              names[4] + "}");
+    u->allowOnly(names);
+    Fapu fapu;
+    for (LengthUnit d : kNeutralDistances)
+      fapu.setDistance(d, (*u)[std::string(lengthUnitName(d))].number(1e-9, 1e300));
+    f.fapu = fapu;
+  }
+  if (const auto v = root.optional("eyeballs"))
+  {
+    if (!v->isObject()) v->fail("{centre_l, centre_r, radius}");
+    v->allowOnly({"centre_l", "centre_r", "radius"});
+    f.eyeballCenters = {(*v)["centre_l"].vec3(), (*v)["centre_r"].vec3()};
+    f.eyeballRadius = (*v)["radius"].number(1e-9, 1e300);
+  }
+  if (f.points.empty()) f.lines.fail("feature_points", "missing or empty");
   return f;
 }
 
@@ -281,11 +254,12 @@ void writeFeaturePointFile(const FeaturePointFile& f, const std::string& path)
     root["parts"] = parts;
   }
   if (f.fapu)
-    root["fapu"] = {{"IRISD0", f.fapu->IRISD0},
-                    {"ES0", f.fapu->ES0},
-                    {"ENS0", f.fapu->ENS0},
-                    {"MNS0", f.fapu->MNS0},
-                    {"MW0", f.fapu->MW0}};
+  {
+    json fapu = json::object();
+    for (LengthUnit d : kNeutralDistances)
+      fapu[std::string(lengthUnitName(d))] = f.fapu->unitLength(d);
+    root["fapu"] = fapu;
+  }
   if (f.eyeballCenters && f.eyeballRadius)
     root["eyeballs"] = {{"centre_l", vec((*f.eyeballCenters)[0])},
                         {"centre_r", vec((*f.eyeballCenters)[1])},

@@ -8,6 +8,7 @@
 
 #include "SFAEFiltersModule.h"
 #include "sfaeFapu.h"
+#include "sfaeJsonDocument.h"
 
 #include <array>
 #include <map>
@@ -35,6 +36,8 @@ struct PartSelection
 struct FeaturePointFile
 {
   std::string path; ///< where it was read from (for messages)
+  /// The line of every key, for problems found when the file meets its mesh (a group it lacks).
+  JsonLines lines;
   std::string mesh; ///< informational: the mesh it belongs to
   std::optional<long long> vertexCount;
   std::optional<double> snapWarningDistance; ///< model units; default 1% of the mesh's diagonal
@@ -54,8 +57,8 @@ struct FeaturePointFile
   std::string license;
 };
 
-/// Reads and validates `path`. Throws sfae::InputError naming the file, the line (JSON syntax)
-/// or the key and what was expected.
+/// Reads and validates `path`. Throws sfae::InputError naming the file, the line, the key and
+/// what was expected.
 SFAEFILTERS_EXPORT FeaturePointFile readFeaturePointFile(const std::string& path);
 
 /// Writes `file` (atomically) as JSON in the same format.

@@ -1,6 +1,6 @@
 #include "sfaeFxCalibration.h"
 
-#include "sfaeFxJson.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeMath.h"
 
 #include <algorithm>
@@ -13,55 +13,22 @@ namespace fx
 namespace
 {
 
-const std::vector<std::string> kLengthUnits = {"cm", "IRISD0", "ES0", "ENS0", "MNS0", "MW0"};
-
-Length readLength(const JsonNode& node)
-{
-  Length l;
-  if (node.isNumber())
-  {
-    l.value = node.positive();
-    return l;
-  }
-  if (!node.isObject()) node.fail("a length: a number (cm) or {\"value\": v, \"unit\": \"MW0\"}");
-  node.allowOnly({"value", "unit"});
-  l.value = node["value"].positive();
-  l.unit = node["unit"].oneOf(kLengthUnits);
-  return l;
-}
-
-// A length that may be negative (a position along an axis): the same forms as readLength.
-Length readSignedLength(const JsonNode& node)
-{
-  Length l;
-  if (node.isNumber())
-  {
-    l.value = node.number(-1000.0, 1000.0);
-    return l;
-  }
-  if (!node.isObject()) node.fail("a length: a number (cm) or {\"value\": v, \"unit\": \"ENS0\"}");
-  node.allowOnly({"value", "unit"});
-  l.value = node["value"].number(-1000.0, 1000.0);
-  l.unit = node["unit"].oneOf(kLengthUnits);
-  return l;
-}
-
-Part readPart(const JsonNode& node)
+Part readPart(const JsonValue& node)
 {
   const std::string s = node.oneOf({"both", "positive", "negative"});
   return s == "positive" ? Part::Positive : s == "negative" ? Part::Negative : Part::Both;
 }
 
 // {"terms": [{"fap": 12, "weight": 1, "part": "positive"}, ...], "clamp": "positive"}
-FapCombination readCombination(const JsonNode& node, Part defaultPart)
+FapCombination readCombination(const JsonValue& node, Part defaultPart)
 {
   FapCombination c;
   node.allowOnly({"terms", "clamp", "full"});
-  const JsonNode terms = node["terms"];
+  const JsonValue terms = node["terms"];
   if (terms.size() == 0) terms.fail("at least one term {\"fap\": ..., \"weight\": ...}");
   for (size_t i = 0; i < terms.size(); ++i)
   {
-    const JsonNode t = terms[i];
+    const JsonValue t = terms[i];
     t.allowOnly({"fap", "weight", "part", "max"});
     FapCombination::Term term;
     term.fap = t["fap"].fapNumber();
@@ -83,37 +50,23 @@ FapCombination readCombination(const JsonNode& node, Part defaultPart)
   return c;
 }
 
-std::map<std::string, double> readAreaWeights(const JsonNode& node)
+std::map<std::string, double> readAreaWeights(const JsonValue& node)
 {
   std::map<std::string, double> out;
-  for (const auto& [name, weight] : node.members())
-    out[name] = weight.number(0.0, 1.0);
+  for (const JsonValue& weight : node.members())
+    out[weight.key()] = weight.number(0.0, 1.0);
   if (out.empty()) node.fail("at least one area name with a weight in [0, 1]");
   return out;
 }
 
-std::string sourceOf(const JsonFile& file, const JsonNode& node)
-{
-  return file.path() + ":" + std::to_string(file.lineOf(node.pointer()));
-}
-
-void checkFormat(const JsonNode& root, const std::string& format)
+void checkFormat(const JsonValue& root, const std::string& format)
 {
   if (root.has("format") && root["format"].string() != format)
     root["format"].fail("\"" + format + "\"");
+  if (root.has("version")) root["version"].integer(1, 1);
 }
 
 } // namespace
-
-double Length::cm(const Fapu& f) const
-{
-  if (unit == "IRISD0") return value * f.IRISD0;
-  if (unit == "ES0") return value * f.ES0;
-  if (unit == "ENS0") return value * f.ENS0;
-  if (unit == "MNS0") return value * f.MNS0;
-  if (unit == "MW0") return value * f.MW0;
-  return value;
-}
 
 double FapCombination::evaluate(const double* values) const
 {
@@ -133,21 +86,21 @@ double FapCombination::evaluate(const double* values) const
 
 FurrowCalibration loadFurrowCalibration(const std::string& path)
 {
-  const auto file = JsonFile::load(path);
-  const JsonNode root = file->root();
+  const auto file = JsonDocument::load(path);
+  const JsonValue root = file->root();
   checkFormat(root, "sfae-furrows");
   root.allowOnly({"format", "version", "furrows"});
   FurrowCalibration cal;
   cal.file = path;
-  const JsonNode list = root["furrows"];
+  const JsonValue list = root["furrows"];
   for (size_t i = 0; i < list.size(); ++i)
   {
-    const JsonNode f = list[i];
+    const JsonValue f = list[i];
     f.allowOnly({"name", "line_field", "inner_area", "outer_area", "bulge_areas", "feature_point",
                  "radius", "K1", "K2", "drive"});
     FurrowSpec s;
     s.name = f["name"].string();
-    s.source = sourceOf(*file, f);
+    s.source = f.source();
     s.lineField = f.has("line_field") ? f["line_field"].string() : "";
     s.innerArea = f["inner_area"].string();
     s.outerArea = f["outer_area"].string();
@@ -156,9 +109,9 @@ FurrowCalibration loadFurrowCalibration(const std::string& path)
       f["bulge_areas"].fail("no weight for the inner area '" + s.innerArea +
                             "' (zone A must not bulge)");
     s.featurePoint = f["feature_point"].featurePoint();
-    s.radius = readLength(f["radius"]);
+    s.radius = f["radius"].length();
     s.K1 = f["K1"].number(0.0, 100.0);
-    s.K2 = readLength(f["K2"]);
+    s.K2 = f["K2"].length();
     s.drive = readCombination(f["drive"], Part::Positive);
     s.driveFull = f["drive"]["full"].positive();
     cal.furrows.push_back(std::move(s));
@@ -168,8 +121,8 @@ FurrowCalibration loadFurrowCalibration(const std::string& path)
 
 WrinkleCalibration loadWrinkleCalibration(const std::string& path)
 {
-  const auto file = JsonFile::load(path);
-  const JsonNode root = file->root();
+  const auto file = JsonDocument::load(path);
+  const JsonValue root = file->root();
   checkFormat(root, "sfae-wrinkles");
   root.allowOnly({"format", "version", "period_rows", "phase", "waves", "tilt_per_unit", "max_tilt",
                   "fade_rows_bottom", "fade_rows_top", "fade_side_u", "midline_blend_u", "left",
@@ -178,7 +131,7 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
   c.file = path;
   // Below 2 rows per period the grid cannot show a wave (its vertices would sample it at most
   // twice a period).
-  auto readWave = [](const JsonNode& node, bool withWeight)
+  auto readWave = [](const JsonValue& node, bool withWeight)
   {
     WrinkleCalibration::Wave w;
     w.periodRows = node["period_rows"].number(2.0, 1000.0);
@@ -190,9 +143,9 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
   {
     if (root.has("period_rows") || root.has("phase"))
       root["waves"].fail("either \"waves\" or \"period_rows\"/\"phase\", not both");
-    const JsonNode list = root["waves"];
+    const JsonValue list = root["waves"];
     if (!list.isArray() || list.size() == 0)
-      list.fail("expected a non-empty array of {\"period_rows\", \"phase\", \"weight\"}");
+      list.fail("a non-empty array of {\"period_rows\", \"phase\", \"weight\"}");
     double total = 0;
     for (size_t i = 0; i < list.size(); ++i)
     {
@@ -217,17 +170,17 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
   c.right = readCombination(root["right"], Part::Positive);
   if (root.has("patches"))
   {
-    const JsonNode list = root["patches"];
-    if (!list.isArray()) list.fail("expected an array of wrinkle patches");
+    const JsonValue list = root["patches"];
+    if (!list.isArray()) list.fail("an array of wrinkle patches");
     for (size_t i = 0; i < list.size(); ++i)
     {
-      const JsonNode d = list[i];
+      const JsonValue d = list[i];
       d.allowOnly({"name", "from", "to", "along", "half_width", "fade", "period", "phase", "areas",
                    "tilt_per_unit", "max_tilt", "intensity"});
       WrinkleCalibration::Patch pt;
       pt.name = d["name"].string();
-      pt.source = sourceOf(*file, d);
-      const auto points = [](const JsonNode& node)
+      pt.source = d.source();
+      const auto points = [](const JsonValue& node)
       {
         std::vector<int> codes;
         if (node.isString())
@@ -241,12 +194,13 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
       };
       pt.from = points(d["from"]);
       pt.to = points(d["to"]);
-      const JsonNode along = d["along"];
+      const JsonValue along = d["along"];
       if (!along.isArray() || along.size() != 2) along.fail("[start, end] along the axis");
-      pt.along = {readSignedLength(along[size_t(0)]), readSignedLength(along[size_t(1)])};
-      pt.halfWidth = readLength(d["half_width"]);
+      pt.along = {along[size_t(0)].length(-1000.0, 1000.0),
+                  along[size_t(1)].length(-1000.0, 1000.0)};
+      pt.halfWidth = d["half_width"].length();
       pt.fade = d.has("fade") ? d["fade"].number(0.0, 0.5) : 0.3;
-      pt.period = readLength(d["period"]);
+      pt.period = d["period"].length();
       if (!(pt.period.value > 0)) d["period"].fail("a wrinkle spacing greater than 0");
       pt.phase = d.has("phase") ? d["phase"].number(-1.0, 1.0) : 0.0;
       pt.areas = readAreaWeights(d["areas"]);
@@ -261,24 +215,24 @@ WrinkleCalibration loadWrinkleCalibration(const std::string& path)
 
 AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
 {
-  const auto file = JsonFile::load(path);
-  const JsonNode root = file->root();
+  const auto file = JsonDocument::load(path);
+  const JsonValue root = file->root();
   checkFormat(root, "sfae-auxiliary");
   root.allowOnly({"format", "version", "deformations", "feature_point_pin"});
   AuxiliaryCalibration cal;
   cal.file = path;
-  if (root.has("feature_point_pin")) cal.featurePointPin = readLength(root["feature_point_pin"]);
-  const JsonNode list = root["deformations"];
+  if (root.has("feature_point_pin")) cal.featurePointPin = root["feature_point_pin"].length();
+  const JsonValue list = root["deformations"];
   for (size_t i = 0; i < list.size(); ++i)
   {
-    const JsonNode d = list[i];
+    const JsonValue d = list[i];
     d.allowOnly({"name", "region", "direction", "intensity", "unit", "scale"});
     AuxiliarySpec s;
     s.name = d["name"].string();
-    s.source = sourceOf(*file, d);
-    const JsonNode region = d["region"];
+    s.source = d.source();
+    const JsonValue region = d["region"];
     region.allowOnly({"centre", "offset", "radii", "areas", "side", "midline_fade"});
-    const JsonNode centre = region["centre"];
+    const JsonValue centre = region["centre"];
     if (centre.isString())
     {
       s.centreFeaturePoints.push_back(centre.featurePoint());
@@ -297,10 +251,10 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
       centre.fail("a feature point (\"4.1\"), a list of them (their mean) or a position [x, y, z]");
     }
     if (region.has("offset")) s.centreOffset = region["offset"].vec3();
-    const JsonNode radii = region["radii"];
+    const JsonValue radii = region["radii"];
     if (radii.size() != 3) radii.fail("3 semi-axes (x, y, z)");
     for (size_t k = 0; k < 3; ++k)
-      s.radii[k] = readLength(radii[k]);
+      s.radii[k] = radii[k].length();
     s.areas = readAreaWeights(region["areas"]);
     if (region.has("side"))
     {
@@ -311,10 +265,10 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
     {
       if (s.side == 0)
         region["midline_fade"].fail("no midline_fade without \"side\": \"left\" or \"right\"");
-      s.midlineFade = readLength(region["midline_fade"]);
+      s.midlineFade = region["midline_fade"].length();
     }
 
-    const JsonNode dir = d["direction"];
+    const JsonValue dir = d["direction"];
     if (dir.isString())
     {
       dir.oneOf({"normal"});
@@ -329,12 +283,14 @@ AuxiliaryCalibration loadAuxiliaryCalibration(const std::string& path)
         c /= n;
     }
     s.intensity = readCombination(d["intensity"], Part::Both);
-    const std::string unit = d["unit"].oneOf({"IRISD", "ES", "ENS", "MNS", "MW"});
-    s.unit = unit == "IRISD" ? FapUnit::IRISD
-             : unit == "ES"  ? FapUnit::ES
-             : unit == "ENS" ? FapUnit::ENS
-             : unit == "MNS" ? FapUnit::MNS
-                             : FapUnit::MW;
+    // The FAPU of the five distances, named as sfaeMpeg4Tables names them.
+    const FapUnit units[] = {FapUnit::IRISD, FapUnit::ES, FapUnit::ENS, FapUnit::MNS, FapUnit::MW};
+    std::vector<std::string> names;
+    for (FapUnit u : units)
+      names.emplace_back(unitName(u));
+    const std::string unit = d["unit"].oneOf(names);
+    for (FapUnit u : units)
+      if (unitName(u) == unit) s.unit = u;
     s.scale = d.has("scale") ? d["scale"].number(-100.0, 100.0) : 1.0;
     cal.deformations.push_back(std::move(s));
   }

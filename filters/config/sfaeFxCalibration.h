@@ -19,15 +19,6 @@ namespace sfae
 namespace fx
 {
 
-/// A length written either in cm (a bare number) or as a multiple of a neutral face distance
-/// ({"value": 0.8, "unit": "MW0"} = 0.8 mouth widths; not the FAPU, which is X0/1024).
-struct Length
-{
-  double value = 0;
-  std::string unit = "cm"; ///< cm, IRISD0, ES0, ENS0, MNS0, MW0
-  double cm(const Fapu& fapu) const;
-};
-
 /// Which part of a FAP value a term uses.
 enum class Part
 {
@@ -141,7 +132,7 @@ struct AuxiliarySpec
   /// also fades in over `midlineFade` from the midline (a smoothstep of |x|), so motions toward
   /// the midline vanish there instead of crossing it.
   int side = 0;
-  Length midlineFade{0.0, "cm"};
+  Length midlineFade;
   bool alongNormal = false;          ///< direction = the neutral vertex normal
   std::array<double, 3> direction{}; ///< else this unit vector
   FapCombination intensity;          ///< in FAP units
@@ -156,7 +147,7 @@ struct AuxiliaryCalibration
   /// Each deformation fades out to 0 at the feature points of the FAPs that drive it, over this
   /// radius (a smoothstep of the distance; 0 = no fade), so a FAP still moves its own feature
   /// point by exactly value x FAPU when its auxiliary deformations are on.
-  Length featurePointPin{0.0, "cm"};
+  Length featurePointPin;
 };
 
 FurrowCalibration loadFurrowCalibration(const std::string& path);

@@ -1,70 +1,46 @@
 #include "sfaeInfluenceConfig.h"
 
 #include "sfaeMpeg4Tables.h"
-#include "sfaeRigJson.h"
 
 namespace sfae
 {
 namespace
 {
-using nlohmann::json;
 
 // Fills `spec` from `entry`, keys absent in `entry` keeping what `spec` already holds (the
 // "default" block is read first, then each FAP's entry over a copy of it).
-void readSpec(const json& entry, const std::string& file, const std::string& key,
-              InfluenceSpec& spec)
+void readSpec(const JsonValue& entry, InfluenceSpec& spec)
 {
-  if (!entry.is_object()) rigjson::fail(file, key, "expected an object");
-  for (auto it = entry.begin(); it != entry.end(); ++it)
+  entry.allowOnly({"radii", "unit", "rotate_deg", "areas", "other_areas", "spill"});
+  if (const auto radii = entry.optional("radii"))
   {
-    const std::string k = key + "." + it.key();
-    if (it.key() == "_doc") continue;
-    if (it.key() == "radii")
+    spec.radii = radii->vec3();
+    for (double r : spec.radii)
+      if (!(r > 0)) radii->error("radii must be positive");
+  }
+  if (const auto unit = entry.optional("unit")) spec.radiiUnit = unit->lengthUnit();
+  if (const auto rotation = entry.optional("rotate_deg")) spec.rotationDeg = rotation->vec3();
+  if (const auto areas = entry.optional("areas"))
+  {
+    if (!areas->isObject()) areas->fail("an object {area name: weight}");
+    spec.areas.clear();
+    for (const JsonValue& a : areas->members())
+      spec.areas[a.key()] = a.number(0.0, 2.0);
+  }
+  if (const auto other = entry.optional("other_areas")) spec.otherAreas = other->number(0.0, 2.0);
+  if (const auto spill = entry.optional("spill"))
+  {
+    if (!spill->isObject()) spill->fail("an object {areas: [names], width}");
+    spill->allowOnly({"areas", "width"});
+    spec.spillAreas.clear();
+    spec.spillWidth = 0;
+    if (const auto areas = spill->optional("areas"))
     {
-      spec.radii = rigjson::vec3(*it, file, k);
-      for (double r : spec.radii)
-        if (!(r > 0)) rigjson::fail(file, k, "radii must be positive");
+      if (!areas->isArray()) areas->fail("a list of area names");
+      for (const JsonValue& name : areas->elements())
+        spec.spillAreas.push_back(name.string());
     }
-    else if (it.key() == "unit")
-    {
-      spec.radiiUnit = rigjson::text(*it, file, k);
-      if (!rigjson::isLengthUnit(spec.radiiUnit))
-        rigjson::fail(file, k, "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
-    }
-    else if (it.key() == "rotate_deg")
-      spec.rotationDeg = rigjson::vec3(*it, file, k);
-    else if (it.key() == "areas")
-    {
-      if (!it->is_object()) rigjson::fail(file, k, "expected an object {area name: weight}");
-      spec.areas.clear();
-      for (auto a = it->begin(); a != it->end(); ++a)
-        spec.areas[a.key()] = rigjson::number(*a, file, k + "." + a.key(), 0.0, 2.0);
-    }
-    else if (it.key() == "other_areas")
-      spec.otherAreas = rigjson::number(*it, file, k, 0.0, 2.0);
-    else if (it.key() == "spill")
-    {
-      if (!it->is_object()) rigjson::fail(file, k, "expected an object {areas: [names], width}");
-      spec.spillAreas.clear();
-      spec.spillWidth = 0;
-      for (auto a = it->begin(); a != it->end(); ++a)
-      {
-        const std::string ka = k + "." + a.key();
-        if (a.key() == "areas")
-        {
-          if (!a->is_array()) rigjson::fail(file, ka, "expected a list of area names");
-          for (const auto& name : *a)
-            spec.spillAreas.push_back(rigjson::text(name, file, ka));
-        }
-        else if (a.key() == "width")
-          spec.spillWidth = rigjson::number(*a, file, ka, 0.0, 10.0);
-        else
-          rigjson::fail(file, ka, "unknown key (expected areas, width)");
-      }
-    }
-    else
-      rigjson::fail(file, k,
-                    "unknown key (expected radii, unit, rotate_deg, areas, other_areas, spill)");
+    if (const auto width = spill->optional("width")) spec.spillWidth = width->number(0.0, 10.0);
   }
 }
 
@@ -76,49 +52,41 @@ InfluenceSpec mirrorSpec(const InfluenceSpec& s, int fap)
   m.rotationDeg = {s.rotationDeg[0], -s.rotationDeg[1], -s.rotationDeg[2]};
   m.areas.clear();
   for (const auto& [name, w] : s.areas)
-    m.areas[rigjson::mirrorAreaName(name)] = w;
+    m.areas[mirrorAreaName(name)] = w;
   for (std::string& name : m.spillAreas)
-    name = rigjson::mirrorAreaName(name);
+    name = mirrorAreaName(name);
   m.mirrored = true;
   return m;
 }
 std::vector<InfluenceConfig::CoupledLimit>
-coupledLimitsOf(const json& node, const std::string& path,
-                const std::map<int, std::array<double, 2>>& limits)
+coupledLimitsOf(const JsonValue& node, const std::map<int, std::array<double, 2>>& limits)
 {
-  if (!node.is_object())
-    rigjson::fail(path, "coupled_limits",
-                  "expected {FAP name: {\"low\"|\"high\": {\"by\": FAP, \"points\": ...}}}");
+  if (!node.isObject()) node.fail("{FAP name: {\"low\"|\"high\": {\"by\": FAP, \"points\": ...}}}");
   std::vector<InfluenceConfig::CoupledLimit> out;
-  for (auto f = node.begin(); f != node.end(); ++f)
+  for (const JsonValue& f : node.members())
   {
-    if (f.key() == "_doc") continue;
-    const std::string fkey = "coupled_limits." + f.key();
-    const int n = rigjson::fapNumber(f.key(), path, fkey);
-    if (!limits.count(n)) rigjson::fail(path, fkey, "the FAP has no entry under 'limits'");
-    if (!f->is_object()) rigjson::fail(path, fkey, "expected {\"low\"|\"high\": {...}}");
-    for (auto s = f->begin(); s != f->end(); ++s)
+    const int n = f.keyFapNumber();
+    if (!limits.count(n)) f.error("the FAP has no entry under 'limits'");
+    if (!f.isObject()) f.fail("{\"low\"|\"high\": {...}}");
+    f.allowOnly({"low", "high"});
+    for (const JsonValue& s : f.members())
     {
-      const std::string key = fkey + "." + s.key();
-      if (s.key() != "low" && s.key() != "high") rigjson::fail(path, key, "expected low or high");
+      s.allowOnly({"by", "points"});
       InfluenceConfig::CoupledLimit c;
       c.fap = n;
       c.side = s.key() == "low" ? 0 : 1;
-      c.by = rigjson::fapNumber(rigjson::member(*s, "by", path, key), path, key + ".by");
-      if (c.by == n) rigjson::fail(path, key + ".by", "a FAP cannot limit itself");
-      const json& points = rigjson::member(*s, "points", path, key);
-      if (!points.is_array() || points.empty())
-        rigjson::fail(path, key + ".points", "expected [[value of 'by', limit], ...]");
-      for (size_t k = 0; k < points.size(); ++k)
+      c.by = s["by"].fapNumber();
+      if (c.by == n) s["by"].error("a FAP cannot limit itself");
+      const JsonValue points = s["points"];
+      if (!points.isArray() || points.size() == 0) points.fail("[[value of 'by', limit], ...]");
+      for (const JsonValue& p : points.elements())
       {
-        const std::string pkey = key + ".points[" + std::to_string(k) + "]";
-        if (!points[k].is_array() || points[k].size() != 2)
-          rigjson::fail(path, pkey, "expected [value of 'by', limit]");
-        const double x = rigjson::number(points[k][0], path, pkey + "[0]", -1e7, 1e7);
-        const double y = c.side == 0 ? rigjson::number(points[k][1], path, pkey + "[1]", -1e7, 0)
-                                     : rigjson::number(points[k][1], path, pkey + "[1]", 0, 1e7);
+        if (!p.isArray() || p.size() != 2) p.fail("[value of 'by', limit]");
+        const double x = p[std::size_t(0)].number(-1e7, 1e7);
+        const double y =
+            c.side == 0 ? p[std::size_t(1)].number(-1e7, 0) : p[std::size_t(1)].number(0, 1e7);
         if (!c.points.empty() && !(x > c.points.back()[0]))
-          rigjson::fail(path, pkey, "the values of 'by' must increase");
+          p.error("the values of 'by' must increase");
         c.points.push_back({x, y});
       }
       out.push_back(c);
@@ -128,12 +96,20 @@ coupledLimitsOf(const json& node, const std::string& path,
   for (const auto& c : out)
     for (const auto& d : out)
       if (d.fap == c.by)
-        rigjson::fail(path, "coupled_limits." + std::string(fap(c.by).name),
-                      "limits another FAP's limit and is itself limited by one");
+        node[std::string(fap(c.by).name)].error(
+            "limits another FAP's limit and is itself limited by one");
   return out;
 }
 
 } // namespace
+
+std::string mirrorAreaName(const std::string& name)
+{
+  const auto n = name.size();
+  if (n > 2 && name[n - 2] == '_' && name[n - 1] == 'l') return name.substr(0, n - 1) + "r";
+  if (n > 2 && name[n - 2] == '_' && name[n - 1] == 'r') return name.substr(0, n - 1) + "l";
+  return name;
+}
 
 double InfluenceConfig::CoupledLimit::at(double byValue) const
 {
@@ -149,86 +125,73 @@ double InfluenceConfig::CoupledLimit::at(double byValue) const
 
 InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bool, 68>& rigidFaps)
 {
-  const json root = rigjson::loadFile(path);
-  if (!root.is_object()) rigjson::fail(path, "(root)", "expected an object");
+  const auto document = JsonDocument::load(path);
+  const JsonValue root = document->root();
+  root.allowOnly({"area_smoothing_iterations", "limits", "coupled_limits", "overlap_groups",
+                  "fp_area_blend", "limit_knee", "flow", "only_listed", "default", "faps"});
   InfluenceConfig cfg;
   cfg.file = path;
-  if (auto it = root.find("area_smoothing_iterations"); it != root.end())
-    cfg.smoothingIterations =
-        static_cast<int>(rigjson::number(*it, path, "area_smoothing_iterations", 0, 100));
-  if (auto it = root.find("limits"); it != root.end())
+  cfg.lines = document->lines();
+  if (const auto it = root.optional("area_smoothing_iterations"))
+    cfg.smoothingIterations = it->integer(0, 100);
+  if (const auto limits = root.optional("limits"))
   {
-    if (!it->is_object()) rigjson::fail(path, "limits", "expected {FAP name: [lo, hi]}");
-    for (auto l = it->begin(); l != it->end(); ++l)
+    if (!limits->isObject()) limits->fail("{FAP name: [lo, hi]}");
+    for (const JsonValue& l : limits->members())
     {
-      if (l.key() == "_doc") continue;
-      const std::string key = "limits." + l.key();
-      const int n = rigjson::fapNumber(l.key(), path, key);
-      if (!l->is_array() || l->size() != 2) rigjson::fail(path, key, "expected [lo, hi]");
-      const double lo = rigjson::number((*l)[0], path, key + "[0]", -1e7, 0);
-      const double hi = rigjson::number((*l)[1], path, key + "[1]", 0, 1e7);
+      const int n = l.keyFapNumber();
+      if (!l.isArray() || l.size() != 2) l.fail("[lo, hi]");
+      const double lo = l[std::size_t(0)].number(-1e7, 0);
+      const double hi = l[std::size_t(1)].number(0, 1e7);
       cfg.limits[n] = {lo, hi};
     }
   }
-  if (auto it = root.find("coupled_limits"); it != root.end())
-    cfg.coupledLimits = coupledLimitsOf(*it, path, cfg.limits);
-  if (auto it = root.find("overlap_groups"); it != root.end())
+  if (const auto coupled = root.optional("coupled_limits"))
+    cfg.coupledLimits = coupledLimitsOf(*coupled, cfg.limits);
+  if (const auto groups = root.optional("overlap_groups"))
   {
-    if (!it->is_array()) rigjson::fail(path, "overlap_groups", "expected [[group, ...], ...]");
-    for (size_t k = 0; k < it->size(); ++k)
+    if (!groups->isArray()) groups->fail("[[group, ...], ...]");
+    for (const JsonValue& list : groups->elements())
     {
-      const std::string key = "overlap_groups[" + std::to_string(k) + "]";
-      const auto& list = (*it)[k];
-      if (!list.is_array() || list.empty())
-        rigjson::fail(path, key, "expected a list of feature-point groups (2 for 2.x, ...)");
-      std::vector<int> groups;
-      for (size_t j = 0; j < list.size(); ++j)
-        groups.push_back(static_cast<int>(
-            rigjson::number(list[j], path, key + "[" + std::to_string(j) + "]", 2, 11)));
-      cfg.overlapGroups.push_back(groups);
+      if (!list.isArray() || list.size() == 0)
+        list.fail("a list of feature-point groups (2 for 2.x, ...)");
+      std::vector<int> ids;
+      for (const JsonValue& g : list.elements())
+        ids.push_back(g.integer(2, 11));
+      cfg.overlapGroups.push_back(ids);
     }
   }
-  if (auto it = root.find("fp_area_blend"); it != root.end())
-    cfg.fpAreaBlend = rigjson::number(*it, path, "fp_area_blend", 0, 64);
-  if (auto it = root.find("limit_knee"); it != root.end())
-    cfg.limitKnee = rigjson::number(*it, path, "limit_knee", 0.1, 1);
-  if (auto it = root.find("flow"); it != root.end())
+  if (const auto it = root.optional("fp_area_blend")) cfg.fpAreaBlend = it->number(0, 64);
+  if (const auto it = root.optional("limit_knee")) cfg.limitKnee = it->number(0.1, 1);
+  if (const auto flow = root.optional("flow"))
   {
-    if (!it->is_object()) rigjson::fail(path, "flow", "expected {max_step, max_steps}");
-    cfg.flowStep = rigjson::number(rigjson::member(*it, "max_step", path, "flow"), path,
-                                   "flow.max_step", 0, 10);
-    cfg.flowMaxSteps = static_cast<int>(rigjson::number(
-        rigjson::member(*it, "max_steps", path, "flow"), path, "flow.max_steps", 1, 256));
+    if (!flow->isObject()) flow->fail("{max_step, max_steps}");
+    flow->allowOnly({"max_step", "max_steps"});
+    cfg.flowStep = (*flow)["max_step"].number(0, 10);
+    cfg.flowMaxSteps = (*flow)["max_steps"].integer(1, 256);
   }
 
   // A test model with a few feature points (the lattice) lists only the FAPs it shows; the rest
   // move nothing. A face leaves it false, so a FAP forgotten in the file is an error.
   bool onlyListed = false;
-  if (auto it = root.find("only_listed"); it != root.end())
-  {
-    if (!it->is_boolean()) rigjson::fail(path, "only_listed", "expected true or false");
-    onlyListed = it->get<bool>();
-  }
+  if (const auto it = root.optional("only_listed")) onlyListed = it->boolean();
 
   InfluenceSpec defaults;
   defaults.radii = {1, 1, 1};
-  if (auto it = root.find("default"); it != root.end()) readSpec(*it, path, "default", defaults);
+  if (const auto it = root.optional("default")) readSpec(*it, defaults);
 
-  const json& faps = rigjson::member(root, "faps", path, "");
-  if (!faps.is_object()) rigjson::fail(path, "faps", "expected an object keyed by FAP name");
-  for (auto it = faps.begin(); it != faps.end(); ++it)
+  const JsonValue faps = root["faps"];
+  if (!faps.isObject()) faps.fail("an object keyed by FAP name");
+  for (const JsonValue& entry : faps.members())
   {
-    if (it.key() == "_doc") continue;
-    const std::string key = "faps." + it.key();
-    const int n = rigjson::fapNumber(it.key(), path, key);
+    const int n = entry.keyFapNumber();
     const FapInfo& info = fap(n);
     if (info.kind != FapKind::Translation)
-      rigjson::fail(path, key, "FAP " + std::to_string(n) + " is not translational");
-    if (rigidFaps[n - 1])
-      rigjson::fail(path, key, "FAP " + std::string(info.name) + " is rigid (rigid.json)");
+      entry.error("FAP " + std::to_string(n) + " is not translational");
+    if (rigidFaps[n - 1]) entry.error("FAP " + std::string(info.name) + " is rigid (rigid.json)");
     InfluenceSpec spec = defaults;
     spec.fap = n;
-    readSpec(*it, path, key, spec);
+    readSpec(entry, spec);
     cfg.faps[n] = spec;
   }
   // A missing side is the mirror of the other one, which keeps the face symmetric by design.
@@ -240,9 +203,9 @@ InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bo
     if (twin != f.number && cfg.faps.count(twin) && !cfg.faps[twin].mirrored)
       cfg.faps[f.number] = mirrorSpec(cfg.faps[twin], f.number);
     else if (!onlyListed)
-      rigjson::fail(path, "faps." + std::string(f.name),
-                    "missing (every translational FAP not in rigid.json needs an entry here, "
-                    "or its left/right twin does)");
+      cfg.lines.fail("faps." + std::string(f.name),
+                     "missing (every translational FAP not in rigid.json needs an entry here, "
+                     "or its left/right twin does)");
   }
   return cfg;
 }

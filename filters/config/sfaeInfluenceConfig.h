@@ -2,6 +2,9 @@
 // (paper eq. 3). See the "_doc" strings in that file for the format; this is its validated form.
 #pragma once
 
+#include "sfaeFapu.h"
+#include "sfaeJsonDocument.h"
+
 #include <array>
 #include <map>
 #include <string>
@@ -14,11 +17,11 @@ namespace sfae
 struct InfluenceSpec
 {
   int fap = 0;
-  std::array<double, 3> radii{};       ///< semi-axes along the rotated x, y, z, in `radiiUnit`
-  std::string radiiUnit = "cm";        ///< "cm" or a neutral-face distance: IRISD0, ES0, ENS0...
-  std::array<double, 3> rotationDeg{}; ///< ellipsoid axes = Rz * Ry * Rx applied to x, y, z
-  std::map<std::string, double> areas; ///< W'k by specific-area name
-  double otherAreas = 0;               ///< W'k of every area not named in `areas`
+  std::array<double, 3> radii{};         ///< semi-axes along the rotated x, y, z, in `radiiUnit`
+  LengthUnit radiiUnit = LengthUnit::Cm; ///< cm or a neutral-face distance: IRISD0, ES0, ENS0...
+  std::array<double, 3> rotationDeg{};   ///< ellipsoid axes = Rz * Ry * Rx applied to x, y, z
+  std::map<std::string, double> areas;   ///< W'k by specific-area name
+  double otherAreas = 0;                 ///< W'k of every area not named in `areas`
   /// Areas of weight 0 next to the moving ones that the weight may reach into, fading to 0
   /// over `spillWidth` (in `radiiUnit`) from their border: skin the FAP pushes against (the
   /// orbit below a lowered brow) gives way instead of being folded over.
@@ -30,6 +33,8 @@ struct InfluenceSpec
 struct InfluenceConfig
 {
   std::string file;
+  /// The line of every key, for problems found when the areas meet a model (an area it lacks).
+  JsonLines lines;
   int smoothingIterations = 0; ///< passes of W'k smoothing across area borders (0 = none)
   /// Large values as a flow of eq.-3 steps: no step moves further than flowStep times the
   /// smallest semi-axis of its ellipsoid (0 = always one step, plain eq. 3), at most
@@ -69,7 +74,10 @@ struct InfluenceConfig
 /// Reads and validates the file. `rigidFaps` are FAPs handled by rigid.json (jaw, eyeballs):
 /// they must not appear here; every other translational FAP must (or its mirror must), unless the
 /// file says "only_listed": true (a test model: FAPs not listed move nothing). Throws
-/// sfae::InputError naming the file and the key.
+/// sfae::InputError naming the file, the line and the key.
 InfluenceConfig loadInfluenceConfig(const std::string& path, const std::array<bool, 68>& rigidFaps);
+
+/// The specific-area name of the other side: "brow_l" <-> "brow_r"; others unchanged.
+std::string mirrorAreaName(const std::string& name);
 
 } // namespace sfae

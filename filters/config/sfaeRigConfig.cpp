@@ -2,7 +2,6 @@
 
 #include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
-#include "sfaeRigJson.h"
 
 #include <cmath>
 
@@ -10,266 +9,206 @@ namespace sfae
 {
 namespace
 {
-using nlohmann::json;
 
-std::vector<std::string> names(const json& v, const std::string& file, const std::string& key)
+std::vector<std::string> names(const JsonValue& v)
 {
-  if (!v.is_array()) rigjson::fail(file, key, "expected an array of names");
+  if (!v.isArray()) v.fail("an array of names, got " + JsonValue::describe(v.json()));
   std::vector<std::string> out;
-  for (size_t i = 0; i < v.size(); ++i)
-    out.push_back(rigjson::text(v[i], file, key + "[" + std::to_string(i) + "]"));
+  for (const JsonValue& e : v.elements())
+    out.push_back(e.string());
   return out;
 }
 
-RigFade readFade(const json& v, int axis, const std::string& file, const std::string& key)
+RigFade readFade(const JsonValue& v, int axis)
 {
+  v.allowOnly({"fp", "full", "zero", "unit"});
   RigFade f;
   f.axis = axis;
-  f.featurePoint =
-      rigjson::featurePointCode(rigjson::member(v, "fp", file, key), file, key + ".fp");
-  f.full = rigjson::number(rigjson::member(v, "full", file, key), file, key + ".full");
-  f.zero = rigjson::number(rigjson::member(v, "zero", file, key), file, key + ".zero");
-  if (f.full == f.zero) rigjson::fail(file, key, "full and zero must differ");
-  if (auto it = v.find("unit"); it != v.end())
-  {
-    f.unit = rigjson::text(*it, file, key + ".unit");
-    if (!rigjson::isLengthUnit(f.unit))
-      rigjson::fail(file, key + ".unit", "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
-  }
+  f.featurePoint = v["fp"].featurePoint();
+  f.full = v["full"].number();
+  f.zero = v["zero"].number();
+  if (f.full == f.zero) v.error("full and zero must differ");
+  if (const auto unit = v.optional("unit")) f.unit = unit->lengthUnit();
   return f;
 }
 
-int claim(RigConfig& cfg, const json& v, const std::string& key)
+int claim(RigConfig& cfg, const JsonValue& v)
 {
-  const int n = rigjson::fapNumber(v, cfg.file, key);
-  if (cfg.rigidFaps[n - 1]) rigjson::fail(cfg.file, key, "FAP used twice in rigid.json");
+  const int n = v.fapNumber();
+  if (cfg.rigidFaps[n - 1]) v.error("FAP used twice in rigid.json");
   cfg.rigidFaps[n - 1] = true;
   return n;
 }
 
-void readJaw(RigConfig& cfg, const json& j)
+void readJaw(RigConfig& cfg, const JsonValue& j)
 {
-  const std::string& file = cfg.file;
+  j.allowOnly({"open", "thrust", "shift", "reference_fp", "hinge", "smoothing_iterations",
+               "neutral_relative_faps", "areas"});
   RigJaw& jaw = cfg.jaw;
-  jaw.openFap = claim(cfg, rigjson::member(j, "open", file, "jaw"), "jaw.open");
-  jaw.thrustFap = claim(cfg, rigjson::member(j, "thrust", file, "jaw"), "jaw.thrust");
-  jaw.shiftFap = claim(cfg, rigjson::member(j, "shift", file, "jaw"), "jaw.shift");
-  jaw.referenceFp = rigjson::featurePointCode(rigjson::member(j, "reference_fp", file, "jaw"), file,
-                                              "jaw.reference_fp");
-  const json& hinge = rigjson::member(j, "hinge", file, "jaw");
-  const json& fps = rigjson::member(hinge, "fps", file, "jaw.hinge");
-  if (!fps.is_array() || fps.empty()) rigjson::fail(file, "jaw.hinge.fps", "expected FP names");
-  for (size_t i = 0; i < fps.size(); ++i)
-    jaw.hingeFps.push_back(
-        rigjson::featurePointCode(fps[i], file, "jaw.hinge.fps[" + std::to_string(i) + "]"));
-  jaw.hingeOffset =
-      rigjson::vec3(rigjson::member(hinge, "offset", file, "jaw.hinge"), file, "jaw.hinge.offset");
-  if (auto it = hinge.find("unit"); it != hinge.end())
-  {
-    jaw.hingeOffsetUnit = rigjson::text(*it, file, "jaw.hinge.unit");
-    if (!rigjson::isLengthUnit(jaw.hingeOffsetUnit))
-      rigjson::fail(file, "jaw.hinge.unit", "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
-  }
-  jaw.axis =
-      rigjson::vec3(rigjson::member(hinge, "axis", file, "jaw.hinge"), file, "jaw.hinge.axis");
+  jaw.openFap = claim(cfg, j["open"]);
+  jaw.thrustFap = claim(cfg, j["thrust"]);
+  jaw.shiftFap = claim(cfg, j["shift"]);
+  jaw.referenceFp = j["reference_fp"].featurePoint();
+  const JsonValue hinge = j["hinge"];
+  hinge.allowOnly({"fps", "offset", "unit", "axis"});
+  const JsonValue fps = hinge["fps"];
+  if (!fps.isArray() || fps.size() == 0) fps.fail("a list of feature points (\"10.7\", ...)");
+  for (const JsonValue& fp : fps.elements())
+    jaw.hingeFps.push_back(fp.featurePoint());
+  jaw.hingeOffset = hinge["offset"].vec3();
+  if (const auto unit = hinge.optional("unit")) jaw.hingeOffsetUnit = unit->lengthUnit();
+  const JsonValue axis = hinge["axis"];
+  jaw.axis = axis.vec3();
   const double len = vec3::norm(jaw.axis);
-  if (!(len > 1e-9)) rigjson::fail(file, "jaw.hinge.axis", "must not be zero");
+  if (!(len > 1e-9)) axis.error("must not be zero");
   for (double& a : jaw.axis)
     a /= len;
-  if (auto it = j.find("smoothing_iterations"); it != j.end())
-    jaw.smoothingIterations =
-        static_cast<int>(rigjson::number(*it, file, "jaw.smoothing_iterations", 0, 100));
-  const json& areas = rigjson::member(j, "areas", file, "jaw");
-  if (!areas.is_object()) rigjson::fail(file, "jaw.areas", "expected {area name: weight}");
-  for (auto it = areas.begin(); it != areas.end(); ++it)
+  if (const auto it = j.optional("smoothing_iterations"))
+    jaw.smoothingIterations = it->integer(0, 100);
+  const JsonValue areas = j["areas"];
+  if (!areas.isObject()) areas.fail("{area name: weight}");
+  for (const JsonValue& entry : areas.members())
   {
-    const std::string key = "jaw.areas." + it.key();
     RigJawArea a;
-    if (it->is_number())
-      a.weight = rigjson::number(*it, file, key, 0, 1);
-    else if (it->is_object())
+    if (entry.isNumber())
+      a.weight = entry.number(0, 1);
+    else if (entry.isObject())
     {
-      a.weight =
-          rigjson::number(rigjson::member(*it, "weight", file, key), file, key + ".weight", 0, 1);
-      if (auto f = it->find("fade_y"); f != it->end())
-        a.fades.push_back(readFade(*f, 1, file, key + ".fade_y"));
-      if (auto f = it->find("fade_z"); f != it->end())
-        a.fades.push_back(readFade(*f, 2, file, key + ".fade_z"));
+      entry.allowOnly({"weight", "fade_y", "fade_z"});
+      a.weight = entry["weight"].number(0, 1);
+      if (const auto f = entry.optional("fade_y")) a.fades.push_back(readFade(*f, 1));
+      if (const auto f = entry.optional("fade_z")) a.fades.push_back(readFade(*f, 2));
     }
     else
-      rigjson::fail(file, key, "expected a weight or {weight, fade_y, fade_z}");
-    jaw.areas[it.key()] = a;
+      entry.fail("a weight or {weight, fade_y, fade_z}");
+    jaw.areas[entry.key()] = a;
   }
-  if (auto it = j.find("neutral_relative_faps"); it != j.end())
+  if (const auto list = j.optional("neutral_relative_faps"))
   {
-    if (!it->is_array()) rigjson::fail(file, "jaw.neutral_relative_faps", "expected FAP names");
-    for (size_t i = 0; i < it->size(); ++i)
+    if (!list->isArray()) list->fail("a list of FAP names");
+    for (const JsonValue& v : list->elements())
     {
-      const std::string key = "jaw.neutral_relative_faps[" + std::to_string(i) + "]";
-      const int n = rigjson::fapNumber((*it)[i], file, key);
+      const int n = v.fapNumber();
       if (fap(n).kind != FapKind::Translation || cfg.rigidFaps[n - 1])
-        rigjson::fail(file, key, "expected a translational FAP of influence.json");
+        v.fail("a translational FAP of influence.json");
       jaw.neutralRelative[n - 1] = true;
     }
   }
 }
 
-/// The "unit" of an object's lengths: cm or a neutral-face distance (so they scale with a head).
-std::string lengthUnitOf(const json& object, const std::string& file, const std::string& key)
+void readEyes(RigConfig& cfg, const JsonValue& e)
 {
-  const std::string unit =
-      rigjson::text(rigjson::member(object, "unit", file, key), file, key + ".unit");
-  if (!rigjson::isLengthUnit(unit))
-    rigjson::fail(file, key + ".unit", "expected cm, IRISD0, ES0, ENS0, MNS0 or MW0");
-  return unit;
-}
-
-void readEyes(RigConfig& cfg, const json& e)
-{
-  const std::string& file = cfg.file;
-  const json& list = rigjson::member(e, "eyeballs", file, "eyes");
+  e.allowOnly({"eyeballs", "lid_clearance", "unit", "pupil_min_fraction", "pupil_max_fraction"});
+  const JsonValue list = e["eyeballs"];
   // None is a model without eyes (the test lattice); a face has both.
-  if (!list.is_array() || (list.size() != 2 && !list.empty()))
-    rigjson::fail(file, "eyes.eyeballs", "expected two entries (left, right), or none");
-  for (size_t i = 0; i < list.size(); ++i)
+  if (!list.isArray() || (list.size() != 2 && list.size() != 0))
+    list.fail("two entries (left, right), or none");
+  for (std::size_t i = 0; i < list.size(); ++i)
   {
-    const std::string key = "eyes.eyeballs[" + std::to_string(i) + "]";
-    const json& v = list[i];
+    const JsonValue v = list[i];
+    v.allowOnly({"part", "iris_area", "pupil_area", "lid_areas", "yaw", "pitch", "thrust", "dilate",
+                 "pupil_fp"});
     RigEye eye;
     eye.centreIndex = static_cast<int>(i);
-    eye.part = rigjson::text(rigjson::member(v, "part", file, key), file, key + ".part");
-    eye.irisArea =
-        rigjson::text(rigjson::member(v, "iris_area", file, key), file, key + ".iris_area");
-    eye.pupilArea =
-        rigjson::text(rigjson::member(v, "pupil_area", file, key), file, key + ".pupil_area");
-    eye.lidAreas = names(rigjson::member(v, "lid_areas", file, key), file, key + ".lid_areas");
-    eye.yawFap = claim(cfg, rigjson::member(v, "yaw", file, key), key + ".yaw");
-    eye.pitchFap = claim(cfg, rigjson::member(v, "pitch", file, key), key + ".pitch");
-    eye.thrustFap = claim(cfg, rigjson::member(v, "thrust", file, key), key + ".thrust");
-    eye.dilateFap = claim(cfg, rigjson::member(v, "dilate", file, key), key + ".dilate");
-    eye.pupilFp = rigjson::featurePointCode(rigjson::member(v, "pupil_fp", file, key), file,
-                                            key + ".pupil_fp");
+    eye.part = v["part"].string();
+    eye.irisArea = v["iris_area"].string();
+    eye.pupilArea = v["pupil_area"].string();
+    eye.lidAreas = names(v["lid_areas"]);
+    eye.yawFap = claim(cfg, v["yaw"]);
+    eye.pitchFap = claim(cfg, v["pitch"]);
+    eye.thrustFap = claim(cfg, v["thrust"]);
+    eye.dilateFap = claim(cfg, v["dilate"]);
+    eye.pupilFp = v["pupil_fp"].featurePoint();
+    // The rotation FAPs of the eyes must really be the rotations the code applies.
+    if (fap(eye.yawFap).kind != FapKind::Rotation) v["yaw"].fail("a rotation FAP");
+    if (fap(eye.pitchFap).kind != FapKind::Rotation) v["pitch"].fail("a rotation FAP");
+    if (fap(eye.dilateFap).kind != FapKind::Dilation) v["dilate"].fail("a pupil dilation FAP");
     cfg.eyes.push_back(eye);
   }
-  cfg.lidClearance = rigjson::number(rigjson::member(e, "lid_clearance", file, "eyes"), file,
-                                     "eyes.lid_clearance", 0, 1);
-  cfg.eyeLengthUnit = lengthUnitOf(e, file, "eyes");
-  cfg.pupilMinFraction = rigjson::number(rigjson::member(e, "pupil_min_fraction", file, "eyes"),
-                                         file, "eyes.pupil_min_fraction", 0.01, 0.99);
-  cfg.pupilMaxFraction = rigjson::number(rigjson::member(e, "pupil_max_fraction", file, "eyes"),
-                                         file, "eyes.pupil_max_fraction", 0.01, 0.99);
+  cfg.lidClearance = e["lid_clearance"].number(0, 1);
+  cfg.eyeLengthUnit = e["unit"].lengthUnit();
+  cfg.pupilMinFraction = e["pupil_min_fraction"].number(0.01, 0.99);
+  cfg.pupilMaxFraction = e["pupil_max_fraction"].number(0.01, 0.99);
   if (cfg.pupilMinFraction >= cfg.pupilMaxFraction)
-    rigjson::fail(file, "eyes.pupil_min_fraction", "must be below pupil_max_fraction");
+    e["pupil_min_fraction"].error("must be below pupil_max_fraction");
 }
 
-void readLips(RigConfig& cfg, const json& l)
+void readLips(RigConfig& cfg, const JsonValue& l)
 {
-  const std::string& file = cfg.file;
-  cfg.lips.upperAreas =
-      names(rigjson::member(l, "upper_areas", file, "lips"), file, "lips.upper_areas");
-  cfg.lips.lowerAreas =
-      names(rigjson::member(l, "lower_areas", file, "lips"), file, "lips.lower_areas");
-  cfg.lips.upperTeethPart = rigjson::text(rigjson::member(l, "upper_teeth_part", file, "lips"),
-                                          file, "lips.upper_teeth_part");
-  cfg.lips.lowerTeethPart = rigjson::text(rigjson::member(l, "lower_teeth_part", file, "lips"),
-                                          file, "lips.lower_teeth_part");
-  cfg.lips.clearance =
-      rigjson::number(rigjson::member(l, "clearance", file, "lips"), file, "lips.clearance", 0, 1);
-  cfg.lips.cell =
-      rigjson::number(rigjson::member(l, "cell", file, "lips"), file, "lips.cell", 0.001, 1);
-  cfg.lips.unit = lengthUnitOf(l, file, "lips");
-  if (auto it = l.find("contact_pairs"); it != l.end())
+  l.allowOnly({"upper_areas", "lower_areas", "upper_teeth_part", "lower_teeth_part", "clearance",
+               "cell", "unit", "contact_pairs"});
+  cfg.lips.upperAreas = names(l["upper_areas"]);
+  cfg.lips.lowerAreas = names(l["lower_areas"]);
+  cfg.lips.upperTeethPart = l["upper_teeth_part"].string();
+  cfg.lips.lowerTeethPart = l["lower_teeth_part"].string();
+  cfg.lips.clearance = l["clearance"].number(0, 1);
+  cfg.lips.cell = l["cell"].number(0.001, 1);
+  cfg.lips.unit = l["unit"].lengthUnit();
+  if (const auto pairs = l.optional("contact_pairs"))
   {
-    if (!it->is_array()) rigjson::fail(file, "lips.contact_pairs", "expected [top, bottom] pairs");
-    for (size_t i = 0; i < it->size(); ++i)
+    if (!pairs->isArray()) pairs->fail("[top, bottom] pairs");
+    for (const JsonValue& p : pairs->elements())
     {
-      const std::string key = "lips.contact_pairs[" + std::to_string(i) + "]";
-      const json& p = (*it)[i];
-      if (!p.is_array() || p.size() != 2) rigjson::fail(file, key, "expected [top, bottom]");
+      if (!p.isArray() || p.size() != 2) p.fail("[top, bottom]");
       std::array<int, 2> pair{};
-      for (int k = 0; k < 2; ++k)
+      for (std::size_t k = 0; k < 2; ++k)
       {
-        pair[k] = rigjson::fapNumber(p[k], file, key + "[" + std::to_string(k) + "]");
+        pair[k] = p[k].fapNumber();
         // top moves its point down for positive values, bottom up: top + bottom > 0 closes.
         const double y = fap(pair[k]).direction.y;
         if (fap(pair[k]).kind != FapKind::Translation || (k == 0 ? y >= 0 : y <= 0))
-          rigjson::fail(file, key,
-                        k == 0 ? "expected a FAP that moves the upper lip down"
-                               : "expected a FAP that moves the lower lip up");
+          p.fail(k == 0 ? "a FAP that moves the upper lip down"
+                        : "a FAP that moves the lower lip up");
       }
       // Both must measure along y in the same unit, so top + bottom is the change of the gap.
-      if (fap(pair[0]).unit != fap(pair[1]).unit)
-        rigjson::fail(file, key, "the two FAPs must share a unit");
+      if (fap(pair[0]).unit != fap(pair[1]).unit) p.error("the two FAPs must share a unit");
       cfg.lips.contactPairs.push_back(pair);
     }
   }
 }
 
-void readTongue(RigConfig& cfg, const json& t)
+void readTongue(RigConfig& cfg, const JsonValue& t)
 {
-  const std::string& file = cfg.file;
-  const int n = claim(cfg, rigjson::member(t, "roll", file, "tongue"), "tongue.roll");
-  if (fap(n).kind != FapKind::TongueRoll)
-    rigjson::fail(file, "tongue.roll", "expected the tongue roll FAP");
+  t.allowOnly({"roll", "area", "axis_fp", "left_fp", "right_fp"});
+  const int n = claim(cfg, t["roll"]);
+  if (fap(n).kind != FapKind::TongueRoll) t["roll"].fail("the tongue roll FAP");
   cfg.tongue.rollFap = n;
-  cfg.tongue.area = rigjson::text(rigjson::member(t, "area", file, "tongue"), file, "tongue.area");
-  cfg.tongue.axisFp = rigjson::featurePointCode(rigjson::member(t, "axis_fp", file, "tongue"), file,
-                                                "tongue.axis_fp");
-  cfg.tongue.leftFp = rigjson::featurePointCode(rigjson::member(t, "left_fp", file, "tongue"), file,
-                                                "tongue.left_fp");
-  cfg.tongue.rightFp = rigjson::featurePointCode(rigjson::member(t, "right_fp", file, "tongue"),
-                                                 file, "tongue.right_fp");
+  cfg.tongue.area = t["area"].string();
+  cfg.tongue.axisFp = t["axis_fp"].featurePoint();
+  cfg.tongue.leftFp = t["left_fp"].featurePoint();
+  cfg.tongue.rightFp = t["right_fp"].featurePoint();
+}
+
+void readRelaxation(RigRelaxation& relaxation, const JsonValue& r)
+{
+  r.allowOnly({"max_turn_deg", "rings", "max_iterations", "pin_fraction", "max_extra_rings",
+               "max_triangles", "untangle_iterations", "max_stretch"});
+  relaxation.enabled = true;
+  relaxation.maxTurnDegrees = r["max_turn_deg"].number(1, 179);
+  relaxation.rings = r["rings"].integer(0, 20);
+  relaxation.maxIterations = r["max_iterations"].integer(0, 10000);
+  relaxation.pinFraction = r["pin_fraction"].number(0, 1);
+  relaxation.maxExtraRings = r["max_extra_rings"].integer(0, 1000);
+  relaxation.maxTriangles = r["max_triangles"].integer(0, 1000000000);
+  if (const auto it = r.optional("untangle_iterations"))
+    relaxation.untangleIterations = it->integer(0, 10000);
+  if (const auto it = r.optional("max_stretch")) relaxation.maxStretch = it->number(1, 1000);
 }
 } // namespace
 
 RigConfig loadRigConfig(const std::string& path)
 {
-  const json root = rigjson::loadFile(path);
-  if (!root.is_object()) rigjson::fail(path, "(root)", "expected an object");
+  const auto document = JsonDocument::load(path);
+  const JsonValue root = document->root();
+  root.allowOnly({"jaw", "eyes", "lips", "tongue", "relaxation"});
   RigConfig cfg;
   cfg.file = path;
-  readJaw(cfg, rigjson::member(root, "jaw", path, ""));
-  readEyes(cfg, rigjson::member(root, "eyes", path, ""));
-  readLips(cfg, rigjson::member(root, "lips", path, ""));
-  readTongue(cfg, rigjson::member(root, "tongue", path, ""));
-  if (auto it = root.find("relaxation"); it != root.end())
-  {
-    const json& r = *it;
-    cfg.relaxation.enabled = true;
-    cfg.relaxation.maxTurnDegrees =
-        rigjson::number(rigjson::member(r, "max_turn_deg", path, "relaxation"), path,
-                        "relaxation.max_turn_deg", 1, 179);
-    cfg.relaxation.rings = static_cast<int>(rigjson::number(
-        rigjson::member(r, "rings", path, "relaxation"), path, "relaxation.rings", 0, 20));
-    cfg.relaxation.maxIterations =
-        static_cast<int>(rigjson::number(rigjson::member(r, "max_iterations", path, "relaxation"),
-                                         path, "relaxation.max_iterations", 0, 10000));
-    cfg.relaxation.pinFraction =
-        rigjson::number(rigjson::member(r, "pin_fraction", path, "relaxation"), path,
-                        "relaxation.pin_fraction", 0, 1);
-    cfg.relaxation.maxExtraRings =
-        static_cast<int>(rigjson::number(rigjson::member(r, "max_extra_rings", path, "relaxation"),
-                                         path, "relaxation.max_extra_rings", 0, 1000));
-    cfg.relaxation.maxTriangles =
-        static_cast<int>(rigjson::number(rigjson::member(r, "max_triangles", path, "relaxation"),
-                                         path, "relaxation.max_triangles", 0, 1e9));
-    if (r.contains("untangle_iterations"))
-      cfg.relaxation.untangleIterations = static_cast<int>(
-          rigjson::number(rigjson::member(r, "untangle_iterations", path, "relaxation"), path,
-                          "relaxation.untangle_iterations", 0, 10000));
-    if (r.contains("max_stretch"))
-      cfg.relaxation.maxStretch =
-          rigjson::number(rigjson::member(r, "max_stretch", path, "relaxation"), path,
-                          "relaxation.max_stretch", 1, 1000);
-  }
-  // The rotation FAPs of the eyes must really be the rotations the code applies.
-  for (const RigEye& e : cfg.eyes)
-  {
-    if (fap(e.yawFap).kind != FapKind::Rotation || fap(e.pitchFap).kind != FapKind::Rotation)
-      rigjson::fail(path, "eyes.eyeballs", "yaw and pitch must be rotation FAPs");
-    if (fap(e.dilateFap).kind != FapKind::Dilation)
-      rigjson::fail(path, "eyes.eyeballs", "dilate must be a pupil dilation FAP");
-  }
+  cfg.lines = document->lines();
+  readJaw(cfg, root["jaw"]);
+  readEyes(cfg, root["eyes"]);
+  readLips(cfg, root["lips"]);
+  readTongue(cfg, root["tongue"]);
+  if (const auto r = root.optional("relaxation")) readRelaxation(cfg.relaxation, *r);
   return cfg;
 }
 

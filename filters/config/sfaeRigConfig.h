@@ -3,6 +3,9 @@
 // eyeballs and teeth. Validated form of the file; see its "_doc" strings for the meaning.
 #pragma once
 
+#include "sfaeFapu.h"
+#include "sfaeJsonDocument.h"
+
 #include <array>
 #include <map>
 #include <optional>
@@ -19,7 +22,7 @@ struct RigFade
   int axis = 1; ///< 1 = y, 2 = z
   int featurePoint = 0;
   double full = 0, zero = 0;
-  std::string unit = "cm";
+  LengthUnit unit = LengthUnit::Cm;
 };
 
 /// How much one specific area follows the jaw.
@@ -35,7 +38,7 @@ struct RigJaw
   int referenceFp = 201;               ///< the point whose motion the FAPs prescribe (2.1)
   std::vector<int> hingeFps;           ///< hinge pivot = mean of these FPs (x set to 0) + offset
   std::array<double, 3> hingeOffset{}; ///< in hingeOffsetUnit
-  std::string hingeOffsetUnit = "cm";
+  LengthUnit hingeOffsetUnit = LengthUnit::Cm;
   std::array<double, 3> axis{1, 0, 0}; ///< hinge direction (normalised on load)
   int smoothingIterations = 0;
   std::map<std::string, RigJawArea> areas; ///< by specific-area name; others do not move
@@ -60,9 +63,9 @@ struct RigLips
 {
   std::vector<std::string> upperAreas, lowerAreas; ///< kept in front of upper / lower teeth
   std::string upperTeethPart = "teeth_upper", lowerTeethPart = "teeth_lower";
-  double clearance = 0.02; ///< in `unit`
-  double cell = 0.1;       ///< in `unit`, resolution of the teeth depth map
-  std::string unit = "cm"; ///< cm or a neutral-face distance (MNS0, ...)
+  double clearance = 0.02;          ///< in `unit`
+  double cell = 0.1;                ///< in `unit`, resolution of the teeth depth map
+  LengthUnit unit = LengthUnit::Cm; ///< cm or a neutral-face distance (MNS0, ...)
   /// Lip FAP pairs (top, bottom) of points in contact at rest: when top + bottom > 0 the lips
   /// would pass through each other; the lips then meet instead (see rigid.json).
   std::vector<std::array<int, 2>> contactPairs;
@@ -94,10 +97,12 @@ struct RigRelaxation
 struct RigConfig
 {
   std::string file;
+  /// The line of every key, for problems found when the rig meets a model (an area it lacks).
+  JsonLines lines;
   RigJaw jaw;
   std::vector<RigEye> eyes;
   double lidClearance = 0.05; ///< beyond the eyeball radius, in eyeLengthUnit
-  std::string eyeLengthUnit = "cm";
+  LengthUnit eyeLengthUnit = LengthUnit::Cm;
   double pupilMinFraction = 0.15, pupilMaxFraction = 0.85; ///< of the iris radius
   RigLips lips;
   RigTongue tongue;
@@ -106,7 +111,7 @@ struct RigConfig
   std::array<bool, 68> rigidFaps{};
 };
 
-/// Reads and validates rigid.json; throws sfae::InputError naming the file and the key.
+/// Reads and validates rigid.json; throws sfae::InputError naming the file, the line and the key.
 RigConfig loadRigConfig(const std::string& path);
 
 } // namespace sfae

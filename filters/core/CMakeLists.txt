@@ -1,7 +1,7 @@
-# The MPEG-4 core: tables, FAPU, FAP sequences and .fap files, JSON parsing with line numbers,
-# diagnostics, the data folder, and the small maths every layer uses (sfaeMath.h). No VTK here,
-# so the filters, the widgets and the app all ask the same tables. Its headers are public: the
-# algorithms' headers include sfaeFapFrame.h.
+# The MPEG-4 core: tables, FAPU and length units, FAP sequences and .fap files, the reader of the
+# JSON data files (values with their lines, typed accessors), diagnostics, the data folder, and the
+# small maths every layer uses (sfaeMath.h). No VTK here, so the filters, the widgets and the app
+# all ask the same tables. Its headers are public: the algorithms' headers include sfaeFapFrame.h.
 set(sfae_core_sources
   sfaeDataPath.cpp
   sfaeDiagnostics.cpp
@@ -9,6 +9,7 @@ set(sfae_core_sources
   sfaeFapFileWriter.cpp
   sfaeFapSequence.cpp
   sfaeFapu.cpp
+  sfaeJsonDocument.cpp
   sfaeJsonParse.cpp
   sfaeMpeg4Tables.cpp)
 set(sfae_core_headers
@@ -19,6 +20,7 @@ set(sfae_core_headers
   sfaeFapRecords.h
   sfaeFapSequence.h
   sfaeFapu.h
+  sfaeJsonDocument.h
   sfaeJsonParse.h
   sfaeMath.h
   sfaeMpeg4Tables.h)

@@ -30,6 +30,82 @@ double Fapu::unitSize(FapUnit unit) const
   return 0.0;
 }
 
+std::string_view lengthUnitName(LengthUnit unit)
+{
+  switch (unit)
+  {
+  case LengthUnit::IRISD0:
+    return "IRISD0";
+  case LengthUnit::ES0:
+    return "ES0";
+  case LengthUnit::ENS0:
+    return "ENS0";
+  case LengthUnit::MNS0:
+    return "MNS0";
+  case LengthUnit::MW0:
+    return "MW0";
+  case LengthUnit::Cm:
+    break;
+  }
+  return "cm";
+}
+
+std::optional<LengthUnit> lengthUnitByName(std::string_view name)
+{
+  for (LengthUnit u : kLengthUnits)
+    if (lengthUnitName(u) == name) return u;
+  return std::nullopt;
+}
+
+double Fapu::unitLength(LengthUnit unit) const
+{
+  switch (unit)
+  {
+  case LengthUnit::IRISD0:
+    return IRISD0;
+  case LengthUnit::ES0:
+    return ES0;
+  case LengthUnit::ENS0:
+    return ENS0;
+  case LengthUnit::MNS0:
+    return MNS0;
+  case LengthUnit::MW0:
+    return MW0;
+  case LengthUnit::Cm:
+    break;
+  }
+  return 1.0;
+}
+
+void Fapu::setDistance(LengthUnit unit, double value)
+{
+  switch (unit)
+  {
+  case LengthUnit::IRISD0:
+    IRISD0 = value;
+    break;
+  case LengthUnit::ES0:
+    ES0 = value;
+    break;
+  case LengthUnit::ENS0:
+    ENS0 = value;
+    break;
+  case LengthUnit::MNS0:
+    MNS0 = value;
+    break;
+  case LengthUnit::MW0:
+    MW0 = value;
+    break;
+  case LengthUnit::Cm:
+    break;
+  }
+}
+
+double Length::cm(const Fapu& fapu) const
+{
+  return value * fapu.unitLength(unit);
+}
+
 bool Fapu::valid() const
 {
   for (double v : {IRISD0, ES0, ENS0, MNS0, MW0})

@@ -32,16 +32,16 @@ struct Level
   }
 };
 
-/// The text of a JSON string token (without its quotes) as the string it denotes.
-std::string decodedKey(const std::string& raw)
+} // namespace
+
+std::string decodeJsonString(const std::string& raw)
 {
   if (raw.find('\\') == std::string::npos) return raw;
-  // The whole text has parsed, so the token decodes; should the scan ever be out of step with
+  // The whole text has parsed, so the token decodes; should a scan ever be out of step with
   // the parser, comparing the raw text still finds most duplicates and never escapes as a crash.
   const nlohmann::json decoded = nlohmann::json::parse("\"" + raw + "\"", nullptr, false);
   return decoded.is_string() ? decoded.get<std::string>() : raw;
 }
-} // namespace
 
 void checkJsonUniqueKeys(const std::string& text, const std::string& file)
 {
@@ -64,7 +64,7 @@ void checkJsonUniqueKeys(const std::string& text, const std::string& file)
       if (open.empty() || !open.back().object || next == std::string::npos || text[next] != ':')
         continue;
       Level& level = open.back();
-      level.lastKey = decodedKey(raw);
+      level.lastKey = decodeJsonString(raw);
       const auto [seen, fresh] = level.keys.emplace(level.lastKey, keyLine);
       if (!fresh)
         throw InputError(file, keyLine,

@@ -26,6 +26,11 @@ void checkJsonDepth(const std::string& text, const std::string& file);
 /// key's path ("faps.open_jaw.radii") and the first one's line. `text` must be valid JSON.
 void checkJsonUniqueKeys(const std::string& text, const std::string& file);
 
+/// The string a JSON string token denotes, from its text between the quotes (`raw` itself when
+/// it does not decode). The scans of valid text that name keys (duplicates, lines) share it, so
+/// they spell a key alike.
+std::string decodeJsonString(const std::string& raw);
+
 /// checkJsonDepth, nlohmann::json::parse, then checkJsonUniqueKeys; every failure is an
 /// InputError with the line.
 nlohmann::json parseJsonText(const std::string& text, const std::string& file);

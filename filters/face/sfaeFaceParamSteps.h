@@ -6,12 +6,12 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeFaceParams.h"
-
-#include <nlohmann/json.hpp>
+#include "sfaeJsonDocument.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,20 +19,21 @@
 
 namespace sfae::face::params
 {
-using json = nlohmann::json;
 
 // The head's superellipse and dome exponents: below 0.25 the sections pinch to a star, above
 // 16 they are boxes, and far beyond, the powers of the section radius under- or overflow (an
 // exponent of 10^6 built NaN points).
 constexpr double kMinExponent = 0.25, kMaxExponent = 16;
 
-// Looks keys up by dotted path and reports problems as "FILE: key 'a.b': ...".
+// Looks keys up by dotted path ("eyes.centre.0": an array element by its index) with the wording
+// of face.md, and remembers every key it was asked for: a member of a visited object that no
+// lookup asked for is a typo (rejectUnknownKeys), so the known keys follow the reader.
 class Reader
 {
 public:
-  Reader(const json& root, std::string file) : Root(root), File(std::move(file)) {}
+  explicit Reader(const JsonValue& root) : Root(root) {}
 
-  const json& at(const std::string& path) const
+  JsonValue at(const std::string& path) const
   {
     // Split at dots; a key may itself contain dots (feature point names such as "2.10"), so
     // the longest run of parts that names an existing key wins.
@@ -40,56 +41,78 @@ public:
     std::stringstream ss(path);
     for (std::string part; std::getline(ss, part, '.');)
       parts.push_back(part);
-    const json* node = &Root;
+    JsonValue node = Root;
     for (size_t i = 0; i < parts.size();)
     {
-      if (node->is_array())
+      if (node.isArray())
       {
         const std::string& part = parts[i];
         if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
-          fail(path, "expected an object, found an array");
+          node.fail("an object, found an array");
         const size_t idx = std::stoul(part);
-        if (idx >= node->size()) fail(path, "missing array element");
-        node = &(*node)[idx];
+        if (idx >= node.size())
+          node.document().lines().fail(jsonElementPath(node.path(), idx), "missing");
+        node = node[idx];
         ++i;
         continue;
       }
-      if (!node->is_object()) fail(path, "missing key");
       bool found = false;
-      for (size_t j = parts.size(); j > i && !found; --j)
+      for (size_t j = parts.size(); j > i && !found && node.isObject(); --j)
       {
         std::string key = parts[i];
         for (size_t q = i + 1; q < j; ++q)
           key += "." + parts[q];
-        if (node->contains(key))
+        if (node.has(key))
         {
-          node = &(*node)[key];
+          ask(node, key);
+          node = node[key];
           i = j;
           found = true;
         }
       }
-      if (!found) fail(path, "missing key");
+      if (!found)
+      {
+        std::string rest = parts[i];
+        for (size_t q = i + 1; q < parts.size(); ++q)
+          rest += "." + parts[q];
+        if (node.isObject()) ask(node, parts[i]);
+        node.document().lines().fail(jsonMemberPath(node.path(), rest), "missing");
+      }
     }
-    return *node;
+    return node;
+  }
+  /// Whether `section` has `key` (an optional one; asking makes it a known key).
+  bool has(const std::string& section, const std::string& key) const
+  {
+    const JsonValue parent = at(section);
+    if (!parent.isObject()) return false;
+    ask(parent, key);
+    return parent.has(key);
   }
   [[noreturn]] void fail(const std::string& path, const std::string& what) const
   {
-    throw InputError(File, 0, "key '" + path + "': " + what);
+    at(path).error(what);
+  }
+  /// Each object a lookup went through may hold only the keys some lookup asked for (and
+  /// comments, keys starting with '_').
+  void rejectUnknownKeys() const
+  {
+    for (const auto& [path, object] : Asked)
+      object.first.allowOnly(object.second);
   }
   double num(const std::string& path) const
   {
-    const json& v = at(path);
-    if (!v.is_number()) fail(path, "expected a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(path, "expected a finite number");
+    const JsonValue v = at(path);
+    if (!v.isNumber()) v.error("expected a number");
+    const double d = v.json().get<double>();
+    if (!std::isfinite(d)) v.error("expected a finite number");
     return d;
   }
   /// `fallback` when the key of `section` is absent (parameters added later: older files keep
   /// their face), else num().
   double numOr(const std::string& section, const std::string& key, double fallback) const
   {
-    const json& parent = at(section);
-    if (!parent.is_object() || !parent.contains(key)) return fallback;
+    if (!has(section, key)) return fallback;
     return num(section + "." + key);
   }
   double positive(const std::string& path) const
@@ -106,13 +129,19 @@ public:
   }
   int integer(const std::string& path, int lo, int hi) const
   {
-    const json& v = at(path);
-    if (!v.is_number_integer()) fail(path, "expected an integer");
+    const JsonValue v = at(path);
+    if (!v.isInteger()) v.error("expected an integer");
     // Compared as a double: get<int>() of 4294967308 would wrap into the range.
-    const double d = v.get<double>();
+    const double d = v.json().get<double>();
     if (d < lo || d > hi)
-      fail(path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+      v.error("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
     return static_cast<int>(d);
+  }
+  std::string text(const std::string& path) const
+  {
+    const JsonValue v = at(path);
+    if (!v.isString()) v.error("expected a string");
+    return v.json().get<std::string>();
   }
   /// Grid spacing in cm. Bounded below so that a typo (0.0001) cannot ask for billions of
   /// vertices: at 0.1 cm the head is still under a million.
@@ -124,10 +153,10 @@ public:
   }
   std::vector<double> list(const std::string& path, size_t minSize, bool ascending = false) const
   {
-    const json& v = at(path);
-    if (!v.is_array()) fail(path, "expected an array of numbers");
+    const JsonValue v = at(path);
+    if (!v.isArray()) fail(path, "expected an array of numbers");
     std::vector<double> out;
-    for (const auto& e : v)
+    for (const auto& e : v.json())
     {
       if (!e.is_number()) fail(path, "expected an array of numbers");
       out.push_back(e.get<double>());
@@ -150,10 +179,10 @@ public:
   /// [[x, y], ...] with x strictly ascending.
   Curve curve(const std::string& path) const
   {
-    const json& v = at(path);
-    if (!v.is_array() || v.size() < 2) fail(path, "expected an array of at least two [x, y] pairs");
+    const JsonValue v = at(path);
+    if (!v.isArray() || v.size() < 2) fail(path, "expected an array of at least two [x, y] pairs");
     Curve c;
-    for (const auto& e : v)
+    for (const auto& e : v.json())
     {
       if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
         fail(path, "expected [x, y] pairs of numbers");
@@ -196,8 +225,19 @@ private:
     o << lo << ".." << hi;
     return o.str();
   }
-  const json& Root;
-  std::string File;
+  /// Registers `key` as asked for in the object `parent`.
+  void ask(const JsonValue& parent, const std::string& key) const
+  {
+    auto it = Asked.find(parent.path());
+    if (it == Asked.end())
+      it = Asked.emplace(parent.path(), std::make_pair(parent, std::vector<std::string>())).first;
+    auto& keys = it->second.second;
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+
+  JsonValue Root;
+  /// Object path -> the object and the keys asked for in it.
+  mutable std::map<std::string, std::pair<JsonValue, std::vector<std::string>>> Asked;
 };
 
 /// mesh: the grid's column and row spacing.

@@ -2,15 +2,12 @@
 #include "sfaeFaceParamSteps.h"
 
 #include "sfaeDiagnostics.h"
-#include "sfaeJsonParse.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeMath.h"
 #include "sfaeMpeg4Tables.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace sfae::face
@@ -186,21 +183,19 @@ void readEars(const Reader& r, Params& p)
 
 void readBumps(const Reader& r, Params& p)
 {
-  const json& bumps = r.at("bumps.list");
-  if (!bumps.is_array()) r.fail("bumps.list", "expected an array");
+  const JsonValue bumps = r.at("bumps.list");
+  if (!bumps.isArray()) r.fail("bumps.list", "expected an array");
   for (size_t i = 0; i < bumps.size(); ++i)
   {
     const std::string k = "bumps.list." + std::to_string(i);
     Bump b;
-    const json& name = r.at(k + ".name");
-    if (!name.is_string()) r.fail(k + ".name", "expected a string");
-    b.name = name.get<std::string>();
+    b.name = r.text(k + ".name");
     b.s = r.num(k + ".centre.0");
     b.y = r.num(k + ".centre.1");
     b.rs = r.positive(k + ".radius.0");
     b.ry = r.positive(k + ".radius.1");
     b.height = r.num(k + ".height");
-    b.angle = bumps[i].contains("angle") ? r.num(k + ".angle") : 0.0;
+    b.angle = r.numOr(k, "angle", 0.0);
     b.mirror = b.s != 0;
     p.bumps.push_back(b);
   }
@@ -238,17 +233,16 @@ void readAreas(const Reader& r, Params& p)
 
 void readFeaturePoints(const Reader& r, Params& p)
 {
-  const json& fps = r.at("feature_points.targets");
-  if (!fps.is_object()) r.fail("feature_points.targets", "expected an object");
-  for (auto it = fps.begin(); it != fps.end(); ++it)
+  const JsonValue fps = r.at("feature_points.targets");
+  if (!fps.isObject()) r.fail("feature_points.targets", "expected an object");
+  for (const JsonValue& v : fps.members())
   {
-    const std::string k = "feature_points.targets." + it.key();
-    const auto code = parseFeaturePoint(it.key());
-    if (!code) r.fail(k, "not an MPEG-4 feature point name");
-    const json& v = it.value();
+    const std::string k = "feature_points.targets." + v.key();
+    const auto code = parseFeaturePoint(v.key());
+    if (!code) v.error("not an MPEG-4 feature point name");
     Params::Target t;
     t.code = *code;
-    if (v.is_object() && v.contains("azimuth"))
+    if (v.isObject() && r.has(k, "azimuth"))
     {
       t.azimuth = true;
       t.s = r.num(k + ".azimuth");
@@ -329,10 +323,9 @@ void readHairVolume(const Reader& r, Params& p)
 
 Params loadParams(const std::string& file)
 {
-  const std::string text = readWholeFile(file, "a face parameter file (JSON)");
-  const nlohmann::json root = parseJsonText(text, file);
-  if (!root.is_object()) throw InputError(file, 1, "expected a JSON object");
-  const params::Reader r(root, file);
+  const auto document = JsonDocument::load(file, "a face parameter file (JSON)");
+  if (!document->json().is_object()) throw InputError(file, 1, "expected a JSON object");
+  const params::Reader r(document->root());
 
   Params p;
   p.file = file;
@@ -350,6 +343,8 @@ Params loadParams(const std::string& file)
   params::readFeaturePoints(r, p);
   params::readPalette(r, p);
   params::readHairVolume(r, p);
+  // Last: only now does the reader know every key some section asked for.
+  r.rejectUnknownKeys();
   return p;
 }
 

@@ -145,8 +145,8 @@ struct Params
   double partX = 2.5, partBackZ = -2.0, partDepth = 0.5, partWidth = 0.4;
 };
 
-/// Reads and checks the parameter file. Throws sfae::InputError naming the file and the key
-/// (with the line for JSON syntax errors).
+/// Reads and checks the parameter file. Throws sfae::InputError naming the file, the line and the
+/// key (a key no parameter uses is refused as a typo).
 Params loadParams(const std::string& file);
 
 } // namespace sfae::face

@@ -5,11 +5,12 @@
 
 #include "sfaeDataPath.h"
 #include "sfaeFapu.h"
+#include "sfaeInfluenceConfig.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeMath.h"
 #include "sfaeModelArrays.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
-#include "sfaeRigJson.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkCellArray.h>
@@ -288,7 +289,6 @@ Surface readSurface(vtkPolyData* mesh, const FeaturePointFile& fp)
 
 PartLabels assignParts(vtkIdType n, const MeshGroups& groups, const FeaturePointFile& fp)
 {
-  const std::string& file = fp.path;
   auto groupIds = [&](const std::string& key, const PartSelection& sel)
   {
     std::set<int> ids;
@@ -300,7 +300,7 @@ PartLabels assignParts(vtkIdType n, const MeshGroups& groups, const FeaturePoint
         std::string all;
         for (const auto& name : groups.names)
           all += (all.empty() ? "" : ", ") + name;
-        rigjson::fail(file, "parts." + key,
+        fp.lines.fail("parts." + key,
                       "the mesh has no group '" + g + "' (its groups: " + all + ")");
       }
       ids.insert(static_cast<int>(it - groups.names.begin()));
@@ -321,9 +321,8 @@ PartLabels assignParts(vtkIdType n, const MeshGroups& groups, const FeaturePoint
     for (const auto& r : sel.ranges)
     {
       if (r[1] >= n)
-        rigjson::fail(file, "parts." + key,
-                      "vertex " + std::to_string(r[1]) + " is beyond the mesh's " +
-                          std::to_string(n) + " vertices");
+        fp.lines.fail("parts." + key, "vertex " + std::to_string(r[1]) + " is beyond the mesh's " +
+                                          std::to_string(n) + " vertices");
       for (long long i = r[0]; i <= r[1]; ++i)
         in[i] = 1;
     }
@@ -358,7 +357,7 @@ std::vector<Triangle> dropTriangles(const std::vector<Triangle>& tris, const Mes
   if (kept.size() != tris.size())
     log.notes.push_back("dropped " + std::to_string(tris.size() - kept.size()) +
                         " triangles of the 'drop' groups");
-  if (kept.empty()) rigjson::fail(log.file, "parts.drop", "every triangle of the mesh is dropped");
+  if (kept.empty()) log.lines.fail("parts.drop", "every triangle of the mesh is dropped");
   return kept;
 }
 
@@ -408,7 +407,6 @@ std::optional<V3> FeaturePoints::at(int code) const
 FeaturePoints snapFeaturePoints(const FeaturePointFile& fp, const SnapMesh& mesh, double diagonal,
                                 Messages& log)
 {
-  const std::string& file = fp.path;
   const std::vector<V3>& P = mesh.points;
   const long long n = static_cast<long long>(P.size());
   const double snapWarn = fp.snapWarningDistance ? *fp.snapWarningDistance : 0.01 * diagonal;
@@ -426,9 +424,9 @@ FeaturePoints snapFeaturePoints(const FeaturePointFile& fp, const SnapMesh& mesh
     if (e.vertex)
     {
       if (*e.vertex >= n)
-        rigjson::fail(file, "feature_points." + name,
-                      "vertex " + std::to_string(*e.vertex) + " is beyond the mesh's " +
-                          std::to_string(n) + " vertices");
+        fp.lines.fail("feature_points." + name, "vertex " + std::to_string(*e.vertex) +
+                                                    " is beyond the mesh's " + std::to_string(n) +
+                                                    " vertices");
       v = *e.vertex;
     }
     if (e.position)
@@ -787,16 +785,15 @@ std::vector<int> innerPartAreas(const std::vector<V3>& P, const std::vector<int>
 
 void applyFileAreas(std::vector<int>& area, const FeaturePointFile& fp)
 {
-  const std::string& file = fp.path;
   const long long n = static_cast<long long>(area.size());
   for (const auto& [name, ids] : fp.areas)
   {
     const int a = areaId(name);
-    if (a < 0) rigjson::fail(file, "areas." + name, "not a specific area of the model contract");
+    if (a < 0) fp.lines.fail("areas." + name, "not a specific area of the model contract");
     for (long long i : ids)
     {
       if (i >= n)
-        rigjson::fail(file, "areas." + name,
+        fp.lines.fail("areas." + name,
                       "vertex " + std::to_string(i) + " is beyond the mesh's vertices");
       area[i] = a;
     }
@@ -1150,7 +1147,8 @@ Growth growAreas(const SkinGraph& graph, const std::vector<AreaSeeds>& seeds,
       for (size_t j = 0; j < l.size(); ++j)
       {
         const V3 from = l[j], to = j + 1 < l.size() ? l[j + 1] : l[j];
-        const int steps = std::max(1, static_cast<int>(std::ceil(distance(from, to) / (0.02 * es))));
+        const int steps =
+            std::max(1, static_cast<int>(std::ceil(distance(from, to) / (0.02 * es))));
         for (int t = 0; t <= steps; ++t)
         {
           const int k = graph.nearest(lerp(from, to, static_cast<double>(t) / steps));
@@ -1544,7 +1542,7 @@ using nlohmann::json;
 std::string mergeInfluence(const std::string& baseInfluenceFile, const std::string& overrides,
                            int smoothingIterations)
 {
-  json base = rigjson::loadFile(baseInfluenceFile);
+  json base = JsonDocument::load(baseInfluenceFile)->json();
   json& faps = base["faps"];
   // Spell out the mirrored right-side entries first, so an override of a left
   // FAP does not silently change its right twin too.
@@ -1562,7 +1560,7 @@ std::string mergeInfluence(const std::string& baseInfluenceFile, const std::stri
     {
       json areas = json::object();
       for (auto a = m["areas"].begin(); a != m["areas"].end(); ++a)
-        areas[rigjson::mirrorAreaName(a.key())] = *a;
+        areas[mirrorAreaName(a.key())] = *a;
       m["areas"] = areas;
     }
     faps[name] = m;
@@ -1572,9 +1570,10 @@ std::string mergeInfluence(const std::string& baseInfluenceFile, const std::stri
     const json o = json::parse(overrides);
     for (auto it = o.begin(); it != o.end(); ++it)
     {
-      // Accept the FAP by number too, written back under its name as
-      // influence.json wants.
-      const std::string name(fap(rigjson::fapNumber(it.key(), "(overrides)", it.key())).name);
+      // FAP names: the feature-point file's reader checked its keys, the rig writes names.
+      const auto number = fapByName(it.key());
+      if (!number) throw InputError("(overrides)", 0, "'" + it.key() + "' is not a FAP name");
+      const std::string name(fap(*number).name);
       for (auto k = it->begin(); k != it->end(); ++k)
         faps[name][k.key()] = *k;
     }
@@ -1588,7 +1587,7 @@ DerivedRig deriveRig(vtkPolyData* mesh, const MeshGroups& groups, const FeatureP
   using namespace derivedrig;
   DerivedRig out;
   out.calibration = fp;
-  Messages log{fp.path, {}, {}};
+  Messages log{fp.path, fp.lines, {}, {}};
 
   // The mesh and its parts; the file's "drop" parts leave the mesh.
   const Surface surface = readSurface(mesh, fp);

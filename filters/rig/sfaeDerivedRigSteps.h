@@ -51,6 +51,7 @@ int partId(const std::string& name);
 struct Messages
 {
   std::string file; ///< the feature-point file the warnings name
+  JsonLines lines;  ///< its keys' lines, for the errors of the steps that have no file at hand
   std::vector<Warning> warnings;
   std::vector<std::string> notes;
   void warn(const std::string& message) { warnings.push_back({file, 0, message}); }

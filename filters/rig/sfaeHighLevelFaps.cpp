@@ -1,49 +1,47 @@
 #include "sfaeHighLevelFaps.h"
 
-#include "sfaeRigJson.h"
+#include "sfaeJsonDocument.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sfae
 {
 namespace
 {
-using nlohmann::json;
 
 template <size_t N>
 void loadTable(const std::string& path, const char* rootKey, const std::array<NamedCode, N>& codes,
                std::array<FapVector, N>& out)
 {
-  const json root = rigjson::loadFile(path);
-  const json& table = rigjson::member(root, rootKey, path, "");
-  if (!table.is_object()) rigjson::fail(path, rootKey, "expected an object keyed by name");
-  for (auto it = table.begin(); it != table.end(); ++it)
+  const auto document = JsonDocument::load(path);
+  const JsonValue root = document->root();
+  root.allowOnly({rootKey});
+  const JsonValue table = root[rootKey];
+  if (!table.isObject()) table.fail("an object keyed by name");
+  for (const JsonValue& entry : table.members())
   {
-    if (it.key() == "_doc") continue;
     const auto code = std::find_if(codes.begin(), codes.end(),
-                                   [&](const NamedCode& c) { return c.name == it.key(); });
-    const std::string key = std::string(rootKey) + "." + it.key();
-    if (code == codes.end()) rigjson::fail(path, key, "unknown name (see sfaeMpeg4Tables)");
-    if (!it->is_object()) rigjson::fail(path, key, "expected {FAP name: value}");
+                                   [&](const NamedCode& c) { return c.name == entry.key(); });
+    if (code == codes.end()) entry.error("unknown name (see sfaeMpeg4Tables)");
+    if (!entry.isObject()) entry.fail("{FAP name: value}");
     FapVector v{};
-    for (auto f = it->begin(); f != it->end(); ++f)
+    for (const JsonValue& f : entry.members())
     {
-      if (f.key() == "_doc") continue;
-      const std::string fkey = key + "." + f.key();
-      const int n = rigjson::fapNumber(f.key(), path, fkey);
+      const int n = f.keyFapNumber();
       const FapInfo& info = fap(n);
-      if (info.kind == FapKind::HighLevel) rigjson::fail(path, fkey, "must be a low-level FAP");
+      if (info.kind == FapKind::HighLevel) f.error("must be a low-level FAP");
       // Beyond the typical range is allowed (designers exaggerate), beyond twice it is a typo.
       const double span = 2 * std::max(std::abs(info.minValue), std::abs(info.maxValue));
-      v[n - 1] = rigjson::number(*f, path, fkey, -span, span);
+      v[n - 1] = f.number(-span, span);
     }
     if (code->code == 0 && std::any_of(v.begin(), v.end(), [](double x) { return x != 0; }))
-      rigjson::fail(path, key, "code 0 is the neutral face and must be empty");
+      entry.error("code 0 is the neutral face and must be empty");
     out[code->code] = v;
   }
   for (const NamedCode& c : codes)
-    if (c.code != 0 && !table.contains(std::string(c.name)))
-      rigjson::fail(path, std::string(rootKey) + "." + std::string(c.name), "missing");
+    if (c.code != 0 && !table.has(std::string(c.name)))
+      document->lines().fail(jsonMemberPath(table.path(), std::string(c.name)), "missing");
 }
 
 int clampInt(int v, int lo, int hi)

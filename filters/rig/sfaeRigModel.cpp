@@ -3,7 +3,6 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeMath.h"
-#include "sfaeRigJson.h"
 
 #include "vtkSMPTools.h"
 
@@ -327,11 +326,11 @@ SkinSurface skinSurface(const RigModelInput& in, const Classes& classes)
   return s;
 }
 
-int requireArea(const RigModelInput& in, const std::string& name, const std::string& file,
+int requireArea(const RigModelInput& in, const std::string& name, const JsonLines& lines,
                 const std::string& key)
 {
   const int id = indexOf(in.areaNames, name);
-  if (id < 0) rigjson::fail(file, key, "the model has no specific area '" + name + "'");
+  if (id < 0) lines.fail(key, "the model has no specific area '" + name + "'");
   return id;
 }
 
@@ -341,7 +340,7 @@ RigInfluence ellipsoidOf(int fapNumber, const InfluenceSpec& spec, const V3& cen
   RigInfluence inf;
   inf.fap = fapNumber;
   inf.centre = centre;
-  const double unitLen = rigjson::lengthUnit(spec.radiiUnit, units);
+  const double unitLen = units.unitLength(spec.radiiUnit);
   for (int c = 0; c < 3; ++c)
     inf.radii[c] = spec.radii[c] * unitLen;
   const M3 rot =
@@ -361,11 +360,11 @@ M3 toUnitFrame(const RigInfluence& inf)
 }
 
 std::vector<double> areaWeights(const RigModelInput& in, const InfluenceSpec& spec, int fpArea,
-                                const std::string& file, const std::string& key)
+                                const JsonLines& lines, const std::string& key)
 {
   std::vector<double> areaW(in.areaNames.size(), spec.otherAreas);
   for (const auto& [name, w] : spec.areas)
-    areaW[requireArea(in, name, file, key + ".areas." + name)] = w;
+    areaW[requireArea(in, name, lines, key + ".areas." + name)] = w;
   // The feature point's own area always has W'k = 1: the FP then moves by exactly v * FAPU.
   if (fpArea >= 0) areaW[fpArea] = 1.0;
   return areaW;
@@ -445,8 +444,8 @@ InfluenceSlot influenceSlot(const RigModelInput& in, const Samples& samples, con
   slot.fpSample = fpS;
   slot.influence = ellipsoidOf(fapNumber, spec, samples.neutral[fpS], units);
   RigInfluence& inf = slot.influence;
-  const double unitLen = rigjson::lengthUnit(spec.radiiUnit, units);
-  const std::vector<double> areaW = areaWeights(in, spec, samples.area[fpS], influence.file, key);
+  const double unitLen = units.unitLength(spec.radiiUnit);
+  const std::vector<double> areaW = areaWeights(in, spec, samples.area[fpS], influence.lines, key);
   // Coincident points share the smallest weight of their areas.
   std::vector<double> raw = classWeights(samples.area, classes, n, areaW, spec.otherAreas);
   slot.toUnit = toUnitFrame(inf);
@@ -457,7 +456,7 @@ InfluenceSlot influenceSlot(const RigModelInput& in, const Samples& samples, con
     std::vector<char> spillArea(in.areaNames.size(), 0);
     for (const std::string& name : spec.spillAreas)
     {
-      const int id = requireArea(in, name, influence.file, key + ".spill.areas");
+      const int id = requireArea(in, name, influence.lines, key + ".spill.areas");
       if (areaW[id] == 0) spillArea[id] = 1;
     }
     spillWeights(raw, cand, rep, samples.area, spillArea, spec.spillWidth * unitLen,
@@ -530,7 +529,7 @@ V3 jawHinge(const RigModelInput& in, const Samples& samples, const RigJaw& jaw, 
     h = add(h, samples.neutral[fpSampleOf(in, samples.fpSample, code)]);
   h = scale(h, 1.0 / jaw.hingeFps.size());
   h[0] = 0; // the hinge axis crosses the midline
-  return add(h, scale(jaw.hingeOffset, rigjson::lengthUnit(jaw.hingeOffsetUnit, units)));
+  return add(h, scale(jaw.hingeOffset, units.unitLength(jaw.hingeOffsetUnit)));
 }
 
 JawRig jawRig(const RigModelInput& in, const Samples& samples, const Classes& classes,
@@ -555,14 +554,14 @@ JawRig jawRig(const RigModelInput& in, const Samples& samples, const Classes& cl
   };
   std::vector<AreaRule> rules(in.areaNames.size());
   for (const auto& [name, a] : jaw.areas)
-    rules[requireArea(in, name, rig.file, "jaw.areas." + name)] = {a.weight, &a};
+    rules[requireArea(in, name, rig.lines, "jaw.areas." + name)] = {a.weight, &a};
   auto rawJaw = [&](const V3& p, int areaId)
   {
     if (areaId < 0 || !rules[areaId].spec) return 0.0;
     double w = rules[areaId].weight;
     for (const RigFade& f : rules[areaId].spec->fades)
     {
-      const double u = rigjson::lengthUnit(f.unit, units);
+      const double u = units.unitLength(f.unit);
       const double base = samples.neutral[fpSample(f.featurePoint)][f.axis];
       const double zero = base + f.zero * u, full = base + f.full * u;
       w *= smoothstep(zero, full, p[f.axis]);
@@ -584,9 +583,8 @@ JawRig jawRig(const RigModelInput& in, const Samples& samples, const Classes& cl
   // No jaw areas at all is a model without a jaw (the test lattice): the jaw moves nothing.
   const bool noJaw = jaw.areas.empty();
   if (!(normaliser > 1e-9) && !noJaw)
-    rigjson::fail(rig.file, "jaw.areas",
-                  "the reference point " + featurePointName(jaw.referenceFp) +
-                      " lies in no area that follows the jaw");
+    rig.lines.fail("jaw.areas", "the reference point " + featurePointName(jaw.referenceFp) +
+                                    " lies in no area that follows the jaw");
   for (int s = 0; s < numSamples && !noJaw; ++s)
   {
     const double w =
@@ -627,13 +625,12 @@ std::vector<Eye> eyeRigs(const RigModelInput& in, const Samples& samples, const 
     const RigEye& e = rig.eyes[k];
     const std::string key = "eyes.eyeballs[" + std::to_string(k) + "]";
     const int partId = indexOf(in.partNames, e.part);
-    if (partId < 0)
-      rigjson::fail(rig.file, key + ".part", "the model has no part '" + e.part + "'");
-    const int pupilId = requireArea(in, e.pupilArea, rig.file, key + ".pupil_area");
-    const int irisId = requireArea(in, e.irisArea, rig.file, key + ".iris_area");
+    if (partId < 0) rig.lines.fail(key + ".part", "the model has no part '" + e.part + "'");
+    const int pupilId = requireArea(in, e.pupilArea, rig.lines, key + ".pupil_area");
+    const int irisId = requireArea(in, e.irisArea, rig.lines, key + ".iris_area");
     std::vector<int> lidIds;
     for (const auto& l : e.lidAreas)
-      lidIds.push_back(requireArea(in, l, rig.file, key + ".lid_areas"));
+      lidIds.push_back(requireArea(in, l, rig.lines, key + ".lid_areas"));
     Eye eye;
     eye.centre = in.eyeballCenters[e.centreIndex];
     eye.radius = in.eyeballRadius;
@@ -699,7 +696,7 @@ TeethMap teethMap(const RigModelInput& in, const Samples& samples, const RigConf
       y0 = std::min(y0, in.points[i][1]), y1 = std::max(y1, in.points[i][1]);
     }
   if (x0 > x1) return map;
-  map.cell = rig.lips.cell * rigjson::lengthUnit(rig.lips.unit, units);
+  map.cell = rig.lips.cell * units.unitLength(rig.lips.unit);
   map.x0 = x0 - map.cell;
   map.y0 = y0 - map.cell;
   map.nx = static_cast<int>((x1 - map.x0) / map.cell) + 2;
@@ -742,7 +739,7 @@ TeethMap teethMap(const RigModelInput& in, const Samples& samples, const RigConf
   }
   std::vector<int> ids;
   for (const auto& a : lipAreas)
-    ids.push_back(requireArea(in, a, rig.file, key));
+    ids.push_back(requireArea(in, a, rig.lines, key));
   // A lip vertex keeps at least its neutral depth relative to the teeth (at most the clearance
   // in front of them). The map is conservative (the largest z of a 3 x 3 block of cells), so a
   // lip vertex just in front of the teeth may read a little behind them: those within three
@@ -813,10 +810,10 @@ void RigModel::build(const RigModelInput& in, const InfluenceConfig& influence,
   NumPoints = n;
   if (!in.fapu.valid()) throw std::runtime_error("the model's FAPU are not all positive");
   Units = in.fapu;
-  LidClearance = rig.lidClearance * rigjson::lengthUnit(rig.eyeLengthUnit, Units);
+  LidClearance = rig.lidClearance * Units.unitLength(rig.eyeLengthUnit);
   PupilMin = rig.pupilMinFraction;
   PupilMax = rig.pupilMaxFraction;
-  LipClearance = rig.lips.clearance * rigjson::lengthUnit(rig.lips.unit, Units);
+  LipClearance = rig.lips.clearance * Units.unitLength(rig.lips.unit);
   if (in.specificArea.size() != in.points.size() || in.part.size() != in.points.size() ||
       in.featurePoint.size() != in.points.size())
     throw std::runtime_error("the model's point arrays do not match its points");

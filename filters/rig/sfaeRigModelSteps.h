@@ -55,7 +55,7 @@ struct SkinSurface
 SkinSurface skinSurface(const RigModelInput& in, const Classes& classes);
 
 /// The id of a specific area of the model; fails naming the key that asks for it.
-int requireArea(const RigModelInput& in, const std::string& name, const std::string& file,
+int requireArea(const RigModelInput& in, const std::string& name, const JsonLines& lines,
                 const std::string& key);
 
 /// W'k of the classes of an influence's spill areas (influence.json "spill"), in place: each
@@ -80,7 +80,7 @@ RigInfluence ellipsoidOf(int fapNumber, const InfluenceSpec& spec, const V3& cen
 M3 toUnitFrame(const RigInfluence& inf);
 /// W'k per area: the table's, `other_areas` elsewhere, 1 in the feature point's own area.
 std::vector<double> areaWeights(const RigModelInput& in, const InfluenceSpec& spec, int fpArea,
-                                const std::string& file, const std::string& key);
+                                const JsonLines& lines, const std::string& key);
 /// W'k per class: the smallest of its points' areas (points in no area count only where the
 /// class has no area; infinity for classes of no point).
 std::vector<double> classWeights(const std::vector<int>& area, const Classes& classes, int n,

@@ -9,15 +9,19 @@
 //    kMaxJsonDepth, valid JSON with finite numbers, no key twice in one object);
 //  - when it refuses a key given twice, the reference found a key twice, and the path it names
 //    is the path of the reference's first duplicate.
+//  - what it accepts, sfae::JsonDocument accepts too, and the line it gives every value is a
+//    line of the text: its line mapper walks the text by hand and must keep step with the parser.
 // Each data-file target (fuzz_*_json) also goes through this layer, but spends most of its time
 // in its loader; this one runs the layer alone, many times faster.
 #include "fuzz_support.h"
 
 #include "sfaeDiagnostics.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeJsonParse.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -109,6 +113,19 @@ private:
   }
 };
 
+/// Every value under `v` (at `path`) has a line of the text, 1..`lines`.
+void requireLines(const sfae::JsonLines& known, const json& v, const std::string& path, int lines)
+{
+  const int line = known.lineOf(path);
+  require(line >= 1 && line <= lines, "a value without a line of the text");
+  if (v.is_object())
+    for (auto it = v.begin(); it != v.end(); ++it)
+      requireLines(known, it.value(), sfae::jsonMemberPath(path, it.key()), lines);
+  else if (v.is_array())
+    for (std::size_t i = 0; i < v.size(); ++i)
+      requireLines(known, v[i], sfae::jsonElementPath(path, i), lines);
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
@@ -126,6 +143,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     const json value = sfae::parseJsonText(text, "fuzz.json");
     require(acceptable, "parseJsonText accepted a text the reference refuses");
+    const auto document = sfae::JsonDocument::parse(text, "fuzz.json");
+    require(document->json() == value, "JsonDocument parsed another value");
+    requireLines(document->lines(), value, "",
+                 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')));
   }
   catch (const sfae::InputError& e)
   {

@@ -149,6 +149,17 @@ inline std::string dataText(const std::string& name)
   return slurpFile(sfae::dataFile(name));
 }
 
+/// "NAME:LINE" of the first line of data/NAME holding `needle` (the line an edit of it is on).
+inline std::string dataLine(const std::string& name, const std::string& needle)
+{
+  const std::string text = dataText(name);
+  const auto at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << "'" << needle << "' not in " << name;
+  return name + ":" +
+         std::to_string(1 +
+                        std::count(text.begin(), text.begin() + std::min(at, text.size()), '\n'));
+}
+
 /// The small face model of tests/data/models (62 vertices, every model array), as text.
 inline std::string tinyModel()
 {
@@ -387,7 +398,9 @@ inline const std::vector<BadInputCase>& badInputCases()
                                           "\"eyeball_segments\": \"24\"");
           return exportFaceWith(d, text);
         },
-        "face.json: key 'eyes.eyeball_segments': expected an integer", 1);
+        dataLine("face.json", "\"eyeball_segments\"") +
+            ": key 'eyes.eyeball_segments': expected an integer",
+        1);
     add(
         "data-out-of-range", "data file: value out of its range",
         [](const fs::path& d)
@@ -396,7 +409,9 @@ inline const std::vector<BadInputCase>& badInputCases()
                                           "\"eyeball_segments\": 500");
           return exportFaceWith(d, text);
         },
-        "face.json: key 'eyes.eyeball_segments': expected an integer in 12..96", 1);
+        dataLine("face.json", "\"eyeball_segments\"") +
+            ": key 'eyes.eyeball_segments': expected an integer in 12..96",
+        1);
     add(
         "data-inf", "data file: number too large for a double (Inf)",
         [](const fs::path& d)
@@ -414,7 +429,9 @@ inline const std::vector<BadInputCase>& badInputCases()
                      "\"column_spacing\": {\"face\": 0.00001");
           return exportFaceWith(d, text);
         },
-        "face.json: key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm", 1);
+        dataLine("face.json", "\"column_spacing\"") +
+            ": key 'mesh.column_spacing.face': expected a grid spacing in 0.1..10 cm",
+        1);
     add(
         "data-huge-extent", "data file: a head 10 km tall (a million grid rows)",
         [](const fs::path& d)
@@ -446,7 +463,8 @@ inline const std::vector<BadInputCase>& badInputCases()
               edited(dataText("face.json"), "\"hairline_y\": 10.5", "\"hairline_y\": 20.5");
           return renderWith(dataDirWith(d, "face.json", &text));
         },
-        "face.json: key 'head.hairline_y': must lie below crown_y", 1);
+        dataLine("face.json", "\"hairline_y\"") + ": key 'head.hairline_y': must lie below crown_y",
+        1);
     add(
         "data-feature-point-off-head", "data file: a feature point's target below the neck",
         [](const fs::path& d)
@@ -455,8 +473,9 @@ inline const std::vector<BadInputCase>& badInputCases()
               edited(dataText("face.json"), "\"9.15\": [0, -1.05]", "\"9.15\": [0, -40]");
           return renderWith(dataDirWith(d, "face.json", &text));
         },
-        "face.json: key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y and "
-        "head.crown_y",
+        dataLine("face.json", "\"9.15\"") +
+            ": key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y and "
+            "head.crown_y",
         1);
     add(
         "data-negative-size-curve", "data file: a head width curve that goes below zero",
@@ -466,7 +485,9 @@ inline const std::vector<BadInputCase>& badInputCases()
                                           "[[-8.4, -4.0], [-7.0, 4.35]");
           return renderWith(dataDirWith(d, "face.json", &text));
         },
-        "face.json: key 'head.sections.half_width': expected every y value above zero", 1);
+        dataLine("face.json", "\"half_width\": [[-8.4") +
+            ": key 'head.sections.half_width': expected every y value above zero",
+        1);
     add(
         "data-mouth-above-nose", "data file: a mouth so high and narrow its corners pass the nose",
         [](const fs::path& d)
@@ -501,8 +522,8 @@ inline const std::vector<BadInputCase>& badInputCases()
                                           "\"spill\": {\"areas\": [\"chek_l\"], \"width\": 0.45");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
-        "influence.json: key 'faps.raise_l_i_eyebrow.spill.areas': the model has no specific area "
-        "'chek_l'",
+        dataLine("influence.json", "\"spill\": {\"areas\": [\"cheek_l\"], \"width\": 0.45") +
+            ": key 'faps.raise_l_i_eyebrow.spill.areas': the model has no specific area 'chek_l'",
         1);
     add(
         "data-coupled-limit-backwards",
@@ -513,8 +534,34 @@ inline const std::vector<BadInputCase>& badInputCases()
                                           "[[75, -250], [10, -100]]");
           return renderWith(dataDirWith(d, "influence.json", &text));
         },
-        "influence.json: key 'coupled_limits.raise_l_i_eyebrow.low.points[1]': the values of 'by' "
-        "must increase",
+        dataLine("influence.json", "[[10, -250], [75, -100]]") +
+            ": key 'coupled_limits.raise_l_i_eyebrow.low.points[1]': the values of 'by' must "
+            "increase",
+        1);
+    add(
+        "data-misspelt-name", "data file: a misspelt FAP name (rigid.json)",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("rigid.json"), "\"open\": \"open_jaw\"", "\"open\": \"open_jw\"");
+          return renderWith(dataDirWith(d, "rigid.json", &text));
+        },
+        dataLine("rigid.json", "\"open\": \"open_jaw\"") +
+            ": key 'jaw.open': 'open_jw' is not a FAP name (see sfaeMpeg4Tables)",
+        1);
+    add(
+        "data-misspelt-key",
+        "data file: a misspelt key (rigid.json), which would otherwise be unused",
+        [](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("rigid.json"), "\"smoothing_iterations\"", "\"smoothing_iteratons\"");
+          return renderWith(dataDirWith(d, "rigid.json", &text));
+        },
+        dataLine("rigid.json", "\"smoothing_iterations\"") +
+            ": key 'jaw.smoothing_iteratons': expected one of the known keys here (open, thrust, "
+            "shift, reference_fp, hinge, smoothing_iterations, neutral_relative_faps, areas); "
+            "'smoothing_iteratons' is unknown",
         1);
     add(
         "data-deep-nesting", "data file: JSON nested 100,000 deep",
@@ -812,15 +859,15 @@ inline const std::vector<BadInputCase>& badInputCases()
         "fp-unknown-code", "feature-point file: a code that is not an MPEG-4 feature point",
         [](const fs::path& d)
         { return exportObjHead(d, kTriangleObj, fpFileWith("  \"12.1\": 0")); },
-        "sfae: error: head.fp.json: key 'feature_points.12.1': '12.1' is not an MPEG-4 feature "
+        "sfae: error: head.fp.json:3: key 'feature_points.12.1': '12.1' is not an MPEG-4 feature "
         "point (like \"2.1\")",
         1);
     add(
         "fp-out-of-range", "feature-point file: a vertex id beyond the mesh",
         [](const fs::path& d)
         { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 99999999")); },
-        "sfae: error: head.fp.json: key 'feature_points.2.1': vertex 99999999 is beyond the mesh's "
-        "3 vertices",
+        "sfae: error: head.fp.json:3: key 'feature_points.2.1': vertex 99999999 is beyond the "
+        "mesh's 3 vertices",
         1);
     add(
         "fp-duplicated-key", "feature-point file: a feature point given twice (the same key)",
@@ -833,8 +880,8 @@ inline const std::vector<BadInputCase>& badInputCases()
         "fp-duplicated-code", "feature-point file: a feature point given twice (two spellings)",
         [](const fs::path& d)
         { return exportObjHead(d, kTriangleObj, fpFileWith("  \"2.1\": 0,\n  \"2.01\": 1")); },
-        "sfae: error: head.fp.json: key 'feature_points.2.1': feature point 2.1 is given twice (as "
-        "'2.01' and '2.1')",
+        "sfae: error: head.fp.json:3: key 'feature_points.2.1': feature point 2.1 is given twice "
+        "(as '2.01' and '2.1')",
         1);
     add(
         "fp-missing-required",

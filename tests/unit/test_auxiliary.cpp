@@ -5,7 +5,6 @@
 
 #include "sfaeDiagnostics.h"
 #include "sfaeFxCalibration.h"
-#include "sfaeFxJson.h"
 #include "vtkSFAEAuxiliaryDeformFilter.h"
 
 #include <gtest/gtest.h>
@@ -257,7 +256,7 @@ TEST(Auxiliary, CalibrationErrorsNameFileLineAndKey)
                   "\"region\": {\"centre\": \"4.9\", \"radii\": [1, 1, 1],\n"
                   "\"areas\": {\"forehead\": 1}},\n\"direction\": \"normal\",\n" +
                   tail,
-              2, "region/centre");
+              2, "region.centre");
   expectError("aux_bad_dir.json", head + region + "\"direction\": [0, 0, 0],\n" + tail, 3,
               "direction");
   expectError("aux_unknown_key.json",

@@ -6,7 +6,7 @@
 #include "test_fx_model.h"
 
 #include "sfaeDataPath.h"
-#include "sfaeFxJson.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeVtkMessages.h"
 #include "vtkSFAEAuxiliaryDeformFilter.h"
 #include "vtkSFAEEffectFilter.h"
@@ -51,7 +51,7 @@ protected:
   }
   void ReadCalibration(const std::string& file) override
   {
-    const auto json = sfae::fx::JsonFile::load(file);
+    const auto json = sfae::JsonDocument::load(file);
     this->Offset = json->root()["offset"].number(-10.0, 10.0);
     ++this->Reads;
   }

@@ -29,7 +29,8 @@ const json& faceJson()
 // Params with the sections of `root` read in loadParams' order, up to and including `last`.
 Params readUpTo(const json& root, void (*last)(const pr::Reader&, Params&))
 {
-  const pr::Reader r(root, "face.json");
+  const auto document = sfae::JsonDocument::parse(root.dump(2), "face.json");
+  const pr::Reader r(document->root());
   Params p;
   for (auto step : {pr::readMesh, pr::readHead, pr::readEyes, pr::readMouth, pr::readNasolabial,
                     pr::readNose, pr::readEars, pr::readBumps, pr::readInnerParts, pr::readAreas,
@@ -61,8 +62,9 @@ std::string errorWith(const std::function<void(json&)>& change,
 
 TEST(FaceParamSteps, ReaderFollowsDottedPathsAndNamesTheKey)
 {
-  const json j = json::parse(R"({"a": {"2.10": [1, 2], "b": {"c": 3}}, "n": "x"})");
-  const pr::Reader r(j, "f.json");
+  const auto document = sfae::JsonDocument::parse(
+      "{\"a\": {\"2.10\": [1, 2], \"b\": {\"c\": 3}},\n \"n\": \"x\", \"typo\": 1}", "f.json");
+  const pr::Reader r(document->root());
   EXPECT_EQ(r.num("a.2.10.1"), 2); // a key with a dot in it
   EXPECT_EQ(r.num("a.b.c"), 3);
   EXPECT_EQ(r.numOr("a", "missing", 7.0), 7.0);
@@ -73,11 +75,21 @@ TEST(FaceParamSteps, ReaderFollowsDottedPathsAndNamesTheKey)
   }
   catch (const sfae::InputError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("key 'n': expected a number"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("f.json:2: key 'n': expected a number"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(r.positive("a.missing"), sfae::InputError);
   EXPECT_THROW(r.fixed<3>("a.2.10"), sfae::InputError);
+  // "typo" was never asked for: a misspelt key is refused, not silently unused.
+  try
+  {
+    r.rejectUnknownKeys();
+    FAIL() << "no error";
+  }
+  catch (const sfae::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("typo"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FaceParamSteps, MeshSpacingStaysInItsRange)
@@ -178,7 +190,7 @@ TEST(FaceParamSteps, BumpsOffTheMidlineAreMirrored)
     EXPECT_EQ(p.bumps[i].angle, list[i].contains("angle") ? list[i]["angle"].get<double>() : 0.0);
   }
   EXPECT_NE(errorWith([](json& j) { j["bumps"]["list"][0]["name"] = 3; }, pr::readBumps)
-                .find("bumps.list.0.name"),
+                .find("bumps.list[0].name"),
             std::string::npos);
 }
 

@@ -317,7 +317,7 @@ TEST(Furrow, CalibrationErrorsNameFileLineAndKey)
   catch (const sfae::InputError& e)
   {
     EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(e.message().find("furrows/0/K1"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("furrows[0].K1"), std::string::npos) << e.what();
   }
   // The filter reports it and produces no output rather than a half-made one.
   vtkNew<vtkSFAEFurrowFilter> filter;

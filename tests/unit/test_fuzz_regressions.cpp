@@ -71,6 +71,12 @@ int lineOf(const std::string& path, const std::string& needle)
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find(needle), '\n'));
 }
 
+/// "PATH:LINE" of the first line of `path` holding `needle`: where a message about it points.
+std::string at(const std::string& path, const std::string& needle)
+{
+  return path + ":" + std::to_string(lineOf(path, needle));
+}
+
 } // namespace
 
 // fuzz_fap_reader: a form feed in the header's name was kept in the name, which the writer then
@@ -259,7 +265,8 @@ TEST(FuzzRegression, PupilWiderThanTheIrisIsRefused)
   const std::string path = std::string(SFAE_TEST_DATA) +
                            "/../fuzz/corpus/fuzz_face_build/regression_pupil_wider_than_iris.json";
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
-            path + ": key 'eyes.pupil_to_iris': must be below 1 (the pupil lies inside the iris)");
+            at(path, "\"pupil_to_iris\"") +
+                ": key 'eyes.pupil_to_iris': must be below 1 (the pupil lies inside the iris)");
 }
 
 // fuzz_face_build: a mouth raised and narrowed until its feature points pass the nose's gave a
@@ -280,10 +287,10 @@ TEST(FuzzRegression, HairlineAboveTheCrownIsRefused)
   const std::string path = std::string(SFAE_TEST_DATA) +
                            "/../fuzz/corpus/fuzz_face_build/regression_hairline_above_crown.json";
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
-            path + ": key 'head.hairline_y': must lie below crown_y");
+            at(path, "\"hairline_y\"") + ": key 'head.hairline_y': must lie below crown_y");
   const auto atCrown = editedDataFile("face.json", "\"hairline_y\": 10.5", "\"hairline_y\": 14.5");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(atCrown); }),
-            atCrown + ": key 'head.hairline_y': must lie below crown_y");
+            at(atCrown, "\"hairline_y\"") + ": key 'head.hairline_y': must lie below crown_y");
 }
 
 // fuzz_face_build: the target of feature point 9.15 moved to y = -1.4e122 cm. Every skin vertex
@@ -296,16 +303,19 @@ TEST(FuzzRegression, FeaturePointTargetOffTheHeadIsRefused)
       std::string(SFAE_TEST_DATA) +
       "/../fuzz/corpus/fuzz_face_build/regression_feature_point_off_the_head.json";
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(path); }),
-            path + ": key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y "
-                   "and head.crown_y");
+            at(path, "\"9.15\"") +
+                ": key 'feature_points.targets.9.15': y must lie between head.neck_bottom_y "
+                "and head.crown_y");
   const auto farAzimuth = editedDataFile("face.json", "\"azimuth\": 58", "\"azimuth\": 181");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(farAzimuth); }),
-            farAzimuth + ": key 'feature_points.targets.2.13': azimuth must lie within -180..180 "
-                         "degrees");
+            at(farAzimuth, "\"2.13\"") +
+                ": key 'feature_points.targets.2.13': azimuth must lie within -180..180 "
+                "degrees");
   const auto farS = editedDataFile("face.json", "\"9.1\": [1.4, -0.55]", "\"9.1\": [30, -0.55]");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(farS); }),
-            farS + ": key 'feature_points.targets.9.1': s must lie within a half turn of the "
-                   "chart (pi x head.chart_scale)");
+            at(farS, "\"9.1\"") +
+                ": key 'feature_points.targets.9.1': s must lie within a half turn of the "
+                "chart (pi x head.chart_scale)");
 }
 
 // Found by sweeping every number of face.json (0, negated, shifted) through fuzz_face_build: a
@@ -318,11 +328,11 @@ TEST(FuzzRegression, SizeAndExponentCurvesMustBePositive)
   const auto width =
       editedDataFile("face.json", "[[-8.4, 4.0], [-7.0, 4.35]", "[[-8.4, -4.0], [-7.0, 4.35]");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(width); }),
-            width + ": key 'head.sections.half_width'" + expected);
+            at(width, "\"half_width\": [[-8.4") + ": key 'head.sections.half_width'" + expected);
   const auto roundness =
       editedDataFile("face.json", "[[-1.3, 0.6], [0.3, 0.55]", "[[-1.3, 0.6], [0.3, 0]");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(roundness); }),
-            roundness + ": key 'nose.roundness_by_y'" + expected);
+            at(roundness, "\"roundness_by_y\"") + ": key 'nose.roundness_by_y'" + expected);
 }
 
 // The same sweep with far values (10^6, 10^-6): a head exponent of 10^6 under- or overflowed the
@@ -332,10 +342,12 @@ TEST(FuzzRegression, HeadExponentsStayWithinTheirRange)
 {
   const auto dome = editedDataFile("face.json", "\"dome_exponent\": 1.0", "\"dome_exponent\": 1e6");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(dome); }),
-            dome + ": key 'head.dome_exponent': expected a number within 0.25..16");
+            at(dome, "\"dome_exponent\"") +
+                ": key 'head.dome_exponent': expected a number within 0.25..16");
   const auto back = editedDataFile("face.json", "[[-9, 2.0], [7, 2.3]]", "[[-9, 2.0], [7, 1e-6]]");
   EXPECT_EQ(inputError([&] { sfae::face::loadParams(back); }),
-            back + ": key 'head.sections.back_exponent': expected every y value within 0.25..16");
+            at(back, "\"back_exponent\"") +
+                ": key 'head.sections.back_exponent': expected every y value within 0.25..16");
   const auto deep = editedDataFile("face.json", "\"back_exponent\": [[-9, 2.0], [7, 2.3]]",
                                    "\"back_exponent\": [[-9, 16], [7, 16]]");
   const auto mesh = sfae::face::buildFace(sfae::face::loadParams(deep));

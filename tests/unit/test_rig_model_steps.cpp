@@ -4,9 +4,9 @@
 #include "sfaeFaceBuilder.h"
 #include "sfaeFaceParams.h"
 #include "sfaeInfluenceConfig.h"
+#include "sfaeJsonDocument.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
-#include "sfaeRigJson.h"
 #include "sfaeRigModelSteps.h"
 
 #include <gtest/gtest.h>
@@ -186,15 +186,17 @@ TEST(RigModelSteps, SkinSurfaceHoldsOnlySkinTrianglesWithUnitNormals)
 
 TEST(RigModelSteps, RequireAreaNamesTheKey)
 {
-  EXPECT_EQ(rm::requireArea(face(), "nose", "f", "k"), sfae::face::Nose);
+  const sfae::JsonLines lines("f.json", {{"faps.x.areas.snout", 12}});
+  EXPECT_EQ(rm::requireArea(face(), "nose", lines, "k"), sfae::face::Nose);
   try
   {
-    rm::requireArea(face(), "snout", "f.json", "faps.x.areas.snout");
+    rm::requireArea(face(), "snout", lines, "faps.x.areas.snout");
     FAIL() << "no error";
   }
   catch (const std::exception& e)
   {
-    EXPECT_NE(std::string(e.what()).find("faps.x.areas.snout"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("f.json:12: key 'faps.x.areas.snout'"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -233,7 +235,7 @@ TEST(RigModelSteps, EllipsoidAxesAreOrthonormalAndRadiiInModelUnits)
 {
   sfae::InfluenceSpec spec;
   spec.radii = {1, 2, 3};
-  spec.radiiUnit = "ES0";
+  spec.radiiUnit = sfae::LengthUnit::ES0;
   spec.rotationDeg = {10, 20, 30};
   const sfae::Fapu units{1, 6, 4, 3, 5};
   const sfae::RigInfluence inf = rm::ellipsoidOf(3, spec, {1, 2, 3}, units);
@@ -264,12 +266,12 @@ TEST(RigModelSteps, AreaWeightsGiveTheFeaturePointsAreaOne)
   spec.otherAreas = 0.25;
   spec.areas = {{"nose", 0.5}, {"chin", 0.0}};
   const std::vector<double> w =
-      rm::areaWeights(face(), spec, sfae::face::Chin, "influence.json", "faps.x");
+      rm::areaWeights(face(), spec, sfae::face::Chin, sfae::JsonLines(), "faps.x");
   EXPECT_EQ(w[sfae::face::Nose], 0.5);
   EXPECT_EQ(w[sfae::face::Chin], 1.0); // the feature point's own area
   EXPECT_EQ(w[sfae::face::Scalp], 0.25);
   spec.areas = {{"snout", 1.0}};
-  EXPECT_ANY_THROW(rm::areaWeights(face(), spec, -1, "influence.json", "faps.x"));
+  EXPECT_ANY_THROW(rm::areaWeights(face(), spec, -1, sfae::JsonLines(), "faps.x"));
 }
 
 TEST(RigModelSteps, ClassWeightIsTheSmallestOfItsPoints)
@@ -364,7 +366,7 @@ TEST(RigModelSteps, JawHingeCrossesTheMidline)
 {
   const sfae::RigJaw& jaw = rig().jaw;
   const V3 h = rm::jawHinge(face(), samples(), jaw, face().fapu);
-  const double unit = sfae::rigjson::lengthUnit(jaw.hingeOffsetUnit, face().fapu);
+  const double unit = face().fapu.unitLength(jaw.hingeOffsetUnit);
   double y = 0;
   for (int c : jaw.hingeFps)
     y += samples().neutral[sampleOf(c)][1];
