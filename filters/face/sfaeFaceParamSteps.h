@@ -267,4 +267,12 @@ void readPalette(const Reader& r, Params& p);
 /// head.hair_volume: the hair's thickness, its ramp, the ears' clearance, the parting.
 void readHairVolume(const Reader& r, Params& p);
 
+/// A section reader; kSections lists them in the order loadParams takes them (the file's order:
+/// a section may check its values against an earlier one's).
+using Section = void (*)(const Reader&, Params&);
+inline constexpr Section kSections[] = {readMesh,       readHead,  readEyes,          readMouth,
+                                        readNasolabial, readNose,  readEars,          readBumps,
+                                        readInnerParts, readAreas, readFeaturePoints, readPalette,
+                                        readHairVolume};
+
 } // namespace sfae::face::params

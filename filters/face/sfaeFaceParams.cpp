@@ -329,20 +329,8 @@ Params loadParams(const std::string& file)
 
   Params p;
   p.file = file;
-  // In the file's order: a section may check its values against an earlier one's.
-  params::readMesh(r, p);
-  params::readHead(r, p);
-  params::readEyes(r, p);
-  params::readMouth(r, p);
-  params::readNasolabial(r, p);
-  params::readNose(r, p);
-  params::readEars(r, p);
-  params::readBumps(r, p);
-  params::readInnerParts(r, p);
-  params::readAreas(r, p);
-  params::readFeaturePoints(r, p);
-  params::readPalette(r, p);
-  params::readHairVolume(r, p);
+  for (const params::Section section : params::kSections)
+    section(r, p);
   // Last: only now does the reader know every key some section asked for.
   r.rejectUnknownKeys();
   return p;

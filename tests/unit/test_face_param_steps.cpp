@@ -32,9 +32,7 @@ Params readUpTo(const json& root, void (*last)(const pr::Reader&, Params&))
   const auto document = sfae::JsonDocument::parse(root.dump(2), "face.json");
   const pr::Reader r(document->root());
   Params p;
-  for (auto step : {pr::readMesh, pr::readHead, pr::readEyes, pr::readMouth, pr::readNasolabial,
-                    pr::readNose, pr::readEars, pr::readBumps, pr::readInnerParts, pr::readAreas,
-                    pr::readFeaturePoints, pr::readPalette, pr::readHairVolume})
+  for (const pr::Section step : pr::kSections)
   {
     step(r, p);
     if (step == last) break;
