@@ -7,6 +7,7 @@ add_executable(sfae
   cmd_render.cpp
   cmd_view.cpp
   info_model.cpp
+  sfaeEffectSwitches.cpp
   sfaeFrameOptions.cpp
   sfaeFrameWriter.cpp
   sfaeGltfExport.cpp

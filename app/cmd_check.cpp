@@ -3,6 +3,7 @@
 // per frame what folds (flipped skin triangles, crossed lips, lips in the teeth, lids in the
 // eyeballs). Exit status 0 when nothing folds, 1 when a frame does (usable in scripts and CI).
 #include "sfaeCommand.h"
+#include "sfaeEffectSwitches.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFoldCheck.h"
 #include "sfaeFrameOptions.h"
@@ -32,7 +33,7 @@ struct CheckOptions
   FrameOptions frame;
   ModelOption model;
   bool verbose = false;
-  bool noFurrows = false, noWrinkles = false, noAuxiliary = false;
+  EffectSwitches effects;
   bool measureLimits = false;
 };
 
@@ -98,9 +99,7 @@ int run(const CheckOptions& o)
     throw std::runtime_error("nothing to check: give --fap FILE, --set, --viseme or --expression");
   std::vector<Warning> warnings;
   std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
-  pipeline->setFurrowsEnabled(!o.noFurrows);
-  pipeline->setWrinklesEnabled(!o.noWrinkles);
-  pipeline->setAuxiliaryEnabled(!o.noAuxiliary);
+  o.effects.applyTo(*pipeline);
   auto neutral = vtkSmartPointer<vtkPolyData>::New();
   neutral->DeepCopy(pipeline->neutral());
   if (o.measureLimits) return measureLimits(*pipeline, neutral);
@@ -145,9 +144,7 @@ CommandRegistrar reg(
       cmd->add_flag("--measure-limits", opts->measureLimits,
                     "print, per FAP, the largest values sent alone that fold nothing (the "
                     "anatomical limits of influence.json are switched off for it)");
-      cmd->add_flag("--no-furrows", opts->noFurrows, "switch the furrow filter off");
-      cmd->add_flag("--no-wrinkles", opts->noWrinkles, "switch the wrinkle filter off");
-      cmd->add_flag("--no-auxiliary", opts->noAuxiliary, "switch the auxiliary deformations off");
+      opts->effects.addTo(cmd);
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace

@@ -1,5 +1,6 @@
 // sfae render: headless pictures of the face, one per frame of a FAP file, or one posed frame.
 #include "sfaeCommand.h"
+#include "sfaeEffectSwitches.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceScene.h"
 #include "sfaeFrameOptions.h"
@@ -37,7 +38,7 @@ struct RenderOptions
   std::string antialias = "fxaa";
   std::vector<std::string> overlays;
   int selectFap = 3;
-  bool noFurrows = false, noWrinkles = false, noAuxiliary = false;
+  EffectSwitches effects;
 };
 
 void parseSize(const std::string& s, int& w, int& h)
@@ -125,9 +126,7 @@ int run(const RenderOptions& o)
   // The model and the calibration are checked before the display: bad input gets its own
   // message even where there is no X.
   std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
-  pipeline->setFurrowsEnabled(!o.noFurrows);
-  pipeline->setWrinklesEnabled(!o.noWrinkles);
-  pipeline->setAuxiliaryEnabled(!o.noAuxiliary);
+  o.effects.applyTo(*pipeline);
 
   // Debian's VTK renders through X only; say how to get a display instead of aborting in GLX.
   const char* display = std::getenv("DISPLAY");
@@ -214,9 +213,7 @@ CommandRegistrar reg(
           ->delimiter(',');
       cmd->add_option("--select-fap", opts->selectFap, "FAP whose ellipsoid/weights are shown")
           ->check(CLI::Range(3, 68));
-      cmd->add_flag("--no-furrows", opts->noFurrows, "switch the furrow filter off");
-      cmd->add_flag("--no-wrinkles", opts->noWrinkles, "switch the wrinkle filter off");
-      cmd->add_flag("--no-auxiliary", opts->noAuxiliary, "switch the auxiliary deformations off");
+      opts->effects.addTo(cmd);
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace
