@@ -30,6 +30,7 @@ struct ExportOptions
   int frameIndex = -1;
   std::string format = "vtp";
   std::string gltf;
+  std::string morphs = "fap";
 };
 
 // A directory for the frames of a run: created when its parent exists.
@@ -56,9 +57,13 @@ int run(ExportOptions o)
   {
     if (!o.out.empty())
       throw std::runtime_error("give either --out (a mesh) or --gltf (the rigged face), not both");
-    exportGltf(o.gltf, o.model, o.frame);
+    exportGltf(o.gltf, o.model, o.frame, o.morphs);
     return 0;
   }
+  if (o.morphs != "fap")
+    throw std::runtime_error("--morphs " + o.morphs +
+                             " needs --gltf: mesh files carry no morph "
+                             "targets");
   if (o.out.empty()) throw std::runtime_error("--out is required");
   if (o.frameIndex >= 0)
   {
@@ -138,6 +143,11 @@ CommandRegistrar reg(
       cmd->add_option("--gltf", opts->gltf,
                       "write the rigged face as glTF 2.0 (.glb/.gltf) instead: a morph target per "
                       "FAP, head/jaw skeleton, eyeball nodes; with --fap or --set an animation");
+      cmd->add_option("--morphs", opts->morphs,
+                      "with --gltf, the morph targets: fap (default, one per FAP), arkit (the 52 "
+                      "ARKit blendshapes), facs (action units) or visemes (Oculus's 15)")
+          ->check(CLI::IsMember(
+              std::vector<std::string>(std::begin(kMorphSets), std::end(kMorphSets))));
       cmd->add_option("--frame", opts->frameIndex, "one frame (0-based index) of the --fap file")
           ->check(CLI::NonNegativeNumber);
       cmd->add_option("--format", opts->format,

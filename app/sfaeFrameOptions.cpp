@@ -1,6 +1,9 @@
 #include "sfaeFrameOptions.h"
 
 #include "sfaeFapRecords.h"
+#include "sfaeShapeSet.h"
+
+#include <map>
 
 #include <cerrno>
 #include <cmath>
@@ -57,9 +60,50 @@ int codeOrName(const std::string& text, const std::array<NamedCode, N>& table,
   return parseInt(text, what, 0, int(N) - 1);
 }
 
-// Applies --set / --viseme / --expression on top of a frame.
+// The FAP values of the --shape options: per standard, the sum of its shapes at their weights.
+std::map<int, double> shapeFaps(const std::vector<std::string>& shapes)
+{
+  std::map<ShapeStandard, std::vector<double>> weights;
+  std::map<ShapeStandard, ShapeSet> sets;
+  for (const std::string& s : shapes)
+  {
+    const auto colon = s.find(':'), eq = s.find('=');
+    if (colon == std::string::npos || eq == std::string::npos || eq < colon)
+      throw std::runtime_error("--shape " + s +
+                               ": expected STANDARD:NAME=WEIGHT, e.g. arkit:mouthSmileLeft=1");
+    const auto standard = shapeStandardByName(s.substr(0, colon));
+    if (!standard)
+      throw std::runtime_error("--shape " + s + ": '" + s.substr(0, colon) +
+                               "' is not arkit, facs or visemes");
+    if (!sets.count(*standard)) sets.emplace(*standard, loadShapeSet(*standard));
+    const ShapeSet& set = sets.at(*standard);
+    const std::string name = s.substr(colon + 1, eq - colon - 1);
+    const auto index = set.find(name);
+    if (!index)
+      throw std::runtime_error("--shape " + s + ": " + set.file + " has no shape '" + name + "'");
+    const double w = parseNumber(s.substr(eq + 1), "--shape " + s + ": weight");
+    if (w < 0 || w > 1)
+      throw std::runtime_error("--shape " + s + ": expected a weight in 0..1 (1 is the apex)");
+    auto& ws = weights[*standard];
+    ws.resize(set.shapes.size(), 0.0);
+    ws[*index] = w;
+  }
+  std::map<int, double> out;
+  for (const auto& [standard, ws] : weights)
+  {
+    const FapVector v = sets.at(standard).faps(ws);
+    for (int n = 1; n <= kNumFaps; ++n)
+      if (v[n - 1] != 0) out[n] += v[n - 1];
+  }
+  return out;
+}
+
+// Applies --shape / --set / --viseme / --expression on top of a frame (a --set of a FAP a shape
+// also moves wins, as it does over the file's value).
 void applyOverrides(const FrameOptions& o, FapFrame& f)
 {
+  for (const auto& [n, v] : shapeFaps(o.shapes))
+    f.set(n, v);
   for (const auto& s : o.sets)
   {
     const auto eq = s.find('=');
@@ -118,6 +162,9 @@ void FrameOptions::addTo(CLI::App* cmd, bool withFrames)
   if (withFrames)
     cmd->add_option("--frames", frames, "frames of the file: all, K or A:B (0-based, inclusive)");
   cmd->add_option("--set", sets, "set a FAP: N=VALUE or NAME=VALUE (repeatable), e.g. 3=400");
+  cmd->add_option("--shape", shapes,
+                  "set the FAPs of a face-control standard's shape: STANDARD:NAME=WEIGHT "
+                  "(arkit, facs, visemes; weight 0..1; repeatable), e.g. arkit:jawOpen=0.5");
   cmd->add_option("--viseme", viseme, "FAP 1: V1 or V1,V2,BLEND (codes 0-14 or names like aa)");
   cmd->add_option("--expression", expression,
                   "FAP 2: E1[,I1[,E2,I2]] (codes 0-6 or names like joy; intensity 0-63)");

@@ -15,25 +15,27 @@ namespace sfae::app
 struct FrameOptions
 {
   std::string fapFile;
-  std::string frames = "all";    ///< "all", "K", "A:B" (frame indices, 0-based, B inclusive)
-  std::vector<std::string> sets; ///< "N=V" or "name=V"
-  std::string viseme;            ///< "s1[,s2,blend]" codes or names
-  std::string expression;        ///< "s1,i1[,s2,i2]" codes or names
+  std::string frames = "all";      ///< "all", "K", "A:B" (frame indices, 0-based, B inclusive)
+  std::vector<std::string> sets;   ///< "N=V" or "name=V"
+  std::vector<std::string> shapes; ///< "standard:name=weight" (sfaeShapeSet.h)
+  std::string viseme;              ///< "s1[,s2,blend]" codes or names
+  std::string expression;          ///< "s1,i1[,s2,i2]" codes or names
   std::string unmasked = "zero";
   bool interpolateLeftRight = false;
   bool interpolateLip = false;
 
-  /// Adds --fap, --frames (when `withFrames`), --set, --viseme, --expression, --unmasked,
+  /// Adds --fap, --frames (when `withFrames`), --set, --shape, --viseme, --expression, --unmasked,
   /// --interpolate-lr, --interpolate-lip.
   void addTo(CLI::App* cmd, bool withFrames);
   bool posed() const
   {
-    return !fapFile.empty() || !sets.empty() || !viseme.empty() || !expression.empty();
+    return !fapFile.empty() || !sets.empty() || !shapes.empty() || !viseme.empty() ||
+           !expression.empty();
   }
 
   /// The frames to produce: the selected frames of the file, or one frame built from --set,
-  /// --viseme and --expression (which also apply on top of each file frame). Warnings of the
-  /// reader go to `warnings`. Throws InputError / std::runtime_error with a clear message.
+  /// --shape, --viseme and --expression (which also apply on top of each file frame). Warnings of
+  /// the reader go to `warnings`. Throws InputError / std::runtime_error with a clear message.
   FapSequence resolve(std::vector<Warning>* warnings = nullptr) const;
   /// Indices into the file's frames selected by --frames (all of them for "all").
   static std::vector<std::size_t> selectFrames(const std::string& spec, std::size_t count);

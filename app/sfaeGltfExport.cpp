@@ -1,19 +1,27 @@
-// sfae export --gltf: the rigged face as glTF 2.0 (morph targets per FAP, skeleton, animation).
+// sfae export --gltf: the rigged face as glTF 2.0 (morph targets per FAP or per shape of a
+// face-control standard, skeleton, animation).
 #include "sfaeGltfExport.h"
 
 #include "sfaeFacePipeline.h"
 #include "sfaeGltfRig.h"
 #include "sfaeGltfWriter.h"
+#include "sfaeShapeSet.h"
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace sfae::app
 {
 
-void exportGltf(const std::string& out, const ModelOption& model, const FrameOptions& frames)
+void exportGltf(const std::string& out, const ModelOption& model, const FrameOptions& frames,
+                const std::string& morphs)
 {
+  const std::optional<ShapeStandard> standard =
+      morphs == "fap" ? std::nullopt : shapeStandardByName(morphs);
+  if (morphs != "fap" && !standard)
+    throw std::runtime_error("--morphs " + morphs + ": expected fap, arkit, facs or visemes");
   gltf::checkGltfPath(out);
   std::vector<Warning> warnings;
   FapSequence sequence;
@@ -22,7 +30,8 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
     std::cerr << w.text() << "\n";
 
   std::unique_ptr<FacePipeline> pipeline = model.makePipeline();
-  const gltf::Rig rig = gltf::buildRig(*pipeline);
+  const gltf::Rig rig = standard ? gltf::buildShapeRig(*pipeline, loadShapeSet(*standard))
+                                 : gltf::buildRig(*pipeline);
   gltf::Animation animation;
   const bool animated = !sequence.empty();
   if (animated)
@@ -37,8 +46,12 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
   size_t targets = 0;
   for (const gltf::Mesh& m : rig.meshes)
     targets += m.targets.size();
-  std::cout << "wrote " << out << " (" << rig.meshes.size() << " meshes, " << targets
-            << " morph targets, joints neck/head/jaw/jaw_neck";
+  std::cout << "wrote " << out << " (" << rig.meshes.size() << " meshes, ";
+  if (rig.shapes)
+    std::cout << rig.shapes->shapes.size() << " " << morphs << " shapes in " << targets
+              << " morph targets, joints neck/head";
+  else
+    std::cout << targets << " morph targets, joints neck/head/jaw/jaw_neck";
   if (animated)
     std::cout << ", animation of " << animation.frames.size() << " frames at " << sequence.fps
               << " fps";

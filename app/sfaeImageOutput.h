@@ -24,8 +24,9 @@ struct RgbImage
 /// vtkWindowToImageFilter would by default, and on llvmpipe that doubled the cost of a frame.
 RgbImage grabRenderedWindow(vtkRenderWindow* window);
 
-/// Writes an RGB picture to `path`, rows top to bottom. PNG files use fast zlib settings; EXR files get half-float channels in linear 0..1. Goes through a temporary file
-/// renamed at the end. Throws std::runtime_error on failure.
+/// Writes an RGB picture to `path`, rows top to bottom. PNG files use fast zlib settings; EXR files
+/// get half-float channels in linear 0..1. Goes through a temporary file renamed at the end. Throws
+/// std::runtime_error on failure.
 void writeImage(const RgbImage& image, const std::string& path);
 
 /// Grabs the window as it was last rendered and writes it with writeImage.

@@ -53,7 +53,8 @@ set(sfae_filter_sources
   io/sfaePlyHeader.cpp
   rig/sfaeDerivedRig.cpp
   rig/sfaeHighLevelFaps.cpp
-  rig/sfaeRigModel.cpp)
+  rig/sfaeRigModel.cpp
+  rig/sfaeShapeSet.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
   algorithms/sfaeFilterOutput.h
@@ -88,7 +89,8 @@ set(sfae_filter_private_headers
   rig/sfaeHighLevelFaps.h
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h
-  rig/sfaeRigModelSteps.h)
+  rig/sfaeRigModelSteps.h
+  rig/sfaeShapeSet.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}

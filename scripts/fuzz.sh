@@ -23,6 +23,7 @@ build=${SFAE_ASAN_BUILD_DIR:-build-asan}
 targets=(fuzz_fap_reader fuzz_json_parse
   fuzz_face_json fuzz_face_build fuzz_influence_json fuzz_rigid_json fuzz_visemes_json
   fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json fuzz_lattice_json
+  fuzz_arkit_json fuzz_oculus_visemes_json
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
@@ -64,6 +65,7 @@ mkdir -p "$work/artifacts" "$work/logs"
 data_file_of() {
   case "$1" in
     fuzz_face_build) echo "$root/data/face.json" ;;
+    fuzz_oculus_visemes_json) echo "$root/data/oculus-visemes.json" ;;
     *) echo "$root/data/$(echo "$1" | sed 's/^fuzz_//; s/_json$//').json" ;;
   esac
 }

@@ -72,6 +72,18 @@ if [ -f "$ict" ]; then
     done
   done
   grid "$out/expressions_builtin_and_ict.png" 7 "${sheet[@]}"
+  # ARKit shapes at weight 1 (data/arkit.json through --shape), the built-in face above the ICT
+  # head (README, "Face standards").
+  sheet=()
+  for model in builtin ict; do
+    for s in eyeBlinkLeft mouthSmileLeft jawOpen mouthPucker browInnerUp noseSneerLeft tongueOut; do
+      args=(--camera front --size 300x300 --out "$tmp/$model-$s.png" --shape "arkit:$s=1")
+      [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
+      x $sfae render "${args[@]}" 2>/dev/null
+      sheet+=("$tmp/$model-$s.png")
+    done
+  done
+  grid "$out/arkit_builtin_and_ict.png" 7 "${sheet[@]}"
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"

@@ -11,7 +11,7 @@ packages=(
   libopenimageio-dev libpng-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-utils libx11-dev
-  libtinygltf-dev
+  libtinygltf-dev chromium
   clang-14 libclang-rt-14-dev llvm-14 util-linux
 )
 missing=()
@@ -56,6 +56,17 @@ if [ ! -f "$judge_dir/node_modules/@vladmandic/face-api/package.json" ] && comma
   npm install --no-audit --no-fund --silent --prefix "$judge_dir" \
     @vladmandic/face-api@1.7.15 @tensorflow/tfjs@4.22.0 @tensorflow/tfjs-backend-wasm@4.22.0 \
     pngjs@7.0.0 || echo "setup: face-api not installed (the expression judge test will be skipped)"
+fi
+
+# three.js, for the test that loads SFAE's glTF in a real browser (Debian's chromium) and for
+# examples/web/morphs.html, pinned, in a project-local folder.
+three_dir=.tools/three
+three_version=0.170.0
+if [ ! -f "$three_dir/node_modules/three/package.json" ] && command -v npm >/dev/null; then
+  echo "setup: installing three.js $three_version into $three_dir"
+  mkdir -p "$three_dir"
+  npm install --no-audit --no-fund --silent --prefix "$three_dir" "three@$three_version" ||
+    echo "setup: three.js not installed (the browser test will be skipped)"
 fi
 
 build=${SFAE_BUILD_DIR:-build}

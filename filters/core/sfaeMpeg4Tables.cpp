@@ -448,6 +448,18 @@ int mirrorFap(int number)
   return number;
 }
 
+double mirrorFapValue(int number, double value)
+{
+  const FapInfo& from = fap(number);
+  const FapInfo& to = fap(mirrorFap(number));
+  // A displacement reflects as (-x, y, z); a rotation's axis is a pseudo-vector: (x, -y, -z).
+  const bool axis = from.kind == FapKind::Rotation || from.kind == FapKind::TongueRoll;
+  const Vec3 d = from.direction;
+  const Vec3 m = axis ? Vec3{d.x, -d.y, -d.z} : Vec3{-d.x, d.y, d.z};
+  const double along = m.x * to.direction.x + m.y * to.direction.y + m.z * to.direction.z;
+  return along < 0 ? -value : value;
+}
+
 int mirrorFeaturePoint(int code)
 {
   for (const auto& [l, r] : kMirrorFpsIrregular)

@@ -124,6 +124,11 @@ std::string featurePointName(int code);
 bool isMovedByFap(int code);
 /// The FAP of the symmetric side (6 <-> 7), or the FAP itself when it has no side.
 int mirrorFap(int number);
+/// The value of mirrorFap(number) that mirrors `value` of FAP `number` in the face's midplane
+/// (x -> -x): the same value where the standard words both sides alike (stretch outward, raise
+/// up), the negated one where the motion crosses the midplane (the eyeballs' yaw, both "left";
+/// shift_jaw, bend_nose, head_yaw, head_roll on the midline). Taken from the directions.
+double mirrorFapValue(int number, double value);
 /// The feature point of the symmetric side (3.1 <-> 3.2), or the point itself on the midline.
 int mirrorFeaturePoint(int code);
 std::string_view unitName(FapUnit unit);

@@ -4,6 +4,7 @@
 #include "sfaeFacePipeline.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeRigConfig.h"
+#include "sfaeShapeSet.h"
 
 #include "vtkSFAEFapDeformFilter.h"
 #include "vtkSFAEHeadPoseFilter.h"
@@ -21,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -244,25 +246,70 @@ double referenceValue(int f, vtkSFAEFapDeformFilter* deform)
   return std::min(referenceValue(f), deform->GetLinearRange(f, +1));
 }
 
-} // namespace
-
-Rig buildRig(FacePipeline& pipeline)
+// The change of a mesh's vertices from (points, normals) `from` to `to` (per model point), as a
+// sparse target: vertices that move less than the engine's noise are left out.
+MorphTarget difference(const Mesh& mesh, const std::vector<float>& fromPoints,
+                       const std::vector<float>& fromNormals, const std::vector<float>& toPoints,
+                       const std::vector<float>& toNormals)
 {
+  MorphTarget target;
+  for (size_t v = 0; v < mesh.modelPoint.size(); ++v)
+  {
+    const int64_t id = mesh.modelPoint[v];
+    float dp[3], dn[3];
+    double lp = 0, ln = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      dp[c] = toPoints[3 * id + c] - fromPoints[3 * id + c];
+      dn[c] = toNormals[3 * id + c] - fromNormals[3 * id + c];
+      lp += double(dp[c]) * dp[c];
+      ln += double(dn[c]) * dn[c];
+    }
+    if (lp <= kPositionEpsilon * kPositionEpsilon && ln <= kNormalEpsilon * kNormalEpsilon)
+      continue;
+    target.vertices.push_back(static_cast<uint32_t>(v));
+    target.dPosition.insert(target.dPosition.end(), dp, dp + 3);
+    target.dNormal.insert(target.dNormal.end(), dn, dn + 3);
+  }
+  return target;
+}
+
+struct Measured
+{
+  Rig rig;
+  RigConfig config;
+  vtkSFAEFapDeformFilter* deform = nullptr;
+  vtkSmartPointer<vtkSFAEPointNormals> normals; ///< on the deformation, for the rest normals
+  vtkSmartPointer<vtkPolyData> rest;
+  std::vector<float> restPoints, restNormals;
+};
+
+// What both kinds of rig share: the meshes, the skeleton and its skin weights, the rest state.
+// Without `jawJoint` the jaw and the eyeballs do not move as bodies (the shapes' morph targets
+// carry their motion), so the skin gives the jaw no weight.
+Measured measureRig(FacePipeline& pipeline, bool jawJoint)
+{
+  Measured m;
   vtkSFAEFapDeformFilter* deform = pipeline.deformFilter();
-  vtkNew<vtkSFAEPointNormals> normals;
+  m.deform = deform;
+  m.normals = vtkSmartPointer<vtkSFAEPointNormals>::New();
+  vtkSFAEPointNormals* normals = m.normals;
   normals->SetInputConnection(deform->GetOutputPort());
 
   deform->ResetFaps();
   normals->Update();
-  vtkNew<vtkPolyData> rest;
+  m.rest = vtkSmartPointer<vtkPolyData>::New();
+  vtkPolyData* rest = m.rest;
   rest->DeepCopy(deform->GetOutput());
   const vtkIdType n = rest->GetNumberOfPoints();
   if (n == 0) throw std::runtime_error("glTF export: the model has no points");
-  const std::vector<float> restPoints = pointsOf(rest);
-  const std::vector<float> restNormals = unitNormalsOf(normals->GetOutput());
+  m.restPoints = pointsOf(rest);
+  m.restNormals = unitNormalsOf(normals->GetOutput());
+  const std::vector<float>& restPoints = m.restPoints;
+  const std::vector<float>& restNormals = m.restNormals;
   const std::vector<float> jawWeights = deform->GetJawWeights();
 
-  Rig rig;
+  Rig& rig = m.rig;
   for (int k = 0; k < 3; ++k)
   {
     static const char* names[3] = {"head_pitch", "head_yaw", "head_roll"};
@@ -271,12 +318,13 @@ Rig buildRig(FacePipeline& pipeline)
   rig.headPivot = featurePointPosition(rest, fap(rig.headFaps[0]).featurePoint);
 
   const char* rigidFile = deform->GetRigidFile();
-  const RigConfig config =
+  m.config =
       loadRigConfig(rigidFile && *rigidFile ? std::string(rigidFile) : dataFile("rigid.json"));
+  const RigConfig& config = m.config;
   for (int f = 1; f <= kNumFaps; ++f)
     // rigid.json also owns the pupil dilations and the tongue roll, which deform their part:
     // those become morph targets
-    if (config.rigidFaps[f - 1] && fap(f).kind != FapKind::Dilation &&
+    if (jawJoint && config.rigidFaps[f - 1] && fap(f).kind != FapKind::Dilation &&
         fap(f).kind != FapKind::TongueRoll)
       rig.rigidFaps.push_back(f);
 
@@ -401,7 +449,7 @@ Rig buildRig(FacePipeline& pipeline)
   for (int64_t id : face.modelPoint)
   {
     const float h = std::clamp(head[id], 0.0f, 1.0f);
-    const float w = jawWeights.empty() || rig.jaw.fitPoints.size() < 3
+    const float w = !jawJoint || jawWeights.empty() || rig.jaw.fitPoints.size() < 3
                         ? 0.0f
                         : std::clamp(jawWeights[id], 0.0f, 1.0f);
     // SFAE moves a point by the jaw with weight w, then by the head with weight h; the bilinear
@@ -416,8 +464,19 @@ Rig buildRig(FacePipeline& pipeline)
     s[big] = 1.0f - rest;
     face.skinWeights.push_back(s);
   }
+  return m;
+}
 
-  // morph targets: every other low-level FAP, measured at its reference value
+// The FAP rig's morph targets: every low-level FAP that is not a body's motion, measured at its
+// reference value.
+void addFapTargets(Measured& m)
+{
+  Rig& rig = m.rig;
+  const RigConfig& config = m.config;
+  const std::vector<float>& restPoints = m.restPoints;
+  const std::vector<float>& restNormals = m.restNormals;
+  vtkSFAEPointNormals* normals = m.normals;
+  vtkSFAEFapDeformFilter* deform = m.deform;
   std::vector<bool> rigid(kNumFaps + 1, false);
   for (int f : rig.rigidFaps)
     rigid[f] = true;
@@ -444,40 +503,87 @@ Rig buildRig(FacePipeline& pipeline)
     normals->Update();
     const std::vector<float> moved = pointsOf(deform->GetOutput());
     const std::vector<float> movedNormals = unitNormalsOf(normals->GetOutput());
-    for (Mesh& m : rig.meshes)
+    for (Mesh& mesh : rig.meshes)
     {
-      if (eyeFap[f] && m.eye >= 0) continue; // the eyeball itself moves as a node
-      MorphTarget target;
+      if (eyeFap[f] && mesh.eye >= 0) continue; // the eyeball itself moves as a node
+      MorphTarget target = difference(mesh, restPoints, restNormals, moved, movedNormals);
       target.fap = f;
       target.name = std::string(info.name);
       target.reference = reference;
-      for (size_t v = 0; v < m.modelPoint.size(); ++v)
-      {
-        const int64_t id = m.modelPoint[v];
-        float dp[3], dn[3];
-        double lp = 0, ln = 0;
-        for (int c = 0; c < 3; ++c)
-        {
-          dp[c] = moved[3 * id + c] - restPoints[3 * id + c];
-          dn[c] = movedNormals[3 * id + c] - restNormals[3 * id + c];
-          lp += double(dp[c]) * dp[c];
-          ln += double(dn[c]) * dn[c];
-        }
-        if (lp <= kPositionEpsilon * kPositionEpsilon && ln <= kNormalEpsilon * kNormalEpsilon)
-          continue;
-        target.vertices.push_back(static_cast<uint32_t>(v));
-        target.dPosition.insert(target.dPosition.end(), dp, dp + 3);
-        target.dNormal.insert(target.dNormal.end(), dn, dn + 3);
-      }
       const bool movesPoints = std::any_of(target.dPosition.begin(), target.dPosition.end(),
                                            [](float d) { return std::abs(d) > kPositionEpsilon; });
-      if (movesPoints) m.targets.push_back(std::move(target));
+      if (movesPoints) mesh.targets.push_back(std::move(target));
     }
   }
   deform->SetLipContact(contact);
   deform->ResetFaps();
   deform->Update();
-  return rig;
+}
+
+// The shape rig's morph targets: each shape's apex as the whole pipeline makes it (the auxiliary
+// deformations, furrows and wrinkles included: one sample, so nothing needs to be linear),
+// relative to its base (the neutral face, or the shape a corrective is measured on).
+void addShapeTargets(FacePipeline& pipeline, const ShapeSet& set, Measured& m)
+{
+  auto pose = [&](const FapVector& faps)
+  {
+    pipeline.reset();
+    for (int f = 1; f <= kNumFaps; ++f)
+      if (faps[f - 1] != 0) pipeline.setFap(f, faps[f - 1]);
+    vtkPolyData* out = pipeline.update();
+    return std::make_pair(pointsOf(out), unitNormalsOf(out));
+  };
+  const auto neutral = pose(FapVector{});
+  for (size_t s = 0; s < set.shapes.size(); ++s)
+  {
+    const Shape& shape = set.shapes[s];
+    FapVector base{}, apex = shape.faps;
+    if (shape.on >= 0)
+    {
+      base = set.shapes[shape.on].faps;
+      for (int f = 0; f < kNumFaps; ++f)
+        apex[f] += base[f];
+    }
+    const auto from = shape.on >= 0 ? pose(base) : neutral;
+    const auto to = pose(apex);
+    for (Mesh& mesh : m.rig.meshes)
+    {
+      MorphTarget target = difference(mesh, from.first, from.second, to.first, to.second);
+      target.shape = static_cast<int>(s);
+      target.name = shape.name;
+      target.reference = 1;
+      // Every shape is in the face's list, moved or not, so a consumer finds each name on the
+      // face (three.js and Blender look names up per mesh); one that moves nothing there (an
+      // eye's look) gets a single zero entry, since a sparse accessor must hold one.
+      if (mesh.eye >= 0 && target.vertices.empty()) continue;
+      if (target.vertices.empty())
+      {
+        target.vertices = {0};
+        target.dPosition = {0, 0, 0};
+        target.dNormal = {0, 0, 0};
+      }
+      mesh.targets.push_back(std::move(target));
+    }
+  }
+  pipeline.reset();
+  pipeline.update();
+}
+
+} // namespace
+
+Rig buildRig(FacePipeline& pipeline)
+{
+  Measured m = measureRig(pipeline, true);
+  addFapTargets(m);
+  return std::move(m.rig);
+}
+
+Rig buildShapeRig(FacePipeline& pipeline, const ShapeSet& shapes)
+{
+  Measured m = measureRig(pipeline, false);
+  m.rig.shapes = shapes;
+  addShapeTargets(pipeline, shapes, m);
+  return std::move(m.rig);
 }
 
 Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig, const FapSequence& sequence,
@@ -504,6 +610,28 @@ Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig, const FapSeque
 
     FrameSample s;
     s.time = sequence.timeOf(i);
+    double H[3][3];
+    vtkSFAEHeadPoseFilter::RotationMatrix(value[rig.headFaps[0]] * kAngleUnit,
+                                          value[rig.headFaps[1]] * kAngleUnit,
+                                          value[rig.headFaps[2]] * kAngleUnit, H);
+    toQuaternion(H, s.head);
+    if (rig.shapes)
+    {
+      FapVector faps{};
+      for (int f = 3; f <= kNumFaps; ++f)
+        faps[f - 1] = value[f];
+      const std::vector<double> w = fitShapeWeights(*rig.shapes, faps);
+      for (const Mesh& m : rig.meshes)
+      {
+        std::vector<float> mw;
+        for (const MorphTarget& t : m.targets)
+          mw.push_back(static_cast<float>(w[t.shape]));
+        s.weights.push_back(std::move(mw));
+      }
+      s.eyes.assign(rig.eyes.size(), Pose{});
+      anim.frames.push_back(std::move(s));
+      continue;
+    }
     for (const Mesh& m : rig.meshes)
     {
       std::vector<float> w;
@@ -516,12 +644,6 @@ Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig, const FapSeque
       }
       s.weights.push_back(std::move(w));
     }
-    double H[3][3];
-    vtkSFAEHeadPoseFilter::RotationMatrix(value[rig.headFaps[0]] * kAngleUnit,
-                                          value[rig.headFaps[1]] * kAngleUnit,
-                                          value[rig.headFaps[2]] * kAngleUnit, H);
-    toQuaternion(H, s.head);
-
     // the jaw and eyes alone, so the fit sees only their rigid motion
     deform->ResetFaps();
     for (int f : rig.rigidFaps)

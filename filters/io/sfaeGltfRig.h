@@ -35,9 +35,11 @@
 
 #include "SFAEFiltersModule.h"
 #include "sfaeFapSequence.h"
+#include "sfaeShapeSet.h"
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +54,8 @@ namespace sfae::gltf
 /// One morph target: sparse displacements (cm) and normal changes of the mesh's vertices.
 struct MorphTarget
 {
-  int fap = 0;
+  int fap = 0;          ///< the FAP of a FAP rig's target, 0 in a shape rig
+  int shape = -1;       ///< the shape (index into Rig::shapes) of a shape rig's target
   std::string name;     ///< the FAP's name
   double reference = 1; ///< FAP value whose displacement this is (weight = value / reference)
   std::vector<uint32_t> vertices; ///< mesh vertex indices, increasing
@@ -91,6 +94,9 @@ struct Rig
   std::vector<Mesh> meshes;      ///< meshes[0] = "face" (skinned), then the eyeballs
   std::array<int, 3> headFaps{}; ///< head_pitch, head_yaw, head_roll
   std::vector<int> rigidFaps;    ///< FAPs that move the jaw and eyeballs as bodies
+  /// A shape rig's standard (ARKit, FACS, visemes): one target per shape, the jaw and eyeballs
+  /// moved by the targets rather than as bodies. Empty for the FAP rig.
+  std::optional<ShapeSet> shapes;
 };
 
 /// A rigid motion in the model frame: x -> R x + t.
@@ -120,8 +126,16 @@ struct Animation
 /// std::runtime_error when the model lacks what the export needs (Part array, FP 7.1).
 SFAEFILTERS_EXPORT Rig buildRig(FacePipeline& pipeline);
 
+/// The rig of a face-control standard: one morph target per shape of `shapes`, named as the
+/// standard names it, each the whole pipeline's face at the shape's apex (weight 1) less the
+/// neutral face (or, for a corrective, less its base shape's face); the skeleton turns the head
+/// only. Throws like buildRig.
+SFAEFILTERS_EXPORT Rig buildShapeRig(FacePipeline& pipeline, const ShapeSet& shapes);
+
 /// Samples every frame of `sequence`: morph weights from the effective FAP values (after FAP 1/2
-/// blending), the head rotation, and the jaw and eye poses fitted to the engine's motion.
+/// blending), the head rotation, and the jaw and eye poses fitted to the engine's motion. For a
+/// shape rig the weights are the shapes' least-squares fit to the frame's FAP values
+/// (fitShapeWeights), the jaw and eyes still (their motion is in the targets).
 SFAEFILTERS_EXPORT Animation sampleAnimation(FacePipeline& pipeline, const Rig& rig,
                                              const FapSequence& sequence, const std::string& name);
 

@@ -24,17 +24,7 @@ void loadTable(const std::string& path, const char* rootKey, const std::array<Na
     const auto code = std::find_if(codes.begin(), codes.end(),
                                    [&](const NamedCode& c) { return c.name == entry.key(); });
     if (code == codes.end()) entry.error("unknown name (see sfaeMpeg4Tables)");
-    if (!entry.isObject()) entry.fail("{FAP name: value}");
-    FapVector v{};
-    for (const JsonValue& f : entry.members())
-    {
-      const int n = f.keyFapNumber();
-      const FapInfo& info = fap(n);
-      if (info.kind == FapKind::HighLevel) f.error("must be a low-level FAP");
-      // Beyond the typical range is allowed (designers exaggerate), beyond twice it is a typo.
-      const double span = 2 * std::max(std::abs(info.minValue), std::abs(info.maxValue));
-      v[n - 1] = f.number(-span, span);
-    }
+    const FapVector v = readFapVector(entry);
     if (code->code == 0 && std::any_of(v.begin(), v.end(), [](double x) { return x != 0; }))
       entry.error("code 0 is the neutral face and must be empty");
     out[code->code] = v;
@@ -49,6 +39,22 @@ int clampInt(int v, int lo, int hi)
   return std::min(std::max(v, lo), hi);
 }
 } // namespace
+
+FapVector readFapVector(const JsonValue& entry)
+{
+  if (!entry.isObject()) entry.fail("{FAP name: value}");
+  FapVector v{};
+  for (const JsonValue& f : entry.members())
+  {
+    const int n = f.keyFapNumber();
+    const FapInfo& info = fap(n);
+    if (info.kind == FapKind::HighLevel) f.error("must be a low-level FAP");
+    // Beyond the typical range is allowed (designers exaggerate), beyond twice it is a typo.
+    const double span = 2 * std::max(std::abs(info.minValue), std::abs(info.maxValue));
+    v[n - 1] = f.number(-span, span);
+  }
+  return v;
+}
 
 void loadVisemes(const std::string& path, HighLevelLibrary& lib)
 {

@@ -23,6 +23,7 @@
 
 namespace sfae
 {
+class JsonValue;
 
 using FapVector = std::array<double, kNumFaps>; ///< index n-1 for FAP n
 
@@ -31,6 +32,11 @@ struct HighLevelLibrary
   std::array<FapVector, kNumVisemes> visemes{};         ///< by viseme code; 0 (sil) is neutral
   std::array<FapVector, kNumExpressions> expressions{}; ///< by expression code; 0 is neutral
 };
+
+/// A {FAP name: value} object of a data file: low-level FAPs by name (or number), each value
+/// within twice the FAP's typical range (beyond is a typo; designers may exaggerate up to it).
+/// Throws sfae::InputError with the key's line.
+FapVector readFapVector(const JsonValue& entry);
 
 /// Reads the visemes file into `lib.visemes`. Every viseme 1..14 must be present, keyed by its
 /// name from visemeTable() ("PP", "aa"...); values by FAP name. Throws sfae::InputError.

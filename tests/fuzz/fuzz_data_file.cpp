@@ -14,6 +14,7 @@
 #include "sfaeHighLevelFaps.h"
 #include "sfaeInfluenceConfig.h"
 #include "sfaeRigConfig.h"
+#include "sfaeShapeSet.h"
 #include "sfaeVtkMessages.h"
 #include "vtkSFAELatticeSource.h"
 
@@ -140,6 +141,21 @@ void loadLattice(const std::string& path)
   }
 }
 
+// A face-control standard's shapes (ARKit's file; FACS's has the same format and loader): every
+// shape named, its FAP values finite, a corrective's base another shape that is not one itself.
+void checkShapes(const sfae::ShapeSet& set)
+{
+  for (const sfae::Shape& shape : set.shapes)
+  {
+    if (shape.name.empty()) std::abort();
+    for (double v : shape.faps)
+      expectFinite(v, "shape FAP value");
+    if (shape.on >= static_cast<int>(set.shapes.size()) ||
+        (shape.on >= 0 && set.shapes[shape.on].on >= 0))
+      std::abort();
+  }
+}
+
 struct Format
 {
   const char* name;
@@ -158,6 +174,10 @@ const Format& format()
       {"wrinkles", loadWrinkles},
       {"auxiliary", loadAuxiliary},
       {"lattice", loadLattice},
+      {"arkit", [](const std::string& p)
+       { checkShapes(sfae::loadShapeFile(p, sfae::ShapeStandard::Arkit)); }},
+      {"oculus_visemes", [](const std::string& p)
+       { checkShapes(sfae::loadVisemeSet(p, sfae::dataFile("visemes.json"))); }},
   };
   for (const Format& f : formats)
     if (std::strcmp(f.name, SFAE_FUZZ_FORMAT) == 0) return f;

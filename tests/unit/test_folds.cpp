@@ -3,7 +3,6 @@
 // .fap files), on the built-in face and on the ICT-FaceKit head when ../shared/reference is
 // there; neutral in, neutral out on every head; conformance with every filter on.
 #include "fap_limits.h"
-#include "reference_head.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFapFile.h"
 #include "sfaeFapu.h"
@@ -11,6 +10,7 @@
 #include "sfaeModelLoader.h"
 #include "sfaeMpeg4Tables.h"
 #include "test_fap_deform_util.h"
+#include "test_heads.h"
 #include "vtkSFAEFapDeformFilter.h"
 
 #include <gtest/gtest.h>
@@ -35,50 +35,8 @@ namespace
 {
 namespace fs = std::filesystem;
 
-struct Head
-{
-  std::string name;
-  std::unique_ptr<sfae::FacePipeline> pipeline;
-  vtkSmartPointer<vtkPolyData> neutral;
-};
-
-Head builtInHead()
-{
-  Head h{"built-in face", std::make_unique<sfae::FacePipeline>(), nullptr};
-  h.neutral = vtkSmartPointer<vtkPolyData>::New();
-  h.neutral->DeepCopy(h.pipeline->neutral());
-  return h;
-}
-
-Head loadedHead(const sfae::test::ReferenceHead& ref)
-{
-  sfae::ModelLoadOptions o;
-  o.meshPath = ref.mesh;
-  o.featurePointPath = ref.featurePoints;
-  o.influenceOutput = (fs::temp_directory_path() / "sfae-folds-ict.infl.json").string();
-  sfae::LoadedModel loaded = sfae::loadModel(o);
-  vtkNew<vtkTrivialProducer> producer;
-  producer->SetOutput(loaded.model);
-  Head h{"ICT head", std::make_unique<sfae::FacePipeline>(producer->GetOutputPort()), nullptr};
-  if (!loaded.influenceFile.empty())
-    h.pipeline->deformFilter()->SetCalibrationFile(loaded.influenceFile.c_str());
-  h.neutral = vtkSmartPointer<vtkPolyData>::New();
-  h.neutral->DeepCopy(h.pipeline->neutral());
-  return h;
-}
-
-// The heads of these tests, built once: the pipeline keeps its per-model precomputation.
-std::vector<Head>& heads()
-{
-  static std::vector<Head> all = []
-  {
-    std::vector<Head> v;
-    v.push_back(builtInHead());
-    if (const auto ref = sfae::test::referenceHead()) v.push_back(loadedHead(*ref));
-    return v;
-  }();
-  return all;
-}
+using sfae::test::Head;
+using sfae::test::heads;
 
 sfae::FoldReport foldsOf(Head& h, const sfae::FapFrame& frame)
 {
