@@ -2,6 +2,7 @@
 add_executable(sfae
   main.cpp
   cmd_check.cpp
+  cmd_convert.cpp
   cmd_export.cpp
   cmd_info.cpp
   cmd_render.cpp

@@ -67,10 +67,11 @@ int run(ExportOptions o)
   if (o.out.empty()) throw std::runtime_error("--out is required");
   if (o.frameIndex >= 0)
   {
-    if (o.frame.fapFile.empty()) throw std::runtime_error("--frame needs --fap FILE");
+    if (o.frame.streamFile().empty())
+      throw std::runtime_error("--frame needs --fap FILE or --anim FILE");
     o.frame.frames = std::to_string(o.frameIndex);
   }
-  const bool many = !o.frame.fapFile.empty() && o.frameIndex < 0;
+  const bool many = !o.frame.streamFile().empty() && o.frameIndex < 0;
   const std::string ext = "." + o.format;
   if (many)
   {

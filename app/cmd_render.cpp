@@ -88,7 +88,7 @@ int run(const RenderOptions& o)
   // run has one picture per frame time (1/fps) from the first selected frame to the last, named
   // by frame number: a gap in the numbering repeats the picture of the frame before it, the
   // frame in effect there (FapSequence::frameAtTime), so the pictures play at the file's rate.
-  const bool many = !o.frame.fapFile.empty();
+  const bool many = !o.frame.streamFile().empty();
   std::string dirName;
   if (many)
   {

@@ -68,8 +68,8 @@ int run(const ViewOptions& o)
   vo.modelName = o.model.displayName();
   vo.exportPrefix = o.exportPrefix;
   FaceViewer viewer(*pipeline, vo);
-  if (!o.frame.fapFile.empty())
-    viewer.setSequence(seq, std::filesystem::path(o.frame.fapFile).filename().string());
+  if (!o.frame.streamFile().empty())
+    viewer.setSequence(seq, std::filesystem::path(o.frame.streamFile()).filename().string());
   else if (!seq.empty())
     viewer.setPose(seq.frames.front()); // posed from --set / --viseme / --expression
   if (o.selectFap) viewer.selectFap(o.selectFap);

@@ -1,5 +1,6 @@
 #include "sfaeFrameOptions.h"
 
+#include "sfaeCaptureCsv.h"
 #include "sfaeFapRecords.h"
 #include "sfaeShapeSet.h"
 
@@ -159,6 +160,11 @@ void applyOverrides(const FrameOptions& o, FapFrame& f)
 void FrameOptions::addTo(CLI::App* cmd, bool withFrames)
 {
   cmd->add_option("--fap", fapFile, "ASCII .fap file to play");
+  cmd->add_option("--anim", anim,
+                  "a face tracker's CSV to play instead: OpenFace 2 (AUs, head pose, gaze) or "
+                  "Live Link Face (ARKit blendshapes, head and eyes)");
+  cmd->add_option("--anim-fps", animFps, "the rate --anim is resampled to (default 25)")
+      ->check(CLI::Range(1.0, 1000.0));
   if (withFrames)
     cmd->add_option("--frames", frames, "frames of the file: all, K or A:B (0-based, inclusive)");
   cmd->add_option("--set", sets, "set a FAP: N=VALUE or NAME=VALUE (repeatable), e.g. 3=400");
@@ -208,7 +214,19 @@ std::vector<std::size_t> FrameOptions::selectFrames(const std::string& spec, std
 FapSequence FrameOptions::resolve(std::vector<Warning>* warnings) const
 {
   FapSequence seq;
-  if (!fapFile.empty())
+  if (!fapFile.empty() && !anim.empty())
+    throw std::runtime_error("give either --fap or --anim, not both");
+  if (!anim.empty())
+  {
+    CaptureReadOptions co;
+    co.fps = animFps;
+    const FapSequence all = readCaptureCsv(anim, co, warnings);
+    seq = all;
+    seq.frames.clear();
+    for (std::size_t i : selectFrames(frames, all.size()))
+      seq.frames.push_back(all.frames[i]);
+  }
+  else if (!fapFile.empty())
   {
     FapReadOptions ro;
     ro.unmasked = unmasked == "hold" ? UnmaskedPolicy::Hold : UnmaskedPolicy::Zero;

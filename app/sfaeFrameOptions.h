@@ -15,6 +15,8 @@ namespace sfae::app
 struct FrameOptions
 {
   std::string fapFile;
+  std::string anim;    ///< a face-capture CSV (OpenFace, Live Link Face) played like a .fap file
+  double animFps = 25; ///< the rate --anim is resampled to
   std::string frames = "all";      ///< "all", "K", "A:B" (frame indices, 0-based, B inclusive)
   std::vector<std::string> sets;   ///< "N=V" or "name=V"
   std::vector<std::string> shapes; ///< "standard:name=weight" (sfaeShapeSet.h)
@@ -24,13 +26,16 @@ struct FrameOptions
   bool interpolateLeftRight = false;
   bool interpolateLip = false;
 
-  /// Adds --fap, --frames (when `withFrames`), --set, --shape, --viseme, --expression, --unmasked,
+  /// Adds --fap, --anim, --anim-fps, --frames (when `withFrames`), --set, --shape, --viseme,
+  /// --expression, --unmasked,
   /// --interpolate-lr, --interpolate-lip.
   void addTo(CLI::App* cmd, bool withFrames);
+  /// The stream the frames come from (--fap or --anim), empty for a single posed frame.
+  const std::string& streamFile() const { return fapFile.empty() ? anim : fapFile; }
   bool posed() const
   {
-    return !fapFile.empty() || !sets.empty() || !shapes.empty() || !viseme.empty() ||
-           !expression.empty();
+    return !fapFile.empty() || !anim.empty() || !sets.empty() || !shapes.empty() ||
+           !viseme.empty() || !expression.empty();
   }
 
   /// The frames to produce: the selected frames of the file, or one frame built from --set,

@@ -36,8 +36,8 @@ void exportGltf(const std::string& out, const ModelOption& model, const FrameOpt
   const bool animated = !sequence.empty();
   if (animated)
   {
-    const std::string name = !frames.fapFile.empty()
-                                 ? std::filesystem::path(frames.fapFile).stem().string()
+    const std::string name = !frames.streamFile().empty()
+                                 ? std::filesystem::path(frames.streamFile()).stem().string()
                                  : std::string("pose");
     animation = gltf::sampleAnimation(*pipeline, rig, sequence, name);
   }

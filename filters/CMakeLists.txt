@@ -44,6 +44,7 @@ set(sfae_filter_sources
   face/sfaeFaceParts.cpp
   face/sfaeFaceShape.cpp
   face/sfaeFaceSkin.cpp
+  io/sfaeCaptureCsv.cpp
   io/sfaeGltfRig.cpp
   io/sfaeGltfWriter.cpp
   io/sfaeMeshIO.cpp
@@ -77,6 +78,7 @@ set(sfae_filter_private_headers
   face/sfaeFaceParams.h
   face/sfaeFaceShape.h
   face/sfaeFaceSkinSteps.h
+  io/sfaeCaptureCsv.h
   io/sfaeGltfRig.h
   io/sfaeGltfWriter.h
   io/sfaeMeshIO.h

@@ -26,6 +26,8 @@ sfae_add_fuzzer(fuzz_face_build fuzz_face_build.cpp SFAE::Filters)
 # The project's own readers of loaded heads: OBJ and the feature-point file.
 sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIES})
 sfae_add_fuzzer(fuzz_feature_points_json fuzz_feature_points_json.cpp SFAE::Filters)
+# Face trackers' CSV (OpenFace 2, Live Link Face), and the Live Link CSV written back.
+sfae_add_fuzzer(fuzz_capture_csv fuzz_capture_csv.cpp SFAE::Filters)
 
 foreach(ext vtp vtk)
   sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})

@@ -894,6 +894,45 @@ inline const std::vector<BadInputCase>& badInputCases()
         1);
 
     // ---- command-line arguments (status 2: the command line itself is wrong) ----
+    // Face trackers' CSV (sfae convert, --anim): the line and column of what is wrong, and no
+    // .fap file left behind.
+    const auto convertCsv = [](const fs::path& d, const std::string& text)
+    {
+      writeText(d / "capture.csv", text);
+      BadInputCommand c = simple("convert " + (d / "capture.csv").string() + " --out " +
+                                 (d / "capture.fap").string());
+      c.check = [](const fs::path& dir, const CliRun&)
+      { EXPECT_FALSE(fs::exists(dir / "capture.fap")) << "no output from a bad capture"; };
+      return c;
+    };
+    add(
+        "capture-wrong-type", "face-capture CSV: a weight that is not a number (Live Link Face)",
+        [convertCsv](const fs::path& d)
+        {
+          return convertCsv(d, "Timecode,BlendShapeCount,EyeBlinkLeft,JawOpen\n"
+                               "00:00:00:00.000,61,0,0.5\n00:00:00:01.000,61,0,half\n");
+        },
+        "capture.csv:3: column 4 (JawOpen): expected a finite number, found 'half'", 1);
+    add(
+        "capture-bad-timecode", "face-capture CSV: a timecode that is not HH:MM:SS:FF",
+        [convertCsv](const fs::path& d)
+        { return convertCsv(d, "Timecode,BlendShapeCount,JawOpen\n00:00:00,61,0.5\n"); },
+        "capture.csv:2: column 1 (Timecode): expected HH:MM:SS:FF or HH:MM:SS:FF.fff, found "
+        "'00:00:00'",
+        1);
+    add(
+        "capture-unknown-column", "face-capture CSV: a column that is no ARKit shape",
+        [convertCsv](const fs::path& d)
+        { return convertCsv(d, "Timecode,BlendShapeCount,JawOpened\n00:00:00:00,61,0.5\n"); },
+        "capture.csv:1: column 3 (JawOpened): not an ARKit blendshape or Live Link angle", 1);
+    add(
+        "capture-time-backwards", "face-capture CSV: time going backwards (OpenFace)",
+        [convertCsv](const fs::path& d)
+        {
+          return convertCsv(d, "frame, timestamp, success, AU12_r\n1, 0.5, 1, 1\n"
+                               "2, 0.4, 1, 2\n");
+        },
+        "capture.csv:3: column 2 (timestamp): the time does not increase", 1);
     add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },

@@ -13,10 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -282,4 +284,42 @@ TEST(ShapeSets, EveryShapeFoldsNothingOnEveryHead)
     }
   for (sfae::test::Head& h : sfae::test::heads())
     h.pipeline->reset();
+}
+
+// examples/docs/face-standards.md lists every shape of every standard with the FAP values it
+// sets, as the data files have them (SFAE_PRINT_SHAPE_TABLE=1 prints the rows after a change).
+TEST(ShapeSets, TheDocsTableListsEveryShapeWithItsFaps)
+{
+  const fs::path doc =
+      fs::path(SFAE_TEST_DATA).parent_path().parent_path() / "examples/docs/face-standards.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc;
+  std::map<std::string, std::string> rows;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("| `", 0) == 0)
+    {
+      const size_t end = line.find("` |");
+      if (end != std::string::npos) rows[line.substr(3, end - 3)] = line;
+    }
+  const bool print = std::getenv("SFAE_PRINT_SHAPE_TABLE") != nullptr;
+  for (ShapeStandard standard : {ShapeStandard::Arkit, ShapeStandard::Facs, ShapeStandard::Visemes})
+  {
+    const ShapeSet set = sfae::loadShapeSet(standard);
+    for (const sfae::Shape& s : set.shapes)
+    {
+      std::string faps;
+      for (int f = 1; f <= sfae::kNumFaps; ++f)
+        if (s.faps[f - 1] != 0)
+        {
+          std::ostringstream v;
+          v << s.faps[f - 1];
+          faps += (faps.empty() ? "" : ", ") + std::string(sfae::fap(f).name) + " " + v.str();
+        }
+      if (faps.empty()) faps = "(the neutral face)";
+      if (s.on >= 0) faps += "; measured on " + set.shapes[s.on].name;
+      const std::string want = "| `" + s.name + "` | " + faps + " |";
+      if (print) std::cout << want << "\n";
+      EXPECT_EQ(rows[s.name], want) << doc.string() << " should have the row\n" << want;
+    }
+  }
 }

@@ -1,0 +1,107 @@
+// sfae convert: between MPEG-4 FAP files and the animation files of face trackers.
+//   face-capture CSV (OpenFace 2, Live Link Face) -> .fap, resampled to --fps
+//   .fap -> Live Link Face CSV (each frame fitted to ARKit's 52 shapes, head and eye angles)
+#include "sfaeCaptureCsv.h"
+#include "sfaeCommand.h"
+#include "sfaeDataPath.h"
+#include "sfaeFapFile.h"
+#include "sfaeFrameOptions.h"
+#include "sfaeHighLevelFaps.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace sfae::app
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+struct ConvertOptions
+{
+  std::string in, out;
+  double fps = 25;
+  double inputFps = 0;
+  std::string unmasked = "zero";
+  bool interpolateLeftRight = false, interpolateLip = false;
+};
+
+std::string extension(const std::string& path)
+{
+  std::string e = fs::path(path).extension().string();
+  for (char& c : e)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+int run(const ConvertOptions& o)
+{
+  const std::string inExt = extension(o.in), outExt = extension(o.out);
+  std::vector<Warning> warnings;
+  if (inExt == ".csv")
+  {
+    if (outExt != ".fap")
+      throw std::runtime_error(o.out + ": a capture CSV converts to a .fap file (--out X.fap)");
+    CaptureReadOptions co;
+    co.fps = o.fps;
+    co.inputFps = o.inputFps;
+    CaptureFormat format{};
+    const FapSequence seq = readCaptureCsv(o.in, co, &warnings, &format);
+    for (const Warning& w : warnings)
+      std::cerr << w.text() << "\n";
+    writeFapFile(o.out, seq);
+    std::cout << "wrote " << o.out << " (" << seq.size() << " frames at " << seq.fps
+              << " fps, from "
+              << (format == CaptureFormat::OpenFace ? "OpenFace" : "Live Link Face") << ")\n";
+    return 0;
+  }
+  if (inExt == ".fap")
+  {
+    if (outExt != ".csv")
+      throw std::runtime_error(o.out +
+                               ": a .fap file converts to Live Link Face CSV (--out X.csv)");
+    FrameOptions frames;
+    frames.fapFile = o.in;
+    frames.unmasked = o.unmasked;
+    frames.interpolateLeftRight = o.interpolateLeftRight;
+    frames.interpolateLip = o.interpolateLip;
+    const FapSequence seq = frames.resolve(&warnings);
+    for (const Warning& w : warnings)
+      std::cerr << w.text() << "\n";
+    HighLevelLibrary library;
+    loadVisemes(dataFile("visemes.json"), library);
+    loadExpressions(dataFile("expressions.json"), library);
+    writeLiveLinkCsv(o.out, seq, library);
+    std::cout << "wrote " << o.out << " (" << seq.size()
+              << " rows of Live Link Face CSV: ARKit's 52 shapes fitted to each frame)\n";
+    return 0;
+  }
+  throw std::runtime_error(o.in + ": expected a .csv (OpenFace, Live Link Face) or a .fap file");
+}
+
+CommandRegistrar reg(
+    [](CLI::App& app)
+    {
+      auto opts = std::make_shared<ConvertOptions>();
+      CLI::App* cmd = app.add_subcommand(
+          "convert", "convert a face tracker's CSV (OpenFace 2, Live Link Face) to a .fap file, "
+                     "or a .fap file to Live Link Face CSV");
+      cmd->add_option("in", opts->in, "the file to convert (.csv or .fap)")->required();
+      cmd->add_option("--out,-o", opts->out, "the file to write (.fap or .csv)")->required();
+      cmd->add_option("--fps", opts->fps, "the .fap file's rate (default 25)")
+          ->check(CLI::Range(1.0, 1000.0));
+      cmd->add_option("--input-fps", opts->inputFps,
+                      "Live Link Face's rate, when its timecodes do not show it (default 60)")
+          ->check(CLI::Range(1.0, 1000.0));
+      cmd->add_option("--unmasked", opts->unmasked,
+                      "reading a .fap: FAPs a frame does not send: zero (default) or hold")
+          ->check(CLI::IsMember({"zero", "hold"}));
+      cmd->add_flag("--interpolate-lr", opts->interpolateLeftRight,
+                    "reading a .fap: copy a side's FAPs to the other side when 0");
+      cmd->add_flag("--interpolate-lips", opts->interpolateLip,
+                    "reading a .fap: copy inner/outer lip FAPs when one is 0");
+      cmd->callback([opts]() { exitStatus() = run(*opts); });
+    });
+} // namespace
+} // namespace sfae::app
