@@ -121,16 +121,25 @@ def main():
     os.symlink(three, os.path.join(site, "node_modules"))
     subprocess.run([sfae, "export", "--gltf", os.path.join(site, "face.glb"), "--morphs", "arkit"],
                    check=True)
-    # An animation: frame 0 neutral, frame 1 a left smile and a right blink, as FAP values.
+    # An animation: frame 0 neutral, frame 1 a left smile and a right blink, as FAP values (the
+    # shapes' own, from data/arkit.json; FAP numbers from the names' order in
+    # data/common.schema.json, which the schema test holds to the C++ tables).
+    names = json.load(open(os.path.join(source, "data", "common.schema.json")))["$defs"]["fapName"]["enum"]
+    arkit = {s["name"]: s["faps"] for s in
+             json.load(open(os.path.join(source, "data", "arkit.json")))["shapes"]}
+    values = {}
+    for shape in ("mouthSmileLeft", "eyeBlinkRight"):
+        for name, v in arkit[shape].items():
+            if not name.startswith("_"):
+                values[names.index(name) + 1] = values.get(names.index(name) + 1, 0) + v
     fap = os.path.join(site, "smile_blink.fap")
     with open(fap, "w") as f:
         f.write("2.1 smile_blink 25 2\n")
         mask = ["0"] * 68
-        values = {6: 180, 53: 180, 12: 400, 59: 400, 41: 150, 20: 1080, 22: 120}
         for n in values:
             mask[n - 1] = "1"
         f.write(" ".join(mask) + "\n0 " + " ".join("0" for _ in values) + "\n")
-        f.write(" ".join(mask) + "\n1 " + " ".join(str(values[n]) for n in sorted(values)) + "\n")
+        f.write(" ".join(mask) + "\n1 " + " ".join("%g" % values[n] for n in sorted(values)) + "\n")
     subprocess.run([sfae, "export", "--gltf", os.path.join(site, "anim.glb"), "--morphs", "arkit",
                     "--fap", fap], check=True)
     server = serve(site)
@@ -150,8 +159,8 @@ def main():
     # The animation's second frame is the left smile with the right eye shut: the picture must
     # match the same shapes set by hand at the weights the exporter fitted.
     weights = browser.report("anim.glb", "time=0.06")["weights"]
-    shown = {k: v for k, v in weights.items() if v > 0.05}
-    print("animation frame 1 weights above 0.05:", json.dumps(shown, sort_keys=True))
+    shown = {k: v for k, v in weights.items() if v > 1e-4}
+    print("animation frame 1 weights:", json.dumps(shown, sort_keys=True))
     for name in ("mouthSmileLeft", "eyeBlinkRight"):
         if shown.get(name, 0) < 0.9:
             failures.append("animation frame 1: %s at %.2f, expected about 1"
@@ -168,6 +177,7 @@ def main():
     if int(changed(start, neutral).sum()) > 0.001 * SIZE[0] * SIZE[1]:
         failures.append("animation frame 0 (all FAPs 0) is not the neutral face")
     server.shutdown()
+    shutil.rmtree(site, ignore_errors=True)
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
