@@ -23,8 +23,7 @@ struct ConvertOptions
   std::string in, out;
   double fps = 25;
   double inputFps = 0;
-  std::string unmasked = "zero";
-  bool interpolateLeftRight = false, interpolateLip = false;
+  FrameOptions decoding; ///< how a .fap input is decoded
 };
 
 std::string extension(const std::string& path)
@@ -61,11 +60,8 @@ int run(const ConvertOptions& o)
     if (outExt != ".csv")
       throw std::runtime_error(o.out +
                                ": a .fap file converts to Live Link Face CSV (--out X.csv)");
-    FrameOptions frames;
+    FrameOptions frames = o.decoding;
     frames.fapFile = o.in;
-    frames.unmasked = o.unmasked;
-    frames.interpolateLeftRight = o.interpolateLeftRight;
-    frames.interpolateLip = o.interpolateLip;
     const FapSequence seq = frames.resolve(&warnings);
     for (const Warning& w : warnings)
       std::cerr << w.text() << "\n";
@@ -94,13 +90,7 @@ CommandRegistrar reg(
       cmd->add_option("--input-fps", opts->inputFps,
                       "Live Link Face's rate, when its timecodes do not show it (default 60)")
           ->check(CLI::Range(1.0, 1000.0));
-      cmd->add_option("--unmasked", opts->unmasked,
-                      "reading a .fap: FAPs a frame does not send: zero (default) or hold")
-          ->check(CLI::IsMember({"zero", "hold"}));
-      cmd->add_flag("--interpolate-lr", opts->interpolateLeftRight,
-                    "reading a .fap: copy a side's FAPs to the other side when 0");
-      cmd->add_flag("--interpolate-lips", opts->interpolateLip,
-                    "reading a .fap: copy inner/outer lip FAPs when one is 0");
+      opts->decoding.addDecodingOptions(cmd); // reading a .fap file
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace

@@ -174,6 +174,11 @@ void FrameOptions::addTo(CLI::App* cmd, bool withFrames)
   cmd->add_option("--viseme", viseme, "FAP 1: V1 or V1,V2,BLEND (codes 0-14 or names like aa)");
   cmd->add_option("--expression", expression,
                   "FAP 2: E1[,I1[,E2,I2]] (codes 0-6 or names like joy; intensity 0-63)");
+  addDecodingOptions(cmd);
+}
+
+void FrameOptions::addDecodingOptions(CLI::App* cmd)
+{
   cmd->add_option("--unmasked", unmasked, "FAPs a frame does not send: zero (default) or hold")
       ->check(CLI::IsMember({"zero", "hold"}));
   cmd->add_flag("--interpolate-lr", interpolateLeftRight,

@@ -30,6 +30,8 @@ struct FrameOptions
   /// --expression, --unmasked,
   /// --interpolate-lr, --interpolate-lip.
   void addTo(CLI::App* cmd, bool withFrames);
+  /// Only how a .fap file is decoded: --unmasked, --interpolate-lr, --interpolate-lips.
+  void addDecodingOptions(CLI::App* cmd);
   /// The stream the frames come from (--fap or --anim), empty for a single posed frame.
   const std::string& streamFile() const { return fapFile.empty() ? anim : fapFile; }
   bool posed() const

@@ -59,31 +59,30 @@ if [ -f "$ict" ]; then
   x $sfae render --model "$ict" --fp examples/models/ict-head.fp.json --set head_pitch=60000 \
     --camera side --size 500x500 --out "$tmp/d.png" 2>/dev/null
   side_by_side "$tmp/c.png" "$tmp/d.png" "$out/nod_builtin_and_ict.png"
-  # Neutral and the six expressions at intensity 63, as sfae render draws them (every effect on),
-  # the built-in face above the ICT head (README, "Does the face read?").
-  sheet=()
-  for model in builtin ict; do
-    for e in neutral joy sadness anger fear disgust surprise; do
-      args=(--camera front --size 300x300 --out "$tmp/$model-$e.png")
-      [ "$e" = neutral ] || args+=(--expression "$e,63")
-      [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
-      x $sfae render "${args[@]}" 2>/dev/null
-      sheet+=("$tmp/$model-$e.png")
+  # A sheet of the built-in face above the ICT head, a column per item: heads_sheet OUT ARGS_OF
+  # ITEM...; ARGS_OF prints an item's render options, one per line.
+  heads_sheet() {
+    local out=$1 args_of=$2 files=() extra args
+    shift 2
+    for model in builtin ict; do
+      for item in "$@"; do
+        mapfile -t extra < <("$args_of" "$item")
+        args=(--camera front --size 300x300 --out "$tmp/$model-$item.png" "${extra[@]}")
+        [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
+        x $sfae render "${args[@]}" 2>/dev/null
+        files+=("$tmp/$model-$item.png")
+      done
     done
-  done
-  grid "$out/expressions_builtin_and_ict.png" 7 "${sheet[@]}"
-  # ARKit shapes at weight 1 (data/arkit.json through --shape), the built-in face above the ICT
-  # head (README, "Face standards").
-  sheet=()
-  for model in builtin ict; do
-    for s in eyeBlinkLeft mouthSmileLeft jawOpen mouthPucker browInnerUp noseSneerLeft tongueOut; do
-      args=(--camera front --size 300x300 --out "$tmp/$model-$s.png" --shape "arkit:$s=1")
-      [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
-      x $sfae render "${args[@]}" 2>/dev/null
-      sheet+=("$tmp/$model-$s.png")
-    done
-  done
-  grid "$out/arkit_builtin_and_ict.png" 7 "${sheet[@]}"
+    grid "$out" "$#" "${files[@]}"
+  }
+  expression_args() { [ "$1" = neutral ] || printf '%s\n' --expression "$1,63"; }
+  arkit_args() { printf '%s\n' --shape "arkit:$1=1"; }
+  # Neutral and the six expressions at intensity 63, as sfae render draws them (every effect on;
+  # README, "Does the face read?"), and ARKit shapes at weight 1 (README, "Face standards").
+  heads_sheet "$out/expressions_builtin_and_ict.png" expression_args \
+    neutral joy sadness anger fear disgust surprise
+  heads_sheet "$out/arkit_builtin_and_ict.png" arkit_args \
+    eyeBlinkLeft mouthSmileLeft jawOpen mouthPucker browInnerUp noseSneerLeft tongueOut
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"
