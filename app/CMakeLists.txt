@@ -14,6 +14,7 @@ add_executable(sfae
   sfaeGltfExport.cpp
   sfaeImageOutput.cpp
   sfaeInterrupt.cpp
+  sfaeLookOptions.cpp
   sfaeModelOption.cpp
   sfaePngEncoder.cpp
   sfaeProgress.cpp)

@@ -7,6 +7,7 @@
 #include "sfaeFrameWriter.h"
 #include "sfaeImageOutput.h"
 #include "sfaeInterrupt.h"
+#include "sfaeLookOptions.h"
 #include "sfaeModelOption.h"
 #include "sfaeOverlays.h"
 #include "sfaeProgress.h"
@@ -32,8 +33,7 @@ struct RenderOptions
   ModelOption model;
   std::string out;
   std::string size = "1280x720";
-  std::string camera = "front";
-  std::string shading = "gouraud";
+  LookOptions look;
   std::string format = "png";
   std::string antialias = "fxaa";
   std::vector<std::string> overlays;
@@ -57,13 +57,8 @@ int run(const RenderOptions& o)
 {
   int w = 0, h = 0;
   parseSize(o.size, w, h);
-  const auto preset = parseCameraPreset(o.camera);
-  if (!preset)
-    throw std::runtime_error("--camera " + o.camera +
-                             ": expected front, side, three-quarter, closeup or forehead");
-  const auto shading = parseShadingMode(o.shading);
-  if (!shading)
-    throw std::runtime_error("--shading " + o.shading + ": expected gouraud, phong or flat");
+  const CameraPreset preset = o.look.cameraPreset();
+  const ShadingMode shading = o.look.shadingMode();
   bool overlay[4] = {false, false, false, false};
   for (const auto& name : o.overlays)
   {
@@ -140,7 +135,7 @@ int run(const RenderOptions& o)
 
   FaceScene scene;
   scene.setInputConnection(pipeline->outputPort());
-  scene.setShading(*shading);
+  scene.setShading(shading);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -156,7 +151,7 @@ int run(const RenderOptions& o)
   Overlays overlays(*pipeline, scene);
   if (!seq.frames.empty()) pipeline->setFrame(seq.frames.front());
   // One camera for the whole run, placed on the first frame, so the head moves in the picture.
-  scene.setCamera(*preset);
+  scene.setCamera(preset);
 
   installInterruptHandlers();
   ProgressBar bar("render", long(pictures));
@@ -202,9 +197,7 @@ CommandRegistrar reg(
       cmd->add_option("--out", opts->out, "output directory (with --fap) or image file")
           ->required();
       cmd->add_option("--size", opts->size, "image size WIDTHxHEIGHT (default 1280x720)");
-      cmd->add_option("--camera", opts->camera, "front, side, three-quarter, closeup or forehead");
-      cmd->add_option("--shading", opts->shading,
-                      "gouraud (default: lit per vertex, as the paper), phong or flat");
+      opts->look.addTo(cmd);
       cmd->add_option("--format", opts->format, "png (default), exr or tif, for --fap runs");
       cmd->add_option("--antialias", opts->antialias,
                       "fxaa (default: smooth edges) or off (faster pictures)")

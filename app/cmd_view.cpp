@@ -5,6 +5,7 @@
 #include "sfaeFrameOptions.h"
 #include "sfaeImageOutput.h"
 #include "sfaeKeyBindings.h"
+#include "sfaeLookOptions.h"
 #include "sfaeModelOption.h"
 #include "vtkSFAEFapSliderPanel.h"
 
@@ -21,8 +22,7 @@ struct ViewOptions
   FrameOptions frame;
   ModelOption model;
   std::string size = "1280x720";
-  std::string camera = "front";
-  std::string shading = "gouraud";
+  LookOptions look;
   bool noLoop = false;
   std::string exportPrefix = "sfae_export";
   std::string screenshot;
@@ -45,13 +45,8 @@ int run(const ViewOptions& o)
   char x = 0;
   if (std::sscanf(o.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || w < 320 || h < 240)
     throw std::runtime_error("--size " + o.size + ": expected WIDTHxHEIGHT, at least 320x240");
-  const auto preset = parseCameraPreset(o.camera);
-  if (!preset)
-    throw std::runtime_error("--camera " + o.camera +
-                             ": expected front, side, three-quarter, closeup or forehead");
-  const auto shading = parseShadingMode(o.shading);
-  if (!shading)
-    throw std::runtime_error("--shading " + o.shading + ": expected gouraud, phong or flat");
+  const CameraPreset preset = o.look.cameraPreset();
+  const ShadingMode shading = o.look.shadingMode();
   std::vector<Warning> warnings;
   FapSequence seq;
   if (o.frame.posed()) seq = o.frame.resolve(&warnings);
@@ -62,8 +57,8 @@ int run(const ViewOptions& o)
   ViewerOptions vo;
   vo.width = w;
   vo.height = h;
-  vo.camera = *preset;
-  vo.shading = *shading;
+  vo.camera = preset;
+  vo.shading = shading;
   vo.loop = !o.noLoop;
   vo.modelName = o.model.displayName();
   vo.exportPrefix = o.exportPrefix;
@@ -117,9 +112,7 @@ CommandRegistrar reg(
       opts->frame.addTo(cmd, true);
       opts->model.addTo(cmd);
       cmd->add_option("--size", opts->size, "window size WIDTHxHEIGHT (default 1280x720)");
-      cmd->add_option("--camera", opts->camera, "front, side, three-quarter, closeup or forehead");
-      cmd->add_option("--shading", opts->shading,
-                      "gouraud (default: lit per vertex, as the paper), phong or flat");
+      opts->look.addTo(cmd);
       cmd->add_flag("--no-loop", opts->noLoop, "stop at the end of the FAP file");
       cmd->add_option("--export-prefix", opts->exportPrefix,
                       "file prefix of the export key (" +
