@@ -61,7 +61,11 @@ class Browser:
                 "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--hide-scrollbars",
                 "--user-data-dir=" + os.path.join(self.work, "profile"),
                 "--window-size=%d,%d" % SIZE, "--virtual-time-budget=20000", action, url]
-        return subprocess.run(args, check=True, capture_output=True, text=text, timeout=180)
+        # The browser is not ours to sanitize: the sanitizer build's preloads stay with sfae.
+        env = {k: v for k, v in os.environ.items() if k not in ("LD_PRELOAD", "ASAN_OPTIONS",
+                                                                  "LSAN_OPTIONS", "UBSAN_OPTIONS")}
+        return subprocess.run(args, check=True, capture_output=True, text=text, timeout=180,
+                              env=env)
 
     def url(self, glb, query):
         return "%s/morphs.html?glb=%s&ui=0&size=%dx%d&%s" % (self.base, glb, SIZE[0], SIZE[1], query)
