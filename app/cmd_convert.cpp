@@ -68,9 +68,10 @@ int run(const ConvertOptions& o)
     HighLevelLibrary library;
     loadVisemes(dataFile("visemes.json"), library);
     loadExpressions(dataFile("expressions.json"), library);
-    writeLiveLinkCsv(o.out, seq, library);
-    std::cout << "wrote " << o.out << " (" << seq.size()
-              << " rows of Live Link Face CSV: ARKit's 52 shapes fitted to each frame)\n";
+    const long long rows = writeLiveLinkCsv(o.out, seq, library);
+    std::cout << "wrote " << o.out << " (" << rows
+              << " rows of Live Link Face CSV at 60 fps: ARKit's 52 shapes fitted to each of "
+              << seq.size() << " frames)\n";
     return 0;
   }
   throw std::runtime_error(o.in + ": expected a .csv (OpenFace, Live Link Face) or a .fap file");

@@ -434,8 +434,8 @@ FapSequence readCaptureCsv(const std::string& path, const CaptureReadOptions& op
                    "timestamp, ..., AU01_r, ...)");
 }
 
-void writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
-                      const HighLevelLibrary& library)
+long long writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
+                           const HighLevelLibrary& library)
 {
   const ShapeSet arkit = loadShapeSet(ShapeStandard::Arkit);
   std::ostringstream out;
@@ -444,17 +444,30 @@ void writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
   for (const std::string& c : liveLinkColumns())
     out << "," << c;
   out << "\n";
-  const int rate = std::max(1, static_cast<int>(std::lround(sequence.fps)));
   const int count = static_cast<int>(arkit.shapes.size() + std::size(kLiveLinkAngles));
-  for (size_t i = 0; i < sequence.frames.size(); ++i)
+  // Rows at Live Link's own rate, each the frame in effect then (a .fap frame holds until the
+  // next): the rate a reader assumes when the timecodes stay within a second.
+  const int rate = static_cast<int>(kDefaultLiveLinkRate);
+  const long long rows =
+      sequence.empty()
+          ? 0
+          : std::max(1LL, static_cast<long long>(std::ceil(sequence.duration() * rate - 1e-9)));
+  size_t fitted = sequence.size(); // the frame whose fit `w` and `v` hold
+  FapVector v{};
+  std::vector<double> w;
+  for (long long k = 0; k < rows; ++k)
   {
-    const FapVector v = effectiveFaps(sequence.frames[i], library);
-    const std::vector<double> w = fitShapeWeights(arkit, v);
-    const long long frames = std::llround(sequence.timeOf(i) * rate);
-    const long long seconds = frames / rate;
+    const size_t i = sequence.frameAtTime(static_cast<double>(k) / rate);
+    if (i != fitted)
+    {
+      v = effectiveFaps(sequence.frames[i], library);
+      w = fitShapeWeights(arkit, v);
+      fitted = i;
+    }
+    const long long seconds = k / rate;
     char timecode[64];
     std::snprintf(timecode, sizeof timecode, "%02lld:%02lld:%02lld:%02lld.000", seconds / 3600,
-                  seconds / 60 % 60, seconds % 60, frames % rate);
+                  seconds / 60 % 60, seconds % 60, k % rate);
     out << timecode << "," << count;
     for (double x : w)
       out << "," << x;
@@ -463,6 +476,7 @@ void writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
     out << "\n";
   }
   writeTextAtomically(path, out.str());
+  return rows;
 }
 
 } // namespace sfae

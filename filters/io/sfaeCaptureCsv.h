@@ -55,9 +55,12 @@ SFAEFILTERS_EXPORT FapSequence readCaptureCsv(const std::string& path,
 
 /// Writes `sequence` as Live Link Face CSV (atomically): each frame's effective FAP values
 /// (FAP 1 and 2 expanded through `library`) fitted to ARKit's shapes (fitShapeWeights), the
-/// head and eye angles from their FAPs, timecodes at the sequence's rate from 00:00:00:00.
-SFAEFILTERS_EXPORT void writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
-                                         const HighLevelLibrary& library);
+/// head and eye angles from their FAPs. Rows at 60 fps (Live Link Face's rate, which readers
+/// assume when a file's timecodes do not show it) from 00:00:00:00, each the frame in effect at
+/// its time, covering the stream's duration.
+/// Returns the number of rows written.
+SFAEFILTERS_EXPORT long long writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
+                                              const HighLevelLibrary& library);
 
 /// The Live Link Face column names after Timecode and BlendShapeCount: ARKit's 52 shapes as
 /// Live Link spells them (EyeBlinkLeft, ...) then the nine angles.

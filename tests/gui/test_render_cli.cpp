@@ -192,10 +192,9 @@ TEST(RenderCli, PosedFrameAndFormats)
                          " --size 200x200 --camera side");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(readImage(dir / "jaw.tif").w, 200);
-  ASSERT_EQ(runSfae("render --expression joy --out " + shellQuote((dir / "joy.exr").string()) +
-                    " --size 200x160")
-                .status,
-            0);
+  const auto exr = runSfae("render --expression joy --out " +
+                           shellQuote((dir / "joy.exr").string()) + " --size 200x160");
+  ASSERT_EQ(exr.status, 0) << exr.err;
   EXPECT_EQ(readImage(dir / "joy.exr").h, 160);
   auto bad = runSfae("render --out " + shellQuote((dir / "x.png").string()) + " --camera top");
   EXPECT_EQ(bad.status, 1);

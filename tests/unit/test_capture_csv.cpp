@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -315,4 +316,39 @@ TEST(CaptureCsv, TheShippedFixturesRead)
   EXPECT_TRUE(sfae::isCaptureCsv((dir / "openface_smile.csv").string()));
   EXPECT_TRUE(sfae::isCaptureCsv((dir / "livelink_blink.csv").string()));
   EXPECT_FALSE(sfae::isCaptureCsv((fs::path(SFAE_TEST_DATA) / "header_only.fap").string()));
+}
+
+// A FAP stream written as Live Link Face CSV (60 fps rows, each the frame in effect) reads back
+// at the stream's rate as the same number of frames, each angle between the previous frame's
+// value and its own (the reader interpolates between 60 fps rows, so a step arrives up to one
+// row, 1/60 s, late).
+TEST(CaptureCsv, AWrittenStreamReadsBackFrameForFrame)
+{
+  for (const char* name : {"smile.fap", "look_around.fap", "talk.fap"})
+  {
+    const fs::path fap =
+        fs::path(SFAE_TEST_DATA).parent_path().parent_path() / "examples/fap" / name;
+    FapSequence seq = sfae::readFapFile(fap.string()).sequence;
+    sfae::HighLevelLibrary lib;
+    sfae::loadVisemes(sfae::dataFile("visemes.json"), lib);
+    sfae::loadExpressions(sfae::dataFile("expressions.json"), lib);
+    const std::string out = (fs::temp_directory_path() / "sfae-capture-written.csv").string();
+    sfae::writeLiveLinkCsv(out, seq, lib);
+    const FapSequence back = sfae::readCaptureCsv(out, {seq.fps, 0});
+    ASSERT_EQ(back.size(), seq.size()) << name;
+    for (size_t i = 0; i < seq.size(); ++i)
+    {
+      const sfae::FapVector v = sfae::effectiveFaps(seq.frames[i], lib);
+      const sfae::FapVector previous = sfae::effectiveFaps(seq.frames[i > 0 ? i - 1 : 0], lib);
+      for (const char* angle :
+           {"head_yaw", "head_pitch", "head_roll", "yaw_l_eyeball", "pitch_r_eyeball"})
+      {
+        const int n = *sfae::fapByName(angle);
+        const double lo = std::min(v[n - 1], previous[n - 1]),
+                     hi = std::max(v[n - 1], previous[n - 1]);
+        EXPECT_GE(fapOf(back, i, angle), lo - 1e-3) << name << " frame " << i << " " << angle;
+        EXPECT_LE(fapOf(back, i, angle), hi + 1e-3) << name << " frame " << i << " " << angle;
+      }
+    }
+  }
 }
