@@ -1,7 +1,8 @@
 // libFuzzer target: the face-capture CSV reader (filters/io/sfaeCaptureCsv.cpp: OpenFace 2 and
 // Live Link Face). Malformed input must end in sfae::InputError; what it accepts must be a FAP
 // stream with finite values, at the rate asked for, frames numbered 0, 1, 2, ...; writing it as
-// Live Link Face CSV and reading that back must give a stream of the same length.
+// Live Link Face CSV and reading that back must give a stream of the same length (checked up to
+// 2,000 frames).
 #include "fuzz_support.h"
 
 #include "sfaeCaptureCsv.h"
@@ -10,6 +11,8 @@
 #include "sfaeHighLevelFaps.h"
 
 #include <cmath>
+
+constexpr size_t kMaxRoundTripFrames = 2000;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
@@ -39,6 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     for (double v : seq.frames[i].value)
       sfae::fuzz::require(std::isfinite(v), "a non-finite FAP value");
   }
+  // An hour's span is a valid input; its write-back (a fit per frame) is checked on the short
+  // streams only, so one input stays well inside libFuzzer's time limit under the sanitizers.
+  if (seq.size() > kMaxRoundTripFrames) return 0;
   sfae::writeLiveLinkCsv(again, seq, library);
   const sfae::FapSequence back = sfae::readCaptureCsv(again);
   sfae::fuzz::require(back.size() == seq.size(), "the written CSV reads back another length");
