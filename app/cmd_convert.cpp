@@ -4,6 +4,7 @@
 #include "sfaeCaptureCsv.h"
 #include "sfaeCommand.h"
 #include "sfaeDataPath.h"
+#include "sfaeDiagnostics.h"
 #include "sfaeFapFile.h"
 #include "sfaeFrameOptions.h"
 #include "sfaeHighLevelFaps.h"
@@ -26,17 +27,9 @@ struct ConvertOptions
   FrameOptions decoding; ///< how a .fap input is decoded
 };
 
-std::string extension(const std::string& path)
-{
-  std::string e = fs::path(path).extension().string();
-  for (char& c : e)
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 int run(const ConvertOptions& o)
 {
-  const std::string inExt = extension(o.in), outExt = extension(o.out);
+  const std::string inExt = lowercaseExtension(o.in), outExt = lowercaseExtension(o.out);
   std::vector<Warning> warnings;
   if (inExt == ".csv")
   {

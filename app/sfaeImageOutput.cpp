@@ -24,12 +24,6 @@ namespace sfae::app
 {
 namespace
 {
-std::string lowerExtension(const std::string& path)
-{
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return ext;
-}
 
 // The OpenImageIO plugin (oiio/sfaeOiioEncoder.h), opened on the first TIFF or EXR: lib/ beside
 // the executable's bin/, as the build and an install lay them out.
@@ -69,7 +63,7 @@ void appendBytes(void* context, const unsigned char* bytes, std::size_t size)
 
 void writePixels(const unsigned char* pixels, int w, int h, int nc, const std::string& path)
 {
-  const std::string ext = lowerExtension(path);
+  const std::string ext = lowercaseExtension(path);
   if (!isSupportedImageExtension(ext))
     throw std::runtime_error(path + ": unsupported image type '" + ext +
                              "' (expected .png, .tif, .tiff or .exr)");
@@ -91,8 +85,7 @@ void writePixels(const unsigned char* pixels, int w, int h, int nc, const std::s
 
 bool isSupportedImageExtension(const std::string& ext)
 {
-  std::string e = ext;
-  std::transform(e.begin(), e.end(), e.begin(), ::tolower);
+  const std::string e = lowercaseExtension("x" + ext);
   return e == ".png" || e == ".tif" || e == ".tiff" || e == ".exr";
 }
 

@@ -1,5 +1,7 @@
 #include "sfaeDiagnostics.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -57,6 +59,14 @@ void checkReadableFile(const std::string& path, const std::string& expected)
   // access() answers for the real user, which is what open() will check; root passes anyway.
   if (::access(path.c_str(), R_OK) != 0)
     throw InputError(path, 0, std::string("cannot be opened for reading: ") + std::strerror(errno));
+}
+
+std::string lowercaseExtension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
 }
 
 std::string readWholeFile(const std::string& path, const std::string& expected)

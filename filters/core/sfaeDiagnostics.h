@@ -45,6 +45,10 @@ struct Warning
 /// for reading: REASON". `expected` reads like "a .fap file".
 void checkReadableFile(const std::string& path, const std::string& expected);
 
+/// The extension of a file name, lowercased, with its dot: ".vtp" for "Face.VTP", "" for none.
+/// How every reader and writer tells formats apart.
+std::string lowercaseExtension(const std::string& path);
+
 /// checkReadableFile, then the whole content (bytes as they are). A read error names the file.
 std::string readWholeFile(const std::string& path, const std::string& expected);
 

@@ -225,13 +225,13 @@ FapSequence readOpenFace(const std::string& path, const Table& t, double fps,
   }
   const auto rx = column(t, "pose_Rx"), ry = column(t, "pose_Ry"), rz = column(t, "pose_Rz");
   const auto gx = column(t, "gaze_angle_x"), gy = column(t, "gaze_angle_y");
+  const int headPitch = fapNumber("head_pitch"), headYaw = fapNumber("head_yaw"),
+            headRoll = fapNumber("head_roll");
+  const int eyeYaw[2] = {fapNumber("yaw_l_eyeball"), fapNumber("yaw_r_eyeball")};
+  const int eyePitch[2] = {fapNumber("pitch_l_eyeball"), fapNumber("pitch_r_eyeball")};
   std::vector<int> extra;
-  if (rx && ry && rz)
-    for (const char* n : {"head_pitch", "head_yaw", "head_roll"})
-      extra.push_back(fapNumber(n));
-  if (gx && gy)
-    for (const char* n : {"yaw_l_eyeball", "yaw_r_eyeball", "pitch_l_eyeball", "pitch_r_eyeball"})
-      extra.push_back(fapNumber(n));
+  if (rx && ry && rz) extra.insert(extra.end(), {headPitch, headYaw, headRoll});
+  if (gx && gy) extra.insert(extra.end(), {eyeYaw[0], eyeYaw[1], eyePitch[0], eyePitch[1]});
   std::vector<Sample> samples;
   int skipped = 0;
   for (size_t r = 0; r < t.rows.size(); ++r)
@@ -249,18 +249,18 @@ FapSequence readOpenFace(const std::string& path, const Table& t, double fps,
     s.faps = facs.faps(w);
     if (rx && ry && rz)
     {
-      s.faps[fapNumber("head_pitch") - 1] = number(path, t, r, *rx) / kAngleUnit;
-      s.faps[fapNumber("head_yaw") - 1] = -number(path, t, r, *ry) / kAngleUnit;
-      s.faps[fapNumber("head_roll") - 1] = -number(path, t, r, *rz) / kAngleUnit;
+      s.faps[headPitch - 1] = number(path, t, r, *rx) / kAngleUnit;
+      s.faps[headYaw - 1] = -number(path, t, r, *ry) / kAngleUnit;
+      s.faps[headRoll - 1] = -number(path, t, r, *rz) / kAngleUnit;
     }
     if (gx && gy)
     {
       const double yaw = number(path, t, r, *gx) / kAngleUnit;
       const double pitch = number(path, t, r, *gy) / kAngleUnit;
-      for (const char* n : {"yaw_l_eyeball", "yaw_r_eyeball"})
-        s.faps[fapNumber(n) - 1] = yaw;
-      for (const char* n : {"pitch_l_eyeball", "pitch_r_eyeball"})
-        s.faps[fapNumber(n) - 1] = pitch;
+      for (int n : eyeYaw)
+        s.faps[n - 1] = yaw;
+      for (int n : eyePitch)
+        s.faps[n - 1] = pitch;
     }
     samples.push_back(s);
     checkTimeGoesOn(path, t, samples, r, timeCol);
@@ -452,6 +452,9 @@ long long writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
       sequence.empty()
           ? 0
           : std::max(1LL, static_cast<long long>(std::ceil(sequence.duration() * rate - 1e-9)));
+  std::vector<int> angleFaps; // per angle column its FAP, 0 for none
+  for (const AngleColumn& a : kLiveLinkAngles)
+    angleFaps.push_back(a.fap ? fapNumber(a.fap) : 0);
   size_t fitted = sequence.size(); // the frame whose fit `w` and `v` hold
   FapVector v{};
   std::vector<double> w;
@@ -471,8 +474,8 @@ long long writeLiveLinkCsv(const std::string& path, const FapSequence& sequence,
     out << timecode << "," << count;
     for (double x : w)
       out << "," << x;
-    for (const AngleColumn& a : kLiveLinkAngles)
-      out << "," << (a.fap ? v[fapNumber(a.fap) - 1] * kAngleUnit : 0.0);
+    for (int n : angleFaps)
+      out << "," << (n ? v[n - 1] * kAngleUnit : 0.0);
     out << "\n";
   }
   writeTextAtomically(path, out.str());

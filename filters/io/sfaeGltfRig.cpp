@@ -280,7 +280,6 @@ struct Measured
   RigConfig config;
   vtkSFAEFapDeformFilter* deform = nullptr;
   vtkSmartPointer<vtkSFAEPointNormals> normals; ///< on the deformation, for the rest normals
-  vtkSmartPointer<vtkPolyData> rest;
   std::vector<float> restPoints, restNormals;
 };
 
@@ -298,8 +297,7 @@ Measured measureRig(FacePipeline& pipeline, bool jawJoint)
 
   deform->ResetFaps();
   normals->Update();
-  m.rest = vtkSmartPointer<vtkPolyData>::New();
-  vtkPolyData* rest = m.rest;
+  vtkNew<vtkPolyData> rest;
   rest->DeepCopy(deform->GetOutput());
   const vtkIdType n = rest->GetNumberOfPoints();
   if (n == 0) throw std::runtime_error("glTF export: the model has no points");
@@ -406,7 +404,8 @@ Measured measureRig(FacePipeline& pipeline, bool jawJoint)
       if (meshOf[i] == 0 && jawWeights[i] >= kRigidJawWeight) rigidJaw.push_back(i);
     rig.jaw.fitPoints = thinned(rigidJaw);
   }
-  if (rig.jaw.fitPoints.size() >= 3)
+  // (A shape rig's jaw does not move as a body: no hinge to find.)
+  if (jawJoint && rig.jaw.fitPoints.size() >= 3)
   {
     const int open = config.jaw.openFap;
     deform->SetFap(open, referenceValue(open));

@@ -235,21 +235,9 @@ void addMeshData(Builder& b, tinygltf::Model& model, const Mesh& m, int material
 
 } // namespace
 
-namespace
-{
-std::string extensionOf(const std::string& path)
-{
-  const auto dot = path.rfind('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-} // namespace
-
 void checkGltfPath(const std::string& path)
 {
-  const std::string ext = extensionOf(path);
+  const std::string ext = lowercaseExtension(path);
   if (ext != ".glb" && ext != ".gltf")
     throw std::runtime_error(path + ": the glTF file must end in .glb (binary) or .gltf (JSON)");
 }
@@ -257,7 +245,7 @@ void checkGltfPath(const std::string& path)
 void writeGltf(const std::string& path, const Rig& rig, const Animation* animation)
 {
   checkGltfPath(path);
-  const bool binary = extensionOf(path) == ".glb";
+  const bool binary = lowercaseExtension(path) == ".glb";
   if (rig.meshes.empty() || !rig.meshes[0].skinned)
     throw std::logic_error("glTF writer: the rig has no face mesh");
 

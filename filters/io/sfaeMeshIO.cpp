@@ -33,9 +33,7 @@ namespace sfae
 
 std::string meshExtension(const std::string& path)
 {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return ext;
+  return lowercaseExtension(path);
 }
 
 bool isWritableMeshExtension(const std::string& ext)
