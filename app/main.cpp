@@ -3,6 +3,17 @@
 
 #include <iostream>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define SFAE_WITH_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SFAE_WITH_LSAN 1
+#endif
+#endif
+#ifdef SFAE_WITH_LSAN
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace sfae::app
 {
 std::vector<CommandSetup>& commandRegistry()
@@ -18,7 +29,9 @@ int& exitStatus()
 }
 } // namespace sfae::app
 
-int main(int argc, char** argv)
+namespace
+{
+int run(int argc, char** argv)
 {
   CLI::App app{"SFAE: a Simple Facial Animation Engine (MPEG-4 Face Animation decoder and "
                "inspection tool)"};
@@ -42,4 +55,18 @@ int main(int argc, char** argv)
     return 1;
   }
   return sfae::app::exitStatus();
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int status = run(argc, argv);
+#ifdef SFAE_WITH_LSAN
+  // Under the sanitizers, look for leaks here, while the threads that libraries started (the
+  // image plugin's OpenVDB brings a log4cplus pool) are idle. At exit they are being torn down
+  // while LeakSanitizer stops the world, and its tracer has crashed on that (exit 1 after a
+  // good render). The check at exit is then skipped; it would find the same blocks.
+  __lsan_do_leak_check();
+#endif
+  return status;
 }

@@ -48,6 +48,10 @@ sfae_oiio_encode(const unsigned char* pixels, int width, int height, int nc, con
   std::vector<unsigned char> encoded;
   try
   {
+    // One picture at a time needs none of OpenImageIO's or OpenEXR's worker threads.
+    static const bool singleThreaded =
+        OIIO::attribute("threads", 1) && OIIO::attribute("exr_threads", -1);
+    (void)singleThreaded;
     message = encode(pixels, width, height, nc, path, encoded);
   }
   catch (const std::exception& e)
