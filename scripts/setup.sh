@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth x11-utils libx11-dev
   libtinygltf-dev chromium
+  libespeak-ng-dev espeak-ng-data ffmpeg libsdl2-dev
   clang-14 libclang-rt-14-dev llvm-14 util-linux
 )
 missing=()
