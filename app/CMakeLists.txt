@@ -6,6 +6,7 @@ add_executable(sfae
   cmd_export.cpp
   cmd_info.cpp
   cmd_render.cpp
+  cmd_speak.cpp
   cmd_view.cpp
   info_model.cpp
   sfaeEffectSwitches.cpp
@@ -17,7 +18,8 @@ add_executable(sfae
   sfaeLookOptions.cpp
   sfaeModelOption.cpp
   sfaePngEncoder.cpp
-  sfaeProgress.cpp)
+  sfaeProgress.cpp
+  sfaeSpeechOptions.cpp)
 target_link_libraries(sfae PRIVATE sfae_core SFAE::Filters SFAE::Widgets CLI11::CLI11 nlohmann_json::nlohmann_json
   PNG::PNG glm::glm ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
 # TIFF and EXR go through a plugin that sfae loads when asked for (oiio/sfaeOiioEncoder.h).

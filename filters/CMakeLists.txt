@@ -6,6 +6,8 @@
 #   config/      the readers of the data files: the rig, influence, feature points, effect calibration
 #   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
 #   checks/      the model checks and the fold checker
+#   speech/      the speech side: phoneme timings from text-to-speech and other tools' files, and
+#                the coarticulation that turns them into lip FAPs
 #   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
 # Public (installed, for a downstream find_package(SFAE)): the algorithm classes (among them
 # vtkSFAEFacePipeline, the whole chain as one algorithm) and sfaeFacePipeline.h. Everything else
@@ -45,6 +47,7 @@ set(sfae_filter_sources
   face/sfaeFaceShape.cpp
   face/sfaeFaceSkin.cpp
   io/sfaeCaptureCsv.cpp
+  io/sfaeWavFile.cpp
   io/sfaeGltfRig.cpp
   io/sfaeGltfWriter.cpp
   io/sfaeMeshIO.cpp
@@ -55,7 +58,13 @@ set(sfae_filter_sources
   rig/sfaeDerivedRig.cpp
   rig/sfaeHighLevelFaps.cpp
   rig/sfaeRigModel.cpp
-  rig/sfaeShapeSet.cpp)
+  rig/sfaeShapeSet.cpp
+  speech/sfaeCoarticulation.cpp
+  speech/sfaeEspeak.cpp
+  speech/sfaeNonVerbal.cpp
+  speech/sfaePhonemeTable.cpp
+  speech/sfaePhonemeTrack.cpp
+  speech/sfaeSpeechModel.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
   algorithms/sfaeFilterOutput.h
@@ -79,6 +88,7 @@ set(sfae_filter_private_headers
   face/sfaeFaceShape.h
   face/sfaeFaceSkinSteps.h
   io/sfaeCaptureCsv.h
+  io/sfaeWavFile.h
   io/sfaeGltfRig.h
   io/sfaeGltfWriter.h
   io/sfaeMeshIO.h
@@ -92,7 +102,13 @@ set(sfae_filter_private_headers
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h
   rig/sfaeRigModelSteps.h
-  rig/sfaeShapeSet.h)
+  rig/sfaeShapeSet.h
+  speech/sfaeCoarticulation.h
+  speech/sfaeEspeak.h
+  speech/sfaeNonVerbal.h
+  speech/sfaePhonemeTable.h
+  speech/sfaePhonemeTrack.h
+  speech/sfaeSpeechModel.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}
@@ -100,7 +116,7 @@ vtk_module_add_module(SFAE::Filters
   PRIVATE_HEADERS ${sfae_filter_private_headers})
 # Headers are included by file name (every name is unique); inside this build each folder is on
 # the include path. An installed SFAE has the public headers in one folder, include/sfae.
-foreach(dir IN ITEMS algorithms checks config face io rig)
+foreach(dir IN ITEMS algorithms checks config face io rig speech)
   vtk_module_include(SFAE::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach()
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
@@ -109,3 +125,7 @@ vtk_module_link(SFAE::Filters PRIVATE nlohmann_json::nlohmann_json glm::glm)
 # The glTF export (io/sfaeGltf*.cpp) writes through Debian's tinygltf library (libtinygltf-dev).
 find_package(TinyGLTF REQUIRED)
 vtk_module_link(SFAE::Filters PRIVATE TinyGLTF::TinyGLTF)
+# Text-to-speech (speech/sfaeEspeak.cpp) through Debian's eSpeak NG library (libespeak-ng-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
+vtk_module_link(SFAE::Filters PRIVATE PkgConfig::ESPEAK_NG)

@@ -22,7 +22,7 @@ const char* phonemeSetName(PhonemeSet set);
 
 enum class Stress
 {
-  Unknown,   ///< the source does not say (Rhubarb, .pho, plain lists)
+  Unknown, ///< the source does not say (Rhubarb, .pho, plain lists)
   Unstressed,
   Secondary,
   Primary
@@ -30,8 +30,8 @@ enum class Stress
 
 struct Phone
 {
-  double start = 0; ///< seconds from the start of the track
-  double end = 0;   ///< seconds; end >= start
+  double start = 0;   ///< seconds from the start of the track
+  double end = 0;     ///< seconds; end >= start
   std::string symbol; ///< as the source writes it; "" or a silence symbol is a pause
   Stress stress = Stress::Unknown;
   bool wordStart = false; ///< the first phone of a word (when the source knows words)
@@ -41,7 +41,7 @@ struct Phone
 struct PhonemeTrack
 {
   PhonemeSet set = PhonemeSet::Ipa;
-  std::string source;       ///< the file (or "espeak-ng") it came from, for messages
+  std::string source;        ///< the file (or "espeak-ng") it came from, for messages
   std::vector<Phone> phones; ///< in time order, not overlapping
   double duration = 0;       ///< seconds; >= the last phone's end (trailing silence counts)
 };
