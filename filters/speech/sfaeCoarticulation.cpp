@@ -84,18 +84,38 @@ std::vector<Segment> segmentsOf(const PhonemeTrack& track, const PhonemeTable& t
 }
 
 FapVector coarticulate(const std::vector<Segment>& segments, double t, const SpeechModel& model,
-                       const HighLevelLibrary& library)
+                       const HighLevelLibrary& library, double holdMargin)
 {
   FapVector out{};
   if (segments.empty()) return out;
   // The segments within the window: they are in time order, so a binary search finds the first.
   const auto first = std::lower_bound(segments.begin(), segments.end(), t - model.window,
                                       [](const Segment& s, double v) { return s.end < v; });
+  const auto end = std::upper_bound(first, segments.end(), t + model.window,
+                                    [](double v, const Segment& s) { return v < s.start; });
   for (std::size_t c = 0; c < model.channels.size(); ++c)
   {
+    // A holding phone within reach of t: the nearest one's target, outright.
+    const Segment* held = nullptr;
+    double nearest = holdMargin;
+    for (auto it = first; it != end; ++it)
+    {
+      const double d = t < it->start ? it->start - t : t > it->end ? t - it->end : 0;
+      if (model.dominance[it->viseme][c].hold && d <= nearest)
+      {
+        held = &*it;
+        nearest = d;
+      }
+    }
+    if (held)
+    {
+      for (int n : model.channels[c].faps)
+        out[n - 1] = library.visemes[held->viseme][n - 1];
+      continue;
+    }
     double weight = 0;
     FapVector sum{};
-    for (auto it = first; it != segments.end() && it->start <= t + model.window; ++it)
+    for (auto it = first; it != end; ++it)
     {
       const std::size_t k = std::size_t(it - segments.begin());
       const Dominance& d = model.dominance[it->viseme][c];
@@ -132,7 +152,7 @@ FapSequence lipSync(const std::vector<Segment>& segments, double duration, const
   for (long long k = 0; k < frames; ++k)
   {
     const double t = double(k) / options.fps;
-    const FapVector v = coarticulate(segments, t, model, library);
+    const FapVector v = coarticulate(segments, t, model, library, 0.5 / options.fps);
     FapFrame f;
     f.frameNumber = int(k);
     for (const Channel& c : model.channels)

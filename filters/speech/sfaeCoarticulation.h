@@ -50,9 +50,11 @@ SFAEFILTERS_EXPORT FapSequence lipSync(const std::vector<Segment>& segments, dou
                                        const SpeechModel& model, const HighLevelLibrary& library,
                                        const LipSyncOptions& options = {});
 
-/// The coarticulated FAP values at time `t` (the inner loop of lipSync, for tests).
+/// The coarticulated FAP values at time `t` (the inner loop of lipSync, for tests). A channel
+/// of a phone whose dominance holds takes that phone's target within `holdMargin` seconds of it
+/// (lipSync passes half a frame).
 SFAEFILTERS_EXPORT FapVector coarticulate(const std::vector<Segment>& segments, double t,
-                                          const SpeechModel& model,
-                                          const HighLevelLibrary& library);
+                                          const SpeechModel& model, const HighLevelLibrary& library,
+                                          double holdMargin = 0);
 
 } // namespace sfae::speech

@@ -12,11 +12,12 @@ constexpr double kMs = 0.001;
 
 Dominance readDominance(const JsonValue& v, Dominance d)
 {
-  v.allowOnly({"alpha", "before", "after", "power"});
+  v.allowOnly({"alpha", "before", "after", "power", "hold"});
   if (const auto a = v.optional("alpha")) d.alpha = a->number(0, 1000);
   if (const auto b = v.optional("before")) d.before = b->number(1, 5000) * kMs;
   if (const auto a = v.optional("after")) d.after = a->number(1, 5000) * kMs;
   if (const auto p = v.optional("power")) d.power = p->number(0.5, 4);
+  if (const auto h = v.optional("hold")) d.hold = h->boolean();
   return d;
 }
 

@@ -19,6 +19,9 @@ struct Dominance
   double before = 0.06; ///< s
   double after = 0.05;  ///< s
   double power = 1.5;
+  /// The phone must be seen: frames within half a frame of it take its target on this channel
+  /// outright (a closure shorter than a frame would otherwise fall between two frames).
+  bool hold = false;
 };
 
 struct Channel
