@@ -15,7 +15,7 @@ sfae_add_fuzzer(fuzz_fap_reader fuzz_fap_reader.cpp)
 sfae_add_fuzzer(fuzz_json_parse fuzz_json_parse.cpp nlohmann_json::nlohmann_json)
 
 foreach(format face influence rigid visemes expressions furrows wrinkles auxiliary lattice arkit
-    oculus_visemes)
+    oculus_visemes phonemes speech)
   sfae_add_fuzzer(fuzz_${format}_json fuzz_data_file.cpp SFAE::Filters nlohmann_json::nlohmann_json)
   target_compile_definitions(fuzz_${format}_json PRIVATE SFAE_FUZZ_FORMAT="${format}")
 endforeach()

@@ -15,6 +15,10 @@
 #include "sfaeInfluenceConfig.h"
 #include "sfaeRigConfig.h"
 #include "sfaeShapeSet.h"
+#include "sfaeCoarticulation.h"
+#include "sfaeNonVerbal.h"
+#include "sfaePhonemeTable.h"
+#include "sfaeSpeechModel.h"
 #include "sfaeVtkMessages.h"
 #include "vtkSFAELatticeSource.h"
 
@@ -156,6 +160,48 @@ void checkShapes(const sfae::ShapeSet& set)
   }
 }
 
+// The phoneme tables: every set's lookups of a few symbols (plain, marked, split) stay inside
+// the viseme codes and their shares add up to one.
+void loadPhonemes(const std::string& path)
+{
+  using namespace sfae::speech;
+  const PhonemeTable t = PhonemeTable::load(path);
+  for (PhonemeSet set : {PhonemeSet::Ipa, PhonemeSet::Sampa, PhonemeSet::Rhubarb, PhonemeSet::Viseme})
+    for (const char* symbol : {"p", "a", "aI", "a\xcb\x90", "tS", "A", "10", "", "_", "xyz"})
+    {
+      double share = 0;
+      const auto parts = t.lookup(set, symbol);
+      for (const PhonemePart& part : parts)
+      {
+        if (part.cls.viseme < 0 || part.cls.viseme >= sfae::kNumVisemes) std::abort();
+        share += part.share;
+      }
+      if (!parts.empty() && std::abs(share - 1) > 1e-9) std::abort();
+    }
+}
+
+// The speech model, then a short track through it: every FAP it writes is finite.
+void loadSpeech(const std::string& path)
+{
+  using namespace sfae::speech;
+  const SpeechModel m = SpeechModel::load(path);
+  static const sfae::HighLevelLibrary lib = []
+  {
+    sfae::HighLevelLibrary l;
+    sfae::loadVisemes(sfae::dataFile("visemes.json"), l);
+    return l;
+  }();
+  std::vector<Segment> segs(3);
+  segs[0] = {0.0, 0.1, 1, false, false, Stress::Unknown, true, "b"};
+  segs[1] = {0.1, 0.16, 10, true, false, Stress::Primary, false, "a"};
+  segs[2] = {0.16, 0.3, 0, false, true, Stress::Unknown, false, ""};
+  sfae::FapSequence seq = lipSync(segs, 0.3, m, lib);
+  addNonVerbal(seq, segs, m, {});
+  for (const sfae::FapFrame& f : seq.frames)
+    for (double v : f.value)
+      expectFinite(v, "speech FAP value");
+}
+
 struct Format
 {
   const char* name;
@@ -178,6 +224,8 @@ const Format& format()
        { checkShapes(sfae::loadShapeFile(p, sfae::ShapeStandard::Arkit)); }},
       {"oculus_visemes", [](const std::string& p)
        { checkShapes(sfae::loadVisemeSet(p, sfae::dataFile("visemes.json"))); }},
+      {"phonemes", loadPhonemes},
+      {"speech", loadSpeech},
   };
   for (const Format& f : formats)
     if (std::strcmp(f.name, SFAE_FUZZ_FORMAT) == 0) return f;
