@@ -933,6 +933,56 @@ inline const std::vector<BadInputCase>& badInputCases()
                                "2, 0.4, 1, 2\n");
         },
         "capture.csv:3: column 2 (timestamp): the time does not increase", 1);
+    // Text to speech (sfae speak): neither the .fap nor the .wav file is written.
+    const auto speak = [](const std::string& args, const std::string& env = "")
+    {
+      BadInputCommand c = simple("speak " + args + " --out talk.fap --wav talk.wav");
+      if (!env.empty()) c.env.push_back(env);
+      c.check = [](const fs::path& dir, const CliRun&)
+      {
+        EXPECT_FALSE(fs::exists(dir / "talk.fap")) << "no .fap from bad speech input";
+        EXPECT_FALSE(fs::exists(dir / "talk.wav")) << "no .wav from bad speech input";
+      };
+      return c;
+    };
+    add(
+        "speak-unknown-voice", "text to speech: a voice eSpeak NG does not have",
+        [speak](const fs::path&) { return speak("hello --voice xx-nowhere"); },
+        "sfae: error: unknown voice 'xx-nowhere': `sfae speak --list-voices` lists the voices "
+        "eSpeak NG has",
+        1);
+    add(
+        "speak-empty-text", "text to speech: an empty text",
+        [speak](const fs::path& d)
+        {
+          writeText(d / "empty.txt", "  \n\n");
+          return speak("--text-file empty.txt");
+        },
+        "sfae: error: the text is empty: give the words to speak", 1);
+    add(
+        "speech-model-typo", "speech model (data/speech.json): a misspelt key",
+        [speak](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("speech.json"), "\"maxDuration\"", "\"maxDurtion\"");
+          return speak("hello", dataDirWith(d, "speech.json", &text));
+        },
+        dataLine("speech.json", "\"maxDuration\"") +
+            ": key 'reduction.maxDurtion': expected one of the known keys here (maxDuration, "
+            "target, alpha); 'maxDurtion' is unknown",
+        1);
+    add(
+        "phoneme-table-viseme", "phoneme table (data/phonemes.json): a viseme that does not exist",
+        [speak](const fs::path& d)
+        {
+          const std::string text =
+              edited(dataText("phonemes.json"), "\"p\": \"PP\"", "\"p\": \"BB\"");
+          return speak("hello", dataDirWith(d, "phonemes.json", &text));
+        },
+        dataLine("phonemes.json", "\"p\": \"PP\"") +
+            ": key 'sets.ipa.consonants.p': expected an MPEG-4 viseme name (PP, FF, TH, DD, kk, "
+            "CH, SS, nn, RR, aa, E, ih, oh, ou)",
+        1);
     add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },
