@@ -37,6 +37,7 @@ gbench() {
 gbench deform
 gbench frame
 gbench scale
+gbench speech
 
 xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 echo "bench.sh: interactive" >&2

@@ -83,6 +83,24 @@ if [ -f "$ict" ]; then
     neutral joy sadness anger fear disgust surprise
   heads_sheet "$out/arkit_builtin_and_ict.png" arkit_args \
     eyeBlinkLeft mouthSmileLeft jawOpen mouthPucker browInnerUp noseSneerLeft tongueOut
+  # A spoken phrase (sfae speak, lips only), a column per phoneme at its middle frame, the
+  # built-in face above the ICT head (README, "Speech").
+  speech_strip() {
+    local out=$1 text=$2 frames=() files=()
+    $sfae speak "$text" --still --out "$tmp/talk.fap" --phonemes "$tmp/talk.txt" >/dev/null
+    mapfile -t frames < <(awk '!/^#/ && $3 != "_" { printf "%d\n", ($1 + $2) / 2 * 25 + 0.5 }' "$tmp/talk.txt")
+    for model in builtin ict; do
+      for k in "${frames[@]}"; do
+        args=(--fap "$tmp/talk.fap" --frames "$k" --camera closeup --size 200x200 --out "$tmp/f")
+        [ "$model" = ict ] && args+=(--model "$ict" --fp examples/models/ict-head.fp.json)
+        rm -rf "$tmp/f" && x $sfae render "${args[@]}" 2>/dev/null >/dev/null
+        mv "$tmp"/f/*.png "$tmp/$model-$k.png"
+        files+=("$tmp/$model-$k.png")
+      done
+    done
+    grid "$out" "${#frames[@]}" "${files[@]}"
+  }
+  speech_strip "$out/speech_bob_bought_a_map.png" "Bob bought a map."
   rm -rf "$tmp"
 fi
 echo "gallery: pictures in $out"

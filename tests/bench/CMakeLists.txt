@@ -11,7 +11,7 @@ target_compile_definitions(sfae_bench_common PRIVATE
 
 # The filter benchmarks read the calibration loaders: private headers of SFAE::Filters, on its
 # build-tree include path.
-foreach(name deform frame scale)
+foreach(name deform frame scale speech)
   add_executable(sfae_bench_${name} bench_${name}.cpp bench_main.cpp)
   target_link_libraries(sfae_bench_${name} PRIVATE sfae_bench_common benchmark::benchmark)
   vtk_module_autoinit(TARGETS sfae_bench_${name} MODULES ${VTK_LIBRARIES})

@@ -4,7 +4,7 @@
 set -euo pipefail
 bin=$1 sfae=$2 work=$3
 mkdir -p "$work"
-for b in deform frame scale; do
+for b in deform frame scale speech; do
   "$bin/sfae_bench_$b" --benchmark_min_time=0.0001 --benchmark_min_warmup_time=0
 done
 "$bin/sfae_bench_interactive" --quick

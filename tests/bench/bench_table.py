@@ -186,6 +186,26 @@ def main(argv):
                      f"{nfps:.1f} fps", "real time: 25 fps", f"{nfps / 25:.2f}× real time",
                      "> 25 fps", yes(nfps > 25)))
 
+    # Speech: a minute of lips and non-verbal layer, and eSpeak NG's synthesis, against real time.
+    speech_file = os.path.join(run_dir, "speech.json")
+    if os.path.exists(speech_file):
+        sp = medians(load(run_dir, "speech.json"), "cpu_time")
+        if "Speech/LipSync" in sp:
+            secs, c = sp["Speech/LipSync"]
+            dur = c.get("speech_seconds", 60)
+            rows.append((f"Speech: `sfae speak`'s lips and non-verbal layer for {dur:.0f} s of "
+                         f"speech ({int(c.get('frames', 0)):,} frames at 25 fps), 1 thread",
+                         fmt_time(secs), f"real time: {dur:.0f} s",
+                         f"{dur / secs:,.0f}× real time", "≥ 100× real time",
+                         yes(dur / secs >= 100)))
+        if "Speech/Espeak" in sp:
+            secs, c = sp["Speech/Espeak"]
+            dur = c.get("speech_seconds", 1)
+            rows.append((f"Speech: eSpeak NG's synthesis of a {dur:.1f} s sentence (audio and "
+                         "phoneme events), 1 thread", fmt_time(secs), f"real time: {dur:.1f} s",
+                         f"{dur / secs:.0f}× real time", "faster than real time",
+                         yes(dur / secs > 1)))
+
     ctx = deform.get("context", {})
     machine = ctx.get("machine", inter.get("machine", "unknown machine"))
     mhz = ctx.get("mhz_per_cpu")
