@@ -1,7 +1,8 @@
 // Speech to lips (filters/speech): the phoneme tables read every set's symbols, diphthongs and
 // marked symbols; the coarticulation reaches a closure between open vowels and leaves a short
 // unstressed vowel unfinished; eSpeak NG's sentences in three languages close the lips of every
-// p b m and open them on open vowels, on the built-in face and the ICT head; the stream lasts
+// p b m, tuck the lower lip for f v, round the lips for u and open them on open vowels, on the
+// built-in face and the ICT head; the stream lasts
 // as long as the speech; the non-verbal layer blinks at its rate and raises the brows on stressed
 // words only; and the command refuses bad input without writing anything.
 #include "cli_runner.h"
@@ -167,14 +168,31 @@ bool isBilabial(const std::string& s)
   return s == "p" || s == "b" || s == "m" || s == "pʰ" || s == "bː" || s == "mː";
 }
 
-double innerLipGap(sfae::test::Head& h, const sfae::FapFrame& f)
+/// What the tests measure of a posed mouth (cm): the inner lips' gap at the midline (FP 2.2 above
+/// 2.3), the mouth's width (corner to corner, 8.3 to 8.4) and the lower lip's midpoint (2.3).
+struct Mouth
+{
+  double gap = 0, width = 0;
+  sfaetest::P3 lowerLip{};
+};
+
+Mouth mouth(sfae::test::Head& h, const sfae::FapFrame& f)
 {
   h.pipeline->setFrame(f);
   vtkPolyData* pd = h.pipeline->update();
-  return sfaetest::featurePointPosition(pd, 202)[1] - sfaetest::featurePointPosition(pd, 203)[1];
+  Mouth m;
+  m.gap = sfaetest::featurePointPosition(pd, 202)[1] - sfaetest::featurePointPosition(pd, 203)[1];
+  m.width = sfaetest::featurePointPosition(pd, 803)[0] - sfaetest::featurePointPosition(pd, 804)[0];
+  m.lowerLip = sfaetest::featurePointPosition(pd, 203);
+  return m;
 }
 
-TEST(SpeakLips, BilabialsCloseAndOpenVowelsOpenOnBothHeads)
+double innerLipGap(sfae::test::Head& h, const sfae::FapFrame& f)
+{
+  return mouth(h, f).gap;
+}
+
+TEST(SpeakLips, BilabialsCloseLabiodentalsTuckRoundedVowelsRoundOpenVowelsOpen)
 {
   const SpeechModel& model = SpeechModel::standard();
   for (const Sentence& sentence : kSentences)
@@ -188,9 +206,10 @@ TEST(SpeakLips, BilabialsCloseAndOpenVowelsOpenOnBothHeads)
     // One timeline: the stream lasts as long as the audio, within a frame.
     EXPECT_NEAR(double(seq.size()) / seq.fps, speech.audio.duration(), 1.0 / seq.fps)
         << sentence.voice;
-    int bilabials = 0, openVowels = 0;
+    int bilabials = 0, openVowels = 0, labiodentals = 0, rounded = 0;
     for (sfae::test::Head& head : sfae::test::heads())
     {
+      const Mouth rest = mouth(head, sfae::FapFrame{});
       for (const Phone& p : speech.track.phones)
       {
         const long long mid = std::llround((p.start + p.end) / 2 * seq.fps);
@@ -207,7 +226,29 @@ TEST(SpeakLips, BilabialsCloseAndOpenVowelsOpenOnBothHeads)
           ++bilabials;
         }
         const auto parts = PhonemeTable::standard().lookup(PhonemeSet::Ipa, p.symbol);
-        if (parts.size() == 1 && parts[0].cls.viseme == viseme("aa") && p.end - p.start >= 0.08)
+        const bool one = parts.size() == 1;
+        if (one && parts[0].cls.viseme == viseme("FF"))
+        {
+          // The lower lip up and back under the upper teeth.
+          const Mouth m = mouth(head, frameAt(mid));
+          EXPECT_LT(m.lowerLip[2], rest.lowerLip[2] - 0.05)
+              << head.name << ", " << sentence.voice << ": /" << p.symbol << "/ at " << p.start;
+          EXPECT_LT(m.gap, 0.25) << head.name << ", " << sentence.voice << ": /" << p.symbol
+                                 << "/ at " << p.start;
+          ++labiodentals;
+        }
+        if (one && parts[0].cls.viseme == viseme("ou") && parts[0].cls.vowel &&
+            p.end - p.start >= 0.06)
+        {
+          // Rounded: the corners drawn in.
+          double narrowest = 1e9;
+          for (long long k = mid - 1; k <= mid + 1; ++k)
+            narrowest = std::min(narrowest, mouth(head, frameAt(k)).width);
+          EXPECT_LT(narrowest, rest.width - 0.2)
+              << head.name << ", " << sentence.voice << ": /" << p.symbol << "/ at " << p.start;
+          ++rounded;
+        }
+        if (one && parts[0].cls.viseme == viseme("aa") && p.end - p.start >= 0.08)
         {
           double widest = -1e9;
           for (long long k = mid - 1; k <= mid + 1; ++k)
@@ -221,6 +262,7 @@ TEST(SpeakLips, BilabialsCloseAndOpenVowelsOpenOnBothHeads)
     }
     EXPECT_GE(bilabials, 4) << sentence.voice;
     EXPECT_GE(openVowels, 1) << sentence.voice;
+    EXPECT_GE(labiodentals + rounded, 1) << sentence.voice;
   }
 }
 
