@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -210,6 +211,8 @@ TEST(SpeakLips, BilabialsCloseLabiodentalsTuckRoundedVowelsRoundOpenVowelsOpen)
     for (sfae::test::Head& head : sfae::test::heads())
     {
       const Mouth rest = mouth(head, sfae::FapFrame{});
+      double worstClosure = -1e9, narrowestOpen = 1e9;
+      int closures = 0, opens = 0;
       for (const Phone& p : speech.track.phones)
       {
         const long long mid = std::llround((p.start + p.end) / 2 * seq.fps);
@@ -220,6 +223,8 @@ TEST(SpeakLips, BilabialsCloseLabiodentalsTuckRoundedVowelsRoundOpenVowelsOpen)
           double best = 1e9;
           for (long long k = mid - 1; k <= mid + 1; ++k)
             best = std::min(best, innerLipGap(head, frameAt(k)));
+          worstClosure = std::max(worstClosure, best);
+          ++closures;
           EXPECT_LT(best, 0.1) << head.name << ", " << sentence.voice << ": /" << p.symbol
                                << "/ at " << p.start << " s: inner lips " << best * 10
                                << " mm apart";
@@ -248,17 +253,27 @@ TEST(SpeakLips, BilabialsCloseLabiodentalsTuckRoundedVowelsRoundOpenVowelsOpen)
               << head.name << ", " << sentence.voice << ": /" << p.symbol << "/ at " << p.start;
           ++rounded;
         }
-        if (one && parts[0].cls.viseme == viseme("aa") && p.end - p.start >= 0.08)
+        // An open vowel that is fully formed: stressed, or longer than a reduced vowel can be.
+        const bool formed =
+            p.stress == Stress::Primary || p.end - p.start > model.reduction.maxDuration;
+        if (one && parts[0].cls.viseme == viseme("aa") && formed && p.end - p.start >= 0.08)
         {
           double widest = -1e9;
           for (long long k = mid - 1; k <= mid + 1; ++k)
             widest = std::max(widest, innerLipGap(head, frameAt(k)));
+          narrowestOpen = std::min(narrowestOpen, widest);
+          ++opens;
           EXPECT_GT(widest, 0.3) << head.name << ", " << sentence.voice << ": /" << p.symbol
                                  << "/ at " << p.start << " s: inner lips only " << widest * 10
                                  << " mm apart";
           ++openVowels;
         }
       }
+      // The figures of examples/docs/speech.md.
+      if (std::getenv("SFAE_PRINT_SPEECH_FIGURES"))
+        std::cout << "| " << sentence.voice << " | " << head.name << " | " << closures << " | "
+                  << worstClosure * 10 << " mm | " << opens << " | " << narrowestOpen * 10
+                  << " mm |\n";
     }
     EXPECT_GE(bilabials, 4) << sentence.voice;
     EXPECT_GE(openVowels, 1) << sentence.voice;
