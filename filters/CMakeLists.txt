@@ -6,6 +6,8 @@
 #   config/      the readers of the data files: the rig, influence, feature points, effect calibration
 #   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
 #   checks/      the model checks and the fold checker
+#   speech/      the speech side: phoneme timings from text-to-speech and other tools' files, and
+#                the coarticulation that turns them into lip FAPs
 #   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
 # Public (installed, for a downstream find_package(SFAE)): the algorithm classes (among them
 # vtkSFAEFacePipeline, the whole chain as one algorithm) and sfaeFacePipeline.h. Everything else
@@ -55,7 +57,9 @@ set(sfae_filter_sources
   rig/sfaeDerivedRig.cpp
   rig/sfaeHighLevelFaps.cpp
   rig/sfaeRigModel.cpp
-  rig/sfaeShapeSet.cpp)
+  rig/sfaeShapeSet.cpp
+  speech/sfaePhonemeTrack.cpp
+  speech/sfaeTimingFiles.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
   algorithms/sfaeFilterOutput.h
@@ -92,7 +96,9 @@ set(sfae_filter_private_headers
   rig/sfaeInfluenceWeight.h
   rig/sfaeRigModel.h
   rig/sfaeRigModelSteps.h
-  rig/sfaeShapeSet.h)
+  rig/sfaeShapeSet.h
+  speech/sfaePhonemeTrack.h
+  speech/sfaeTimingFiles.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}
@@ -100,7 +106,7 @@ vtk_module_add_module(SFAE::Filters
   PRIVATE_HEADERS ${sfae_filter_private_headers})
 # Headers are included by file name (every name is unique); inside this build each folder is on
 # the include path. An installed SFAE has the public headers in one folder, include/sfae.
-foreach(dir IN ITEMS algorithms checks config face io rig)
+foreach(dir IN ITEMS algorithms checks config face io rig speech)
   vtk_module_include(SFAE::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach()
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)
