@@ -5,6 +5,8 @@
 
 #include "cli_runner.h"
 #include "sfaeDataPath.h"
+#include "sfaeDiagnostics.h"
+#include "sfaeTimingFiles.h"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +32,10 @@ struct BadInputCommand
   int fileSizeLimitKb = 0;      ///< ulimit -f: writes beyond it fail like a full disk
   bool reportOnStdout = false;  ///< the words are part of the command's report (info)
   std::function<void(const fs::path& dir, const CliRun& r)> check; ///< extra assertions
+  /// Instead of running sfae: a reader of a format no command reads, called in the test process.
+  /// What it throws is shown as sfae shows an error ("sfae: error: " and the message, status 1),
+  /// its warnings as sfae prints them (status 0 when it reads).
+  std::function<void(std::vector<Warning>* warnings)> read;
 };
 
 struct BadInputCase
@@ -89,6 +95,26 @@ inline const std::string& whyNobodyCannotRunSfae()
 /// Runs the command in `dir` (its working directory), stdout/stderr captured.
 inline CliRun runBadInput(const BadInputCommand& c, const fs::path& dir)
 {
+  if (c.read)
+  {
+    CliRun r;
+    std::vector<Warning> warnings;
+    std::string error;
+    try
+    {
+      c.read(&warnings);
+      r.status = 0;
+    }
+    catch (const std::exception& e)
+    {
+      error = std::string("sfae: error: ") + e.what() + "\n";
+      r.status = 1;
+    }
+    for (const Warning& w : warnings)
+      r.err += w.text() + "\n";
+    r.err += error;
+    return r;
+  }
   const fs::path out = dir / ".stdout", err = dir / ".stderr";
   std::string cmd = "cd " + shellQuote(dir.string()) + " && ";
   if (c.fileSizeLimitKb > 0)
@@ -933,6 +959,155 @@ inline const std::vector<BadInputCase>& badInputCases()
                                "2, 0.4, 1, 2\n");
         },
         "capture.csv:3: column 2 (timestamp): the time does not increase", 1);
+
+    // ---- phoneme timings of other tools (MBROLA .pho, Rhubarb Lip Sync JSON and TSV, phoneme
+    // lists): the line and column of what is wrong ----
+    const auto readTiming = [](const std::string& file)
+    {
+      BadInputCommand c;
+      c.read = [file](std::vector<Warning>* warnings)
+      { sfae::speech::readTimingFile(file, warnings); };
+      return c;
+    };
+    const auto timingFile =
+        [readTiming](const fs::path& d, const std::string& name, const std::string& text)
+    {
+      writeText(d / name, text);
+      return readTiming((d / name).string());
+    };
+    add(
+        "timing-missing", "timing file: missing",
+        [readTiming](const fs::path& d) { return readTiming((d / "none.pho").string()); },
+        "none.pho: no such file (expected a MBROLA .pho file)", 1);
+    add(
+        "timing-unknown-format", "timing file: an extension no timing format has",
+        [readTiming](const fs::path&) { return readTiming("speech.lab"); },
+        "speech.lab: unknown timing-file format '.lab' (expected .pho, .json, .tsv, .txt or "
+        ".phonemes)",
+        1);
+    add(
+        "pho-wrong-type", "MBROLA .pho: a duration that is not a number",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.pho", "; hello\n_ 50\nh 6O 0 110\n"); },
+        "hello.pho:3: column 2: expected a duration in milliseconds (a positive number), found "
+        "'6O'",
+        1);
+    add(
+        "pho-missing-duration", "MBROLA .pho: a phone without its duration",
+        [timingFile](const fs::path& d) { return timingFile(d, "hello.pho", "_ 50\nh\n"); },
+        "hello.pho:2: column 2: expected a duration in milliseconds (a positive number), found "
+        "nothing after the phoneme 'h'",
+        1);
+    add(
+        "pho-zero-duration", "MBROLA .pho: a duration of zero",
+        [timingFile](const fs::path& d) { return timingFile(d, "hello.pho", "_ 50\nh 0\n"); },
+        "hello.pho:2: column 2: expected a duration in milliseconds (a positive number), found '0'",
+        1);
+    add(
+        "pho-odd-pitch", "MBROLA .pho: a pitch position without its pitch",
+        [timingFile](const fs::path& d) { return timingFile(d, "hello.pho", "h 60 0 110 50\n"); },
+        "hello.pho:1: column 5: a pitch position without its pitch: after the duration come pairs "
+        "POSITION PITCH (percent of the phone's duration, Hz), found 3 number(s)",
+        1);
+    add(
+        "pho-out-of-range", "MBROLA .pho: a pitch position beyond 100 %",
+        [timingFile](const fs::path& d) { return timingFile(d, "hello.pho", "h 60 150 110\n"); },
+        "hello.pho:1: column 3: expected a position in percent of the phone's duration (0..100), "
+        "found '150'",
+        1);
+    add(
+        "pho-no-phones", "MBROLA .pho: comments only",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.pho", "; the phones are missing\n#\n"); },
+        "hello.pho: no phones: expected lines 'SYMBOL DURATION [POSITION PITCH]...' (durations "
+        "in milliseconds)",
+        1);
+    add(
+        "pho-binary", "MBROLA .pho: binary data",
+        [timingFile](const fs::path& d)
+        {
+          // The start of an executable: 0x7f 'E' 'L' 'F', a NUL.
+          return timingFile(d, "hello.pho",
+                            std::string("_ 50\n\x7f"
+                                        "ELF\0",
+                                        10));
+        },
+        "hello.pho:2: binary data (byte '\\x7f') where text was expected (a MBROLA .pho file)", 1);
+    add(
+        "rhubarb-json-unknown-shape", "Rhubarb JSON: a mouth shape that does not exist",
+        [timingFile](const fs::path& d)
+        {
+          return timingFile(d, "hello.json",
+                            "{\"mouthCues\": [\n  {\"start\": 0.00, \"end\": 0.05, \"value\": "
+                            "\"x\"}\n]}\n");
+        },
+        "hello.json:2: key 'mouthCues[0].value': expected one of \"A\", \"B\", \"C\", \"D\", "
+        "\"E\", \"F\", \"G\", \"H\", \"X\", got \"x\"",
+        1);
+    add(
+        "rhubarb-json-overlap", "Rhubarb JSON: cues that overlap",
+        [timingFile](const fs::path& d)
+        {
+          return timingFile(d, "hello.json",
+                            "{\"mouthCues\": [\n  {\"start\": 0.00, \"end\": 0.11, \"value\": "
+                            "\"X\"},\n  {\"start\": 0.05, \"end\": 0.18, \"value\": \"B\"}\n]}\n");
+        },
+        "hello.json:3: key 'mouthCues[1].start': the cue starts at 0.05 s, before the cue of line "
+        "2 ends (0.11 s): cues must be in time order and must not overlap",
+        1);
+    add(
+        "rhubarb-json-missing-key", "Rhubarb JSON: a cue without its end",
+        [timingFile](const fs::path& d)
+        {
+          return timingFile(d, "hello.json",
+                            "{\"mouthCues\": [\n  {\"start\": 0.00, \"value\": \"X\"}\n]}\n");
+        },
+        "hello.json:2: key 'mouthCues[0].end': missing", 1);
+    add(
+        "rhubarb-json-unknown-key", "Rhubarb JSON: a key Rhubarb does not write (a warning)",
+        [timingFile](const fs::path& d)
+        {
+          return timingFile(d, "hello.json",
+                            "{\"mouthCues\": [\n  {\"start\": 0.00, \"end\": 0.05, \"value\": "
+                            "\"X\",\n   \"weight\": 1}\n]}\n");
+        },
+        "hello.json:3: warning: key 'mouthCues[0].weight': not a key Rhubarb Lip Sync writes; "
+        "ignored",
+        0);
+    add(
+        "rhubarb-tsv-backwards", "Rhubarb TSV: a cue starting before the one above it",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.tsv", "0.00\tX\n0.11\tB\n0.05\tC\n0.18\tX\n"); },
+        "hello.tsv:3: column 1: the cue starts at 0.05 s, before the cue of line 2 (at 0.11 s): "
+        "the times must not decrease",
+        1);
+    add(
+        "rhubarb-tsv-empty-cue", "Rhubarb TSV: two cues at one time (a warning)",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.tsv", "0.00\tX\n0.05\tB\n0.05\tC\n0.18\tX\n"); },
+        "hello.tsv:2: warning: 1 cue(s) of no length (start = end), the first 'B' at 0.05 s: "
+        "kept, lasting no time",
+        0);
+    add(
+        "phonemes-overlap", "phoneme list: phones that overlap",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.phonemes", "0.05 0.11 h\n0.10 0.18 \xC9\x99\n"); },
+        "hello.phonemes:2: column 1: the phone starts at 0.1 s, before the phone of line 1 ends "
+        "(0.11 s): phones must be in time order and must not overlap",
+        1);
+    add(
+        "phonemes-bad-stress", "phoneme list: a stress that is not 0, 1 or 2",
+        [timingFile](const fs::path& d)
+        { return timingFile(d, "hello.phonemes", "0.26 0.44 o\xCA\x8A primary\n"); },
+        "hello.phonemes:1: column 4: expected a stress: 0 (unstressed), 1 (primary) or 2 "
+        "(secondary), found 'primary'",
+        1);
+    add(
+        "phonemes-not-utf8", "phoneme list: a symbol in another encoding than UTF-8 (Latin-1)",
+        [timingFile](const fs::path& d) { return timingFile(d, "hello.txt", "0.05 0.11 \xE6\n"); },
+        "hello.txt:1: column 3: the phoneme '\\xe6' is not UTF-8 text (a file in another "
+        "encoding?)",
+        1);
     add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },
