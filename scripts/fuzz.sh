@@ -24,6 +24,7 @@ targets=(fuzz_fap_reader fuzz_json_parse
   fuzz_face_json fuzz_face_build fuzz_influence_json fuzz_rigid_json fuzz_visemes_json
   fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json fuzz_lattice_json
   fuzz_arkit_json fuzz_oculus_visemes_json fuzz_capture_csv
+  fuzz_mbrola_pho fuzz_rhubarb_json fuzz_rhubarb_tsv fuzz_phoneme_list
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
@@ -72,7 +73,7 @@ data_file_of() {
 max_len_of() {
   case "$1" in
     fuzz_model_* | fuzz_head_mesh) echo 65536 ;;
-    fuzz_fap_reader | fuzz_obj_reader | fuzz_feature_points_json) echo 16384 ;;
+    fuzz_fap_reader | fuzz_obj_reader | fuzz_feature_points_json | fuzz_rhubarb_json) echo 16384 ;;
     fuzz_*_json | fuzz_face_build)
       local size
       size=$(stat -c %s "$(data_file_of "$1")")
@@ -87,6 +88,10 @@ dict_of() {
     fuzz_model_vtk) echo "$root/tests/fuzz/dict/vtk.dict" ;;
     fuzz_head_mesh) echo "$root/tests/fuzz/dict/head.dict" ;;
     fuzz_obj_reader) echo "$root/tests/fuzz/dict/obj.dict" ;;
+    fuzz_mbrola_pho) echo "$root/tests/fuzz/dict/pho.dict" ;;
+    fuzz_rhubarb_json) echo "$root/tests/fuzz/dict/rhubarb_json.dict" ;;
+    fuzz_rhubarb_tsv) echo "$root/tests/fuzz/dict/rhubarb_tsv.dict" ;;
+    fuzz_phoneme_list) echo "$root/tests/fuzz/dict/phonemes.dict" ;;
     *) echo "$root/tests/fuzz/dict/json.dict" ;;
   esac
 }
@@ -99,7 +104,7 @@ run_target() {
   mkdir -p "$corpus"
   # The current data file is a seed too (the committed copy may be older).
   case "$t" in
-    fuzz_feature_points_json) ;;
+    fuzz_feature_points_json | fuzz_rhubarb_json) ;;
     fuzz_*_json | fuzz_face_build) cp "$(data_file_of "$t")" "$corpus/current.json" ;;
   esac
   local start=$SECONDS status=0

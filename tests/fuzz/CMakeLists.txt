@@ -28,6 +28,15 @@ sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIE
 sfae_add_fuzzer(fuzz_feature_points_json fuzz_feature_points_json.cpp SFAE::Filters)
 # Face trackers' CSV (OpenFace 2, Live Link Face), and the Live Link CSV written back.
 sfae_add_fuzzer(fuzz_capture_csv fuzz_capture_csv.cpp SFAE::Filters)
+# Other tools' phoneme timings, one target per format (the file's extension picks the reader).
+function(sfae_add_timing_fuzzer name extension)
+  sfae_add_fuzzer(${name} fuzz_timing_file.cpp SFAE::Filters)
+  target_compile_definitions(${name} PRIVATE SFAE_FUZZ_EXTENSION="${extension}")
+endfunction()
+sfae_add_timing_fuzzer(fuzz_mbrola_pho .pho)
+sfae_add_timing_fuzzer(fuzz_rhubarb_json .json)
+sfae_add_timing_fuzzer(fuzz_rhubarb_tsv .tsv)
+sfae_add_timing_fuzzer(fuzz_phoneme_list .phonemes)
 
 foreach(ext vtp vtk)
   sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})
