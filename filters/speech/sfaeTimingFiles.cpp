@@ -228,8 +228,7 @@ void requirePhones(const PhonemeTrack& track, const TextSyntax& syntax)
 {
   if (track.phones.empty())
     throw InputError(track.source, 0,
-                     std::string("no phones: expected ") + syntax.rowExpected +
-                         "; the file holds only comments and blank lines, or nothing");
+                     std::string("no phones: expected ") + syntax.rowExpected + ", found none");
 }
 
 /// The field of `row` numbered `number` (from 1) as a phoneme symbol: UTF-8 text.

@@ -263,7 +263,8 @@ TEST(TimingFiles, WindowsLineEndsAndAByteOrderMarkReadAsTheSameFile)
   ASSERT_EQ(list.phones.size(), 4u);
   EXPECT_EQ(list.phones[3].symbol, "o\xCA\x8A");
   // A comment in another encoding (Latin-1 'é') is a comment: only symbols must be UTF-8.
-  expectPhones(sfae::speech::readTimingFile(scratch("latin1.pho", "; d\xE9" "but\na 100\n")),
+  expectPhones(sfae::speech::readTimingFile(scratch("latin1.pho", "; d\xE9"
+                                                                  "but\na 100\n")),
                {{0, 0.1, "a", 2}});
 }
 
@@ -358,7 +359,7 @@ const std::vector<BadCase>& badCases()
        "in milliseconds?"},
       {"word.pho", "; only comments\n\n#\n", 0,
        "no phones: expected lines 'SYMBOL DURATION [POSITION PITCH]...' (durations in "
-       "milliseconds); the file holds only comments and blank lines, or nothing"},
+       "milliseconds), found none"},
       {"word.pho", std::string("a 100\nb\0 100\n", 12), 2,
        "binary data (byte '\\x00') where text was expected (a MBROLA .pho file)"},
       {"word.pho", "a\xFF 100\n", 1,
@@ -381,8 +382,7 @@ const std::vector<BadCase>& badCases()
       {"cues.tsv", "0\ta\n", 1,
        "column 2: expected a Rhubarb mouth shape (A, B, C, D, E, F, G, H or X), found 'a'"},
       {"cues.tsv", "\n\n", 0,
-       "no phones: expected lines 'START<TAB>SHAPE' (times in seconds); the file holds only "
-       "comments and blank lines, or nothing"},
+       "no phones: expected lines 'START<TAB>SHAPE' (times in seconds), found none"},
       // Rhubarb JSON
       {"cues.json", "", 0, "empty file: expected a JSON object"},
       {"cues.json", "[]", 1,
@@ -440,8 +440,7 @@ const std::vector<BadCase>& badCases()
       {"list.txt", "0 0.1 \xC3\n", 1,
        "column 3: the phoneme '\\xc3' is not UTF-8 text (a file in another encoding?)"},
       {"list.txt", "# nothing but this\n", 0,
-       "no phones: expected lines 'START END PHONEME' (times in seconds); the file holds only "
-       "comments and blank lines, or nothing"},
+       "no phones: expected lines 'START END PHONEME' (times in seconds), found none"},
   };
   return cases;
 }
