@@ -129,14 +129,6 @@ std::optional<double> decimal(std::string_view token)
   return value + 0.0; // "-0" is time 0
 }
 
-/// A time in seconds, 0..kMaxSeconds.
-std::optional<double> seconds(std::string_view token)
-{
-  const auto value = decimal(token);
-  if (!value || !(*value >= 0 && *value <= kMaxSeconds)) return std::nullopt;
-  return value;
-}
-
 std::string column(std::size_t number)
 {
   return "column " + std::to_string(number) + ": ";
@@ -231,6 +223,19 @@ void requirePhones(const PhonemeTrack& track, const TextSyntax& syntax)
                      std::string("no phones: expected ") + syntax.rowExpected + ", found none");
 }
 
+/// The field of `row` numbered `number` (from 1) as a time in seconds, 0..kMaxSeconds; `what`
+/// names it in the message ("a start time").
+double timeAt(const TextRow& row, std::size_t number, const char* what, const std::string& path)
+{
+  const std::string_view field = row.fields[number - 1];
+  const auto value = decimal(field);
+  if (!value || !(*value >= 0 && *value <= kMaxSeconds))
+    throw InputError(path, row.number,
+                     column(number) + "expected " + what + " in seconds (0..86400), found " +
+                         quotedToken(field));
+  return *value;
+}
+
 /// The field of `row` numbered `number` (from 1) as a phoneme symbol: UTF-8 text.
 std::string symbolAt(const TextRow& row, std::size_t number, const std::string& path)
 {
@@ -272,59 +277,54 @@ PhonemeTrack parsePho(const std::string& text, const std::string& path)
   track.set = PhonemeSet::Sampa;
   track.source = path;
   double startMs = 0; // the phones follow one another: each starts where the one before ends
-  forEachRow(
-      text, path, kPhoSyntax,
-      [&](const TextRow& row)
-      {
-        const auto& f = row.fields;
-        Phone phone;
-        phone.line = row.number;
-        phone.symbol = symbolAt(row, 1, path);
-        const std::string expectedDuration =
-            column(2) + "expected a duration in milliseconds (a positive number), found ";
-        if (f.size() < 2)
-          throw InputError(path, row.number,
-                           expectedDuration + "nothing after the phoneme " + quotedToken(f[0]));
-        const auto ms = decimal(f[1]);
-        if (!ms || !(*ms > 0))
-          throw InputError(path, row.number, expectedDuration + quotedToken(f[1]));
-        // Pitch points come in pairs: a position in percent of the phone, a pitch in Hz.
-        // The face does not use them; they are checked so a broken line is not read as
-        // another phone's numbers.
-        if ((f.size() - 2) % 2 != 0)
-          throw InputError(path, row.number,
-                           column(f.size()) +
-                               "a pitch position without its pitch: after "
-                               "the duration come pairs POSITION PITCH "
-                               "(percent of the phone's duration, Hz), "
-                               "found " +
-                               std::to_string(f.size() - 2) + " number(s)");
-        for (std::size_t c = 2; c + 1 < f.size(); c += 2)
-        {
-          const auto position = decimal(f[c]);
-          if (!position || !(*position >= 0 && *position <= 100))
-            throw InputError(path, row.number,
-                             column(c + 1) +
-                                 "expected a position in percent of the phone's "
-                                 "duration (0..100), found " +
-                                 quotedToken(f[c]));
-          const auto pitch = decimal(f[c + 1]);
-          if (!pitch || !(*pitch > 0 && *pitch <= kMaxPitchHz))
-            throw InputError(path, row.number,
-                             column(c + 2) + "expected a pitch in Hz (a positive number up to " +
-                                 std::to_string(static_cast<int>(kMaxPitchHz)) + "), found " +
-                                 quotedToken(f[c + 1]));
-        }
-        if (!(startMs + *ms <= kMaxSeconds * 1000))
-          throw InputError(path, row.number,
-                           column(2) + "with this phone's " + quotedToken(f[1]) +
-                               " ms the phones last more than 24 hours: is this a "
-                               "duration in milliseconds?");
-        phone.start = startMs / 1000;
-        startMs += *ms;
-        phone.end = startMs / 1000;
-        addPhone(track, std::move(phone));
-      });
+  const auto readPhone = [&](const TextRow& row)
+  {
+    const auto& f = row.fields;
+    Phone phone;
+    phone.line = row.number;
+    phone.symbol = symbolAt(row, 1, path);
+    const std::string expectedDuration =
+        column(2) + "expected a duration in milliseconds (a positive number), found ";
+    if (f.size() < 2)
+      throw InputError(path, row.number,
+                       expectedDuration + "nothing after the phoneme " + quotedToken(f[0]));
+    const auto ms = decimal(f[1]);
+    if (!ms || !(*ms > 0)) throw InputError(path, row.number, expectedDuration + quotedToken(f[1]));
+    // Pitch points come in pairs: a position in percent of the phone, a pitch in Hz. The face
+    // does not use them; they are checked so a broken line is not read as another phone's numbers.
+    if ((f.size() - 2) % 2 != 0)
+      throw InputError(path, row.number,
+                       column(f.size()) +
+                           "a pitch position without its pitch: after the duration come pairs "
+                           "POSITION PITCH (percent of the phone's duration, Hz), found " +
+                           std::to_string(f.size() - 2) + " number(s)");
+    for (std::size_t c = 2; c + 1 < f.size(); c += 2)
+    {
+      const auto position = decimal(f[c]);
+      if (!position || !(*position >= 0 && *position <= 100))
+        throw InputError(path, row.number,
+                         column(c + 1) +
+                             "expected a position in percent of the phone's duration (0..100), "
+                             "found " +
+                             quotedToken(f[c]));
+      const auto pitch = decimal(f[c + 1]);
+      if (!pitch || !(*pitch > 0 && *pitch <= kMaxPitchHz))
+        throw InputError(path, row.number,
+                         column(c + 2) + "expected a pitch in Hz (a positive number up to " +
+                             std::to_string(static_cast<int>(kMaxPitchHz)) + "), found " +
+                             quotedToken(f[c + 1]));
+    }
+    if (!(startMs + *ms <= kMaxSeconds * 1000))
+      throw InputError(path, row.number,
+                       column(2) + "with this phone's " + quotedToken(f[1]) +
+                           " ms the phones last more than 24 hours: is this a duration in "
+                           "milliseconds?");
+    phone.start = startMs / 1000;
+    startMs += *ms;
+    phone.end = startMs / 1000;
+    addPhone(track, std::move(phone));
+  };
+  forEachRow(text, path, kPhoSyntax, readPhone);
   requirePhones(track, kPhoSyntax);
   track.duration = track.phones.back().end;
   return track;
@@ -343,36 +343,31 @@ PhonemeTrack parseRhubarbTsv(const std::string& text, const std::string& path,
   PhonemeTrack track;
   track.set = PhonemeSet::Rhubarb;
   track.source = path;
-  forEachRow(text, path, kTsvSyntax,
-             [&](const TextRow& row)
-             {
-               const auto& f = row.fields;
-               if (f.size() != 2)
-                 throw InputError(path, row.number,
-                                  "expected two columns, START (seconds) and SHAPE, found " +
-                                      std::to_string(f.size()));
-               const auto start = seconds(f[0]);
-               if (!start)
-                 throw InputError(path, row.number,
-                                  column(1) + "expected a start time in seconds (0..86400), " +
-                                      "found " + quotedToken(f[0]));
-               if (!track.phones.empty() && *start < track.phones.back().start)
-                 throw InputError(path, row.number,
-                                  column(1) + "the cue starts at " + secondsText(*start) +
-                                      ", before the cue of line " +
-                                      std::to_string(track.phones.back().line) + " (at " +
-                                      secondsText(track.phones.back().start) +
-                                      "): the times must not decrease");
-               if (!isRhubarbShape(f[1]))
-                 throw InputError(path, row.number,
-                                  column(2) + "expected a Rhubarb mouth shape (" +
-                                      kRhubarbShapeList + "), found " + quotedToken(f[1]));
-               Phone phone;
-               phone.line = row.number;
-               phone.start = phone.end = *start;
-               phone.symbol = std::string(f[1]);
-               addPhone(track, std::move(phone));
-             });
+  const auto readCue = [&](const TextRow& row)
+  {
+    const auto& f = row.fields;
+    if (f.size() != 2)
+      throw InputError(path, row.number,
+                       "expected two columns, START (seconds) and SHAPE, found " +
+                           std::to_string(f.size()));
+    const double start = timeAt(row, 1, "a start time", path);
+    if (!track.phones.empty() && start < track.phones.back().start)
+      throw InputError(path, row.number,
+                       column(1) + "the cue starts at " + secondsText(start) +
+                           ", before the cue of line " + std::to_string(track.phones.back().line) +
+                           " (at " + secondsText(track.phones.back().start) +
+                           "): the times must not decrease");
+    if (!isRhubarbShape(f[1]))
+      throw InputError(path, row.number,
+                       column(2) + "expected a Rhubarb mouth shape (" + kRhubarbShapeList +
+                           "), found " + quotedToken(f[1]));
+    Phone phone;
+    phone.line = row.number;
+    phone.start = phone.end = start;
+    phone.symbol = std::string(f[1]);
+    addPhone(track, std::move(phone));
+  };
+  forEachRow(text, path, kTsvSyntax, readCue);
   requirePhones(track, kTsvSyntax);
   // Each cue lasts until the next one starts; the last one closes the track.
   EmptyPhones empty;
@@ -397,10 +392,10 @@ PhonemeTrack parseRhubarbTsv(const std::string& text, const std::string& path,
 /// A time in seconds, 0..kMaxSeconds, from a JSON value.
 double jsonSeconds(const JsonValue& value)
 {
-  if (!value.isNumber() || !std::isfinite(value.json().get<double>()) ||
-      !(value.json().get<double>() >= 0 && value.json().get<double>() <= kMaxSeconds))
+  const double seconds = value.isNumber() ? value.json().get<double>() : std::nan("");
+  if (!(seconds >= 0 && seconds <= kMaxSeconds))
     value.fail("a time in seconds (0..86400), got " + JsonValue::describe(value.json()));
-  return value.json().get<double>() + 0.0;
+  return seconds + 0.0; // -0 is time 0
 }
 
 // Keys Rhubarb does not write are ignored, with one warning naming the first. The data-file
@@ -513,61 +508,47 @@ PhonemeTrack parsePhonemeList(const std::string& text, const std::string& path,
   track.set = PhonemeSet::Ipa;
   track.source = path;
   EmptyPhones empty;
-  forEachRow(text, path, kListSyntax,
-             [&](const TextRow& row)
-             {
-               const auto& f = row.fields;
-               if (f.size() < 3 || f.size() > 4)
-                 throw InputError(path, row.number,
-                                  "expected START END PHONEME [STRESS] (times in seconds), "
-                                  "found " +
-                                      std::to_string(f.size()) + " column(s)");
-               Phone phone;
-               phone.line = row.number;
-               const auto start = seconds(f[0]);
-               if (!start)
-                 throw InputError(path, row.number,
-                                  column(1) + "expected a start time in seconds (0..86400), " +
-                                      "found " + quotedToken(f[0]));
-               const auto end = seconds(f[1]);
-               if (!end)
-                 throw InputError(path, row.number,
-                                  column(2) + "expected an end time in seconds (0..86400), " +
-                                      "found " + quotedToken(f[1]));
-               if (*end < *start)
-                 throw InputError(path, row.number,
-                                  column(2) + "the phone ends at " + secondsText(*end) +
-                                      ", before it starts (" + secondsText(*start) + ")");
-               if (!track.phones.empty() && *start < track.phones.back().end)
-                 throw InputError(path, row.number,
-                                  column(1) + "the phone starts at " + secondsText(*start) +
-                                      ", before the phone of line " +
-                                      std::to_string(track.phones.back().line) + " ends (" +
-                                      secondsText(track.phones.back().end) +
-                                      "): phones must be in time order and must not overlap");
-               phone.start = *start;
-               phone.end = *end;
-               phone.symbol = symbolAt(row, 3, path);
-               // The stress digits of the CMU dictionary and ARPAbet: 0 none, 1 primary, 2
-               // secondary.
-               if (f.size() == 4)
-               {
-                 if (f[3] == "0")
-                   phone.stress = Stress::Unstressed;
-                 else if (f[3] == "1")
-                   phone.stress = Stress::Primary;
-                 else if (f[3] == "2")
-                   phone.stress = Stress::Secondary;
-                 else
-                   throw InputError(path, row.number,
-                                    column(4) +
-                                        "expected a stress: 0 (unstressed), 1 (primary) or 2 "
-                                        "(secondary), found " +
-                                        quotedToken(f[3]));
-               }
-               if (phone.end == phone.start) empty.note(phone);
-               addPhone(track, std::move(phone));
-             });
+  const auto readPhone = [&](const TextRow& row)
+  {
+    const auto& f = row.fields;
+    if (f.size() < 3 || f.size() > 4)
+      throw InputError(path, row.number,
+                       "expected START END PHONEME [STRESS] (times in seconds), found " +
+                           std::to_string(f.size()) + " column(s)");
+    Phone phone;
+    phone.line = row.number;
+    phone.start = timeAt(row, 1, "a start time", path);
+    phone.end = timeAt(row, 2, "an end time", path);
+    if (phone.end < phone.start)
+      throw InputError(path, row.number,
+                       column(2) + "the phone ends at " + secondsText(phone.end) +
+                           ", before it starts (" + secondsText(phone.start) + ")");
+    if (!track.phones.empty() && phone.start < track.phones.back().end)
+      throw InputError(path, row.number,
+                       column(1) + "the phone starts at " + secondsText(phone.start) +
+                           ", before the phone of line " +
+                           std::to_string(track.phones.back().line) + " ends (" +
+                           secondsText(track.phones.back().end) +
+                           "): phones must be in time order and must not overlap");
+    phone.symbol = symbolAt(row, 3, path);
+    // The stress digits of the CMU dictionary and ARPAbet: 0 none, 1 primary, 2 secondary.
+    if (f.size() == 4)
+    {
+      if (f[3] == "0")
+        phone.stress = Stress::Unstressed;
+      else if (f[3] == "1")
+        phone.stress = Stress::Primary;
+      else if (f[3] == "2")
+        phone.stress = Stress::Secondary;
+      else
+        throw InputError(path, row.number,
+                         column(4) + "expected a stress: 0 (unstressed), 1 (primary) or 2 " +
+                             "(secondary), found " + quotedToken(f[3]));
+    }
+    if (phone.end == phone.start) empty.note(phone);
+    addPhone(track, std::move(phone));
+  };
+  forEachRow(text, path, kListSyntax, readPhone);
   requirePhones(track, kListSyntax);
   empty.report(path, "phone", warnings);
   track.duration = track.phones.back().end;
