@@ -1,5 +1,8 @@
-// sfae convert: between MPEG-4 FAP files and the animation files of face trackers.
+// sfae convert: between MPEG-4 FAP files and the animation files of face trackers and lip-sync
+// tools.
 //   face-capture CSV (OpenFace 2, Live Link Face) -> .fap, resampled to --fps
+//   phoneme timings (MBROLA .pho, Rhubarb Lip Sync JSON/TSV, a plain phoneme list) -> .fap,
+//     through the coarticulation of sfae speak
 //   .fap -> Live Link Face CSV (each frame fitted to ARKit's 52 shapes, head and eye angles)
 #include "sfaeCaptureCsv.h"
 #include "sfaeCommand.h"
@@ -8,6 +11,8 @@
 #include "sfaeFapFile.h"
 #include "sfaeFrameOptions.h"
 #include "sfaeHighLevelFaps.h"
+#include "sfaeSpeechOptions.h"
+#include "sfaeTimingFiles.h"
 
 #include <filesystem>
 #include <iostream>
@@ -25,6 +30,7 @@ struct ConvertOptions
   double fps = 25;
   double inputFps = 0;
   FrameOptions decoding; ///< how a .fap input is decoded
+  SpeechOptions speech;  ///< how a timing file becomes FAPs
 };
 
 int run(const ConvertOptions& o)
@@ -48,6 +54,23 @@ int run(const ConvertOptions& o)
               << (format == CaptureFormat::OpenFace ? "OpenFace" : "Live Link Face") << ")\n";
     return 0;
   }
+  if (speech::isTimingFile(o.in))
+  {
+    if (outExt != ".fap")
+      throw std::runtime_error(o.out + ": phoneme timings convert to a .fap file (--out X.fap)");
+    const speech::PhonemeTrack track = speech::readTimingFile(o.in, &warnings);
+    SpeechOptions so = o.speech;
+    so.fps = o.fps;
+    const FapSequence seq =
+        so.animate(track, track.duration, fs::path(o.in).filename().string(), &warnings);
+    for (const Warning& w : warnings)
+      std::cerr << w.text() << "\n";
+    writeFapFile(o.out, seq);
+    std::cout << "wrote " << o.out << " (" << seq.size() << " frames at " << seq.fps
+              << " fps, from " << track.phones.size() << " "
+              << (track.set == speech::PhonemeSet::Rhubarb ? "mouth cues" : "phonemes") << ")\n";
+    return 0;
+  }
   if (inExt == ".fap")
   {
     if (outExt != ".csv")
@@ -67,7 +90,9 @@ int run(const ConvertOptions& o)
               << seq.size() << " frames)\n";
     return 0;
   }
-  throw std::runtime_error(o.in + ": expected a .csv (OpenFace, Live Link Face) or a .fap file");
+  throw std::runtime_error(o.in + ": expected a .csv (OpenFace, Live Link Face), phoneme timings "
+                                  "(.pho, Rhubarb .json or .tsv, a .txt phoneme list) or a .fap "
+                                  "file");
 }
 
 CommandRegistrar reg(
@@ -75,9 +100,11 @@ CommandRegistrar reg(
     {
       auto opts = std::make_shared<ConvertOptions>();
       CLI::App* cmd = app.add_subcommand(
-          "convert", "convert a face tracker's CSV (OpenFace 2, Live Link Face) to a .fap file, "
-                     "or a .fap file to Live Link Face CSV");
-      cmd->add_option("in", opts->in, "the file to convert (.csv or .fap)")->required();
+          "convert", "convert a face tracker's CSV (OpenFace 2, Live Link Face) or phoneme "
+                     "timings (MBROLA .pho, Rhubarb Lip Sync .json/.tsv, a phoneme list) to a "
+                     ".fap file, or a .fap file to Live Link Face CSV");
+      cmd->add_option("in", opts->in, "the file to convert (.csv, .pho, .json, .tsv, .txt or .fap)")
+          ->required();
       cmd->add_option("--out,-o", opts->out, "the file to write (.fap or .csv)")->required();
       cmd->add_option("--fps", opts->fps, "the .fap file's rate (default 25)")
           ->check(CLI::Range(1.0, 1000.0));
@@ -85,6 +112,7 @@ CommandRegistrar reg(
                       "Live Link Face's rate, when its timecodes do not show it (default 60)")
           ->check(CLI::Range(1.0, 1000.0));
       opts->decoding.addDecodingOptions(cmd); // reading a .fap file
+      opts->speech.addTo(cmd);                // from phoneme timings
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace

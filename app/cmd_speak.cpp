@@ -26,22 +26,36 @@ struct SpeakOptions
   bool listVoices = false;
 };
 
-/// The phones as a plain phoneme list ("START END PHONEME STRESS"), the format sfae convert reads.
+/// The phones as a plain phoneme list ("START END PHONEME [STRESS]", examples/docs/speech.md),
+/// the format sfae convert reads: pauses as "_", phones shorter than a millisecond left out.
 std::string phonemeList(const speech::PhonemeTrack& track)
 {
   std::ostringstream s;
   s << "# sfae speak: " << track.source
-    << ", IPA; START END (s) PHONEME STRESS (1 primary, 2 "
-       "secondary, 0 unstressed, - not known)\n";
+    << "; START END (s) PHONEME (IPA) STRESS (1 primary, "
+       "2 secondary, 0 unstressed; none: a pause)\n";
   s << std::fixed << std::setprecision(3);
   for (const speech::Phone& p : track.phones)
   {
-    const char* stress = p.stress == speech::Stress::Primary      ? "1"
-                         : p.stress == speech::Stress::Secondary  ? "2"
-                         : p.stress == speech::Stress::Unstressed ? "0"
-                                                                  : "-";
-    s << p.start << ' ' << p.end << ' ' << (p.symbol.empty() ? "_" : p.symbol) << ' ' << stress
-      << '\n';
+    // Times are written to the millisecond: a phone shorter than that would read back as one
+    // of no length.
+    if (std::llround(p.end * 1000) <= std::llround(p.start * 1000)) continue;
+    s << p.start << ' ' << p.end << ' ' << (p.symbol.empty() ? "_" : p.symbol);
+    switch (p.stress)
+    {
+    case speech::Stress::Primary:
+      s << " 1";
+      break;
+    case speech::Stress::Secondary:
+      s << " 2";
+      break;
+    case speech::Stress::Unstressed:
+      s << " 0";
+      break;
+    case speech::Stress::Unknown:
+      break;
+    }
+    s << '\n';
   }
   return s.str();
 }

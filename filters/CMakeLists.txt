@@ -64,7 +64,8 @@ set(sfae_filter_sources
   speech/sfaeNonVerbal.cpp
   speech/sfaePhonemeTable.cpp
   speech/sfaePhonemeTrack.cpp
-  speech/sfaeSpeechModel.cpp)
+  speech/sfaeSpeechModel.cpp
+  speech/sfaeTimingFiles.cpp)
 set(sfae_filter_private_headers
   algorithms/sfaeArrayRecycler.h
   algorithms/sfaeFilterOutput.h
@@ -108,7 +109,8 @@ set(sfae_filter_private_headers
   speech/sfaeNonVerbal.h
   speech/sfaePhonemeTable.h
   speech/sfaePhonemeTrack.h
-  speech/sfaeSpeechModel.h)
+  speech/sfaeSpeechModel.h
+  speech/sfaeTimingFiles.h)
 vtk_module_add_module(SFAE::Filters
   CLASSES ${sfae_filter_classes}
   HEADERS ${sfae_filter_public_headers}

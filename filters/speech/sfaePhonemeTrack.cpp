@@ -2,6 +2,7 @@
 
 namespace sfae::speech
 {
+
 const char* phonemeSetName(PhonemeSet set)
 {
   switch (set)
@@ -15,6 +16,8 @@ const char* phonemeSetName(PhonemeSet set)
   case PhonemeSet::Viseme:
     return "viseme";
   }
-  return "ipa";
+  // Only a value cast from an integer outside the enumeration gets here.
+  return "unknown";
 }
+
 } // namespace sfae::speech

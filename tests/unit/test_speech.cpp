@@ -9,6 +9,7 @@
 #include "sfaeCoarticulation.h"
 #include "sfaeDataPath.h"
 #include "sfaeEspeak.h"
+#include "sfaeFapFile.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeNonVerbal.h"
 #include "sfaePhonemeTable.h"
@@ -391,5 +392,31 @@ TEST(SpeakCli, BadInputIsAClearErrorAndWritesNothing)
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_TRUE(fs::is_empty(dir)) << c.args << ": nothing written";
   }
+}
+} // namespace
+
+namespace
+{
+TEST(SpeakCli, ItsPhonemeListConvertsToTheSameLips)
+{
+  // sfae speak --phonemes writes what sfae convert reads; both go through one coarticulation,
+  // so the lips agree to the rounding of the list's millisecond times.
+  const fs::path dir = sfae::test::scratchDir("speak_roundtrip");
+  const auto q = [&](const char* name) { return sfae::test::shellQuote((dir / name).string()); };
+  const auto a = sfae::test::runSfae("speak 'Papa paid for the movie.' --still --out " +
+                                     q("speak.fap") + " --phonemes " + q("talk.txt"));
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto b =
+      sfae::test::runSfae("convert " + q("talk.txt") + " --still --out " + q("convert.fap"));
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_EQ(b.err, "") << "no warnings: every phoneme of the list is known";
+  const sfae::FapSequence x = sfae::readFapFile((dir / "speak.fap").string()).sequence;
+  const sfae::FapSequence y = sfae::readFapFile((dir / "convert.fap").string()).sequence;
+  ASSERT_NEAR(double(x.size()), double(y.size()), 1);
+  double worst = 0;
+  for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k)
+    for (int n = 3; n <= sfae::kNumFaps; ++n)
+      worst = std::max(worst, std::abs(x.frames[k][n] - y.frames[k][n]));
+  EXPECT_LE(worst, 8) << "FAP units";
 }
 } // namespace
