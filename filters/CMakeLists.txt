@@ -4,7 +4,7 @@
 #   face/        the generator of the built-in neutral face (plain C++: vertices, triangles, labels)
 #   rig/         the deformation maths (no VTK data model) and the derivation of a loaded head's rig
 #   config/      the readers of the data files: the rig, influence, feature points, effect calibration
-#   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
+#   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF, WAV
 #   checks/      the model checks and the fold checker
 #   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
 # Public (installed, for a downstream find_package(SFAE)): the algorithm classes (among them
@@ -52,6 +52,7 @@ set(sfae_filter_sources
   io/sfaeModelLoader.cpp
   io/sfaeObjReader.cpp
   io/sfaePlyHeader.cpp
+  io/sfaeWavFile.cpp
   rig/sfaeDerivedRig.cpp
   rig/sfaeHighLevelFaps.cpp
   rig/sfaeRigModel.cpp
@@ -86,6 +87,7 @@ set(sfae_filter_private_headers
   io/sfaeModelLoader.h
   io/sfaeObjReader.h
   io/sfaePlyHeader.h
+  io/sfaeWavFile.h
   rig/sfaeDerivedRig.h
   rig/sfaeDerivedRigSteps.h
   rig/sfaeHighLevelFaps.h

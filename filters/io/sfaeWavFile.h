@@ -30,4 +30,9 @@ SFAEFILTERS_EXPORT WavAudio readWav(const std::string& path);
 /// Writes 16-bit PCM WAV atomically (sfae::writeFileAtomically). Throws std::runtime_error.
 SFAEFILTERS_EXPORT void writeWav(const std::string& path, const WavAudio& audio);
 
+/// The audio from `start` seconds for `seconds` (both rounded to whole sample frames), silence
+/// where that lies outside the recording: what goes with a stretch of a FAP stream whose time 0
+/// is the audio's.
+SFAEFILTERS_EXPORT WavAudio audioSegment(const WavAudio& audio, double start, double seconds);
+
 } // namespace sfae
