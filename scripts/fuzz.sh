@@ -23,7 +23,7 @@ build=${SFAE_ASAN_BUILD_DIR:-build-asan}
 targets=(fuzz_fap_reader fuzz_json_parse
   fuzz_face_json fuzz_face_build fuzz_influence_json fuzz_rigid_json fuzz_visemes_json
   fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json fuzz_lattice_json
-  fuzz_arkit_json fuzz_oculus_visemes_json fuzz_capture_csv
+  fuzz_arkit_json fuzz_oculus_visemes_json fuzz_capture_csv fuzz_wav
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
@@ -87,6 +87,7 @@ dict_of() {
     fuzz_model_vtk) echo "$root/tests/fuzz/dict/vtk.dict" ;;
     fuzz_head_mesh) echo "$root/tests/fuzz/dict/head.dict" ;;
     fuzz_obj_reader) echo "$root/tests/fuzz/dict/obj.dict" ;;
+    fuzz_wav) echo "$root/tests/fuzz/dict/wav.dict" ;;
     *) echo "$root/tests/fuzz/dict/json.dict" ;;
   esac
 }

@@ -28,6 +28,8 @@ sfae_add_fuzzer(fuzz_obj_reader fuzz_obj_reader.cpp SFAE::Filters ${VTK_LIBRARIE
 sfae_add_fuzzer(fuzz_feature_points_json fuzz_feature_points_json.cpp SFAE::Filters)
 # Face trackers' CSV (OpenFace 2, Live Link Face), and the Live Link CSV written back.
 sfae_add_fuzzer(fuzz_capture_csv fuzz_capture_csv.cpp SFAE::Filters)
+# WAV audio (what sfae render muxes and the viewer plays), and what writeWav writes back.
+sfae_add_fuzzer(fuzz_wav fuzz_wav.cpp SFAE::Filters)
 
 foreach(ext vtp vtk)
   sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})
