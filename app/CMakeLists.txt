@@ -8,6 +8,7 @@ add_executable(sfae
   cmd_render.cpp
   cmd_view.cpp
   info_model.cpp
+  sfaeAudioOption.cpp
   sfaeEffectSwitches.cpp
   sfaeFrameOptions.cpp
   sfaeFrameWriter.cpp
@@ -17,7 +18,8 @@ add_executable(sfae
   sfaeLookOptions.cpp
   sfaeModelOption.cpp
   sfaePngEncoder.cpp
-  sfaeProgress.cpp)
+  sfaeProgress.cpp
+  sfaeVideoEncoder.cpp)
 target_link_libraries(sfae PRIVATE sfae_core SFAE::Filters SFAE::Widgets CLI11::CLI11 nlohmann_json::nlohmann_json
   PNG::PNG glm::glm ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
 # TIFF and EXR go through a plugin that sfae loads when asked for (oiio/sfaeOiioEncoder.h).

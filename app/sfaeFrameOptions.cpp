@@ -216,8 +216,14 @@ std::vector<std::size_t> FrameOptions::selectFrames(const std::string& spec, std
   return out;
 }
 
-FapSequence FrameOptions::resolve(std::vector<Warning>* warnings) const
+FapSequence FrameOptions::resolve(std::vector<Warning>* warnings, StreamSpan* span) const
 {
+  const auto noteSpan = [span](const FapSequence& all, const FapSequence& selected)
+  {
+    if (!span || all.empty() || selected.empty()) return;
+    span->start = (selected.frames.front().frameNumber - all.frames.front().frameNumber) / all.fps;
+    span->fileDuration = all.duration();
+  };
   FapSequence seq;
   if (!fapFile.empty() && !anim.empty())
     throw std::runtime_error("give either --fap or --anim, not both");
@@ -230,6 +236,7 @@ FapSequence FrameOptions::resolve(std::vector<Warning>* warnings) const
     seq.frames.clear();
     for (std::size_t i : selectFrames(frames, all.size()))
       seq.frames.push_back(all.frames[i]);
+    noteSpan(all, seq);
   }
   else if (!fapFile.empty())
   {
@@ -244,6 +251,7 @@ FapSequence FrameOptions::resolve(std::vector<Warning>* warnings) const
     seq.frames.clear();
     for (std::size_t i : selectFrames(frames, r.sequence.size()))
       seq.frames.push_back(r.sequence.frames[i]);
+    noteSpan(r.sequence, seq);
   }
   else
   {

@@ -12,6 +12,14 @@
 namespace sfae::app
 {
 
+/// Where the frames a command plays lie in their stream file: what audio recorded with the whole
+/// file needs to stay in step with a --frames selection.
+struct StreamSpan
+{
+  double start = 0;        ///< seconds from the file's first frame to the first selected one
+  double fileDuration = 0; ///< seconds, the whole file (FapSequence::duration)
+};
+
 struct FrameOptions
 {
   std::string fapFile;
@@ -42,8 +50,9 @@ struct FrameOptions
 
   /// The frames to produce: the selected frames of the file, or one frame built from --set,
   /// --shape, --viseme and --expression (which also apply on top of each file frame). Warnings of
-  /// the reader go to `warnings`. Throws InputError / std::runtime_error with a clear message.
-  FapSequence resolve(std::vector<Warning>* warnings = nullptr) const;
+  /// the reader go to `warnings`; where the selection lies in the file to `span`. Throws
+  /// InputError / std::runtime_error with a clear message.
+  FapSequence resolve(std::vector<Warning>* warnings = nullptr, StreamSpan* span = nullptr) const;
   /// Indices into the file's frames selected by --frames (all of them for "all").
   static std::vector<std::size_t> selectFrames(const std::string& spec, std::size_t count);
 };

@@ -5,7 +5,9 @@
 namespace sfae::app
 {
 
-FrameWriter::FrameWriter() : Worker([this] { this->work(); }) {}
+FrameWriter::FrameWriter() : FrameWriter(writeImage) {}
+
+FrameWriter::FrameWriter(Sink sink) : Write(std::move(sink)), Worker([this] { this->work(); }) {}
 
 FrameWriter::~FrameWriter()
 {
@@ -64,7 +66,7 @@ void FrameWriter::work()
     std::exception_ptr error;
     try
     {
-      writeImage(image, path);
+      this->Write(image, path);
     }
     catch (...)
     {

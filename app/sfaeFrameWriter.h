@@ -1,5 +1,6 @@
 // Writes the frames of a batch render on a worker thread, so encoding frame k (PNG deflate is a
-// fifth of a frame's cost) runs while the renderer draws frame k+1.
+// fifth of a frame's cost; an MP4 frame goes down ffmpeg's pipe) runs while the renderer draws
+// frame k+1.
 #pragma once
 
 #include "sfaeImageOutput.h"
@@ -7,6 +8,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -17,7 +19,10 @@ namespace sfae::app
 class FrameWriter
 {
 public:
+  /// What the worker does with each picture: writeImage(image, path) unless told otherwise.
+  using Sink = std::function<void(const RgbImage& image, const std::string& path)>;
   FrameWriter();
+  explicit FrameWriter(Sink sink);
   /// Waits for the frame in hand; an error it hit is not reported from here (call finish()).
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
@@ -36,6 +41,7 @@ private:
   void work();
   void rethrowError();
 
+  Sink Write;
   mutable std::mutex Mutex;
   std::condition_variable Changed;
   RgbImage Pending;
