@@ -1,4 +1,5 @@
 // sfae view: the interactive viewer (falls back to a rendered picture when there is no display).
+#include "sfaeAudioOption.h"
 #include "sfaeCommand.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceViewer.h"
@@ -30,6 +31,7 @@ struct ViewOptions
   int selectFap = 0;
   int page = 0;
   bool help = false;
+  AudioOption audio;
 };
 
 int run(const ViewOptions& o)
@@ -47,9 +49,22 @@ int run(const ViewOptions& o)
     throw std::runtime_error("--size " + o.size + ": expected WIDTHxHEIGHT, at least 320x240");
   const CameraPreset preset = o.look.cameraPreset();
   const ShadingMode shading = o.look.shadingMode();
+  if (o.audio.given() && o.frame.streamFile().empty())
+  {
+    std::cerr << "sfae: error: --audio " << o.audio.file
+              << ": the sound plays with a stream: give --fap FILE (or --anim FILE)\n";
+    return 2;
+  }
   std::vector<Warning> warnings;
   FapSequence seq;
-  if (o.frame.posed()) seq = o.frame.resolve(&warnings);
+  StreamSpan span;
+  if (o.frame.posed()) seq = o.frame.resolve(&warnings, &span);
+  WavAudio audio;
+  if (o.audio.given())
+    audio =
+        o.audio.load(span.fileDuration, seq.fps,
+                     "playback keeps the stream's length; the rest of the sound is not heard",
+                     "playback keeps the stream's length, silent after the sound ends", warnings);
   for (const auto& wr : warnings)
     std::cerr << wr.text() << "\n";
 
@@ -65,6 +80,8 @@ int run(const ViewOptions& o)
   FaceViewer viewer(*pipeline, vo);
   if (!o.frame.streamFile().empty())
     viewer.setSequence(seq, std::filesystem::path(o.frame.streamFile()).filename().string());
+  if (o.audio.given())
+    viewer.setAudio(audio, span.start);
   else if (!seq.empty())
     viewer.setPose(seq.frames.front()); // posed from --set / --viseme / --expression
   if (o.selectFap) viewer.selectFap(o.selectFap);
@@ -127,6 +144,7 @@ CommandRegistrar reg(
       cmd->add_option("--page", opts->page, "slider page (FAP group) at start")
           ->check(CLI::Range(1, 10));
       cmd->add_flag("--help-overlay", opts->help, "show the key help at start");
+      opts->audio.addTo(cmd, "a WAV file to play with --fap: the face follows its clock");
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });
 } // namespace

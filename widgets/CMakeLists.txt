@@ -5,6 +5,7 @@ vtk_module_add_module(SFAE::Widgets
   CLASSES
     vtkSFAEFapSliderPanel
   SOURCES
+    sfaeAudioClock.cpp
     sfaeBackgroundCache.cpp
     sfaeFaceScene.cpp
     sfaeFaceViewer.cpp
@@ -14,6 +15,7 @@ vtk_module_add_module(SFAE::Widgets
     sfaeViewerInteractor.cpp
     sfaeViewerWindow.cpp
   PRIVATE_HEADERS
+    sfaeAudioClock.h
     sfaeBackgroundCache.h
     sfaeFaceScene.h
     sfaeFaceViewer.h
@@ -25,3 +27,7 @@ vtk_module_add_module(SFAE::Widgets
 # sfaeViewerWindow swaps the viewer window's buffers itself (glXSwapBuffers).
 find_package(OpenGL REQUIRED COMPONENTS GLX)
 vtk_module_link(SFAE::Widgets PRIVATE OpenGL::GLX)
+# The viewer's audio clock (sfaeAudioClock.cpp) plays a FAP stream's WAV through SDL2's audio
+# (Debian's libsdl2-dev).
+find_package(SDL2 REQUIRED)
+vtk_module_link(SFAE::Widgets PRIVATE SDL2::SDL2)

@@ -1,5 +1,6 @@
 #include "sfaeFaceViewer.h"
 
+#include "sfaeAudioClock.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFapFile.h"
 #include "sfaeKeyBindings.h"
@@ -125,6 +126,10 @@ struct FaceViewer::Internals
   bool HasSequence = false;
   bool Playing = false;
   double PlayTime = 0; // seconds into the sequence
+  // With a sound, its device is the clock: the time comes from the samples it has consumed.
+  std::unique_ptr<AudioClock> Audio;
+  double AudioStart = 0;    // where the sequence's time 0 lies in the audio, seconds
+  bool LoopRunning = false; // the sound plays only while the event loop shows the face
   std::size_t Frame = 0;
   int SelectedFap = 3;
   bool GroupEllipsoids = false;
@@ -137,6 +142,64 @@ struct FaceViewer::Internals
   double MeasuredFps = 0;
 
   Internals(FacePipeline& p, const ViewerOptions& o) : Pipeline(p), Options(o) {}
+
+  /// Plays or stops; the sound plays while the face does and the event loop runs.
+  void setPlaying(bool on)
+  {
+    Playing = on;
+    if (!Audio) return;
+    const bool sound = Playing && LoopRunning;
+    if (sound && !Audio->running())
+    {
+      Audio->seek(AudioStart + PlayTime);
+      Audio->resume();
+    }
+    else if (!sound && Audio->running())
+      Audio->pause();
+  }
+
+  /// Moves playback to `t` seconds into the sequence, the sound with it.
+  void setPlayTime(double t)
+  {
+    PlayTime = t;
+    if (Audio) Audio->seek(AudioStart + t);
+  }
+
+  /// The end of the sequence: back to its start when looping (the sound too), else stop there.
+  /// Returns whether playback goes on.
+  bool wrapAtEnd()
+  {
+    const double total = Sequence.duration();
+    if (PlayTime < total) return true;
+    if (Options.loop && total > 0)
+    {
+      setPlayTime(std::fmod(PlayTime, total));
+      return true;
+    }
+    PlayTime = total;
+    setPlaying(false);
+    return false;
+  }
+
+  /// Shows the frame in effect at PlayTime (renders only when it changed or playback stopped).
+  void showPlayTime()
+  {
+    const std::size_t f = Sequence.frameAtTime(PlayTime);
+    if (f != Frame || !Playing)
+    {
+      showFrame(f);
+      refresh();
+    }
+  }
+
+  /// A tick of playback with a sound: the face goes where the sound's clock is.
+  void followAudio()
+  {
+    if (!HasSequence || !Playing) return;
+    PlayTime = Audio->position() - AudioStart;
+    wrapAtEnd();
+    showPlayTime();
+  }
 
   void applyFrame(const FapFrame& f)
   {
@@ -158,11 +221,11 @@ struct FaceViewer::Internals
   {
     char buf[256];
     if (HasSequence)
-      std::snprintf(buf, sizeof buf, "%s | %s | frame %zu/%zu (#%d) | %.3g fps%s%s | %s",
+      std::snprintf(buf, sizeof buf, "%s | %s | frame %zu/%zu (#%d) | %.3g fps%s%s%s | %s",
                     Options.modelName.c_str(), SequenceName.c_str(), Frame + 1, Sequence.size(),
                     Sequence.empty() ? 0 : Sequence.frames[Frame].frameNumber, Sequence.fps,
                     Playing ? " | playing" : " | paused", Options.loop ? " | loop" : "",
-                    shadingModeName(Scene.shading()));
+                    Audio ? " | audio" : "", shadingModeName(Scene.shading()));
     else
       std::snprintf(buf, sizeof buf, "%s | FAP %d %s selected | %s | %s: help",
                     Options.modelName.c_str(), SelectedFap,
@@ -367,14 +430,18 @@ struct FaceViewer::Internals
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - self->LastTick).count();
     self->LastTick = now;
-    if (self->Playing) self->Self->advance(dt);
+    if (!self->Playing) return;
+    if (self->Audio)
+      self->followAudio();
+    else
+      self->Self->advance(dt);
   }
 
   static void onPanel(vtkObject*, unsigned long, void* cd, void* call)
   {
     auto* self = static_cast<Internals*>(cd);
     const int n = *static_cast<int*>(call);
-    self->Playing = false;
+    self->setPlaying(false);
     if (n > 2) self->SelectedFap = n;
     self->Pipeline.setFrame(self->Panel->GetFrame());
     self->suspendFxaaForDrag();
@@ -386,9 +453,9 @@ struct FaceViewer::Internals
     auto* self = static_cast<Internals*>(cd);
     if (self->UpdatingTimeline) return;
     auto* rep = vtkSliderRepresentation2D::SafeDownCast(self->Timeline->GetRepresentation());
-    self->Playing = false;
+    self->setPlaying(false);
     self->showFrame(std::size_t(std::lround(rep->GetValue())));
-    self->PlayTime = self->Sequence.timeOf(self->Frame);
+    self->setPlayTime(self->Sequence.timeOf(self->Frame));
     self->suspendFxaaForDrag();
     self->refresh(false); // the timeline widget renders next
   }
@@ -515,15 +582,15 @@ void FaceViewer::setSequence(const FapSequence& sequence, const std::string& nam
   d.Timeline->AddObserver(vtkCommand::InteractionEvent, d.TimelineCallback);
   d.Timeline->AddObserver(vtkCommand::EndInteractionEvent, d.DragEndCallback);
   d.Timeline->EnabledOn();
-  d.PlayTime = 0;
+  d.setPlayTime(0);
   d.showFrame(0);
-  d.Playing = true;
+  d.setPlaying(true);
   d.refresh();
 }
 
 void FaceViewer::setPose(const FapFrame& frame)
 {
-  Impl->Playing = false;
+  Impl->setPlaying(false);
   Impl->applyFrame(frame);
   Impl->refresh();
 }
@@ -532,9 +599,14 @@ void FaceViewer::run()
 {
   Internals& d = *Impl;
   d.LastTick = std::chrono::steady_clock::now();
-  // 100 Hz tick: playback picks the frame from elapsed time, so it keeps the file's rate.
+  // 100 Hz tick: playback picks the frame from elapsed time (or the sound's clock), so it keeps
+  // the file's rate.
   const int tick = d.Interactor->CreateRepeatingTimer(10);
+  d.LoopRunning = true;
+  d.setPlaying(d.Playing);
   d.Interactor->Start();
+  d.LoopRunning = false;
+  d.setPlaying(d.Playing);
   d.Interactor->DestroyTimer(tick); // a later run() starts its own
 }
 
@@ -571,13 +643,13 @@ void FaceViewer::setGroupEllipsoids(bool wholeGroup)
 void FaceViewer::play()
 {
   if (!Impl->HasSequence) return;
-  Impl->Playing = true;
   Impl->LastTick = std::chrono::steady_clock::now();
+  Impl->setPlaying(true);
 }
 
 void FaceViewer::pause()
 {
-  Impl->Playing = false;
+  Impl->setPlaying(false);
 }
 bool FaceViewer::playing() const
 {
@@ -588,12 +660,12 @@ void FaceViewer::step(int frames)
 {
   Internals& d = *Impl;
   if (!d.HasSequence) return;
-  d.Playing = false;
+  d.setPlaying(false);
   const long n = long(d.Sequence.size());
   long f = long(d.Frame) + frames;
   f = d.Options.loop ? ((f % n) + n) % n : std::clamp(f, 0L, n - 1);
   d.showFrame(std::size_t(f));
-  d.PlayTime = d.Sequence.timeOf(d.Frame);
+  d.setPlayTime(d.Sequence.timeOf(d.Frame));
   d.refresh();
 }
 
@@ -602,7 +674,7 @@ void FaceViewer::setFrameIndex(std::size_t index)
   Internals& d = *Impl;
   if (!d.HasSequence) return;
   d.showFrame(index);
-  d.PlayTime = d.Sequence.timeOf(d.Frame);
+  d.setPlayTime(d.Sequence.timeOf(d.Frame));
   d.refresh();
 }
 
@@ -615,29 +687,35 @@ void FaceViewer::advance(double seconds)
 {
   Internals& d = *Impl;
   if (!d.HasSequence || !d.Playing) return;
-  d.PlayTime += seconds;
-  const double total = d.Sequence.duration();
-  if (d.PlayTime >= total)
-  {
-    if (d.Options.loop && total > 0)
-      d.PlayTime = std::fmod(d.PlayTime, total);
-    else
-    {
-      d.PlayTime = total;
-      d.Playing = false;
-    }
-  }
-  const std::size_t f = d.Sequence.frameAtTime(d.PlayTime);
-  if (f != d.Frame || !d.Playing)
-  {
-    d.showFrame(f);
-    d.refresh();
-  }
+  d.setPlayTime(d.PlayTime + seconds);
+  d.wrapAtEnd();
+  d.showPlayTime();
+}
+
+void FaceViewer::setAudio(const WavAudio& audio, double startTime)
+{
+  Internals& d = *Impl;
+  d.Audio.reset(); // the device goes first: SDL's dummy driver has only one
+  d.Audio = std::make_unique<AudioClock>(audio);
+  d.AudioStart = startTime;
+  d.Audio->seek(d.AudioStart + d.PlayTime);
+  d.setPlaying(d.Playing);
+  d.refresh();
+}
+
+AudioClock* FaceViewer::audioClock() const
+{
+  return Impl->Audio.get();
+}
+
+double FaceViewer::playbackTime() const
+{
+  return Impl->PlayTime;
 }
 
 void FaceViewer::resetToNeutral()
 {
-  Impl->Playing = false;
+  Impl->setPlaying(false);
   Impl->applyFrame(FapFrame{});
   Impl->refresh();
 }

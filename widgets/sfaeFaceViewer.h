@@ -15,7 +15,9 @@ class vtkSFAEFapSliderPanel;
 
 namespace sfae
 {
+class AudioClock;
 class FacePipeline;
+struct WavAudio;
 
 enum class Overlay
 {
@@ -65,8 +67,19 @@ public:
   void step(int frames);
   void setFrameIndex(std::size_t index);
   std::size_t frameIndex() const;
-  /// Advances playback as if `seconds` of wall-clock time had passed (the timer's work).
+  /// Advances playback as if `seconds` of wall-clock time had passed (the timer's work without
+  /// a sound; with one, the sound moves there too).
   void advance(double seconds);
+  /// Plays `audio` with the sequence and takes the playback time from its device
+  /// (sfaeAudioClock.h) instead of the wall clock; `startTime` is where the sequence's first
+  /// frame lies in the audio (seconds). The sound plays while playback runs in the event loop
+  /// (run()), and follows every pause, step, seek and loop. Throws std::runtime_error when no
+  /// audio device (not even SDL's dummy driver) opens.
+  void setAudio(const WavAudio& audio, double startTime = 0);
+  /// The sound's clock, or null without setAudio().
+  AudioClock* audioClock() const;
+  /// Seconds into the sequence that playback has reached.
+  double playbackTime() const;
   void resetToNeutral();
   void setCamera(CameraPreset preset);
   /// Shades the face and the overlays (the m key cycles gouraud, phong, flat).

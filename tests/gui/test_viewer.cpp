@@ -1,11 +1,13 @@
 // The viewer under Xvfb: sliders drive the mesh and the picture, overlays change the pixels they
 // should, playback keeps the file's rate, export reads back equal, the neutral frame matches its
 // baseline.
+#include "sfaeAudioClock.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeFaceViewer.h"
 #include "sfaeFapFile.h"
 #include "sfaeKeyBindings.h"
 #include "sfaeMeshIO.h"
+#include "sfaeWavFile.h"
 #include "vtkSFAEFapSliderPanel.h"
 
 #include "window_shot.h"
@@ -37,9 +39,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 namespace fs = std::filesystem;
 using namespace sfae;
@@ -188,6 +193,230 @@ TEST(Viewer, PlaybackAdvancesAtTheFileRate)
   const double elapsed = std::chrono::duration<double>(watch.last - watch.start).count();
   EXPECT_GT(elapsed, 0.5);
   EXPECT_NEAR(double(watch.frameAtLast), elapsed * 10, 2.5);
+}
+
+namespace
+{
+/// open_jaw rising 20 per frame at 10 fps.
+FapSequence rampSequence(int frames)
+{
+  FapSequence seq;
+  seq.fps = 10;
+  for (int i = 0; i < frames; ++i)
+  {
+    FapFrame f;
+    f.frameNumber = i;
+    f.set(3, 20.0 * i);
+    seq.frames.push_back(f);
+  }
+  return seq;
+}
+
+WavAudio toneOf(double seconds)
+{
+  WavAudio a;
+  a.sampleRate = 22050;
+  a.samples.resize(std::size_t(seconds * a.sampleRate));
+  for (std::size_t i = 0; i < a.samples.size(); ++i)
+    a.samples[i] = std::int16_t(8000 * std::sin(i * 0.125));
+  return a;
+}
+
+/// A key press in the viewer's window, through its interactor as X would deliver it.
+void pressKey(FaceViewer& viewer, const char* keysym, int code = 0)
+{
+  std::ostringstream log;
+  log << "# StreamVersion 1.1\n";
+  for (const char* event : {"KeyPressEvent", "CharEvent", "KeyReleaseEvent"})
+    log << event << " 500 300 0 " << code << " 1 " << keysym << "\n";
+  vtkNew<vtkInteractorEventRecorder> rec;
+  rec->SetInteractor(viewer.interactor());
+  rec->ReadFromInputStringOn();
+  rec->SetInputString(log.str().c_str());
+  rec->Play();
+  rec->Off();
+}
+
+/// Runs the viewer's event loop for about `seconds` of wall-clock time. `before` runs before
+/// each of the viewer's ticks, `after` after it (the tick's render left out); each gets the
+/// seconds since the loop started.
+void runFor(FaceViewer& viewer, double seconds, std::function<void(double)> before,
+            std::function<void(double)> after)
+{
+  struct Hooks
+  {
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    double seconds;
+    std::function<void(double)> before, after;
+    double now() const
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } hooks{std::chrono::steady_clock::now(), seconds, std::move(before), std::move(after)};
+  vtkNew<vtkCallbackCommand> first, last;
+  first->SetClientData(&hooks);
+  first->SetCallback(
+      [](vtkObject*, unsigned long, void* cd, void*)
+      {
+        auto* h = static_cast<Hooks*>(cd);
+        if (h->before) h->before(h->now());
+      });
+  last->SetClientData(&hooks);
+  last->SetCallback(
+      [](vtkObject* caller, unsigned long, void* cd, void*)
+      {
+        auto* h = static_cast<Hooks*>(cd);
+        if (h->after) h->after(h->now());
+        if (h->now() > h->seconds) static_cast<vtkRenderWindowInteractor*>(caller)->TerminateApp();
+      });
+  const unsigned long a = viewer.interactor()->AddObserver(vtkCommand::TimerEvent, first, 10.0);
+  const unsigned long b = viewer.interactor()->AddObserver(vtkCommand::TimerEvent, last, -1.0);
+  viewer.run();
+  viewer.interactor()->RemoveObserver(a);
+  viewer.interactor()->RemoveObserver(b);
+}
+} // namespace
+
+// With a sound, the viewer's clock is its audio device (SDL's dummy driver here, which takes the
+// samples at the real rate without a sound card): every tick shows the frame in effect at the
+// time the device has played, the sound starts with the event loop and stops with it.
+TEST(Viewer, PlaybackFollowsTheAudioClock)
+{
+  ::setenv("SDL_AUDIODRIVER", "dummy", 1);
+  const FapSequence seq = rampSequence(30);
+  FacePipeline pipeline;
+  ViewerOptions o = testOptions();
+  o.loop = false;
+  FaceViewer viewer(pipeline, o);
+  viewer.setSequence(seq, "ramp");
+  viewer.setAudio(toneOf(3.0));
+  AudioClock* clock = viewer.audioClock();
+  ASSERT_NE(clock, nullptr);
+  EXPECT_EQ(clock->driver(), "dummy");
+  EXPECT_NE(viewer.statusText().find("| audio"), std::string::npos) << viewer.statusText();
+  EXPECT_TRUE(viewer.playing());
+  EXPECT_FALSE(clock->running()) << "the sound waits for the event loop";
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(clock->position(), 0.0);
+
+  // The clock is read inside the tick, between the two observers: the frame shown is the one in
+  // effect somewhere between the clock's time before and after.
+  double before = 0, wallAtEnd = 0;
+  int ticks = 0, wrong = 0;
+  runFor(
+      viewer, 1.0, [&](double) { before = clock->position(); },
+      [&](double wall)
+      {
+        const double after = clock->position();
+        const std::size_t f = viewer.frameIndex();
+        ++ticks;
+        if ((f < seq.frameAtTime(before) || f > seq.frameAtTime(after) ||
+             viewer.playbackTime() < before || viewer.playbackTime() > after) &&
+            ++wrong <= 3)
+          ADD_FAILURE() << "tick " << ticks << ": frame " << f << ", playback time "
+                        << viewer.playbackTime() << ", clock " << before << " .. " << after;
+        wallAtEnd = wall;
+      });
+  EXPECT_GT(ticks, 20);
+  EXPECT_FALSE(clock->running()) << "the sound stops with the event loop";
+  const double played = clock->position();
+  // The device's time against the wall clock: at most a buffer and a scheduling delay behind,
+  // and the rate within a few percent.
+  EXPECT_GT(played, 0.5);
+  EXPECT_NEAR(played, wallAtEnd, 0.05 * wallAtEnd + clock->bufferSeconds() + 0.05);
+  EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
+  EXPECT_NEAR(double(viewer.frameIndex()), played * 10, 1.01);
+  const std::size_t shown = viewer.frameIndex();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(clock->position(), played) << "the clock holds while the loop is not running";
+  EXPECT_EQ(viewer.frameIndex(), shown);
+}
+
+// Pausing stops the sound and the face together, and playing goes on from there; a seek (a
+// frame chosen, a step, the first frame) moves the sound to the frame's time; at the end the
+// sound loops back with the face, or stops with it.
+TEST(Viewer, PauseSeekAndLoopMoveTheSoundWithTheFace)
+{
+  ::setenv("SDL_AUDIODRIVER", "dummy", 1);
+  const FapSequence seq = rampSequence(30);
+  FacePipeline pipeline;
+  FaceViewer viewer(pipeline, testOptions()); // loops
+  viewer.setSequence(seq, "ramp");
+  viewer.setAudio(toneOf(3.0));
+  AudioClock* clock = viewer.audioClock();
+  ASSERT_NE(clock, nullptr);
+
+  // Paused inside the loop at 0.4 s, played again at 0.8 s.
+  double pausedAt = -1;
+  std::size_t pausedFrame = 0;
+  int heldTicks = 0;
+  runFor(viewer, 1.2, nullptr,
+         [&](double wall)
+         {
+           if (pausedAt < 0 && wall > 0.4)
+           {
+             viewer.pause();
+             pausedAt = clock->position();
+             pausedFrame = viewer.frameIndex();
+             EXPECT_FALSE(clock->running());
+           }
+           else if (pausedAt >= 0 && wall < 0.8)
+           {
+             ++heldTicks;
+             EXPECT_EQ(clock->position(), pausedAt) << "paused, the sound's clock holds";
+             EXPECT_EQ(viewer.frameIndex(), pausedFrame) << "paused, the face holds";
+           }
+           else if (pausedAt >= 0 && !viewer.playing())
+           {
+             viewer.play();
+             EXPECT_TRUE(clock->running());
+           }
+         });
+  EXPECT_GT(heldTicks, 10);
+  EXPECT_GT(pausedAt, 0.2);
+  // 0.4 s after the play: from where it paused, not from where the wall clock would be.
+  EXPECT_NEAR(clock->position(), pausedAt + 0.4, 0.15);
+  EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
+
+  // Seeks with the keys, outside the loop (the sound is paused, its time set).
+  pressKey(viewer, "space", ' ');
+  EXPECT_FALSE(viewer.playing());
+  viewer.setFrameIndex(20);
+  EXPECT_DOUBLE_EQ(clock->position(), 2.0);
+  pressKey(viewer, "Left");
+  EXPECT_EQ(viewer.frameIndex(), 19u);
+  EXPECT_NEAR(clock->position(), 1.9, 1.0 / 22050);
+  pressKey(viewer, "Right");
+  pressKey(viewer, "Right");
+  EXPECT_NEAR(clock->position(), 2.1, 1.0 / 22050);
+  pressKey(viewer, "Home");
+  EXPECT_EQ(clock->position(), 0.0);
+  viewer.advance(0.5); // paused: no change
+  EXPECT_EQ(clock->position(), 0.0);
+
+  // Looping: from 2.8 s of a 3 s stream, 0.5 s later both are back near 0.3 s.
+  viewer.setFrameIndex(28);
+  viewer.play();
+  runFor(viewer, 0.5, nullptr, nullptr);
+  EXPECT_LT(viewer.frameIndex(), 8u);
+  EXPECT_GT(clock->position(), 0.05);
+  EXPECT_LT(clock->position(), 0.75);
+  EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
+
+  // Without looping, the sound stops at the end with the face.
+  pressKey(viewer, "l", 'l');
+  viewer.setFrameIndex(28);
+  viewer.play();
+  runFor(viewer, 0.5, nullptr, nullptr);
+  EXPECT_FALSE(viewer.playing());
+  EXPECT_EQ(viewer.frameIndex(), 29u);
+  EXPECT_FALSE(clock->running());
+
+  // A sound that starts before the stream (a --frames selection): its time is the stream's
+  // plus the offset.
+  viewer.setAudio(toneOf(5.0), 1.5);
+  viewer.setFrameIndex(5);
+  EXPECT_DOUBLE_EQ(viewer.audioClock()->position(), 2.0);
 }
 
 // Viewers that are built, rendered and destroyed without running their event loops (a program
