@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -245,6 +246,59 @@ inline BadInputCommand exportFaceWith(const fs::path& dir, const std::string& te
   auto c = simple("export --out face.vtp");
   c.env.push_back(dataDirWith(dir, "face.json", &text));
   c.check = [](const fs::path& d, const CliRun&) { EXPECT_FALSE(fs::exists(d / "face.vtp")); };
+  return c;
+}
+
+/// The bytes of a RIFF/WAVE file: a 'fmt ' chunk of format `tag` (16-bit mono at 22,050 Hz) and a
+/// 'data' chunk holding `dataBytes` bytes of silence while its header claims `claimedBytes`.
+inline std::string wavFile(unsigned tag, std::uint32_t dataBytes, std::uint32_t claimedBytes,
+                           bool withData = true)
+{
+  std::string b;
+  const auto u16 = [&b](unsigned v)
+  {
+    b += char(v & 0xFF);
+    b += char((v >> 8) & 0xFF);
+  };
+  const auto u32 = [&b](std::uint32_t v)
+  {
+    for (int i = 0; i < 4; ++i)
+      b += char((v >> (8 * i)) & 0xFF);
+  };
+  b += "RIFF";
+  u32(4 + 24 + (withData ? 8 + dataBytes : 0));
+  b += "WAVEfmt ";
+  u32(16);
+  u16(tag);
+  u16(1);
+  u32(22050);
+  u32(44100);
+  u16(2);
+  u16(16);
+  if (withData)
+  {
+    b += "data";
+    u32(claimedBytes);
+    b.append(dataBytes, '\0');
+  }
+  return b;
+}
+
+/// `sfae render` of a FAP file to talk.mp4 with the sound `wav` (written as talk.wav unless
+/// null): it must fail before anything is written.
+inline BadInputCommand renderVideoWith(const fs::path& dir, const std::string* wav,
+                                       const std::string& audioName = "talk.wav")
+{
+  if (wav) writeText(dir / audioName, *wav);
+  BadInputCommand c =
+      simple("render --fap " + fixture("gaps.fap") + " --audio " + audioName + " --out talk.mp4");
+  c.check = [](const fs::path& d, const CliRun&)
+  {
+    for (const auto& e : fs::directory_iterator(d))
+      EXPECT_TRUE(e.path().extension() != ".mp4" &&
+                  e.path().filename().string().find(".tmp") == std::string::npos)
+          << "written: " << e.path();
+  };
   return c;
 }
 
@@ -933,6 +987,49 @@ inline const std::vector<BadInputCase>& badInputCases()
                                "2, 0.4, 1, 2\n");
         },
         "capture.csv:3: column 2 (timestamp): the time does not increase", 1);
+    // WAV audio (sfae render --audio into an .mp4, sfae view --audio): found before the display
+    // is opened, and no video written.
+    add(
+        "wav-missing", "WAV file: missing",
+        [](const fs::path& d) { return renderVideoWith(d, nullptr, "none.wav"); },
+        "sfae: error: none.wav: no such file (expected a WAV file)", 1);
+    add(
+        "wav-not-wav", "WAV file: another kind of file (text, MP3)",
+        [](const fs::path& d)
+        {
+          const std::string text = "ID3 this is an MP3 file, not a WAV file\n";
+          return renderVideoWith(d, &text);
+        },
+        "sfae: error: talk.wav: not a WAV file: expected 'RIFF' and 'WAVE' at its start", 1);
+    add(
+        "wav-truncated", "WAV file: cut short (the data chunk claims more than the file holds)",
+        [](const fs::path& d)
+        {
+          const std::string wav = wavFile(1, 1000, 88200);
+          return renderVideoWith(d, &wav);
+        },
+        "sfae: error: talk.wav: the 'data' chunk at byte 36 claims 88200 bytes, but the file holds "
+        "1000 after its header (truncated?)",
+        1);
+    add(
+        "wav-compressed", "WAV file: a compressed encoding (IMA ADPCM)",
+        [](const fs::path& d)
+        {
+          const std::string wav = wavFile(0x11, 100, 100);
+          return renderVideoWith(d, &wav);
+        },
+        "sfae: error: talk.wav: unsupported encoding: format tag 0x0011 (IMA ADPCM), expected PCM "
+        "(1), IEEE float (3) or WAVE_FORMAT_EXTENSIBLE with either",
+        1);
+    add(
+        "wav-no-data", "WAV file: a header without samples (no data chunk)",
+        [](const fs::path& d)
+        {
+          const std::string wav = wavFile(1, 0, 0, false);
+          return renderVideoWith(d, &wav);
+        },
+        "sfae: error: talk.wav: no 'data' chunk: the file holds no samples", 1);
+
     add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },
@@ -973,6 +1070,28 @@ inline const std::vector<BadInputCase>& badInputCases()
         { return simple("render --fap " + fixture("gaps.fap") + " --frames 5:2 --out frames"); },
         "sfae: error: --frames 5:2: expected a range within 0:", 1);
 
+    add(
+        "cli-audio-without-video", "command line: --audio with pictures, not a video",
+        [](const fs::path& d)
+        {
+          const std::string wav = wavFile(1, 100, 100);
+          writeText(d / "talk.wav", wav);
+          return simple("render --fap " + fixture("gaps.fap") + " --audio talk.wav --out frames");
+        },
+        "sfae: error: --audio talk.wav: sound goes into a video only: give an --out ending in .mp4",
+        2);
+    add(
+        "cli-odd-video-size", "command line: an odd --size for an .mp4 (H.264 4:2:0)",
+        [](const fs::path& d)
+        {
+          auto c = renderVideoWith(d, nullptr);
+          c.args = "render --fap " + fixture("gaps.fap") + " --size 321x240 --out talk.mp4";
+          return c;
+        },
+        "sfae: error: --size 321x240: an .mp4 needs an even width and height (H.264 in yuv420p), "
+        "e.g. 322x240",
+        1);
+
     // ---- output (export writes a model, render writes pictures) ----
     add(
         "out-dir-missing", "output: directory does not exist (export)",
@@ -983,6 +1102,18 @@ inline const std::vector<BadInputCase>& badInputCases()
         [](const fs::path&)
         { return simple("render --fap " + fixture("gaps.fap") + " --out nowhere/frames"); },
         "sfae: error: nowhere/frames: cannot create the output directory: 'nowhere' does not exist",
+        1);
+    add(
+        "out-no-ffmpeg", "output: an .mp4 where ffmpeg is not installed",
+        [](const fs::path& d)
+        {
+          auto c = renderVideoWith(d, nullptr);
+          c.args = "render --fap " + fixture("gaps.fap") + " --out talk.mp4";
+          c.env.push_back("PATH=" + (d / "no-programs-here").string());
+          return c;
+        },
+        "sfae: error: talk.mp4: cannot encode the video: no ffmpeg on the PATH (Debian: apt-get "
+        "install ffmpeg)",
         1);
     add(
         "out-dir-not-writable", "output: directory not writable",
