@@ -73,10 +73,9 @@ TEST_F(AudioClockTest, AdvancesAtTheSampleRate)
     }
     sleepFor(0.4);
     const double wall = since(start), played = clock.position();
-    // The device's time lags the wall clock by at most a buffer and the wait for its thread;
-    // over 1.2 s the rate itself must be within 3 %.
-    EXPECT_LE(played, wall + 0.005);
-    EXPECT_GE(played, wall * 0.97 - clock.bufferSeconds() - 0.03)
+    // The device's time is the wall clock's within a buffer and the wait for its thread, and
+    // its rate within 3 % (the dummy driver sleeps whole milliseconds per buffer).
+    EXPECT_NEAR(played, wall, 0.03 * wall + clock.bufferSeconds() + 0.03)
         << "wall " << wall << " s, played " << played << " s";
   }
 }
