@@ -325,7 +325,9 @@ TEST(Viewer, PlaybackFollowsTheAudioClock)
   EXPECT_GT(played, 0.5);
   EXPECT_NEAR(played, wallAtEnd, 0.05 * wallAtEnd + clock->bufferSeconds() + 0.05);
   EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
-  EXPECT_NEAR(double(viewer.frameIndex()), played * 10, 1.01);
+  // The last tick read the clock before its render; the loop ended after it.
+  EXPECT_LE(viewer.playbackTime(), played);
+  EXPECT_GT(viewer.playbackTime(), played - 0.2);
   const std::size_t shown = viewer.frameIndex();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(clock->position(), played) << "the clock holds while the loop is not running";
