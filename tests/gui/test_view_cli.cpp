@@ -3,6 +3,7 @@
 // viewer's own event loop (widgets/sfaeViewerInteractor.cpp) dispatches X events and ends on
 // the quit key and on the window's close button, with exit status 0.
 #include "../unit/cli_runner.h"
+#include "sfaeWavFile.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,9 @@
 #include <X11/Xutil.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <sys/wait.h>
 #include <thread>
@@ -80,9 +83,10 @@ struct ViewRun
   std::string err;
 };
 
-/// Starts `sfae view` on a FAP file of its own, waits for its window, does `act` to it and
-/// waits up to 20 s for the viewer to end.
-template <class Act> ViewRun runView(const std::string& tag, Act act)
+/// Starts `sfae view` on a FAP file of its own (with `extra` arguments), waits for its window, does
+/// `act` to it and waits up to 20 s for the viewer to end.
+template <class Act>
+ViewRun runView(const std::string& tag, Act act, const std::vector<std::string>& extra = {})
 {
   const fs::path dir = sfae::test::scratchDir("view_" + tag);
   const std::string token = "viewquit" + tag + std::to_string(::getpid());
@@ -97,8 +101,9 @@ template <class Act> ViewRun runView(const std::string& tag, Act act)
                        << mask << "\n1 200\n";
   }
   const fs::path errFile = dir / "stderr.txt";
-  const pid_t pid =
-      sfae::test::spawnSfae({"view", "--fap", fap.string(), "--size", "640x360"}, errFile);
+  std::vector<std::string> args = {"view", "--fap", fap.string(), "--size", "640x360"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const pid_t pid = sfae::test::spawnSfae(args, errFile);
   ViewRun run;
   Display* display = XOpenDisplay(nullptr);
   if (!display)
@@ -170,4 +175,29 @@ TEST(ViewCli, OtherKeysKeepTheViewerRunning)
   ASSERT_TRUE(run.windowSeen) << run.err;
   EXPECT_TRUE(runningAfterHelpKey) << run.err;
   EXPECT_EQ(run.status, 0) << run.err;
+}
+
+// With --audio the viewer plays the stream on the sound's clock (SDL's dummy driver here) and ends
+// on its quit key like any other run; a sound as long as the stream is no warning.
+TEST(ViewCli, PlaysWithItsSoundAndEndsOnTheQuitKey)
+{
+  ::setenv("SDL_AUDIODRIVER", "dummy", 1);
+  const fs::path wav = sfae::test::scratchDir("view_audio") / "two_frames.wav";
+  sfae::WavAudio a;
+  a.samples.resize(std::size_t(0.08 * a.sampleRate)); // the two frames at 25 fps
+  for (std::size_t i = 0; i < a.samples.size(); ++i)
+    a.samples[i] = std::int16_t(6000 * std::sin(i * 0.2));
+  sfae::writeWav(wav.string(), a);
+  const ViewRun run =
+      runView("audio",
+              [](Display* d, Window w, pid_t)
+              {
+                std::this_thread::sleep_for(std::chrono::milliseconds(500)); // it plays and loops
+                sendKey(d, w, "q");
+              },
+              {"--audio", wav.string()});
+  ASSERT_TRUE(run.windowSeen) << run.err;
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("error"), std::string::npos) << run.err;
 }
