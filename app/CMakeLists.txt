@@ -9,6 +9,7 @@ add_executable(sfae
   cmd_speak.cpp
   cmd_view.cpp
   info_model.cpp
+  sfaeAudioOption.cpp
   sfaeEffectSwitches.cpp
   sfaeFrameOptions.cpp
   sfaeFrameWriter.cpp
@@ -19,7 +20,8 @@ add_executable(sfae
   sfaeModelOption.cpp
   sfaePngEncoder.cpp
   sfaeProgress.cpp
-  sfaeSpeechOptions.cpp)
+  sfaeSpeechOptions.cpp
+  sfaeVideoEncoder.cpp)
 target_link_libraries(sfae PRIVATE sfae_core SFAE::Filters SFAE::Widgets CLI11::CLI11 nlohmann_json::nlohmann_json
   PNG::PNG glm::glm ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
 # TIFF and EXR go through a plugin that sfae loads when asked for (oiio/sfaeOiioEncoder.h).

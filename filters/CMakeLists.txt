@@ -4,7 +4,7 @@
 #   face/        the generator of the built-in neutral face (plain C++: vertices, triangles, labels)
 #   rig/         the deformation maths (no VTK data model) and the derivation of a loaded head's rig
 #   config/      the readers of the data files: the rig, influence, feature points, effect calibration
-#   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF export
+#   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF, WAV
 #   checks/      the model checks and the fold checker
 #   speech/      the speech side: phoneme timings from text-to-speech and other tools' files, and
 #                the coarticulation that turns them into lip FAPs
@@ -55,6 +55,7 @@ set(sfae_filter_sources
   io/sfaeModelLoader.cpp
   io/sfaeObjReader.cpp
   io/sfaePlyHeader.cpp
+  io/sfaeWavFile.cpp
   rig/sfaeDerivedRig.cpp
   rig/sfaeHighLevelFaps.cpp
   rig/sfaeRigModel.cpp
@@ -97,6 +98,7 @@ set(sfae_filter_private_headers
   io/sfaeModelLoader.h
   io/sfaeObjReader.h
   io/sfaePlyHeader.h
+  io/sfaeWavFile.h
   rig/sfaeDerivedRig.h
   rig/sfaeDerivedRigSteps.h
   rig/sfaeHighLevelFaps.h

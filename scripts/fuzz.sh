@@ -24,7 +24,7 @@ targets=(fuzz_fap_reader fuzz_json_parse
   fuzz_face_json fuzz_face_build fuzz_influence_json fuzz_rigid_json fuzz_visemes_json
   fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json fuzz_lattice_json
   fuzz_arkit_json fuzz_oculus_visemes_json fuzz_capture_csv fuzz_phonemes_json fuzz_speech_json
-  fuzz_mbrola_pho fuzz_rhubarb_json fuzz_rhubarb_tsv fuzz_phoneme_list
+  fuzz_mbrola_pho fuzz_rhubarb_json fuzz_rhubarb_tsv fuzz_phoneme_list fuzz_wav
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"
@@ -92,6 +92,7 @@ dict_of() {
     fuzz_rhubarb_json) echo "$root/tests/fuzz/dict/rhubarb_json.dict" ;;
     fuzz_rhubarb_tsv) echo "$root/tests/fuzz/dict/rhubarb_tsv.dict" ;;
     fuzz_phoneme_list) echo "$root/tests/fuzz/dict/phonemes.dict" ;;
+    fuzz_wav) echo "$root/tests/fuzz/dict/wav.dict" ;;
     *) echo "$root/tests/fuzz/dict/json.dict" ;;
   esac
 }

@@ -37,6 +37,8 @@ sfae_add_timing_fuzzer(fuzz_mbrola_pho .pho)
 sfae_add_timing_fuzzer(fuzz_rhubarb_json .json)
 sfae_add_timing_fuzzer(fuzz_rhubarb_tsv .tsv)
 sfae_add_timing_fuzzer(fuzz_phoneme_list .phonemes)
+# WAV audio (what sfae render muxes and the viewer plays), and what writeWav writes back.
+sfae_add_fuzzer(fuzz_wav fuzz_wav.cpp SFAE::Filters)
 
 foreach(ext vtp vtk)
   sfae_add_fuzzer(fuzz_model_${ext} fuzz_model_file.cpp SFAE::Filters ${VTK_LIBRARIES})
