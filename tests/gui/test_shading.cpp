@@ -9,6 +9,7 @@
 #include "sfaeMath.h"
 #include "sfaeShading.h"
 
+#include "viewer_keys.h"
 #include "window_shot.h"
 
 #include <gtest/gtest.h>
@@ -493,17 +494,7 @@ TEST(Shading, ViewerKeyCyclesTheModeShownInTheStatusLine)
   Shot previous = grab(viewer.window());
   for (ShadingMode expected : {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud})
   {
-    std::ostringstream log;
-    log << "# StreamVersion 1.1\n";
-    log << "KeyPressEvent 500 300 0 109 1 m\n";
-    log << "CharEvent 500 300 0 109 1 m\n";
-    log << "KeyReleaseEvent 500 300 0 109 1 m\n";
-    vtkNew<vtkInteractorEventRecorder> rec;
-    rec->SetInteractor(viewer.interactor());
-    rec->ReadFromInputStringOn();
-    rec->SetInputString(log.str().c_str());
-    rec->Play();
-    rec->Off();
+    sfae::test::pressKey(viewer, "m");
     EXPECT_EQ(viewer.shading(), expected);
     EXPECT_EQ(viewer.scene().shading(), expected);
     EXPECT_NE(viewer.statusText().find(std::string("| ") + shadingModeName(expected)),

@@ -10,6 +10,7 @@
 #include "sfaeWavFile.h"
 #include "vtkSFAEFapSliderPanel.h"
 
+#include "viewer_keys.h"
 #include "window_shot.h"
 
 #include <gtest/gtest.h>
@@ -86,12 +87,7 @@ TEST(Viewer, RecordedSliderDragChangesMeshAndPicture)
   for (int x = from[0]; x <= to[0]; x += 5)
     log << "MouseMoveEvent " << x << " " << from[1] << " 0 0 0 0 0\n";
   log << "LeftButtonReleaseEvent " << to[0] << " " << to[1] << " 0 0 0 0 0\n";
-  vtkNew<vtkInteractorEventRecorder> rec;
-  rec->SetInteractor(viewer.interactor());
-  rec->ReadFromInputStringOn();
-  rec->SetInputString(log.str().c_str());
-  rec->Play();
-  rec->Off();
+  sfae::test::playEvents(viewer, log.str());
 
   EXPECT_NEAR(viewer.panel()->GetFrame()[3], 0.6 * 1080, 30);
   vtkPolyData* out = pipeline.update();
@@ -220,21 +216,6 @@ WavAudio toneOf(double seconds)
   for (std::size_t i = 0; i < a.samples.size(); ++i)
     a.samples[i] = std::int16_t(8000 * std::sin(i * 0.125));
   return a;
-}
-
-/// A key press in the viewer's window, through its interactor as X would deliver it.
-void pressKey(FaceViewer& viewer, const char* keysym, int code = 0)
-{
-  std::ostringstream log;
-  log << "# StreamVersion 1.1\n";
-  for (const char* event : {"KeyPressEvent", "CharEvent", "KeyReleaseEvent"})
-    log << event << " 500 300 0 " << code << " 1 " << keysym << "\n";
-  vtkNew<vtkInteractorEventRecorder> rec;
-  rec->SetInteractor(viewer.interactor());
-  rec->ReadFromInputStringOn();
-  rec->SetInputString(log.str().c_str());
-  rec->Play();
-  rec->Off();
 }
 
 /// Runs the viewer's event loop for about `seconds` of wall-clock time. `before` runs before
@@ -381,17 +362,17 @@ TEST(Viewer, PauseSeekAndLoopMoveTheSoundWithTheFace)
   EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
 
   // Seeks with the keys, outside the loop (the sound is paused, its time set).
-  pressKey(viewer, "space", ' ');
+  sfae::test::pressKey(viewer, "space", ' ');
   EXPECT_FALSE(viewer.playing());
   viewer.setFrameIndex(20);
   EXPECT_DOUBLE_EQ(clock->position(), 2.0);
-  pressKey(viewer, "Left");
+  sfae::test::pressKey(viewer, "Left");
   EXPECT_EQ(viewer.frameIndex(), 19u);
   EXPECT_NEAR(clock->position(), 1.9, 1.0 / 22050);
-  pressKey(viewer, "Right");
-  pressKey(viewer, "Right");
+  sfae::test::pressKey(viewer, "Right");
+  sfae::test::pressKey(viewer, "Right");
   EXPECT_NEAR(clock->position(), 2.1, 1.0 / 22050);
-  pressKey(viewer, "Home");
+  sfae::test::pressKey(viewer, "Home");
   EXPECT_EQ(clock->position(), 0.0);
   viewer.advance(0.5); // paused: no change
   EXPECT_EQ(clock->position(), 0.0);
@@ -406,7 +387,7 @@ TEST(Viewer, PauseSeekAndLoopMoveTheSoundWithTheFace)
   EXPECT_EQ(viewer.frameIndex(), seq.frameAtTime(viewer.playbackTime()));
 
   // Without looping, the sound stops at the end with the face.
-  pressKey(viewer, "l", 'l');
+  sfae::test::pressKey(viewer, "l", 'l');
   viewer.setFrameIndex(28);
   viewer.play();
   runFor(viewer, 0.5, nullptr, nullptr);
@@ -581,20 +562,8 @@ TEST(Viewer, KeysDriveOverlaysPagesAndCamera)
 {
   FacePipeline pipeline;
   FaceViewer viewer(pipeline, testOptions());
-  auto press = [&](const char* keysym, int code)
-  {
-    std::ostringstream log;
-    log << "# StreamVersion 1.1\n";
-    log << "KeyPressEvent 500 300 0 " << code << " 1 " << keysym << "\n";
-    log << "CharEvent 500 300 0 " << code << " 1 " << keysym << "\n";
-    log << "KeyReleaseEvent 500 300 0 " << code << " 1 " << keysym << "\n";
-    vtkNew<vtkInteractorEventRecorder> rec;
-    rec->SetInteractor(viewer.interactor());
-    rec->ReadFromInputStringOn();
-    rec->SetInputString(log.str().c_str());
-    rec->Play();
-    rec->Off();
-  };
+  auto press = [&](const char* keysym, int code) { sfae::test::pressKey(viewer, keysym, code); };
+
   press("w", 'w');
   EXPECT_TRUE(viewer.overlayOn(Overlay::Weights));
   press("a", 'a');
@@ -644,20 +613,8 @@ TEST(Viewer, EveryKeyOfTheTableDoesItsAction)
   counter->SetCallback([](vtkObject*, unsigned long, void* cd, void*)
                        { ++*static_cast<int*>(cd); });
   viewer.window()->AddObserver(vtkCommand::StartEvent, counter);
-  auto press = [&](std::string_view keysym)
-  {
-    const int code = keysym.size() == 1 ? keysym[0] : 0;
-    std::ostringstream log;
-    log << "# StreamVersion 1.1\n";
-    for (const char* event : {"KeyPressEvent", "CharEvent", "KeyReleaseEvent"})
-      log << event << " 500 300 0 " << code << " 1 " << keysym << "\n";
-    vtkNew<vtkInteractorEventRecorder> rec;
-    rec->SetInteractor(viewer.interactor());
-    rec->ReadFromInputStringOn();
-    rec->SetInputString(log.str().c_str());
-    rec->Play();
-    rec->Off();
-  };
+  auto press = [&](std::string_view keysym) { sfae::test::pressKey(viewer, keysym); };
+
   auto files = [&](const char* ext)
   {
     int n = 0;
@@ -833,12 +790,7 @@ TEST(Viewer, OnScreenTogglesSwitchOverlays)
     log << "MouseMoveEvent " << x << " " << y << " 0 0 0 0 0\n";
     log << "LeftButtonPressEvent " << x << " " << y << " 0 0 0 0 0\n";
     log << "LeftButtonReleaseEvent " << x << " " << y << " 0 0 0 0 0\n";
-    vtkNew<vtkInteractorEventRecorder> rec;
-    rec->SetInteractor(viewer.interactor());
-    rec->ReadFromInputStringOn();
-    rec->SetInputString(log.str().c_str());
-    rec->Play();
-    rec->Off();
+    sfae::test::playEvents(viewer, log.str());
   };
   // The toggles stand in a column at the top right, 26 px apart (areas is the third).
   const int x = size[0] - 190 + 9, yAreas = size[1] - 34 - 26 * 2 + 9;
