@@ -6,6 +6,7 @@
 #include "sfaeEspeak.h"
 #include "sfaeFapFile.h"
 #include "sfaeSpeechOptions.h"
+#include "sfaeTimingFiles.h"
 #include "sfaeWavFile.h"
 
 #include <cmath>
@@ -25,40 +26,6 @@ struct SpeakOptions
   SpeechOptions speech;
   bool listVoices = false;
 };
-
-/// The phones as a plain phoneme list ("START END PHONEME [STRESS]", examples/docs/speech.md),
-/// the format sfae convert reads: pauses as "_", phones shorter than a millisecond left out.
-std::string phonemeList(const speech::PhonemeTrack& track)
-{
-  std::ostringstream s;
-  s << "# sfae speak: " << track.source
-    << "; START END (s) PHONEME (IPA) STRESS (1 primary, "
-       "2 secondary, 0 unstressed; none: a pause)\n";
-  s << std::fixed << std::setprecision(3);
-  for (const speech::Phone& p : track.phones)
-  {
-    // Times are written to the millisecond: a phone shorter than that would read back as one
-    // of no length.
-    if (std::llround(p.end * 1000) <= std::llround(p.start * 1000)) continue;
-    s << p.start << ' ' << p.end << ' ' << (p.symbol.empty() ? "_" : p.symbol);
-    switch (p.stress)
-    {
-    case speech::Stress::Primary:
-      s << " 1";
-      break;
-    case speech::Stress::Secondary:
-      s << " 2";
-      break;
-    case speech::Stress::Unstressed:
-      s << " 0";
-      break;
-    case speech::Stress::Unknown:
-      break;
-    }
-    s << '\n';
-  }
-  return s.str();
-}
 
 int run(const SpeakOptions& o)
 {
@@ -83,7 +50,7 @@ int run(const SpeakOptions& o)
   for (const Warning& w : warnings)
     std::cerr << w.text() << "\n";
   if (!o.wav.empty()) writeWav(o.wav, s.audio);
-  if (!o.phonemes.empty()) writeTextAtomically(o.phonemes, phonemeList(s.track));
+  if (!o.phonemes.empty()) speech::writePhonemeList(o.phonemes, s.track);
   writeFapFile(o.out, seq);
   std::cout << "wrote " << o.out << " (" << seq.size() << " frames at " << seq.fps << " fps, "
             << std::fixed << std::setprecision(2) << double(seq.size()) / seq.fps << " s, "

@@ -401,6 +401,13 @@ std::optional<int> fapByName(std::string_view name)
   return std::nullopt;
 }
 
+std::optional<int> visemeByName(std::string_view name)
+{
+  for (const NamedCode& v : visemeTable())
+    if (v.name == name) return v.code;
+  return std::nullopt;
+}
+
 const FeaturePointInfo* featurePoint(int code)
 {
   for (const auto& p : kFeaturePoints)

@@ -114,6 +114,8 @@ const std::array<NamedCode, kNumExpressions>& expressionTable();
 const FapInfo& fap(int number);
 /// FAP number by name, if any.
 std::optional<int> fapByName(std::string_view name);
+/// Viseme code (0..14) by name ("sil", "PP", ... "ou"), if any.
+std::optional<int> visemeByName(std::string_view name);
 /// Feature point by code, or nullptr when the code is not one of the 84.
 const FeaturePointInfo* featurePoint(int code);
 /// Parses "2.10" into 210; nullopt when it is not one of the 84 codes.

@@ -93,6 +93,10 @@ FapVector coarticulate(const std::vector<Segment>& segments, double t, const Spe
                                       [](const Segment& s, double v) { return s.end < v; });
   const auto end = std::upper_bound(first, segments.end(), t + model.window,
                                     [](double v, const Segment& s) { return v < s.start; });
+  // Whether each segment in the window is a reduced vowel: once, not once per channel.
+  std::vector<bool> reducedAt;
+  for (auto it = first; it != end; ++it)
+    reducedAt.push_back(isReduced(segments, std::size_t(it - segments.begin()), model.reduction));
   for (std::size_t c = 0; c < model.channels.size(); ++c)
   {
     // A holding phone within reach of t: the nearest one's target, outright.
@@ -117,9 +121,8 @@ FapVector coarticulate(const std::vector<Segment>& segments, double t, const Spe
     FapVector sum{};
     for (auto it = first; it != end; ++it)
     {
-      const std::size_t k = std::size_t(it - segments.begin());
       const Dominance& d = model.dominance[it->viseme][c];
-      const bool reduced = isReduced(segments, k, model.reduction);
+      const bool reduced = reducedAt[std::size_t(it - first)];
       double w = d.alpha * (reduced ? model.reduction.alpha : 1.0);
       if (t < it->start)
         w *= falloff(it->start - t, d.before, d.power);

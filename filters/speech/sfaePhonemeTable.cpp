@@ -10,10 +10,7 @@ namespace
 {
 int visemeCode(const JsonValue& v)
 {
-  const std::string name = v.string();
-  const auto& table = visemeTable();
-  for (const auto& entry : table)
-    if (entry.name == name) return entry.code;
+  if (const auto code = visemeByName(v.string())) return *code;
   v.fail("an MPEG-4 viseme name (PP, FF, TH, DD, kk, CH, SS, nn, RR, aa, E, ih, oh, ou)");
 }
 

@@ -23,8 +23,7 @@ Dominance readDominance(const JsonValue& v, Dominance d)
 
 int visemeCode(const JsonValue& v)
 {
-  for (const auto& entry : visemeTable())
-    if (entry.name == v.key()) return entry.code;
+  if (const auto code = visemeByName(v.key())) return *code;
   v.error("'" + v.key() + "' is not an MPEG-4 viseme name (sil, PP, FF, ... ou)");
 }
 } // namespace

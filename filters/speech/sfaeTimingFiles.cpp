@@ -1,5 +1,7 @@
 #include "sfaeTimingFiles.h"
 
+#include <iomanip>
+
 #include "sfaeJsonDocument.h"
 
 #include <algorithm>
@@ -638,6 +640,46 @@ PhonemeTrack readPhonemeList(const std::string& path)
 PhonemeTrack readTimingFile(const std::string& path, std::vector<Warning>* warnings)
 {
   return read(path, timingFormatOf(path), warnings);
+}
+
+namespace
+{
+std::string phonemeListText(const PhonemeTrack& track)
+{
+  std::ostringstream s;
+  s << "# sfae speak: " << track.source
+    << "; START END (s) PHONEME (IPA) STRESS (1 primary, "
+       "2 secondary, 0 unstressed; none: a pause)\n";
+  s << std::fixed << std::setprecision(3);
+  for (const Phone& p : track.phones)
+  {
+    // Times are written to the millisecond: a phone shorter than that would read back as one
+    // of no length.
+    if (std::llround(p.end * 1000) <= std::llround(p.start * 1000)) continue;
+    s << p.start << ' ' << p.end << ' ' << (p.symbol.empty() ? "_" : p.symbol);
+    switch (p.stress)
+    {
+    case Stress::Primary:
+      s << " 1";
+      break;
+    case Stress::Secondary:
+      s << " 2";
+      break;
+    case Stress::Unstressed:
+      s << " 0";
+      break;
+    case Stress::Unknown:
+      break;
+    }
+    s << '\n';
+  }
+  return s.str();
+}
+} // namespace
+
+void writePhonemeList(const std::string& path, const PhonemeTrack& track)
+{
+  writeTextAtomically(path, phonemeListText(track));
 }
 
 } // namespace sfae::speech

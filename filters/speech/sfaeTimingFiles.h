@@ -37,6 +37,9 @@ SFAEFILTERS_EXPORT PhonemeTrack readMbrolaPho(const std::string& path);
 SFAEFILTERS_EXPORT PhonemeTrack readRhubarbJson(const std::string& path);
 SFAEFILTERS_EXPORT PhonemeTrack readRhubarbTsv(const std::string& path);
 SFAEFILTERS_EXPORT PhonemeTrack readPhonemeList(const std::string& path);
+/// Writes `track` as a plain phoneme list (atomically), the times to the millisecond: pauses as
+/// "_", phones shorter than a millisecond left out, the stress column only where it is known.
+SFAEFILTERS_EXPORT void writePhonemeList(const std::string& path, const PhonemeTrack& track);
 
 /// Dispatches on timingFormatOf(path).
 SFAEFILTERS_EXPORT PhonemeTrack readTimingFile(const std::string& path,
