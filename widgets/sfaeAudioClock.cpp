@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <iostream>
 #include <mutex>
@@ -145,7 +146,9 @@ void AudioClock::pause()
   const double at = position();
   std::lock_guard<std::mutex> lock(D->Mutex);
   D->Running = false;
-  D->Cursor = std::llround(at * D->Audio.sampleRate);
+  // Up to the next whole sample, never down: the clock must not step back behind a time already
+  // read while it ran (rounding to the nearest sample did, by up to half a sample).
+  D->Cursor = (long long)std::ceil(at * D->Audio.sampleRate);
   D->Fresh = true;
 }
 
