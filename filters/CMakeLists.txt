@@ -6,6 +6,7 @@
 #   config/      the readers of the data files: the rig, influence, feature points, effect calibration
 #   io/          mesh files in and out (OBJ, PLY, VTK, VTP), a loaded head's model, glTF, WAV
 #   checks/      the model checks and the fold checker
+#   live/        the live protocol of sfae serve: the messages a client sends
 #   speech/      the speech side: phoneme timings from text-to-speech and other tools' files, and
 #                the coarticulation that turns them into lip FAPs
 #   algorithms/  the vtkPolyDataAlgorithm subclasses and what only they use
@@ -48,6 +49,7 @@ set(sfae_filter_sources
   face/sfaeFaceSkin.cpp
   io/sfaeCaptureCsv.cpp
   io/sfaeWavFile.cpp
+  live/sfaeLiveMessage.cpp
   io/sfaeGltfRig.cpp
   io/sfaeGltfWriter.cpp
   io/sfaeMeshIO.cpp
@@ -91,6 +93,7 @@ set(sfae_filter_private_headers
   face/sfaeFaceSkinSteps.h
   io/sfaeCaptureCsv.h
   io/sfaeWavFile.h
+  live/sfaeLiveMessage.h
   io/sfaeGltfRig.h
   io/sfaeGltfWriter.h
   io/sfaeMeshIO.h
@@ -120,7 +123,7 @@ vtk_module_add_module(SFAE::Filters
   PRIVATE_HEADERS ${sfae_filter_private_headers})
 # Headers are included by file name (every name is unique); inside this build each folder is on
 # the include path. An installed SFAE has the public headers in one folder, include/sfae.
-foreach(dir IN ITEMS algorithms checks config face io rig speech)
+foreach(dir IN ITEMS algorithms checks config face io live rig speech)
   vtk_module_include(SFAE::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach()
 vtk_module_link(SFAE::Filters PUBLIC sfae_core)

@@ -25,6 +25,7 @@ targets=(fuzz_fap_reader fuzz_json_parse
   fuzz_expressions_json fuzz_furrows_json fuzz_wrinkles_json fuzz_auxiliary_json fuzz_lattice_json
   fuzz_arkit_json fuzz_oculus_visemes_json fuzz_capture_csv fuzz_phonemes_json fuzz_speech_json
   fuzz_mbrola_pho fuzz_rhubarb_json fuzz_rhubarb_tsv fuzz_phoneme_list fuzz_wav
+  fuzz_live_message
   fuzz_model_vtp fuzz_model_vtk fuzz_head_mesh fuzz_obj_reader fuzz_feature_points_json)
 # SFAE_FUZZ_TARGETS="a b ...": these targets only, in this order.
 [ -n "${SFAE_FUZZ_TARGETS:-}" ] && read -r -a targets <<<"$SFAE_FUZZ_TARGETS"

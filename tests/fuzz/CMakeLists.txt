@@ -51,3 +51,6 @@ sfae_add_fuzzer(fuzz_head_mesh fuzz_head_mesh.cpp SFAE::Filters ${VTK_LIBRARIES}
 target_compile_definitions(fuzz_head_mesh PRIVATE
   SFAE_FUZZ_HEAD_FP="${CMAKE_CURRENT_SOURCE_DIR}/head.fp.json")
 vtk_module_autoinit(TARGETS fuzz_head_mesh MODULES ${VTK_LIBRARIES})
+
+# The live protocol's messages (sfae serve): whatever a client sends.
+sfae_add_fuzzer(fuzz_live_message fuzz_live_message.cpp SFAE::Filters)
