@@ -6,6 +6,7 @@ add_executable(sfae
   cmd_export.cpp
   cmd_info.cpp
   cmd_render.cpp
+  cmd_serve.cpp
   cmd_speak.cpp
   cmd_view.cpp
   info_model.cpp
@@ -16,6 +17,7 @@ add_executable(sfae
   sfaeGltfExport.cpp
   sfaeImageOutput.cpp
   sfaeInterrupt.cpp
+  sfaeLiveServer.cpp
   sfaeLookOptions.cpp
   sfaeModelOption.cpp
   sfaePngEncoder.cpp
@@ -24,6 +26,10 @@ add_executable(sfae
   sfaeVideoEncoder.cpp)
 target_link_libraries(sfae PRIVATE sfae_core SFAE::Filters SFAE::Widgets CLI11::CLI11 nlohmann_json::nlohmann_json
   PNG::PNG glm::glm ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
+# sfae serve's WebSocket server: Boost.Beast over Asio (Debian's libboost-dev, header-only).
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(sfae PRIVATE Boost::headers Threads::Threads)
 # TIFF and EXR go through a plugin that sfae loads when asked for (oiio/sfaeOiioEncoder.h).
 add_subdirectory(oiio)
 add_dependencies(sfae sfae_oiio)

@@ -13,6 +13,7 @@ packages=(
   xvfb xauth x11-utils libx11-dev
   libtinygltf-dev chromium
   libespeak-ng-dev espeak-ng-data ffmpeg libsdl2-dev
+  libboost-dev python3-websockets
   clang-14 libclang-rt-14-dev llvm-14 util-linux
 )
 missing=()

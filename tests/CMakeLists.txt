@@ -23,6 +23,7 @@ add_subdirectory(reliability)
 
 # The data files against their JSON Schemas (tests/schema).
 add_subdirectory(schema)
+add_subdirectory(live)
 
 # Rendering tests (tests/gui/test_*.cpp) need an X server: they run under xvfb-run.
 file(GLOB sfae_gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)

@@ -1,0 +1,362 @@
+#include "sfaeLiveServer.h"
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace sfae::app
+{
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+
+double steadySeconds()
+{
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+namespace
+{
+std::string jsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (unsigned char c : s)
+  {
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + char(c);
+    else if (c < 0x20)
+    {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    }
+    else
+      out += char(c);
+  }
+  return out + "\"";
+}
+
+/// The token a handshake carries: "?token=" in the target or "Authorization: Bearer".
+std::string tokenOf(const http::request<http::empty_body>& req)
+{
+  const auto auth = req[http::field::authorization];
+  if (auth.substr(0, 7) == "Bearer ") return std::string(auth.substr(7));
+  const std::string target(req.target());
+  const auto q = target.find('?');
+  if (q == std::string::npos) return {};
+  std::istringstream query(target.substr(q + 1));
+  for (std::string pair; std::getline(query, pair, '&');)
+    if (pair.rfind("token=", 0) == 0) return pair.substr(6);
+  return {};
+}
+
+/// Compares without stopping at the first difference (no timing hint of how much matched).
+bool sameToken(const std::string& a, const std::string& b)
+{
+  unsigned diff = unsigned(a.size() ^ b.size());
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i)
+    diff |= unsigned((i < a.size() ? a[i] : 0) ^ (i < b.size() ? b[i] : 0));
+  return diff == 0;
+}
+} // namespace
+
+struct LiveServer::Impl
+{
+  LiveServerOptions options;
+  live::MessageContext context;
+  net::io_context io;
+  tcp::acceptor acceptor{io};
+  std::thread acceptThread;
+  std::atomic<bool> stopping{false};
+
+  mutable std::mutex mutex; // everything below
+  std::deque<DueFrame> queue;
+  LiveStats stats;
+  std::map<int, int> sockets; // connection id -> native handle, for stop()
+  struct Session
+  {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
+  std::vector<Session> sessions;
+  int nextId = 1;
+  int driver = 0; ///< connection id of the client that drives, 0: none
+  double driverLast = 0;
+  bool haveOffset = false;
+  double offset = 0; ///< server time - client time, fixed by the driver's first timed frame
+  double sessionStart = 0;
+
+  /// What the server answers a message with ("" for none), after queueing what it accepts.
+  std::string handle(int id, const std::string& text, std::uint64_t count, double arrival)
+  {
+    live::LiveMessage m;
+    try
+    {
+      m = live::parseLiveMessage(text, context);
+    }
+    catch (const live::MessageError& e)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++stats.refused;
+      return refusal(e.what(), count);
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    if (driver != 0 && driver != id && arrival - driverLast < options.driverIdle)
+    {
+      ++stats.notDriver;
+      return refusal("another client drives: frames are taken from one client at a time",
+                     count);
+    }
+    if (driver != id)
+    {
+      driver = id;
+      haveOffset = false;
+    }
+    driverLast = arrival;
+    DueFrame f;
+    f.arrival = arrival;
+    if (m.time)
+    {
+      if (!haveOffset)
+      {
+        offset = arrival - *m.time;
+        haveOffset = true;
+      }
+      f.due = *m.time + offset;
+      f.frameNumber = std::llround(*m.time * options.fps);
+    }
+    else
+    {
+      f.due = arrival;
+      f.frameNumber = std::llround((arrival - sessionStart) * options.fps);
+    }
+    if (arrival - f.due > 1.0 / options.fps)
+    {
+      ++stats.late;
+      return {}; // late: dropped without a word, as a player drops a late frame
+    }
+    if (f.due - arrival > options.maxAhead || queue.size() >= options.maxQueued)
+    {
+      ++stats.ahead;
+      return refusal("a frame more than " + std::to_string(options.maxAhead) +
+                         " s ahead of its time, or too many waiting: send frames as they are due",
+                     count);
+    }
+    f.message = std::move(m);
+    // In order of due time; a frame due with one already queued goes after it.
+    const auto at = std::upper_bound(queue.begin(), queue.end(), f.due,
+                                     [](double d, const DueFrame& q) { return d < q.due; });
+    queue.insert(at, std::move(f));
+    return {};
+  }
+
+  std::string refusal(const std::string& what, std::uint64_t count)
+  {
+    return "{\"error\": " + jsonString(what) + ", \"message\": " + std::to_string(count) + "}";
+  }
+
+  void session(tcp::socket socket, int id)
+  {
+    try
+    {
+      beast::flat_buffer buffer;
+      http::request_parser<http::empty_body> parser;
+      parser.header_limit(8192);
+      http::read(socket, buffer, parser);
+      const auto& req = parser.get();
+      if (!websocket::is_upgrade(req) ||
+          (!options.token.empty() && !sameToken(tokenOf(req), options.token)))
+      {
+        const bool upgrade = websocket::is_upgrade(req);
+        http::response<http::string_body> res{
+            upgrade ? http::status::unauthorized : http::status::bad_request, req.version()};
+        res.set(http::field::content_type, "text/plain");
+        res.body() = upgrade ? "sfae serve: a token is needed (?token= or Authorization: Bearer)\n"
+                             : "sfae serve: a WebSocket server (ws://)\n";
+        res.prepare_payload();
+        http::write(socket, res);
+        std::lock_guard<std::mutex> lock(mutex);
+        ++stats.rejectedHandshakes;
+        return;
+      }
+      websocket::stream<tcp::socket> ws(std::move(socket));
+      ws.read_message_max(options.maxBytes);
+      ws.accept(req);
+      ws.text(true);
+      {
+        std::ostringstream hello;
+        hello << "{\"sfae\": \"0.1.0\", \"protocol\": 1, \"fps\": " << options.fps << "}";
+        ws.write(net::buffer(hello.str()));
+      }
+      std::uint64_t count = 0;
+      double bucket = options.maxRate, last = steadySeconds();
+      for (;;)
+      {
+        beast::flat_buffer message;
+        beast::error_code ec;
+        ws.read(message, ec);
+        if (ec == websocket::error::message_too_big)
+        {
+          // The one message that ends a connection: it is never buffered whole.
+          ws.close(websocket::close_reason(websocket::close_code::too_big,
+                                           "a message over " + std::to_string(options.maxBytes) +
+                                               " bytes"),
+                   ec);
+          break;
+        }
+        if (ec) break;
+        ++count;
+        const double now = steadySeconds();
+        bucket = std::min(options.maxRate, bucket + (now - last) * options.maxRate);
+        last = now;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++stats.received;
+        }
+        std::string reply;
+        if (bucket < 1)
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++stats.rateLimited;
+          reply = refusal("more than " + std::to_string(int(options.maxRate)) +
+                              " messages a second",
+                          count);
+        }
+        else
+        {
+          bucket -= 1;
+          reply = handle(id, beast::buffers_to_string(message.data()), count, now);
+        }
+        if (!reply.empty()) ws.write(net::buffer(reply), ec);
+        if (ec) break;
+      }
+    }
+    catch (const std::exception&)
+    {
+      // A client that vanished or spoke no HTTP: its connection ends, the server goes on.
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    sockets.erase(id);
+    if (driver == id) driver = 0;
+  }
+
+  void acceptLoop()
+  {
+    while (!stopping)
+    {
+      beast::error_code ec;
+      tcp::socket socket(io);
+      acceptor.accept(socket, ec);
+      if (ec || stopping) break;
+      std::lock_guard<std::mutex> lock(mutex);
+      if (int(sockets.size()) >= options.maxClients)
+      {
+        socket.close(ec);
+        ++stats.rejectedHandshakes;
+        continue;
+      }
+      // Threads of connections that ended are joined here, so a long run does not pile them up.
+      for (auto it = sessions.begin(); it != sessions.end();)
+        if (*it->done)
+        {
+          it->thread.join();
+          it = sessions.erase(it);
+        }
+        else
+          ++it;
+      const int id = nextId++;
+      sockets[id] = socket.native_handle();
+      ++stats.clients;
+      auto done = std::make_shared<std::atomic<bool>>(false);
+      sessions.push_back({std::thread(
+                              [this, id, done, s = std::move(socket)]() mutable
+                              {
+                                session(std::move(s), id);
+                                *done = true;
+                              }),
+                          done});
+    }
+  }
+};
+
+LiveServer::LiveServer(const LiveServerOptions& options, const live::MessageContext& context)
+    : I(std::make_unique<Impl>())
+{
+  I->options = options;
+  I->context = context;
+  I->context.maxBytes = options.maxBytes;
+  beast::error_code ec;
+  const auto address = net::ip::make_address(options.bind, ec);
+  if (ec) throw std::runtime_error("--bind " + options.bind + ": not an IP address");
+  const tcp::endpoint endpoint(address, options.port);
+  I->acceptor.open(endpoint.protocol(), ec);
+  if (!ec) I->acceptor.set_option(net::socket_base::reuse_address(true), ec);
+  if (!ec) I->acceptor.bind(endpoint, ec);
+  if (!ec) I->acceptor.listen(net::socket_base::max_listen_connections, ec);
+  if (ec)
+    throw std::runtime_error("cannot listen on " + options.bind + ":" +
+                             std::to_string(options.port) + ": " + ec.message());
+  Port = I->acceptor.local_endpoint().port();
+  I->sessionStart = steadySeconds();
+}
+
+LiveServer::~LiveServer()
+{
+  stop();
+}
+
+void LiveServer::start()
+{
+  I->acceptThread = std::thread([this] { I->acceptLoop(); });
+}
+
+void LiveServer::stop()
+{
+  if (I->stopping.exchange(true)) return;
+  beast::error_code ec;
+  // Unblock accept() and every session's read: shutdown() is safe from another thread.
+  ::shutdown(I->acceptor.native_handle(), SHUT_RDWR);
+  I->acceptor.close(ec);
+  if (I->acceptThread.joinable()) I->acceptThread.join();
+  std::vector<Impl::Session> sessions;
+  {
+    std::lock_guard<std::mutex> lock(I->mutex);
+    for (const auto& [id, fd] : I->sockets)
+      ::shutdown(fd, SHUT_RDWR);
+    sessions.swap(I->sessions);
+  }
+  for (Impl::Session& s : sessions)
+    if (s.thread.joinable()) s.thread.join();
+}
+
+std::vector<DueFrame> LiveServer::takeDue(double now)
+{
+  std::lock_guard<std::mutex> lock(I->mutex);
+  std::vector<DueFrame> out;
+  while (!I->queue.empty() && I->queue.front().due <= now)
+  {
+    out.push_back(std::move(I->queue.front()));
+    I->queue.pop_front();
+  }
+  I->stats.applied += out.size();
+  return out;
+}
+
+LiveStats LiveServer::stats() const
+{
+  std::lock_guard<std::mutex> lock(I->mutex);
+  return I->stats;
+}
+
+} // namespace sfae::app

@@ -1,0 +1,122 @@
+"""sfae serve end to end (ctest live.serve): a .fap file played through a running server by the
+example client comes back as the same file from --record; garbage, huge and truncated messages
+get their replies (or, over the size limit, the WebSocket's close code 1009) and the server goes
+on serving; a remote bind without a token is refused, and a wrong token gets no WebSocket."""
+import asyncio
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import websockets
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples" / "live"))
+import play_fap  # noqa: E402
+
+SFAE = os.environ.get("SFAE_EXE", str(ROOT / "build" / "bin" / "sfae"))
+
+
+class Server:
+    """`sfae serve --port 0` on loopback; its URL from the line it prints."""
+
+    def __init__(self, *args):
+        self.proc = subprocess.Popen([SFAE, "serve", "--port", "0", *args], stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True)
+        line = self.proc.stdout.readline()
+        if "listening on" not in line:
+            self.proc.kill()
+            raise RuntimeError("sfae serve did not start: " + line + self.proc.stderr.read())
+        self.url = line.split("listening on ")[1].split()[0]
+
+    def stop(self):
+        self.proc.send_signal(signal.SIGINT)
+        out, err = self.proc.communicate(timeout=30)
+        return self.proc.returncode, out, err
+
+
+def frames_of(path):
+    _, frames = play_fap.fap_frames(path)
+    return [(n, [float(v) for v in t.split("\n")[1].split()[1:]], t.split("\n")[0].split())
+            for n, t in frames]
+
+
+class Serve(unittest.TestCase):
+    def test_a_played_file_records_as_itself(self):
+        with tempfile.TemporaryDirectory() as d:
+            rec = os.path.join(d, "rec.fap")
+            server = Server("--record", rec)
+            original = str(ROOT / "examples" / "fap" / "smile.fap")
+            _, replies = asyncio.run(play_fap.play(server.url, original))
+            status, out, err = server.stop()
+            self.assertEqual(replies, [], "no frame refused")
+            self.assertEqual(status, 130, err)  # stopped by SIGINT, as render runs are
+            self.assertIn("0 late", out)
+            self.assertEqual(frames_of(rec), frames_of(original))
+
+    def test_garbage_huge_and_truncated_messages(self):
+        server = Server()
+
+        async def abuse():
+            async with websockets.connect(server.url, max_size=1 << 22) as ws:
+                await ws.recv()
+                replies = []
+                for bad in ["hello", "{", "{\"faps\": {\"open_jaw\": \"wide\"}}", "\x00\xff",
+                            "0 0 1\n", "{\"say\": \"\"}", "1" * 5000]:
+                    await ws.send(bad)
+                    replies.append(await ws.recv())
+                await ws.send("x" * 200000)  # over the 64 KiB limit
+                try:
+                    await ws.recv()
+                    closed = None
+                except websockets.ConnectionClosed as e:
+                    closed = e.code
+            # The server still serves: a fresh client's good frame gets no reply.
+            async with websockets.connect(server.url) as ws:
+                await ws.recv()
+                await ws.send("{\"faps\": {\"open_jaw\": 100}}")
+                await ws.send("{\"bogus\": 1}")
+                after = await ws.recv()
+            return replies, closed, after
+
+        replies, closed, after = asyncio.run(abuse())
+        status, out, err = server.stop()
+        self.assertEqual(len(replies), 7)
+        for r in replies:
+            self.assertIn("\"error\"", r)
+        self.assertIn("found 'hello'", replies[0])
+        self.assertIn("faps.open_jaw", replies[2])
+        self.assertEqual(closed, 1009)
+        self.assertIn("'bogus'", after)
+        self.assertIn("\"message\": 2", after)
+        self.assertEqual(status, 130, err)
+
+    def test_a_remote_bind_needs_a_token_and_checks_it(self):
+        r = subprocess.run([SFAE, "serve", "--port", "0", "--bind", "0.0.0.0", "--duration", "1"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("needs --token-file", r.stderr)
+        with tempfile.TemporaryDirectory() as d:
+            token = os.path.join(d, "token")
+            pathlib.Path(token).write_text("s3cret-token-0123456789\n")
+            server = Server("--bind", "0.0.0.0", "--token-file", token)
+            url = server.url.replace("0.0.0.0", "127.0.0.1")
+
+            async def attempt(suffix):
+                try:
+                    async with websockets.connect(url + suffix) as ws:
+                        return await ws.recv()
+                except websockets.InvalidStatusCode as e:
+                    return e.status_code
+
+            self.assertEqual(asyncio.run(attempt("")), 401)
+            self.assertEqual(asyncio.run(attempt("?token=wrong")), 401)
+            self.assertIn("\"protocol\": 1", asyncio.run(attempt("?token=s3cret-token-0123456789")))
+            server.stop()
+
+
+if __name__ == "__main__":
+    unittest.main()
