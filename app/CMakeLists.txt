@@ -18,6 +18,7 @@ add_executable(sfae
   sfaeImageOutput.cpp
   sfaeInterrupt.cpp
   sfaeLiveServer.cpp
+  sfaeLiveSession.cpp
   sfaeLookOptions.cpp
   sfaeModelOption.cpp
   sfaePngEncoder.cpp

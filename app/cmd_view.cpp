@@ -6,13 +6,20 @@
 #include "sfaeFrameOptions.h"
 #include "sfaeImageOutput.h"
 #include "sfaeKeyBindings.h"
+#include "sfaeLiveSession.h"
 #include "sfaeLookOptions.h"
 #include "sfaeModelOption.h"
 #include "vtkSFAEFapSliderPanel.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkRenderWindowInteractor.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace sfae::app
 {
@@ -32,6 +39,8 @@ struct ViewOptions
   int page = 0;
   bool help = false;
   AudioOption audio;
+  LiveOptions live;
+  bool serve = false; ///< --serve PORT was given
 };
 
 int run(const ViewOptions& o)
@@ -114,9 +123,35 @@ int run(const ViewOptions& o)
     std::cout << "wrote " << o.screenshot << "\n";
     return 0;
   }
+  struct Tick
+  {
+    LiveSession* session;
+    FaceViewer* viewer;
+  };
+  std::unique_ptr<LiveSession> live;
+  std::unique_ptr<Tick> tick;
+  vtkNew<vtkCallbackCommand> onTick;
+  if (o.serve)
+  {
+    // A live client poses the face: the viewer's own playback tick (every 10 ms while the
+    // window is open) applies what is due and draws it.
+    live = std::make_unique<LiveSession>(o.live);
+    std::cout << "sfae view: " << live->banner() << std::endl;
+    tick = std::make_unique<Tick>(Tick{live.get(), &viewer});
+    onTick->SetClientData(tick.get());
+    onTick->SetCallback(
+        [](vtkObject*, unsigned long, void* cd, void*)
+        {
+          auto* t = static_cast<Tick*>(cd);
+          if (t->session->poll([t](const FapFrame& f) { t->viewer->setPose(f); }))
+            t->viewer->render();
+        });
+    viewer.interactor()->AddObserver(vtkCommand::TimerEvent, onTick);
+  }
   std::cout << "sfae view: press " << sfae::viewerKeyLabel(sfae::ViewerAction::ToggleHelp)
             << " in the window for the keys\n";
   viewer.run();
+  if (live) std::cout << "sfae view: " << live->finish() << std::endl;
   return 0;
 }
 
@@ -145,7 +180,13 @@ CommandRegistrar reg(
           ->check(CLI::Range(1, 10));
       cmd->add_flag("--help-overlay", opts->help, "show the key help at start");
       opts->audio.addTo(cmd, "a WAV file to play with --fap: the face follows its clock");
-      cmd->callback([opts]() { exitStatus() = run(*opts); });
+      opts->live.addTo(cmd, "--serve");
+      cmd->callback(
+          [opts, cmd]()
+          {
+            opts->serve = cmd->count("--serve") > 0;
+            exitStatus() = run(*opts);
+          });
     });
 } // namespace
 } // namespace sfae::app

@@ -115,8 +115,7 @@ struct LiveServer::Impl
     if (driver != 0 && driver != id && arrival - driverLast < options.driverIdle)
     {
       ++stats.notDriver;
-      return refusal("another client drives: frames are taken from one client at a time",
-                     count);
+      return refusal("another client drives: frames are taken from one client at a time", count);
     }
     if (driver != id)
     {
@@ -229,9 +228,8 @@ struct LiveServer::Impl
         {
           std::lock_guard<std::mutex> lock(mutex);
           ++stats.rateLimited;
-          reply = refusal("more than " + std::to_string(int(options.maxRate)) +
-                              " messages a second",
-                          count);
+          reply = refusal(
+              "more than " + std::to_string(int(options.maxRate)) + " messages a second", count);
         }
         else
         {

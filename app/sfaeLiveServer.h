@@ -28,9 +28,9 @@ struct LiveServerOptions
   std::string token;          ///< required of clients when not empty
   double fps = 25;            ///< the session's rate (.fap frame numbers, lateness)
   std::size_t maxBytes = 64 * 1024;
-  double maxRate = 240;       ///< messages a second per client
-  double driverIdle = 2.0;    ///< s without a frame after which another client may drive
-  double maxAhead = 1.0;      ///< s a frame may arrive before it is due
+  double maxRate = 240;    ///< messages a second per client
+  double driverIdle = 2.0; ///< s without a frame after which another client may drive
+  double maxAhead = 1.0;   ///< s a frame may arrive before it is due
   std::size_t maxQueued = 120;
   int maxClients = 16;
 };

@@ -44,8 +44,7 @@ LiveMessage fapFrame(std::string_view text, const MessageContext& context)
 }
 
 /// The FAP numbers a set of shapes moves, with the weighted sum of their values.
-void addShapes(const JsonValue& weights, const ShapeSet* set, const char* standard,
-               FapFrame& frame)
+void addShapes(const JsonValue& weights, const ShapeSet* set, const char* standard, FapFrame& frame)
 {
   if (!set) weights.error(std::string("this server has no ") + standard + " shapes");
   std::vector<double> w(set->shapes.size(), 0.0);
@@ -85,8 +84,8 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
   {
     const JsonValue root = doc->root();
     if (!root.isObject()) root.fail("a JSON object");
-    root.allowOnly({"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold",
-                    "say", "voice"});
+    root.allowOnly(
+        {"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold", "say", "voice"});
     if (const auto t = root.optional("t")) m.time = t->number(0, 1e7);
     if (const auto say = root.optional("say"))
     {
@@ -140,8 +139,7 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
         r.select1 = -1;
         for (const auto& entry : expressionTable())
           if (entry.name == e->string()) r.select1 = entry.code;
-        if (r.select1 < 0)
-          e->fail("an expression name (joy, sadness, ...) or [E1, I1, E2, I2]");
+        if (r.select1 < 0) e->fail("an expression name (joy, sadness, ...) or [E1, I1, E2, I2]");
         r.intensity1 = 63;
       }
       else

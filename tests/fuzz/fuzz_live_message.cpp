@@ -46,8 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     for (double v : m.frame.value)
       check(std::isfinite(v) && std::abs(v) <= 2e9, "a value beyond the limit");
     const auto& r = m.frame.viseme;
-    check(r.select1 >= 0 && r.select1 <= 14 && r.select2 >= 0 && r.select2 <= 14 &&
-              r.blend >= 0 && r.blend <= 63,
+    check(r.select1 >= 0 && r.select1 <= 14 && r.select2 >= 0 && r.select2 <= 14 && r.blend >= 0 &&
+              r.blend <= 63,
           "a viseme record out of range");
     if (m.kind == sfae::live::LiveMessage::Kind::Say) check(!m.say.empty(), "an empty text");
   }

@@ -79,9 +79,8 @@ TEST(LiveMessage, AFapFrameReadsAtItsFramesTime)
 
 TEST(LiveMessage, JsonFramesSendFapsShapesVisemesAndExpressions)
 {
-  LiveMessage m =
-      parseLiveMessage(R"({"t": 1.5, "faps": {"open_jaw": 400, "5": -120}, "hold": true})",
-                       context());
+  LiveMessage m = parseLiveMessage(
+      R"({"t": 1.5, "faps": {"open_jaw": 400, "5": -120}, "hold": true})", context());
   EXPECT_DOUBLE_EQ(*m.time, 1.5);
   EXPECT_EQ(m.frame[3], 400);
   EXPECT_EQ(m.frame[5], -120);
@@ -136,7 +135,8 @@ TEST(LiveMessage, WhatIsNoMessageIsRefusedWithTheProtocolsReply)
             "key 'faps.open_jaw': expected a number, got \"wide\"");
   EXPECT_EQ(errorOf(R"({"arkit": {"jawOpened": 1}})"),
             "key 'arkit.jawOpened': 'jawOpened' is not one of the ARKit shapes");
-  EXPECT_EQ(errorOf(R"({"say": "hi", "faps": {}})"), "key 'faps': a \"say\" message carries no FAPs");
+  EXPECT_EQ(errorOf(R"({"say": "hi", "faps": {}})"),
+            "key 'faps': a \"say\" message carries no FAPs");
   EXPECT_NE(errorOf(R"({"fap": {"open_jaw": 1}})").find("'fap'"), std::string::npos);
   EXPECT_NE(errorOf(R"({"faps": {"open_jaw": 1e12}})").find("faps.open_jaw"), std::string::npos);
   EXPECT_NE(errorOf(R"({"faps": {"viseme": 1}})").find("FAP 1 and 2"), std::string::npos);
@@ -152,7 +152,6 @@ TEST(LiveMessage, WhatIsNoMessageIsRefusedWithTheProtocolsReply)
   EXPECT_NE(errorOf(maskLine({3}) + "\n5 1\n" + maskLine({3}) + "\n6 2\n").find("one frame"),
             std::string::npos);
   // The size limit comes first: a huge message is not parsed.
-  EXPECT_EQ(errorOf(std::string(100 * 1024, ' ')),
-            "a message of 102400 bytes: the limit is 65536");
+  EXPECT_EQ(errorOf(std::string(100 * 1024, ' ')), "a message of 102400 bytes: the limit is 65536");
 }
 } // namespace
