@@ -5,6 +5,7 @@
 #include "sfaeFaceViewer.h"
 #include "sfaeFrameOptions.h"
 #include "sfaeImageOutput.h"
+#include "sfaeInterrupt.h"
 #include "sfaeKeyBindings.h"
 #include "sfaeLiveSession.h"
 #include "sfaeLookOptions.h"
@@ -135,6 +136,8 @@ int run(const ViewOptions& o)
   {
     // A live client poses the face: the viewer's own playback tick (every 10 ms while the
     // window is open) applies what is due and draws it.
+    // Ctrl-C / SIGTERM end the window like its quit key, so --record is written.
+    installInterruptHandlers();
     live = std::make_unique<LiveSession>(o.live);
     std::cout << "sfae view: " << live->banner() << std::endl;
     tick = std::make_unique<Tick>(Tick{live.get(), &viewer});
@@ -143,6 +146,11 @@ int run(const ViewOptions& o)
         [](vtkObject*, unsigned long, void* cd, void*)
         {
           auto* t = static_cast<Tick*>(cd);
+          if (interrupted())
+          {
+            t->viewer->interactor()->TerminateApp();
+            return;
+          }
           if (t->session->poll([t](const FapFrame& f) { t->viewer->setPose(f); }))
             t->viewer->render();
         });

@@ -17,7 +17,8 @@ import websockets
 
 def fap_frames(path):
     """(fps, [(frame number, 'mask line\\nvalue line')]) of a .fap file (comments skipped)."""
-    lines = [l.strip() for l in open(path, encoding="utf-8-sig")]
+    with open(path, encoding="utf-8-sig") as f:
+        lines = [l.strip() for l in f]
     lines = [l for l in lines if l and not l.startswith("#")]
     fps = float(lines[0].split()[-2])
     frames = []

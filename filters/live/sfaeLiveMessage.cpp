@@ -107,7 +107,12 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
     if (const auto faps = root.optional("faps"))
       for (const JsonValue& entry : faps->members())
       {
-        const int n = entry.keyFapNumber();
+        // By name, or by number as the .fap mask counts them ("3" is open_jaw).
+        const std::string& key = entry.key();
+        const bool digits = !key.empty() && key.size() <= 2 &&
+                            key.find_first_not_of("0123456789") == std::string::npos;
+        const int n = digits ? std::stoi(key) : entry.keyFapNumber();
+        if (n < 1 || n > kNumFaps) entry.error("FAP number " + key + " is not in 1..68");
         if (n < 3) entry.error("FAP 1 and 2 are sent as \"viseme\" and \"expression\"");
         m.frame.set(n, entry.number(-detail::kMaxAbsFapValue, detail::kMaxAbsFapValue));
       }

@@ -21,11 +21,14 @@ SFAE = os.environ.get("SFAE_EXE", str(ROOT / "build" / "bin" / "sfae"))
 
 
 class Server:
-    """`sfae serve --port 0` on loopback; its URL from the line it prints."""
+    """`sfae serve --port 0` on loopback (or `sfae view --serve 0` when `view`); its URL from the
+    line it prints."""
 
-    def __init__(self, *args):
-        self.proc = subprocess.Popen([SFAE, "serve", "--port", "0", *args], stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True)
+    def __init__(self, *args, view=False):
+        command = [SFAE, "view", "--serve", "0", *args] if view else \
+            [SFAE, "serve", "--port", "0", *args]
+        self.proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                     text=True)
         line = self.proc.stdout.readline()
         if "listening on" not in line:
             self.proc.kill()
@@ -54,6 +57,19 @@ class Serve(unittest.TestCase):
             status, out, err = server.stop()
             self.assertEqual(replies, [], "no frame refused")
             self.assertEqual(status, 130, err)  # stopped by SIGINT, as render runs are
+            self.assertIn("0 late", out)
+            self.assertEqual(frames_of(rec), frames_of(original))
+
+    @unittest.skipUnless(os.environ.get("DISPLAY"), "the viewer needs X (ctest runs this under Xvfb)")
+    def test_the_viewer_shows_and_records_a_played_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            rec = os.path.join(d, "rec.fap")
+            server = Server("--record", rec, "--size", "640x480", view=True)
+            original = str(ROOT / "examples" / "fap" / "talk.fap")
+            _, replies = asyncio.run(play_fap.play(server.url, original))
+            status, out, err = server.stop()
+            self.assertEqual(replies, [])
+            self.assertEqual(status, 0, err)  # SIGINT ends the window like its quit key
             self.assertIn("0 late", out)
             self.assertEqual(frames_of(rec), frames_of(original))
 

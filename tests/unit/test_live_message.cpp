@@ -94,7 +94,10 @@ TEST(LiveMessage, JsonFramesSendFapsShapesVisemesAndExpressions)
   for (int n = 3; n <= sfae::kNumFaps; ++n)
   {
     EXPECT_EQ(m.frame.mask[n - 1], jaw[n - 1] != 0) << n;
-    if (jaw[n - 1] != 0) EXPECT_DOUBLE_EQ(m.frame[n], 0.5 * jaw[n - 1]) << n;
+    if (jaw[n - 1] != 0)
+    {
+      EXPECT_DOUBLE_EQ(m.frame[n], 0.5 * jaw[n - 1]) << n;
+    }
   }
   m = parseLiveMessage(R"({"arkit": {"jawOpen": 0}})", context());
   EXPECT_TRUE(m.frame.mask[fap("open_jaw") - 1]) << "weight 0 sends the neutral jaw";
