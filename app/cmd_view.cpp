@@ -152,7 +152,10 @@ int run(const ViewOptions& o)
             return;
           }
           if (t->session->poll([t](const FapFrame& f) { t->viewer->setPose(f); }))
+          {
             t->viewer->render();
+            t->session->shown();
+          }
         });
     viewer.interactor()->AddObserver(vtkCommand::TimerEvent, onTick);
   }

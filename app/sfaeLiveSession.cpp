@@ -153,7 +153,9 @@ bool LiveSession::poll(const std::function<void(const FapFrame&)>& apply)
       std::find_if(Spoken.begin(), Spoken.end(), [now](const DueFrame& d) { return d.due > now; });
   std::move(Spoken.begin(), firstLater, std::back_inserter(due));
   Spoken.erase(Spoken.begin(), firstLater);
-  bool any = false;
+  // Every due frame changes the state and is recorded; the face is posed once, with the last
+  // state, so a display slower than the stream shows the newest frame instead of falling behind.
+  std::vector<double> since;
   for (const DueFrame& f : due)
   {
     if (f.message.kind == live::LiveMessage::Kind::Say)
@@ -162,14 +164,30 @@ bool LiveSession::poll(const std::function<void(const FapFrame&)>& apply)
       continue;
     }
     Current = applied(Current, f.message);
-    apply(Current);
-    // Latency: from when the frame could first apply (its arrival, or its due time when it came
-    // early) to the face's new state.
-    if (f.arrival > 0) LatencyMs.push_back((steadySeconds() - std::max(f.arrival, f.due)) * 1e3);
     record(Current, f.frameNumber);
-    any = true;
+    // Latency: from when the frame could first apply (its arrival, or its due time when it came
+    // early) to the face's new state. Spoken frames were made here: no client's latency.
+    if (f.arrival > 0) since.push_back(std::max(f.arrival, f.due));
   }
+  const bool any =
+      !due.empty() && std::any_of(due.begin(), due.end(),
+                                  [](const DueFrame& f)
+                                  { return f.message.kind == live::LiveMessage::Kind::Frame; });
+  if (!any) return false;
+  apply(Current);
+  const double done = steadySeconds();
+  for (double t : since)
+    LatencyMs.push_back((done - t) * 1e3);
+  Unshown.insert(Unshown.end(), since.begin(), since.end());
   return any;
+}
+
+void LiveSession::shown()
+{
+  const double now = steadySeconds();
+  for (double t : Unshown)
+    ShownMs.push_back((now - t) * 1e3);
+  Unshown.clear();
 }
 
 std::string LiveSession::finish()
@@ -192,6 +210,9 @@ std::string LiveSession::finish()
     << " over the rate; latency from arrival (or due time) to the deformed face: median "
     << percentile(LatencyMs, 0.5) << " ms, 99th percentile " << percentile(LatencyMs, 0.99)
     << " ms";
+  if (!ShownMs.empty())
+    s << "; to the rendered picture: median " << percentile(ShownMs, 0.5) << " ms, 99th percentile "
+      << percentile(ShownMs, 0.99) << " ms";
   if (!Options.record.empty())
     s << "; recorded " << Recording.size() << " frames to " << Options.record;
   return s.str();

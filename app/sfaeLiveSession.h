@@ -43,9 +43,13 @@ public:
   /// "ws://ADDR:PORT/", and whether a token is needed, for the first line a user reads.
   std::string banner() const;
 
-  /// Applies every frame due by now in order; `apply` runs once per frame with the face's new
-  /// state (the caller deforms, or poses a viewer). Returns whether any frame was applied.
+  /// Applies every frame due by now, in order, to the face's state (each one recorded), then
+  /// runs `apply` once with the new state (the caller deforms, or poses a viewer). Returns
+  /// whether any frame was applied.
   bool poll(const std::function<void(const FapFrame&)>& apply);
+
+  /// After the caller drew the frames of the last poll: their latency to the picture.
+  void shown();
 
   /// Stops the server, writes the recording, and returns the summary line.
   std::string finish();
@@ -57,7 +61,8 @@ private:
   FapFrame Current;
   FapSequence Recording;
   std::vector<DueFrame> Spoken;
-  std::vector<double> LatencyMs;
+  std::vector<double> LatencyMs, ShownMs;
+  std::vector<double> Unshown; ///< when the frames of the last poll could first apply
   double Start = 0;
   bool Finished = false;
 
