@@ -151,11 +151,9 @@ int run(const ViewOptions& o)
             t->viewer->interactor()->TerminateApp();
             return;
           }
+          // setPose draws the new pose itself.
           if (t->session->poll([t](const FapFrame& f) { t->viewer->setPose(f); }))
-          {
-            t->viewer->render();
             t->session->shown();
-          }
         });
     viewer.interactor()->AddObserver(vtkCommand::TimerEvent, onTick);
   }
