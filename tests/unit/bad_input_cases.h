@@ -1235,6 +1235,26 @@ inline const std::vector<BadInputCase>& badInputCases()
         },
         "sfae: error: talk.wav: no 'data' chunk: the file holds no samples", 1);
 
+    // The live server (sfae serve): refused before it listens.
+    add(
+        "serve-remote-without-token", "live server: a bind others can reach, without a token",
+        [](const fs::path&) { return simple("serve --bind 0.0.0.0 --port 0 --duration 1"); },
+        "sfae: error: --bind 0.0.0.0: a server others can reach needs --token-file (clients send "
+        "the token with ?token= or Authorization: Bearer)",
+        1);
+    add(
+        "serve-short-token", "live server: a token file with a short secret",
+        [](const fs::path& d)
+        {
+          writeText(d / "token", "abc\n");
+          return simple("serve --bind 0.0.0.0 --port 0 --token-file token --duration 1");
+        },
+        "token:1: expected a token of at least 16 characters, without spaces or any of & ? # % +",
+        1);
+    add(
+        "serve-bad-address", "live server: an address that is not one",
+        [](const fs::path&) { return simple("serve --bind 127.0.0.300 --port 0 --duration 1"); },
+        "sfae: error: --bind 127.0.0.300: not an IP address", 1);
     add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },
