@@ -17,6 +17,7 @@ add_executable(sfae
   sfaeGltfExport.cpp
   sfaeImageOutput.cpp
   sfaeInterrupt.cpp
+  sfaeLiveRenderer.cpp
   sfaeLiveServer.cpp
   sfaeLiveSession.cpp
   sfaeLookOptions.cpp

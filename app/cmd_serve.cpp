@@ -1,9 +1,11 @@
 // sfae serve: the face a live client drives over a WebSocket (examples/docs/live-protocol.md),
-// headless: frames are applied to the deformation as they fall due; --record writes every frame
-// applied to a .fap file when the server stops (SIGINT, SIGTERM, --duration).
+// headless: frames are applied to the deformation as they fall due; with --render the face is
+// drawn off screen and the pictures go back to the clients that ask for them; --record writes
+// every frame applied to a .fap file when the server stops (SIGINT, SIGTERM, --duration).
 #include "sfaeCommand.h"
 #include "sfaeFacePipeline.h"
 #include "sfaeInterrupt.h"
+#include "sfaeLiveRenderer.h"
 #include "sfaeLiveSession.h"
 #include "sfaeModelOption.h"
 
@@ -21,11 +23,15 @@ struct ServeOptions
   LiveOptions live;
   double duration = 0; ///< s; 0: until SIGINT/SIGTERM
   ModelOption model;
+  LookOptions look;
 };
 
 int run(const ServeOptions& o)
 {
   const std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
+  std::unique_ptr<LiveRenderer> renderer;
+  if (!o.live.server.pictureSize.empty())
+    renderer = std::make_unique<LiveRenderer>(*pipeline, o.live.server.pictureSize, o.look);
   installInterruptHandlers();
   LiveSession session(o.live);
   std::cout << "sfae serve: " << session.banner() << std::endl;
@@ -35,12 +41,22 @@ int run(const ServeOptions& o)
     pipeline->setFrame(f);
     pipeline->update();
   };
+  // After a poll moved the face: drawn only while someone watches, encoded once per format.
+  const auto sendPictures = [&]
+  {
+    const std::vector<std::string> formats = session.pictureFormats();
+    if (formats.empty()) return;
+    const RgbImage& picture = renderer->render();
+    for (const std::string& format : formats)
+      session.sendPicture(format, renderer->encode(format), picture.width, picture.height);
+    session.shown();
+  };
   while (!interrupted() &&
          (o.duration <= 0 ||
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
               o.duration))
   {
-    session.poll(apply);
+    if (session.poll(apply) && renderer) sendPictures();
     std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
   std::cout << "sfae serve: " << session.finish() << std::endl;
@@ -62,6 +78,10 @@ CommandRegistrar reg(
           ->check(CLI::Range(1.0, 1000.0));
       cmd->add_option("--duration", opts->duration, "stop after this many seconds")
           ->check(CLI::Range(0.0, 1e7));
+      cmd->add_option("--render", opts->live.server.pictureSize,
+                      "draw the face off screen at WIDTHxHEIGHT and send the pictures to the "
+                      "clients that ask ({\"pictures\": \"jpeg\"} or \"png\"); needs X (xvfb-run)");
+      opts->look.addTo(cmd);
       opts->model.addTo(cmd);
       cmd->callback([opts]() { exitStatus() = run(*opts); });
     });

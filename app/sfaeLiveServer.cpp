@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,6 +72,86 @@ bool sameToken(const std::string& a, const std::string& b)
 }
 } // namespace
 
+/// One client's connection after its handshake. Every operation on its stream runs on its own
+/// io_context, driven by the connection's thread; other threads hand it pictures with post().
+struct Connection : std::enable_shared_from_this<Connection>
+{
+  struct Outgoing
+  {
+    enum class Type
+    {
+      Text,
+      Picture,
+      Close
+    } type;
+    std::shared_ptr<const std::string> data;
+  };
+
+  int id = 0; ///< set once, before the connection's thread starts
+  net::io_context io;
+  std::optional<websocket::stream<tcp::socket>> ws;
+  beast::flat_buffer buffer;
+  std::deque<Outgoing> out; ///< out.front() is being written while `writing`
+  bool writing = false, closing = false;
+  std::uint64_t count = 0; ///< messages read
+  double bucket = 0, last = 0;
+  /// What this client asked for; read by other threads, written on `io`.
+  std::atomic<int> pictures{0}; ///< 0: none, 1: jpeg, 2: png
+
+  void send(Outgoing o)
+  {
+    if (closing) return;
+    if (o.type == Outgoing::Type::Picture)
+    {
+      // At most one picture waits: a newer one takes the place of one not yet started.
+      for (auto it = out.begin() + (writing ? 1 : 0); it != out.end(); ++it)
+        if (it->type == Outgoing::Type::Picture)
+        {
+          it->data = std::move(o.data);
+          ++skipped;
+          return;
+        }
+    }
+    if (o.type == Outgoing::Type::Close) closing = true;
+    out.push_back(std::move(o));
+    if (!writing) writeNext();
+  }
+
+  void writeNext()
+  {
+    if (out.empty())
+    {
+      writing = false;
+      return;
+    }
+    writing = true;
+    auto self = shared_from_this();
+    const Outgoing& o = out.front();
+    if (o.type == Outgoing::Type::Close)
+    {
+      ws->async_close(websocket::close_reason(websocket::close_code::too_big, *o.data),
+                      [self](beast::error_code) { self->out.clear(); });
+      return;
+    }
+    ws->binary(o.type == Outgoing::Type::Picture);
+    ws->async_write(net::buffer(*o.data),
+                    [self](beast::error_code ec, std::size_t)
+                    {
+                      if (ec)
+                      {
+                        self->out.clear();
+                        self->writing = false;
+                        return; // the read side sees the connection end too
+                      }
+                      if (self->out.front().type == Outgoing::Type::Picture) ++self->sent;
+                      self->out.pop_front();
+                      self->writeNext();
+                    });
+  }
+
+  std::uint64_t sent = 0, skipped = 0; ///< pictures, on `io`
+};
+
 struct LiveServer::Impl
 {
   LiveServerOptions options;
@@ -84,6 +165,7 @@ struct LiveServer::Impl
   std::deque<DueFrame> queue;
   LiveStats stats;
   std::map<int, int> sockets; // connection id -> native handle, for stop()
+  std::map<int, std::shared_ptr<Connection>> open; // after the handshake, for pictures
   struct Session
   {
     std::thread thread;
@@ -98,8 +180,10 @@ struct LiveServer::Impl
   double sessionStart = 0;
 
   /// What the server answers a message with ("" for none), after queueing what it accepts.
-  std::string handle(int id, const std::string& text, std::uint64_t count, double arrival)
+  std::string handle(Connection& c, const std::string& text, double arrival)
   {
+    const int id = c.id;
+    const std::uint64_t count = c.count;
     live::LiveMessage m;
     try
     {
@@ -110,6 +194,19 @@ struct LiveServer::Impl
       std::lock_guard<std::mutex> lock(mutex);
       ++stats.refused;
       return refusal(e.what(), count);
+    }
+    if (m.kind == live::LiveMessage::Kind::Pictures)
+    {
+      // Any client may watch; only the driver's frames move the face.
+      if (options.pictureSize.empty())
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++stats.refused;
+        return refusal("this server renders no pictures (start sfae serve with --render WxH)",
+                       count);
+      }
+      c.pictures = m.pictures.empty() ? 0 : m.pictures == "jpeg" ? 1 : 2;
+      return {};
     }
     std::lock_guard<std::mutex> lock(mutex);
     if (driver != 0 && driver != id && arrival - driverLast < options.driverIdle)
@@ -165,7 +262,55 @@ struct LiveServer::Impl
     return "{\"error\": " + jsonString(what) + ", \"message\": " + std::to_string(count) + "}";
   }
 
-  void session(tcp::socket socket, int id)
+  static Connection::Outgoing text(std::string s)
+  {
+    return {Connection::Outgoing::Type::Text, std::make_shared<const std::string>(std::move(s))};
+  }
+
+  void readNext(const std::shared_ptr<Connection>& c)
+  {
+    c->buffer.clear();
+    c->ws->async_read(c->buffer,
+                      [this, c](beast::error_code ec, std::size_t) { onRead(c, ec); });
+  }
+
+  void onRead(const std::shared_ptr<Connection>& c, beast::error_code ec)
+  {
+    if (ec == websocket::error::message_too_big)
+    {
+      // The one message that ends a connection: it is never buffered whole.
+      c->send({Connection::Outgoing::Type::Close,
+               std::make_shared<const std::string>(
+                   "a message over " + std::to_string(options.maxBytes) + " bytes")});
+      return;
+    }
+    if (ec) return; // closed, vanished, or the server stops
+    ++c->count;
+    const double now = steadySeconds();
+    c->bucket = std::min(options.maxRate, c->bucket + (now - c->last) * options.maxRate);
+    c->last = now;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++stats.received;
+    }
+    std::string reply;
+    if (c->bucket < 1)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++stats.rateLimited;
+      reply = refusal("more than " + std::to_string(int(options.maxRate)) + " messages a second",
+                      c->count);
+    }
+    else
+    {
+      c->bucket -= 1;
+      reply = handle(*c, beast::buffers_to_string(c->buffer.data()), now);
+    }
+    if (!reply.empty()) c->send(text(std::move(reply)));
+    readNext(c);
+  }
+
+  void session(tcp::socket socket, const std::shared_ptr<Connection>& c)
   {
     try
     {
@@ -187,57 +332,25 @@ struct LiveServer::Impl
         http::write(socket, res);
         std::lock_guard<std::mutex> lock(mutex);
         ++stats.rejectedHandshakes;
-        return;
       }
-      websocket::stream<tcp::socket> ws(std::move(socket));
-      ws.read_message_max(options.maxBytes);
-      ws.accept(req);
-      ws.text(true);
+      else
       {
+        c->ws.emplace(std::move(socket));
+        c->ws->read_message_max(options.maxBytes);
+        c->ws->accept(req);
+        c->bucket = options.maxRate;
+        c->last = steadySeconds();
         std::ostringstream hello;
-        hello << "{\"sfae\": \"0.1.0\", \"protocol\": 1, \"fps\": " << options.fps << "}";
-        ws.write(net::buffer(hello.str()));
-      }
-      std::uint64_t count = 0;
-      double bucket = options.maxRate, last = steadySeconds();
-      for (;;)
-      {
-        beast::flat_buffer message;
-        beast::error_code ec;
-        ws.read(message, ec);
-        if (ec == websocket::error::message_too_big)
-        {
-          // The one message that ends a connection: it is never buffered whole.
-          ws.close(websocket::close_reason(websocket::close_code::too_big,
-                                           "a message over " + std::to_string(options.maxBytes) +
-                                               " bytes"),
-                   ec);
-          break;
-        }
-        if (ec) break;
-        ++count;
-        const double now = steadySeconds();
-        bucket = std::min(options.maxRate, bucket + (now - last) * options.maxRate);
-        last = now;
+        hello << "{\"sfae\": \"0.1.0\", \"protocol\": 1, \"fps\": " << options.fps
+              << ", \"pictures\": "
+              << (options.pictureSize.empty() ? "null" : jsonString(options.pictureSize)) << "}";
+        c->send(text(hello.str()));
         {
           std::lock_guard<std::mutex> lock(mutex);
-          ++stats.received;
+          open[c->id] = c;
         }
-        std::string reply;
-        if (bucket < 1)
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          ++stats.rateLimited;
-          reply = refusal(
-              "more than " + std::to_string(int(options.maxRate)) + " messages a second", count);
-        }
-        else
-        {
-          bucket -= 1;
-          reply = handle(id, beast::buffers_to_string(message.data()), count, now);
-        }
-        if (!reply.empty()) ws.write(net::buffer(reply), ec);
-        if (ec) break;
+        readNext(c);
+        c->io.run();
       }
     }
     catch (const std::exception&)
@@ -245,8 +358,11 @@ struct LiveServer::Impl
       // A client that vanished or spoke no HTTP: its connection ends, the server goes on.
     }
     std::lock_guard<std::mutex> lock(mutex);
-    sockets.erase(id);
-    if (driver == id) driver = 0;
+    stats.picturesSent += c->sent;
+    stats.picturesSkipped += c->skipped;
+    open.erase(c->id);
+    sockets.erase(c->id);
+    if (driver == c->id) driver = 0;
   }
 
   void acceptLoop()
@@ -254,7 +370,9 @@ struct LiveServer::Impl
     while (!stopping)
     {
       beast::error_code ec;
-      tcp::socket socket(io);
+      // The socket lives on the connection's own io_context, which its thread runs.
+      auto conn = std::make_shared<Connection>();
+      tcp::socket socket(conn->io);
       acceptor.accept(socket, ec);
       if (ec || stopping) break;
       std::lock_guard<std::mutex> lock(mutex);
@@ -274,13 +392,14 @@ struct LiveServer::Impl
         else
           ++it;
       const int id = nextId++;
+      conn->id = id;
       sockets[id] = socket.native_handle();
       ++stats.clients;
       auto done = std::make_shared<std::atomic<bool>>(false);
       sessions.push_back({std::thread(
-                              [this, id, done, s = std::move(socket)]() mutable
+                              [this, conn, done, s = std::move(socket)]() mutable
                               {
-                                session(std::move(s), id);
+                                session(std::move(s), conn);
                                 *done = true;
                               }),
                           done});
@@ -355,6 +474,32 @@ LiveStats LiveServer::stats() const
 {
   std::lock_guard<std::mutex> lock(I->mutex);
   return I->stats;
+}
+
+std::vector<std::string> LiveServer::pictureFormats() const
+{
+  std::lock_guard<std::mutex> lock(I->mutex);
+  bool jpeg = false, png = false;
+  for (const auto& [id, c] : I->open)
+  {
+    jpeg = jpeg || c->pictures == 1;
+    png = png || c->pictures == 2;
+  }
+  std::vector<std::string> formats;
+  if (jpeg) formats.push_back("jpeg");
+  if (png) formats.push_back("png");
+  return formats;
+}
+
+void LiveServer::sendPicture(const std::string& format, std::shared_ptr<const std::string> message)
+{
+  const int want = format == "jpeg" ? 1 : format == "png" ? 2 : 0;
+  std::lock_guard<std::mutex> lock(I->mutex);
+  for (const auto& [id, c] : I->open)
+    if (c->pictures == want)
+      net::post(c->io,
+                [c = c, message]
+                { c->send({Connection::Outgoing::Type::Picture, message}); });
 }
 
 } // namespace sfae::app

@@ -2,7 +2,9 @@
 // 127.0.0.1 unless told otherwise, a token checked in the handshake when one is set), reads
 // their messages within the size and rate limits, answers what it refuses, lets one client
 // drive at a time, and hands the frames it accepts, each with the time it is due, to the loop
-// that applies them (takeDue). Boost.Beast over Asio, one thread per connection.
+// that applies them (takeDue), and sends rendered pictures to the clients that asked for them.
+// Boost.Beast over Asio: one thread and io_context per connection, reads and writes asynchronous
+// on it, so pictures are written while the connection reads.
 #pragma once
 
 #include "sfaeLiveMessage.h"
@@ -33,6 +35,9 @@ struct LiveServerOptions
   double maxAhead = 1.0;   ///< s a frame may arrive before it is due
   std::size_t maxQueued = 120;
   int maxClients = 16;
+  /// "WxH" when the server renders the face and sends the pictures clients ask for; empty: it
+  /// renders none and refuses {"pictures": ...}.
+  std::string pictureSize;
 };
 
 /// A frame the server accepted, for the applying loop.
@@ -49,7 +54,8 @@ struct DueFrame
 struct LiveStats
 {
   std::uint64_t received = 0, applied = 0, refused = 0, late = 0, notDriver = 0, rateLimited = 0,
-                ahead = 0, clients = 0, rejectedHandshakes = 0;
+                ahead = 0, clients = 0, rejectedHandshakes = 0, picturesSent = 0,
+                picturesSkipped = 0;
 };
 
 /// Seconds on the steady clock the server measures with.
@@ -74,6 +80,13 @@ public:
   /// more than a frame before they arrived were dropped on arrival (LiveStats::late).
   std::vector<DueFrame> takeDue(double now);
   LiveStats stats() const;
+
+  /// The picture formats clients asked for ("jpeg", "png"); empty when nobody wants pictures.
+  std::vector<std::string> pictureFormats() const;
+  /// Sends a rendered picture (one binary message) to every client that asked for `format`. A
+  /// client still taking an earlier picture gets this one in place of any not yet started, so a
+  /// slow client skips pictures instead of piling them up.
+  void sendPicture(const std::string& format, std::shared_ptr<const std::string> message);
 
 private:
   struct Impl;

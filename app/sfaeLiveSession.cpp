@@ -165,6 +165,8 @@ bool LiveSession::poll(const std::function<void(const FapFrame&)>& apply)
     }
     Current = applied(Current, f.message);
     record(Current, f.frameNumber);
+    LastNumber = f.frameNumber;
+    LastTime = f.message.time;
     // Latency: from when the frame could first apply (its arrival, or its due time when it came
     // early) to the face's new state. Spoken frames were made here: no client's latency.
     if (f.arrival > 0) since.push_back(std::max(f.arrival, f.due));
@@ -190,6 +192,28 @@ void LiveSession::shown()
   Unshown.clear();
 }
 
+std::vector<std::string> LiveSession::pictureFormats() const
+{
+  return Server->pictureFormats();
+}
+
+void LiveSession::sendPicture(const std::string& format, const std::string& bytes, int width,
+                              int height)
+{
+  std::ostringstream header;
+  header.precision(9);
+  header << "{\"frame\": " << LastNumber << ", \"t\": ";
+  if (LastTime)
+    header << *LastTime;
+  else
+    header << "null";
+  header << ", \"width\": " << width << ", \"height\": " << height << ", \"format\": \""
+         << format << "\"}\n";
+  auto message = std::make_shared<std::string>(header.str());
+  message->append(bytes);
+  Server->sendPicture(format, std::move(message));
+}
+
 std::string LiveSession::finish()
 {
   if (Finished) return {};
@@ -210,6 +234,9 @@ std::string LiveSession::finish()
     << " over the rate; latency from arrival (or due time) to the deformed face: median "
     << percentile(LatencyMs, 0.5) << " ms, 99th percentile " << percentile(LatencyMs, 0.99)
     << " ms";
+  if (st.picturesSent || st.picturesSkipped)
+    s << "; " << st.picturesSent << " picture(s) sent, " << st.picturesSkipped
+      << " skipped for a slow client";
   if (!ShownMs.empty())
     s << "; to the rendered picture: median " << percentile(ShownMs, 0.5) << " ms, 99th percentile "
       << percentile(ShownMs, 0.99) << " ms";

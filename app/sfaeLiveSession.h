@@ -51,6 +51,12 @@ public:
   /// After the caller drew the frames of the last poll: their latency to the picture.
   void shown();
 
+  /// The picture formats clients asked for (sfae serve --render); empty when nobody watches.
+  std::vector<std::string> pictureFormats() const;
+  /// Sends a picture of the face as the last poll left it, as one binary message: a JSON line
+  /// (frame number and time on the driver's timeline, size, format) and the file's bytes.
+  void sendPicture(const std::string& format, const std::string& bytes, int width, int height);
+
   /// Stops the server, writes the recording, and returns the summary line.
   std::string finish();
 
@@ -64,6 +70,8 @@ private:
   std::vector<double> LatencyMs, ShownMs;
   std::vector<double> Unshown; ///< when the frames of the last poll could first apply
   double Start = 0;
+  long long LastNumber = 0;        ///< the newest applied frame's place on the timeline
+  std::optional<double> LastTime;  ///< and its time on the client's timeline, when it had one
   bool Finished = false;
 
   void record(const FapFrame& f, long long number);

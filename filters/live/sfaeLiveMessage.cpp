@@ -85,7 +85,23 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
     const JsonValue root = doc->root();
     if (!root.isObject()) root.fail("a JSON object");
     root.allowOnly(
-        {"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold", "say", "voice"});
+        {"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold", "say", "voice",
+         "pictures"});
+    if (const auto p = root.optional("pictures"))
+    {
+      // Asked of the server, not of the face: it comes alone.
+      for (const JsonValue& entry : root.members())
+        if (entry.key() != "pictures")
+          entry.error("\"pictures\" asks for the rendered frames and comes alone");
+      m.kind = LiveMessage::Kind::Pictures;
+      m.pictures = p->string();
+      if (m.pictures == "none")
+        m.pictures.clear();
+      else if (m.pictures != "jpeg" && m.pictures != "png")
+        p->error("expected \"jpeg\", \"png\" or \"none\", got \"" +
+                 (m.pictures.size() > 24 ? m.pictures.substr(0, 24) + "..." : m.pictures) + "\"");
+      return m;
+    }
     if (const auto t = root.optional("t")) m.time = t->number(0, 1e7);
     if (const auto say = root.optional("say"))
     {

@@ -32,8 +32,9 @@ struct LiveMessage
 {
   enum class Kind
   {
-    Frame, ///< FAP values to apply
-    Say    ///< text for the face to speak (eSpeak NG), with its voice
+    Frame,    ///< FAP values to apply
+    Say,      ///< text for the face to speak (eSpeak NG), with its voice
+    Pictures  ///< the rendered pictures this client wants back: a format, or none
   };
   Kind kind = Kind::Frame;
   /// Seconds on the client's timeline; none: apply on arrival.
@@ -44,6 +45,8 @@ struct LiveMessage
   /// in a .fap frame read with the zero policy).
   bool hold = false;
   std::string say, voice;
+  /// For Kind::Pictures: "jpeg", "png", or "" to stop them.
+  std::string pictures;
 };
 
 /// What reading a message needs: the session's frame rate (for .fap frame numbers), the face

@@ -1,8 +1,11 @@
 """sfae serve end to end (ctest live.serve): a .fap file played through a running server by the
 example client comes back as the same file from --record; garbage, huge and truncated messages
 get their replies (or, over the size limit, the WebSocket's close code 1009) and the server goes
-on serving; a remote bind without a token is refused, and a wrong token gets no WebSocket."""
+on serving; a remote bind without a token is refused, and a wrong token gets no WebSocket; the
+headless renderer (--render) sends every frame's picture to the clients watching, the same pixels
+as `sfae render` draws for that frame."""
 import asyncio
+import json
 import os
 import pathlib
 import signal
@@ -16,6 +19,7 @@ import websockets
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples" / "live"))
 import play_fap  # noqa: E402
+import watch  # noqa: E402
 
 SFAE = os.environ.get("SFAE_EXE", str(ROOT / "build" / "bin" / "sfae"))
 
@@ -109,6 +113,87 @@ class Serve(unittest.TestCase):
         self.assertIn("'bogus'", after)
         self.assertIn("\"message\": 2", after)
         self.assertEqual(status, 130, err)
+
+    @unittest.skipUnless(os.environ.get("DISPLAY"), "the renderer needs X (ctest runs this under Xvfb)")
+    def test_the_headless_renderer_sends_each_frame_to_its_watchers(self):
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+
+        def pixels(reader_class, data):
+            """(width, height), RGB rows of an image file's bytes, decoded by VTK as a client would."""
+            with tempfile.NamedTemporaryFile() as f:
+                f.write(data)
+                f.flush()
+                r = reader_class()
+                r.SetFileName(f.name)
+                r.Update()
+            img = r.GetOutput()
+            return img.GetDimensions()[:2], vtk_to_numpy(img.GetPointData().GetScalars()).astype(int)
+
+        original = str(ROOT / "examples" / "fap" / "smile.fap")
+        frames = len(frames_of(original))
+        with tempfile.TemporaryDirectory() as d:
+            server = Server("--render", "320x240")
+            png_dir, jpeg_dir = os.path.join(d, "png"), os.path.join(d, "jpeg")
+            os.makedirs(png_dir)
+            os.makedirs(jpeg_dir)
+            got = {}
+
+            async def session():
+                watchers = [asyncio.ensure_future(watch.watch(server.url, png_dir, "png", frames,
+                                                              on_picture=lambda h, i: got.setdefault(("png", h["frame"]), (h, i)))),
+                            asyncio.ensure_future(watch.watch(server.url, jpeg_dir, "jpeg", frames,
+                                                              on_picture=lambda h, i: got.setdefault(("jpeg", h["frame"]), (h, i))))]
+                await asyncio.sleep(1.0)  # both asked before the first frame
+                _, replies = await play_fap.play(server.url, original)
+                return replies, await asyncio.wait_for(asyncio.gather(*watchers), 30)
+
+            replies, (png_headers, jpeg_headers) = asyncio.run(session())
+            status, out, err = server.stop()
+            self.assertEqual(replies, [])
+            self.assertEqual(status, 130, err)
+            self.assertIn("0 late", out)
+            self.assertIn("%d picture(s) sent" % (2 * frames), out)
+            # Every frame's picture, in order, numbered and timed as the driver sent it.
+            numbers = [n for n, _, _ in frames_of(original)]
+            self.assertEqual([h["frame"] for h in png_headers], numbers)
+            self.assertEqual([h["frame"] for h in jpeg_headers], numbers)
+            self.assertAlmostEqual(png_headers[30]["t"], numbers[30] / 25.0, places=6)
+            self.assertEqual((png_headers[0]["width"], png_headers[0]["height"]), (320, 240))
+            # Frame 30's picture is what `sfae render` draws for frame 30, pixel for pixel.
+            batch = os.path.join(d, "batch")
+            r = subprocess.run([SFAE, "render", "--fap", original, "--frames", "30", "--size",
+                                "320x240", "--out", batch], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rendered = pathlib.Path(batch, "frame_00030.png").read_bytes()
+            size, want = pixels(vtk.vtkPNGReader, rendered)
+            size_png, streamed = pixels(vtk.vtkPNGReader, got[("png", 30)][1])
+            self.assertEqual(size_png, (320, 240))
+            self.assertEqual(abs(want - streamed).max(), 0)
+            _, neutral = pixels(vtk.vtkPNGReader, got[("png", 0)][1])
+            self.assertGreater((abs(neutral - streamed).sum(axis=1) > 30).sum(), 500, "the smile shows")
+            size_jpeg, jpeg = pixels(vtk.vtkJPEGReader, got[("jpeg", 30)][1])
+            self.assertEqual(size_jpeg, (320, 240))
+            self.assertLess(abs(want - jpeg).mean(), 3.0)
+            self.assertTrue(pathlib.Path(png_dir, "frame_00030.png").is_file())
+
+    def test_a_server_without_the_renderer_refuses_pictures(self):
+        server = Server()
+
+        async def ask():
+            async with websockets.connect(server.url) as ws:
+                hello = await ws.recv()
+                await ws.send("{\"pictures\": \"png\"}")
+                reply = await ws.recv()
+                await ws.send("{\"pictures\": \"gif\"}")
+                return hello, reply, await ws.recv()
+
+        hello, reply, bad = asyncio.run(ask())
+        server.stop()
+        self.assertIn("\"pictures\": null", hello)
+        self.assertIn("--render", reply)
+        self.assertIn("pictures", json.loads(bad)["error"])
+        self.assertIn("\"jpeg\", \"png\" or \"none\"", json.loads(bad)["error"])
 
     def test_a_remote_bind_needs_a_token_and_checks_it(self):
         r = subprocess.run([SFAE, "serve", "--port", "0", "--bind", "0.0.0.0", "--duration", "1"],

@@ -128,6 +128,18 @@ TEST(LiveMessage, SpeechCarriesItsTextAndVoice)
   EXPECT_EQ(m.voice, "de");
 }
 
+TEST(LiveMessage, AClientAsksForPicturesInAFormatOrForNone)
+{
+  EXPECT_EQ(parseLiveMessage(R"({"pictures": "jpeg"})", context()).kind,
+            LiveMessage::Kind::Pictures);
+  EXPECT_EQ(parseLiveMessage(R"({"pictures": "jpeg"})", context()).pictures, "jpeg");
+  EXPECT_EQ(parseLiveMessage(R"({"pictures": "png"})", context()).pictures, "png");
+  EXPECT_EQ(parseLiveMessage(R"({"pictures": "none"})", context()).pictures, "");
+  EXPECT_EQ(errorOf(R"({"pictures": "gif"})"),
+            "key 'pictures': expected \"jpeg\", \"png\" or \"none\", got \"gif\"");
+  EXPECT_NE(errorOf(R"({"pictures": "png", "t": 1})").find("comes alone"), std::string::npos);
+}
+
 TEST(LiveMessage, WhatIsNoMessageIsRefusedWithTheProtocolsReply)
 {
   EXPECT_EQ(errorOf(""), "an empty message: expected a .fap frame (its mask line and value line) "

@@ -1,0 +1,41 @@
+// The headless renderer of `sfae serve --render WxH`: it draws the served face off screen, as
+// `sfae render` does, and encodes the picture in the formats the clients asked for (JPEG, PNG).
+#pragma once
+
+#include "sfaeFacePipeline.h"
+#include "sfaeFaceScene.h"
+#include "sfaeImageOutput.h"
+#include "sfaeLookOptions.h"
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+
+#include <string>
+#include <vector>
+
+namespace sfae::app
+{
+
+/// Reads "WxH" (each 16..4096, even, as a video's); throws std::runtime_error naming the option.
+void parsePictureSize(const std::string& text, int& width, int& height);
+
+class LiveRenderer
+{
+public:
+  /// Needs an X display (DISPLAY); throws std::runtime_error saying how to get one without.
+  LiveRenderer(FacePipeline& pipeline, const std::string& size, const LookOptions& look);
+  LiveRenderer(const LiveRenderer&) = delete;
+  LiveRenderer& operator=(const LiveRenderer&) = delete;
+
+  /// Draws the face as the pipeline has it now and reads the picture back.
+  const RgbImage& render();
+  /// The last picture as a file's bytes: "jpeg" (quality 90) or "png".
+  std::string encode(const std::string& format) const;
+
+private:
+  FaceScene Scene;
+  vtkNew<vtkRenderWindow> Window;
+  RgbImage Picture;
+};
+
+} // namespace sfae::app
