@@ -1256,6 +1256,16 @@ inline const std::vector<BadInputCase>& badInputCases()
         [](const fs::path&) { return simple("serve --bind 127.0.0.300 --port 0 --duration 1"); },
         "sfae: error: --bind 127.0.0.300: not an IP address", 1);
     add(
+        "serve-bad-picture-size", "live server: a picture size that is not one",
+        [](const fs::path&) { return simple("serve --port 0 --render 641x480 --duration 1"); },
+        "sfae: error: --render 641x480: expected WIDTHxHEIGHT, each even and within 16..4096 "
+        "(e.g. 640x480)",
+        1);
+    add(
+        "serve-render-without-display", "live server: pictures asked for where there is no X",
+        [](const fs::path&) { return simple("serve --port 0 --render 640x480 --duration 1"); },
+        "sfae: error: --render: no X display (DISPLAY is not set)", 1);
+    add(
         "cli-unknown-option", "command line: unknown option",
         [](const fs::path&) { return simple("info --bogus"); },
         "The following argument was not expected: --bogus", 2);
