@@ -45,6 +45,9 @@ echo "bench.sh: interactive" >&2
 echo "bench.sh: batch" >&2
 "${xvfb[@]}" "$bin/sfae_bench_batch" --sfae "$bin/sfae" --runs $runs --work "$out/batch" \
   --json "$out/batch.json" >&2
+echo "bench.sh: live" >&2
+"${xvfb[@]}" /usr/bin/python3 tests/bench/bench_live.py "$bin/sfae" --seconds $((runs * 3)) \
+  --json "$out/live.json" >&2
 
 args=("$out")
 [ $readme -eq 1 ] && args+=(--readme README.md)

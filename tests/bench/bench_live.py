@@ -7,8 +7,11 @@ For 2 and for 10 clients: one client drives, sending a frame every 1/60 s (examp
 frames in turn, as JSON with their times); the others send the same stream at the same rate and
 are refused (another client drives), which is the load of an audience that tries to drive. The
 server measures from each frame's arrival (or due time) to the deformed face (`serve`) and to the
-rendered picture (`view --serve`, under the display in DISPLAY); its summary line gives the
-median and the 99th percentile. Prints one line per run and, with --json, the figures.
+rendered picture (`view --serve`, and `serve --render 640x480` with every client watching JPEG
+pictures, under the display in DISPLAY); its summary line gives the median and the 99th
+percentile. With the renderer the driver also measures, on its own clock, from sending a frame
+to receiving that frame's picture (the round trip a remote agent sees, decoded by nobody). Prints
+one line per run and, with --json, the figures.
 """
 import argparse
 import asyncio
@@ -44,9 +47,22 @@ def frames_as_json(path):
     return out
 
 
-async def client(url, frames, seconds, fps):
-    async with websockets.connect(url) as ws:
+async def client(url, frames, seconds, fps, watch=False, round_trips=None):
+    async with websockets.connect(url, max_size=1 << 24) as ws:
         await ws.recv()
+        if watch:
+            await ws.send(json.dumps({"pictures": "jpeg"}))
+        sent = {}
+
+        async def receive():
+            # Replies (the refused clients get one per message) and pictures.
+            async for m in ws:
+                if isinstance(m, bytes) and round_trips is not None:
+                    header = json.loads(m[:m.index(b"\n")])
+                    if header["frame"] in sent:
+                        round_trips.append((time.monotonic() - sent[header["frame"]]) * 1e3)
+
+        receiver = asyncio.ensure_future(receive())
         start = time.monotonic()
         k = 0
         while time.monotonic() - start < seconds:
@@ -54,29 +70,33 @@ async def client(url, frames, seconds, fps):
             delay = due - time.monotonic()
             if delay > 0:
                 await asyncio.sleep(delay)
+            sent[k] = time.monotonic()
             await ws.send(json.dumps({"t": k / fps, "faps": frames[k % len(frames)]}))
             k += 1
-            # Drain replies (the refused clients get one per message).
-            try:
-                while True:
-                    await asyncio.wait_for(ws.recv(), 0.0001)
-            except (asyncio.TimeoutError, websockets.ConnectionClosed):
-                pass
+        await asyncio.sleep(0.3)  # the last pictures
+        receiver.cancel()
 
 
-def run(sfae, view, clients, seconds, fps=60):
+def percentiles(v):
+    v = sorted(v)
+    return (v[len(v) // 2], v[min(len(v) - 1, int(0.99 * (len(v) - 1) + 0.5))]) if v else None
+
+
+def run(sfae, mode, clients, seconds, fps=60):
+    view, render = mode == "view", mode == "render"
     cmd = [sfae, "view", "--serve", "0", "--size", "1280x720"] if view else \
-        [sfae, "serve", "--port", "0", "--fps", str(fps)]
+        [sfae, "serve", "--port", "0", "--fps", str(fps)] + (["--render", "640x480"] if render else [])
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = proc.stdout.readline()
     url = line.split("listening on ")[1].split()[0]
     frames = frames_as_json(os.path.join(ROOT, "examples", "fap", "talk.fap"))
+    round_trips = []
 
     async def all_clients():
         # The driver connects first; the audience a moment later.
-        driver = asyncio.ensure_future(client(url, frames, seconds, fps))
+        driver = asyncio.ensure_future(client(url, frames, seconds, fps, render, round_trips))
         await asyncio.sleep(0.2)
-        audience = [client(url, frames, seconds - 0.2, fps) for _ in range(clients - 1)]
+        audience = [client(url, frames, seconds - 0.2, fps, render) for _ in range(clients - 1)]
         await asyncio.gather(driver, *audience)
 
     asyncio.run(all_clients())
@@ -88,9 +108,13 @@ def run(sfae, view, clients, seconds, fps=60):
         return (float(m.group(1)), float(m.group(2))) if m else None
     applied = int(re.search(r"([0-9]+) frame\(s\) applied", summary).group(1))
     late = int(re.search(r"([0-9]+) late", summary).group(1))
-    return {"mode": "view" if view else "serve", "clients": clients, "applied": applied,
+    sent = re.search(r"([0-9]+) picture\(s\) sent, ([0-9]+) skipped", summary)
+    return {"mode": mode, "clients": clients, "applied": applied,
             "late": late, "deformed": grab("deformed face"),
-            "rendered": grab("rendered picture")}
+            "rendered": grab("rendered picture"),
+            "pictures_sent": int(sent.group(1)) if sent else 0,
+            "pictures_skipped": int(sent.group(2)) if sent else 0,
+            "round_trip": percentiles(round_trips)}
 
 
 def main():
@@ -100,11 +124,11 @@ def main():
     p.add_argument("--json")
     a = p.parse_args()
     results = []
-    for view in (False, True):
-        if view and not os.environ.get("DISPLAY"):
+    for mode in ("serve", "view", "render"):
+        if mode != "serve" and not os.environ.get("DISPLAY"):
             continue
         for clients in (2, 10):
-            r = run(a.sfae, view, clients, a.seconds)
+            r = run(a.sfae, mode, clients, a.seconds)
             results.append(r)
             print(r, flush=True)
     if a.json:

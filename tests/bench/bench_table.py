@@ -206,6 +206,41 @@ def main(argv):
                          f"{dur / secs:.0f}× real time", "faster than real time",
                          yes(dur / secs > 1)))
 
+    # Live: latency at 60 fps of input (tests/bench/bench_live.py), one row per mode and client count.
+    live_file = os.path.join(run_dir, "live.json")
+    if os.path.exists(live_file):
+        with open(live_file) as fh:
+            live = json.load(fh)
+        frame_ms = 1e3 / 60
+        for r in live:
+            n, late = r["clients"], r["late"]
+            if r["mode"] == "serve":
+                med, p99 = r["deformed"]
+                rows.append((f"Live: `sfae serve`, 60 fps of input, {n} clients (one drives, "
+                             f"{late} late of {r['applied']}): arrival to the deformed face, "
+                             "median (99th percentile)", f"{med:.2f} ms ({p99:.2f} ms)",
+                             f"a frame: {frame_ms:.1f} ms", f"{frame_ms / p99:.0f}× inside",
+                             "99th percentile within a frame", yes(p99 < frame_ms)))
+            elif r["mode"] == "view" and r.get("rendered"):
+                med, p99 = r["rendered"]
+                rows.append((f"Live: `sfae view --serve`, 1280×720 under Xvfb, {n} clients: "
+                             "arrival to the rendered picture, median (99th percentile)",
+                             f"{med:.1f} ms ({p99:.1f} ms)", f"a frame: {frame_ms:.1f} ms",
+                             f"{med / frame_ms:.1f} frames", "median within 2 frames",
+                             yes(med < 2 * frame_ms)))
+            elif r["mode"] == "render" and r.get("rendered"):
+                med, p99 = r["rendered"]
+                label = (f"Live: `sfae serve --render 640x480`, {n} clients all watching JPEG "
+                         f"({r['pictures_sent']:,} pictures sent, {r['pictures_skipped']} skipped): "
+                         "arrival to the encoded picture, median (99th percentile)")
+                if r.get("round_trip"):
+                    rt = r["round_trip"]
+                    label += (f"; the driver's round trip, frame sent to its picture received: "
+                              f"{rt[0]:.1f} ms ({rt[1]:.1f} ms)")
+                rows.append((label, f"{med:.1f} ms ({p99:.1f} ms)", f"a frame: {frame_ms:.1f} ms",
+                             f"{med / frame_ms:.1f} frames", "median within 2 frames",
+                             yes(med < 2 * frame_ms)))
+
     ctx = deform.get("context", {})
     machine = ctx.get("machine", inter.get("machine", "unknown machine"))
     mhz = ctx.get("mhz_per_cpu")
