@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,11 @@ struct Connection : std::enable_shared_from_this<Connection>
   beast::flat_buffer buffer;
   std::deque<Outgoing> out; ///< out.front() is being written while `writing`
   bool writing = false, closing = false;
+  /// A client that sends without reading its replies is not read from while this many wait:
+  /// what waits for it stays bounded, as a blocking write would keep it.
+  static constexpr std::size_t kMaxWaiting = 64;
+  bool readPaused = false;
+  std::function<void()> resumeReading;
   std::uint64_t count = 0; ///< messages read
   double bucket = 0, last = 0;
   /// What this client asked for; read by other threads, written on `io`.
@@ -145,6 +151,11 @@ struct Connection : std::enable_shared_from_this<Connection>
                       }
                       if (self->out.front().type == Outgoing::Type::Picture) ++self->sent;
                       self->out.pop_front();
+                      if (self->readPaused && self->out.size() < kMaxWaiting / 2)
+                      {
+                        self->readPaused = false;
+                        self->resumeReading();
+                      }
                       self->writeNext();
                     });
   }
@@ -307,7 +318,10 @@ struct LiveServer::Impl
       reply = handle(*c, beast::buffers_to_string(c->buffer.data()), now);
     }
     if (!reply.empty()) c->send(text(std::move(reply)));
-    readNext(c);
+    if (c->out.size() >= Connection::kMaxWaiting)
+      c->readPaused = true; // read again when its replies drain (writeNext)
+    else
+      readNext(c);
   }
 
   void session(tcp::socket socket, const std::shared_ptr<Connection>& c)
@@ -349,6 +363,10 @@ struct LiveServer::Impl
           std::lock_guard<std::mutex> lock(mutex);
           open[c->id] = c;
         }
+        c->resumeReading = [this, w = std::weak_ptr<Connection>(c)]
+        {
+          if (auto c = w.lock()) readNext(c);
+        };
         readNext(c);
         c->io.run();
       }
