@@ -24,8 +24,7 @@ void parsePictureSize(const std::string& text, int& width, int& height)
                              "(e.g. 640x480)");
 }
 
-LiveRenderer::LiveRenderer(FacePipeline& pipeline, const std::string& size,
-                           const LookOptions& look)
+LiveRenderer::LiveRenderer(FacePipeline& pipeline, const std::string& size, const LookOptions& look)
 {
   int w = 0, h = 0;
   parsePictureSize(size, w, h);

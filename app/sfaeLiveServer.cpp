@@ -175,7 +175,7 @@ struct LiveServer::Impl
   mutable std::mutex mutex; // everything below
   std::deque<DueFrame> queue;
   LiveStats stats;
-  std::map<int, int> sockets; // connection id -> native handle, for stop()
+  std::map<int, int> sockets;                      // connection id -> native handle, for stop()
   std::map<int, std::shared_ptr<Connection>> open; // after the handshake, for pictures
   struct Session
   {
@@ -281,8 +281,7 @@ struct LiveServer::Impl
   void readNext(const std::shared_ptr<Connection>& c)
   {
     c->buffer.clear();
-    c->ws->async_read(c->buffer,
-                      [this, c](beast::error_code ec, std::size_t) { onRead(c, ec); });
+    c->ws->async_read(c->buffer, [this, c](beast::error_code ec, std::size_t) { onRead(c, ec); });
   }
 
   void onRead(const std::shared_ptr<Connection>& c, beast::error_code ec)
@@ -291,8 +290,8 @@ struct LiveServer::Impl
     {
       // The one message that ends a connection: it is never buffered whole.
       c->send({Connection::Outgoing::Type::Close,
-               std::make_shared<const std::string>(
-                   "a message over " + std::to_string(options.maxBytes) + " bytes")});
+               std::make_shared<const std::string>("a message over " +
+                                                   std::to_string(options.maxBytes) + " bytes")});
       return;
     }
     if (ec) return; // closed, vanished, or the server stops
@@ -516,8 +515,9 @@ void LiveServer::sendPicture(const std::string& format, std::shared_ptr<const st
   for (const auto& [id, c] : I->open)
     if (c->pictures == want)
       net::post(c->io,
-                [c = c, message]
-                { c->send({Connection::Outgoing::Type::Picture, message}); });
+                [c = c, message] {
+                  c->send({Connection::Outgoing::Type::Picture, message});
+                });
 }
 
 } // namespace sfae::app

@@ -207,8 +207,8 @@ void LiveSession::sendPicture(const std::string& format, const std::string& byte
     header << *LastTime;
   else
     header << "null";
-  header << ", \"width\": " << width << ", \"height\": " << height << ", \"format\": \""
-         << format << "\"}\n";
+  header << ", \"width\": " << width << ", \"height\": " << height << ", \"format\": \"" << format
+         << "\"}\n";
   auto message = std::make_shared<std::string>(header.str());
   message->append(bytes);
   Server->sendPicture(format, std::move(message));

@@ -70,8 +70,8 @@ private:
   std::vector<double> LatencyMs, ShownMs;
   std::vector<double> Unshown; ///< when the frames of the last poll could first apply
   double Start = 0;
-  long long LastNumber = 0;        ///< the newest applied frame's place on the timeline
-  std::optional<double> LastTime;  ///< and its time on the client's timeline, when it had one
+  long long LastNumber = 0;       ///< the newest applied frame's place on the timeline
+  std::optional<double> LastTime; ///< and its time on the client's timeline, when it had one
   bool Finished = false;
 
   void record(const FapFrame& f, long long number);

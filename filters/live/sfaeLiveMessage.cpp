@@ -84,9 +84,8 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
   {
     const JsonValue root = doc->root();
     if (!root.isObject()) root.fail("a JSON object");
-    root.allowOnly(
-        {"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold", "say", "voice",
-         "pictures"});
+    root.allowOnly({"t", "faps", "arkit", "facs", "visemes", "viseme", "expression", "hold", "say",
+                    "voice", "pictures"});
     if (const auto p = root.optional("pictures"))
     {
       // Asked of the server, not of the face: it comes alone.

@@ -32,9 +32,9 @@ struct LiveMessage
 {
   enum class Kind
   {
-    Frame,    ///< FAP values to apply
-    Say,      ///< text for the face to speak (eSpeak NG), with its voice
-    Pictures  ///< the rendered pictures this client wants back: a format, or none
+    Frame,   ///< FAP values to apply
+    Say,     ///< text for the face to speak (eSpeak NG), with its voice
+    Pictures ///< the rendered pictures this client wants back: a format, or none
   };
   Kind kind = Kind::Frame;
   /// Seconds on the client's timeline; none: apply on arrival.

@@ -28,7 +28,10 @@ namespace
 /// Tests share one X server and run in parallel, so a window listed by XQueryTree may be gone
 /// by the time its name is asked for; Xlib's default handler would end this process on that
 /// BadWindow. Errors about other clients' windows are not this test's business.
-int ignoreXError(Display*, XErrorEvent*) { return 0; }
+int ignoreXError(Display*, XErrorEvent*)
+{
+  return 0;
+}
 
 /// A top-level window of the display whose title contains `token`, or 0.
 Window findWindow(Display* display, const std::string& token)
