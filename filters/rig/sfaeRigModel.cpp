@@ -991,6 +991,12 @@ void RigModel::applyLimits(FapVector& faps) const
 
 FapVector RigModel::withLipContact(const FapVector& in, std::vector<double>* amplitudes) const
 {
+  return lipContact(in, amplitudes, {});
+}
+
+FapVector RigModel::lipContact(const FapVector& in, std::vector<double>* amplitudes,
+                               const std::vector<double>& slack) const
+{
   FapVector faps = in;
   // The contact rule works on where the lip feature points go, which the neighbouring lip
   // FAPs move too (an outer-lip FAP lowers the inner lip): the predicted motion of each pair's
@@ -1018,19 +1024,20 @@ FapVector RigModel::withLipContact(const FapVector& in, std::vector<double>* amp
   // leaves them just touching.
   double keep = 1;
   bool adjusted = false;
-  for (const LipPair& pair : LipContactPairs)
+  for (size_t i = 0; i < LipContactPairs.size(); ++i)
   {
+    const LipPair& pair = LipContactPairs[i];
+    const double room = pair.room - (i < slack.size() ? slack[i] : 0.0);
     double& t = faps[pair.top - 1];
     double& b = faps[pair.bottom - 1];
     const double sum = predicted(pair.top) + predicted(pair.bottom);
-    if (std::isfinite(t) && std::isfinite(b) && sum > pair.room)
+    if (std::isfinite(t) && std::isfinite(b) && sum > room)
     {
       t = predicted(pair.top);
       b = predicted(pair.bottom);
-      keep = std::min(keep, std::max(0.0, pair.room) / sum);
+      keep = std::min(keep, std::max(0.0, room) / sum);
       adjusted = true;
     }
-    const double room = pair.room;
     if (!std::isfinite(t) || !std::isfinite(b) || t + b <= room) continue;
     // t moves the upper lip down, b the lower lip up: t + b beyond the room between them at
     // rest would pass one through the other. A lip that moves alone pushes the other ahead of
@@ -1337,8 +1344,9 @@ void RigModel::flowFeaturePoints(int steps) const
   const size_t slots = EqFaps.size();
   const double inv = 1.0 / steps;
   FlowCentres.resize(steps * slots);
+  FlowEnd.resize(slots);
   if (steps <= 1) return;
-  std::vector<V3> fp(slots);
+  std::vector<V3>& fp = FlowEnd;
   for (size_t k = 0; k < slots; ++k)
     fp[k] = Neutral[EqFpSample[k]];
   for (int step = 0; step < steps; ++step)
@@ -1408,20 +1416,21 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
 {
   using namespace rigmodel;
   std::vector<double> amplitude;
-  const FapVector faps = withLipContact(sent, &amplitude);
+  FapVector faps = withLipContact(sent, &amplitude);
   Pos.resize(NumSamples);
   SlotVec.resize(EqFaps.size());
   std::vector<V3>& pos = Pos;
   SlotCentreVec.resize(EqFaps.size());
-  Applied = faps;
-  for (size_t k = 0; k < EqFaps.size(); ++k)
-    Applied[EqFaps[k] - 1] = amplitude[k];
-  for (size_t k = 0; k < EqFaps.size(); ++k)
+  auto loadSlots = [&]
   {
-    const double v = faps[EqFaps[k] - 1];
-    SlotVec[k] = scale(EqDir[k], amplitude[k]);
-    SlotCentreVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
-  }
+    for (size_t k = 0; k < EqFaps.size(); ++k)
+    {
+      const double v = faps[EqFaps[k] - 1];
+      SlotVec[k] = scale(EqDir[k], amplitude[k]);
+      SlotCentreVec[k] = scale(EqDir[k], std::isfinite(v) ? v : 0.0);
+    }
+  };
+  loadSlots();
 
   // 1. eq. 3. A value small against its area of influence is one step of eq. 3 from the neutral
   // face (the paper's formula exactly). A larger one is applied as a flow: `steps` increments of
@@ -1429,8 +1438,46 @@ void RigModel::deform(const FapVector& sent, float* points, float* displacement,
   // its feature point, so the displacement field never folds the skin over itself (a smooth
   // flow is one-to-one) while every feature point still moves by exactly value x FAPU (its own
   // weight stays 1).
-  const int steps = flowSteps();
+  int steps = flowSteps();
   flowFeaturePoints(steps);
+  // The lip contact rule predicts where the lip feature points go from the fields at rest, exact
+  // for one step of eq. 3. In a flow the fields move with their feature points, and lips pressed
+  // closed while pushed forward (an m before u) move through fields that have moved on less far:
+  // the predicted meeting misses by a fraction of a millimetre, enough to cross them. Where the
+  // flowed points pass each other, the pair's room is narrowed by what the flow overshot and the
+  // rule applied again, until they meet.
+  if (steps > 1 && LipContact && !LipContactPairs.empty())
+  {
+    std::vector<double> slack(LipContactPairs.size(), 0.0);
+    for (int pass = 0; pass < kLipFlowPasses && steps > 1; ++pass)
+    {
+      bool crossed = false;
+      for (size_t i = 0; i < LipContactPairs.size(); ++i)
+      {
+        const LipPair& pair = LipContactPairs[i];
+        const int top = SlotOfFap[pair.top - 1], bottom = SlotOfFap[pair.bottom - 1];
+        if (top < 0 || bottom < 0) continue;
+        const double unit = Units.unitSize(fap(pair.top).unit);
+        // Where the rule lets the lips go: their rest gap less the room, in FAP units.
+        const double gap0 = (Neutral[EqFpSample[top]][1] - Neutral[EqFpSample[bottom]][1]) / unit;
+        const double gap = (FlowEnd[top][1] - FlowEnd[bottom][1]) / unit;
+        const double over = gap0 - pair.room - gap;
+        if (over > kLipFlowTolerance)
+        {
+          slack[i] += over;
+          crossed = true;
+        }
+      }
+      if (!crossed) break;
+      faps = lipContact(sent, &amplitude, slack);
+      loadSlots();
+      steps = flowSteps();
+      flowFeaturePoints(steps);
+    }
+  }
+  Applied = faps;
+  for (size_t k = 0; k < EqFaps.size(); ++k)
+    Applied[EqFaps[k] - 1] = amplitude[k];
   flowSamples(steps, pos, displacement);
 
   // 2. tongue roll: the borders turn up about the long axis, the midline stays (a U).

@@ -25,7 +25,8 @@
 // The lip FAPs place the lips relative to the neutral face whatever the jaw does (the standard:
 // open_jaw "does not affect mouth opening"): the jaw does not carry the lips (rigid.json), and
 // on the skin it carries with weight w a lip FAP's eq.-3 displacement counts (1 - w) times. Lip
-// FAP pairs that would push the lips through each other are first reduced so the lips meet.
+// FAP pairs that would push the lips through each other are first reduced so the lips meet (in a
+// flow, again by what the flow carries the lips past each other).
 // Feature points that are no vertex of the mesh (7.1, maybe 6.x) are carried as extra
 // "virtual" samples after the mesh points, taking the specific area and part of the nearest
 // vertex, so their moved positions are known too.
@@ -143,8 +144,10 @@ public:
   /// without either). glTF morph targets are sampled there.
   double linearRange(int fapNumber, int sign) const;
   /// `faps` with the lip contact pairs of rigid.json applied: lips that would pass through
-  /// each other meet instead (what deform uses). `amplitudes` (when given) receives
-  /// overlapAmplitudes of the returned values, so the caller need not solve them again.
+  /// each other meet instead (what deform starts from; where a flow of eq. 3 carries the lips
+  /// past the meeting, deform narrows the pairs' room by the overshoot). `amplitudes` (when
+  /// given) receives overlapAmplitudes of the returned values, so the caller need not solve
+  /// them again.
   FapVector withLipContact(const FapVector& faps, std::vector<double>* amplitudes = nullptr) const;
   /// The soft limit: v itself up to knee * limit, then smoothly towards the limit.
   static double softLimit(double v, double lo, double hi, double knee);
@@ -235,8 +238,17 @@ private:
   bool ApplyLimits = true;
   bool LipContact = true;
 
+  // withLipContact with each pair's room narrowed by slack[i] (FAP units; empty: none).
+  FapVector lipContact(const FapVector& faps, std::vector<double>* amplitudes,
+                       const std::vector<double>& slack) const;
+  // The flowed lips are brought to their meeting in at most this many passes, each applying the
+  // contact rule again; a pair within the tolerance (FAP units) of it is met.
+  static constexpr int kLipFlowPasses = 4;
+  static constexpr double kLipFlowTolerance = 0.05;
+
   // The steps of a frame's eq. 3 (deform): how many flow steps the values need, the feature
-  // points' paths over them (FlowCentres), every sample's path (into Pos and `displacement`).
+  // points' paths over them (FlowCentres, their ends in FlowEnd), every sample's path (into Pos
+  // and `displacement`).
   int flowSteps() const;
   std::array<double, 3> eq3Increment(int sample, const std::array<double, 3>& p,
                                      const std::array<double, 3>* centres) const;
@@ -263,6 +275,7 @@ private:
   mutable std::vector<std::array<double, 3>> SlotVec; ///< per eq.-3 slot: amplitude * unit * dir
   mutable std::vector<std::array<double, 3>> SlotCentreVec; ///< per slot: its FP's motion
   mutable std::vector<std::array<double, 3>> FlowCentres;   ///< per flow step and slot: its FP
+  mutable std::vector<std::array<double, 3>> FlowEnd;       ///< per slot: its FP after the flow
   mutable FapVector Applied{};
   mutable std::vector<std::array<double, 2>> JawCosSin;
 };
