@@ -10,6 +10,7 @@
 #include "sfaeDataPath.h"
 #include "sfaeEspeak.h"
 #include "sfaeFapFile.h"
+#include "sfaeFoldCheck.h"
 #include "sfaeMpeg4Tables.h"
 #include "sfaeNonVerbal.h"
 #include "sfaePhonemeTable.h"
@@ -279,6 +280,40 @@ TEST(SpeakLips, BilabialsCloseLabiodentalsTuckRoundedVowelsRoundOpenVowelsOpen)
     EXPECT_GE(bilabials, 4) << sentence.voice;
     EXPECT_GE(openVowels, 1) << sentence.voice;
     EXPECT_GE(labiodentals + rounded, 1) << sentence.voice;
+  }
+}
+
+// Every frame of the sentences holds together on every head, as `sfae check` judges it: no lip
+// pair crossed, no skin folded. A bilabial before a rounded vowel (the m of "movie") holds the
+// lips closed while the vowel already pushes them forward: the closure must move forward whole.
+TEST(SpeakLips, NoFrameCrossesTheLipsOrFoldsOnAnyHead)
+{
+  std::vector<Sentence> sentences = kSentences;
+  sentences.push_back({"en", "Bob bought a map. Papa paid for the movie."});
+  for (const Sentence& sentence : sentences)
+  {
+    EspeakOptions eo;
+    eo.voice = sentence.voice;
+    const Speech speech = speakWithEspeak(sentence.text, eo);
+    const sfae::FapSequence seq =
+        lipSync(segmentsOf(speech.track, PhonemeTable::standard()), speech.audio.duration(),
+                SpeechModel::standard(), library());
+    for (sfae::test::Head& head : sfae::test::heads())
+    {
+      int crossed = 0, folded = 0;
+      for (std::size_t k = 0; k < seq.size(); ++k)
+      {
+        head.pipeline->setFrame(seq.frames[k]);
+        const sfae::FoldReport r = sfae::checkFolds(head.neutral, head.pipeline->update());
+        crossed += r.crossedLipPairs > 0;
+        folded += r.total() > 0;
+        EXPECT_EQ(r.total(), 0) << head.name << ", \"" << sentence.text << "\" frame " << k << ": "
+                                << r.summary();
+      }
+      std::cout << head.name << ", " << sentence.voice << " \"" << sentence.text
+                << "\": " << crossed << " of " << seq.size() << " frames cross the lips, " << folded
+                << " fold\n";
+    }
   }
 }
 
