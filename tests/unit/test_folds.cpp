@@ -105,10 +105,10 @@ struct FoldBudget
 };
 FoldBudget budgetOf(const std::string& head)
 {
-  // Measured on this commit: sweep 8 of 254 samples (built-in face), 21 (ICT head); corpus
-  // 0 of 317 frames on both. About 10 % above for the sweep, one frame for the corpus, for the
-  // sanitizer build's different rounding.
-  return head == "built-in face" ? FoldBudget{9, 1} : FoldBudget{23, 1};
+  // Measured on this commit: sweep 2 of 254 samples (built-in face), 15 (ICT head); corpus
+  // 0 of 317 frames on both. About 10 % above for the sweep (at least one sample), one frame for
+  // the corpus, for the sanitizer build's different rounding.
+  return head == "built-in face" ? FoldBudget{3, 1} : FoldBudget{17, 1};
 }
 
 // Each FAP alone over its whole typical range (the table's, sfaeMpeg4Tables; values past the
@@ -253,8 +253,7 @@ TEST(Folds, ABrowSqueezedAsWellStopsHigher)
 TEST(Folds, EveryExpressionVisemeAndBlendOfTwo)
 {
   const std::map<std::string, std::set<std::string>> known = {
-      {"built-in face",
-       {"expressions 2+4", "expression 2 with viseme 1", "expression 6 with viseme 10"}},
+      {"built-in face", {"expressions 2+4", "expression 6 with viseme 10"}},
       {"ICT head", {}}}; // anger spoken with E folded until the furrow's K1 went 2.2 -> 0.9
   auto expression = [](int e1, int e2)
   {
