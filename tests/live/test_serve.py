@@ -131,7 +131,6 @@ class Serve(unittest.TestCase):
             return img.GetDimensions()[:2], vtk_to_numpy(img.GetPointData().GetScalars()).astype(int)
 
         original = str(ROOT / "examples" / "fap" / "smile.fap")
-        frames = len(frames_of(original))
         with tempfile.TemporaryDirectory() as d:
             server = Server("--render", "320x240")
             png_dir, jpeg_dir = os.path.join(d, "png"), os.path.join(d, "jpeg")
@@ -140,42 +139,58 @@ class Serve(unittest.TestCase):
             got = {}
 
             async def session():
-                watchers = [asyncio.ensure_future(watch.watch(server.url, png_dir, "png", frames,
+                # Both watch until the server goes (count 0), having asked before the first frame.
+                watchers = [asyncio.ensure_future(watch.watch(server.url, png_dir, "png", 0,
                                                               on_picture=lambda h, i: got.setdefault(("png", h["frame"]), (h, i)))),
-                            asyncio.ensure_future(watch.watch(server.url, jpeg_dir, "jpeg", frames,
+                            asyncio.ensure_future(watch.watch(server.url, jpeg_dir, "jpeg", 0,
                                                               on_picture=lambda h, i: got.setdefault(("jpeg", h["frame"]), (h, i))))]
-                await asyncio.sleep(1.0)  # both asked before the first frame
+                await asyncio.sleep(1.0)
                 _, replies = await play_fap.play(server.url, original)
-                return replies, await asyncio.wait_for(asyncio.gather(*watchers), 30)
+                await asyncio.sleep(1.0)  # the last pictures
+                server.proc.send_signal(signal.SIGINT)
+                return replies, await asyncio.wait_for(asyncio.gather(*watchers), 60)
 
             replies, (png_headers, jpeg_headers) = asyncio.run(session())
-            status, out, err = server.stop()
+            out, err = server.proc.communicate(timeout=60)
             self.assertEqual(replies, [])
-            self.assertEqual(status, 130, err)
+            self.assertEqual(server.proc.returncode, 130, err)
             self.assertIn("0 late", out)
-            self.assertIn("%d picture(s) sent" % (2 * frames), out)
-            # Every frame's picture, in order, numbered and timed as the driver sent it.
+            self.assertIn("%d picture(s) sent" % (len(png_headers) + len(jpeg_headers)), out)
+            # A picture after every look that moved the face, showing the newest frame: each
+            # frame's own where the renderer keeps up, the newest of several where it does not;
+            # numbered and timed as the driver sent them, the last one last.
             numbers = [n for n, _, _ in frames_of(original)]
-            self.assertEqual([h["frame"] for h in png_headers], numbers)
-            self.assertEqual([h["frame"] for h in jpeg_headers], numbers)
-            self.assertAlmostEqual(png_headers[30]["t"], numbers[30] / 25.0, places=6)
-            self.assertEqual((png_headers[0]["width"], png_headers[0]["height"]), (320, 240))
-            # Frame 30's picture is what `sfae render` draws for frame 30, pixel for pixel.
+            for headers in (png_headers, jpeg_headers):
+                got_numbers = [h["frame"] for h in headers]
+                self.assertEqual(got_numbers, sorted(set(got_numbers)))
+                self.assertTrue(set(got_numbers) <= set(numbers), got_numbers)
+                self.assertEqual(got_numbers[-1], numbers[-1])
+                # Sanitized, a picture takes several frames' time; unsanitized most frames get their
+                # own even with other tests sharing the cores.
+                least = len(numbers) // (4 if os.environ.get("SFAE_SANITIZED") else 2)
+                self.assertGreaterEqual(len(got_numbers), least, got_numbers)
+                for h in headers:
+                    self.assertAlmostEqual(h["t"], h["frame"] / 25.0, places=6)
+                    self.assertEqual((h["width"], h["height"]), (320, 240))
+            # The picture nearest frame 30 is what `sfae render` draws for its frame, pixel for
+            # pixel.
+            shown = min((n for (fmt, n) in got if fmt == "png"), key=lambda n: abs(n - 30))
             batch = os.path.join(d, "batch")
-            r = subprocess.run([SFAE, "render", "--fap", original, "--frames", "30", "--size",
+            r = subprocess.run([SFAE, "render", "--fap", original, "--frames", str(shown), "--size",
                                 "320x240", "--out", batch], capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
-            rendered = pathlib.Path(batch, "frame_00030.png").read_bytes()
+            rendered = pathlib.Path(batch, "frame_%05d.png" % shown).read_bytes()
             size, want = pixels(vtk.vtkPNGReader, rendered)
-            size_png, streamed = pixels(vtk.vtkPNGReader, got[("png", 30)][1])
+            size_png, streamed = pixels(vtk.vtkPNGReader, got[("png", shown)][1])
             self.assertEqual(size_png, (320, 240))
             self.assertEqual(abs(want - streamed).max(), 0)
-            _, neutral = pixels(vtk.vtkPNGReader, got[("png", 0)][1])
+            first = min(n for (fmt, n) in got if fmt == "png")
+            _, neutral = pixels(vtk.vtkPNGReader, got[("png", first)][1])
             self.assertGreater((abs(neutral - streamed).sum(axis=1) > 30).sum(), 500, "the smile shows")
-            size_jpeg, jpeg = pixels(vtk.vtkJPEGReader, got[("jpeg", 30)][1])
+            size_jpeg, jpeg = pixels(vtk.vtkJPEGReader, got[("jpeg", shown)][1])
             self.assertEqual(size_jpeg, (320, 240))
             self.assertLess(abs(want - jpeg).mean(), 3.0)
-            self.assertTrue(pathlib.Path(png_dir, "frame_00030.png").is_file())
+            self.assertTrue(pathlib.Path(png_dir, "frame_%05d.png" % shown).is_file())
 
     def test_a_server_without_the_renderer_refuses_pictures(self):
         server = Server()
