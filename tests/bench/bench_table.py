@@ -75,7 +75,9 @@ def main(argv):
     infl = int(counters["influenced"])
     rows.append((f"Deformation, built-in face ({tris:,} triangles, {pts:,} points, {infl:,} "
                  "influenced), 66 FAPs, 1 thread: vs direct (A)",
-                 fmt_time(sfae), fmt_time(direct), f"{direct / sfae:.0f}× faster",
+                 fmt_time(sfae), fmt_time(direct),
+                 f"{direct / sfae:.0f}× faster" if direct >= sfae else
+                 f"{sfae / direct:.2f}× slower",
                  "≥ 20× faster", yes(direct / sfae >= 20)))
     rows.append(("Deformation: vs memory floor (B, memcpy of the bytes moved)", fmt_time(sfae),
                  fmt_time(floor), f"{sfae / floor:.1f}× the floor", "within 3×",
