@@ -408,6 +408,13 @@ std::optional<int> visemeByName(std::string_view name)
   return std::nullopt;
 }
 
+std::optional<int> expressionByName(std::string_view name)
+{
+  for (const NamedCode& e : expressionTable())
+    if (e.name == name) return e.code;
+  return std::nullopt;
+}
+
 const FeaturePointInfo* featurePoint(int code)
 {
   for (const auto& p : kFeaturePoints)

@@ -116,6 +116,8 @@ const FapInfo& fap(int number);
 std::optional<int> fapByName(std::string_view name);
 /// Viseme code (0..14) by name ("sil", "PP", ... "ou"), if any.
 std::optional<int> visemeByName(std::string_view name);
+/// Expression code (0..6) by name ("neutral", "joy", ... "surprise"), if any.
+std::optional<int> expressionByName(std::string_view name);
 /// Feature point by code, or nullptr when the code is not one of the 84.
 const FeaturePointInfo* featurePoint(int code);
 /// Parses "2.10" into 210; nullopt when it is not one of the 84 codes.

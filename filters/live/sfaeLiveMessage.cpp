@@ -136,10 +136,9 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
       VisemeRecord& r = m.frame.viseme;
       if (v->isString())
       {
-        r.select1 = -1;
-        for (const auto& entry : visemeTable())
-          if (entry.name == v->string()) r.select1 = entry.code;
-        if (r.select1 < 0) v->fail("a viseme name (sil, PP, FF, ... ou) or [V1, V2, BLEND]");
+        const auto code = visemeByName(v->string());
+        if (!code) v->fail("a viseme name (sil, PP, FF, ... ou) or [V1, V2, BLEND]");
+        r.select1 = *code;
         r.blend = 63;
       }
       else
@@ -156,10 +155,9 @@ LiveMessage jsonMessage(std::string_view text, const MessageContext& context)
       ExpressionRecord& r = m.frame.expression;
       if (e->isString())
       {
-        r.select1 = -1;
-        for (const auto& entry : expressionTable())
-          if (entry.name == e->string()) r.select1 = entry.code;
-        if (r.select1 < 0) e->fail("an expression name (joy, sadness, ...) or [E1, I1, E2, I2]");
+        const auto code = expressionByName(e->string());
+        if (!code) e->fail("an expression name (joy, sadness, ...) or [E1, I1, E2, I2]");
+        r.select1 = *code;
         r.intensity1 = 63;
       }
       else

@@ -311,8 +311,7 @@ TEST(Folds, VisemesShapeTheLipsAsTheirSoundsDo)
   auto visemeFrame = [](const char* name)
   {
     sfae::FapFrame f;
-    for (int v = 0; v < sfae::kNumVisemes; ++v)
-      if (sfae::visemeTable()[v].name == std::string(name)) f.viseme = {v, 0, 63};
+    f.viseme = {sfae::visemeByName(name).value(), 0, 63};
     f.markSent(1);
     return f;
   };
