@@ -514,9 +514,12 @@ void LiveServer::sendPicture(const std::string& format, std::shared_ptr<const st
   std::lock_guard<std::mutex> lock(I->mutex);
   for (const auto& [id, c] : I->open)
     if (c->pictures == want)
+      // The handler holds the connection weakly: one posted after its loop ended stays in its
+      // io_context until the connection goes, and must not keep it alive from there.
       net::post(c->io,
-                [c = c, message] {
-                  c->send({Connection::Outgoing::Type::Picture, message});
+                [w = std::weak_ptr<Connection>(c), message]
+                {
+                  if (auto c = w.lock()) c->send({Connection::Outgoing::Type::Picture, message});
                 });
 }
 
