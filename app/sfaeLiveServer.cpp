@@ -73,6 +73,8 @@ bool sameToken(const std::string& a, const std::string& b)
 }
 } // namespace
 
+namespace
+{
 /// One client's connection after its handshake. Every operation on its stream runs on its own
 /// io_context, driven by the connection's thread; other threads hand it pictures with post().
 struct Connection : std::enable_shared_from_this<Connection>
@@ -162,6 +164,7 @@ struct Connection : std::enable_shared_from_this<Connection>
 
   std::uint64_t sent = 0, skipped = 0; ///< pictures, on `io`
 };
+} // namespace
 
 struct LiveServer::Impl
 {
