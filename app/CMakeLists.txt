@@ -22,6 +22,7 @@ add_executable(sfae
   sfaeLiveSession.cpp
   sfaeLookOptions.cpp
   sfaeModelOption.cpp
+  sfaeOffscreenRenderer.cpp
   sfaePngEncoder.cpp
   sfaeProgress.cpp
   sfaeSpeechOptions.cpp

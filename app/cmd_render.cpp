@@ -11,13 +11,12 @@
 #include "sfaeInterrupt.h"
 #include "sfaeLookOptions.h"
 #include "sfaeModelOption.h"
+#include "sfaeOffscreenRenderer.h"
 #include "sfaeOverlays.h"
 #include "sfaeProgress.h"
 #include "sfaeVideoEncoder.h"
 
 #include <vtkNew.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -191,31 +190,16 @@ int run(const RenderOptions& o)
   std::unique_ptr<FacePipeline> pipeline = o.model.makePipeline();
   o.effects.applyTo(*pipeline);
 
-  // Debian's VTK renders through X only; say how to get a display instead of aborting in GLX.
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+  // Say how to get a display instead of aborting in GLX.
+  if (const std::string missing = missingDisplay("sfae render ..."); !missing.empty())
   {
-    std::cerr << "sfae: error: no X display (DISPLAY is not set). SFAE renders through X; "
-                 "without a screen run it under a virtual one:\n  xvfb-run -a -s \"-screen 0 "
-                 "1920x1080x24\" sfae render ...\n";
+    std::cerr << "sfae: error: " << missing << "\n";
     return 2;
   }
 
-  FaceScene scene;
-  scene.setInputConnection(pipeline->outputPort());
-  scene.setShading(shading);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(w, h);
-  // Frames are read from VTK's render framebuffer (grabRenderedWindow), never shown: VTK's
-  // copies of each frame to its display framebuffer and on to the hidden window (the depth
-  // through a full-window shader pass) would only cost time.
-  window->SwapBuffersOff();
-  // FXAA is a third of a 1280x720 frame on llvmpipe: "--antialias off" trades the smooth edges
-  // for speed when pictures are only a preview.
-  scene.renderer()->SetUseFXAA(o.antialias == "fxaa");
-  scene.attach(window);
+  // "--antialias off" trades FXAA's smooth edges for speed when pictures are only a preview.
+  OffscreenRenderer renderer(pipeline->outputPort(), w, h, shading, o.antialias == "fxaa");
+  FaceScene& scene = renderer.scene();
   Overlays overlays(*pipeline, scene);
   if (!seq.frames.empty()) pipeline->setFrame(seq.frames.front());
   // One camera for the whole run, placed on the first frame, so the head moves in the picture.
@@ -230,8 +214,7 @@ int run(const RenderOptions& o)
     {
       pipeline->setFrame(seq.frames[i]);
       overlays.update(overlay, o.selectFap, false);
-      window->Render();
-      RgbImage picture = grabRenderedWindow(window);
+      RgbImage picture = renderer.render();
       // This frame holds until the next stored one: its own picture, then one per missing
       // number.
       const int first = seq.frames[i].frameNumber;

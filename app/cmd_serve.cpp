@@ -46,9 +46,9 @@ int run(const ServeOptions& o)
   {
     const std::vector<std::string> formats = session.pictureFormats();
     if (formats.empty()) return;
-    const RgbImage& picture = renderer->render();
+    const RgbImage picture = renderer->render();
     for (const std::string& format : formats)
-      session.sendPicture(format, renderer->encode(format), picture.width, picture.height);
+      session.sendPicture(format, encodePicture(picture, format), picture.width, picture.height);
     session.shown();
   };
   while (!interrupted() &&

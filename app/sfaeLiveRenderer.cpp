@@ -4,10 +4,9 @@
 
 #include <vtkImageData.h>
 #include <vtkJPEGWriter.h>
-#include <vtkRenderer.h>
+#include <vtkNew.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -30,47 +29,28 @@ LiveRenderer::LiveRenderer(FacePipeline& pipeline, const std::string& size, cons
   parsePictureSize(size, w, h);
   const CameraPreset preset = look.cameraPreset();
   const ShadingMode shading = look.shadingMode();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-    throw std::runtime_error("--render: no X display (DISPLAY is not set). SFAE renders through "
-                             "X; without a screen run it under a virtual one:\n  xvfb-run -a -s "
-                             "\"-screen 0 1920x1080x24\" sfae serve --render " +
-                             size);
-  Scene.setInputConnection(pipeline.outputPort());
-  Scene.setShading(shading);
-  Window->SetOffScreenRendering(1);
-  Window->SetMultiSamples(0);
-  Window->SetSize(w, h);
-  // As in a batch render: pictures are read from VTK's render framebuffer, never shown.
-  Window->SwapBuffersOff();
-  Scene.renderer()->SetUseFXAA(true);
-  Scene.attach(Window);
+  if (const std::string missing = missingDisplay("sfae serve --render " + size); !missing.empty())
+    throw std::runtime_error("--render: " + missing);
+  Renderer = std::make_unique<OffscreenRenderer>(pipeline.outputPort(), w, h, shading, true);
   pipeline.update();
   // One camera for the session, placed on the neutral face, so the head moves in the picture.
-  Scene.setCamera(preset);
+  Renderer->scene().setCamera(preset);
   // The first render compiles the shaders (a few hundred ms on llvmpipe): not on a client's frame.
-  render();
+  Renderer->render();
 }
 
-const RgbImage& LiveRenderer::render()
-{
-  Window->Render();
-  Picture = grabRenderedWindow(Window);
-  return Picture;
-}
-
-std::string LiveRenderer::encode(const std::string& format) const
+std::string encodePicture(const RgbImage& picture, const std::string& format)
 {
   if (format == "png")
   {
     const std::vector<unsigned char> png =
-        encodePng(Picture.pixels.data(), Picture.width, Picture.height, 3);
+        encodePng(picture.pixels.data(), picture.width, picture.height, 3);
     return std::string(png.begin(), png.end());
   }
   vtkNew<vtkImageData> image;
-  image->SetDimensions(Picture.width, Picture.height, 1);
+  image->SetDimensions(picture.width, picture.height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::memcpy(image->GetScalarPointer(), Picture.pixels.data(), Picture.pixels.size());
+  std::memcpy(image->GetScalarPointer(), picture.pixels.data(), picture.pixels.size());
   vtkNew<vtkJPEGWriter> writer;
   writer->SetInputData(image);
   writer->SetQuality(90);

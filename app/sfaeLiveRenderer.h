@@ -3,15 +3,12 @@
 #pragma once
 
 #include "sfaeFacePipeline.h"
-#include "sfaeFaceScene.h"
 #include "sfaeImageOutput.h"
 #include "sfaeLookOptions.h"
+#include "sfaeOffscreenRenderer.h"
 
-#include <vtkNew.h>
-#include <vtkRenderWindow.h>
-
+#include <memory>
 #include <string>
-#include <vector>
 
 namespace sfae::app
 {
@@ -19,23 +16,20 @@ namespace sfae::app
 /// Reads "WxH" (each 16..4096, even, as a video's); throws std::runtime_error naming the option.
 void parsePictureSize(const std::string& text, int& width, int& height);
 
+/// A picture as a file's bytes: "jpeg" (quality 90) or "png".
+std::string encodePicture(const RgbImage& picture, const std::string& format);
+
 class LiveRenderer
 {
 public:
   /// Needs an X display (DISPLAY); throws std::runtime_error saying how to get one without.
   LiveRenderer(FacePipeline& pipeline, const std::string& size, const LookOptions& look);
-  LiveRenderer(const LiveRenderer&) = delete;
-  LiveRenderer& operator=(const LiveRenderer&) = delete;
 
   /// Draws the face as the pipeline has it now and reads the picture back.
-  const RgbImage& render();
-  /// The last picture as a file's bytes: "jpeg" (quality 90) or "png".
-  std::string encode(const std::string& format) const;
+  RgbImage render() { return Renderer->render(); }
 
 private:
-  FaceScene Scene;
-  vtkNew<vtkRenderWindow> Window;
-  RgbImage Picture;
+  std::unique_ptr<OffscreenRenderer> Renderer;
 };
 
 } // namespace sfae::app

@@ -4,6 +4,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <nlohmann/json.hpp>
 
 #include <sys/socket.h>
 
@@ -30,23 +31,10 @@ double steadySeconds()
 
 namespace
 {
+/// `s` as a JSON string. Client bytes that are not UTF-8 (quoted in an error) become U+FFFD.
 std::string jsonString(const std::string& s)
 {
-  std::string out = "\"";
-  for (unsigned char c : s)
-  {
-    if (c == '"' || c == '\\')
-      out += std::string("\\") + char(c);
-    else if (c < 0x20)
-    {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    }
-    else
-      out += char(c);
-  }
-  return out + "\"";
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 /// The token a handshake carries: "?token=" in the target or "Authorization: Bearer".

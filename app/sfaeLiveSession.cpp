@@ -30,19 +30,12 @@ std::string readToken(const std::string& path)
   return t;
 }
 
-/// The face after a due message: a hold frame keeps what it does not send.
+/// The face after a due message: a hold frame keeps what it does not send, any other returns it
+/// to neutral (the .fap reader's Hold and Zero policies).
 FapFrame applied(const FapFrame& current, const live::LiveMessage& m)
 {
-  if (!m.hold) return m.frame;
-  FapFrame f = current;
-  for (int n = 1; n <= kNumFaps; ++n)
-    if (m.frame.mask[n - 1])
-    {
-      f.value[n - 1] = m.frame.value[n - 1];
-      f.markSent(n);
-    }
-  if (m.frame.mask[0]) f.viseme = m.frame.viseme;
-  if (m.frame.mask[1]) f.expression = m.frame.expression;
+  FapFrame f = m.frame;
+  fillUnsent(f, current, m.hold ? UnmaskedPolicy::Hold : UnmaskedPolicy::Zero);
   return f;
 }
 
@@ -164,7 +157,8 @@ bool LiveSession::poll(const std::function<void(const FapFrame&)>& apply)
       continue;
     }
     Current = applied(Current, f.message);
-    record(Current, f.frameNumber);
+    // What the face holds is what it showed: held values are recorded as sent.
+    record(Current.definedAsSent(), f.frameNumber);
     LastNumber = f.frameNumber;
     LastTime = f.message.time;
     // Latency: from when the frame could first apply (its arrival, or its due time when it came

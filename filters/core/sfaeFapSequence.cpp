@@ -43,25 +43,30 @@ std::size_t FapSequence::frameAtTime(double t) const
   return static_cast<std::size_t>(it - frames.begin()) - 1;
 }
 
+void fillUnsent(FapFrame& f, const FapFrame& previous, UnmaskedPolicy policy)
+{
+  const FapFrame& fill = policy == UnmaskedPolicy::Hold ? previous : FapFrame{};
+  // An unsent value is what `fill` holds, and defined only if it was there: Hold carries a
+  // value (and a record) on from the last frame that had it, Zero drops it.
+  for (int i = 0; i < kNumFaps; ++i)
+    if (!f.mask[i])
+    {
+      f.value[i] = fill.value[i];
+      f.defined[i] = fill.defined[i];
+    }
+    else
+      f.defined[i] = true;
+  if (!f.mask[0]) f.viseme = fill.viseme;
+  if (!f.mask[1]) f.expression = fill.expression;
+  f.value[0] = f.value[1] = 0.0; // records carry FAPs 1/2
+}
+
 void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy)
 {
   FapFrame previous; // all zero, nothing defined: the neutral face every stream starts from (§9.2)
   for (FapFrame& f : seq.frames)
   {
-    const FapFrame& fill = policy == UnmaskedPolicy::Hold ? previous : FapFrame{};
-    // An unsent value is what `fill` holds, and defined only if it was there: Hold carries a
-    // value (and a record) on from the last frame that had it, Zero drops it.
-    for (int i = 0; i < kNumFaps; ++i)
-      if (!f.mask[i])
-      {
-        f.value[i] = fill.value[i];
-        f.defined[i] = fill.defined[i];
-      }
-      else
-        f.defined[i] = true;
-    if (!f.mask[0]) f.viseme = fill.viseme;
-    if (!f.mask[1]) f.expression = fill.expression;
-    f.value[0] = f.value[1] = 0.0; // records carry FAPs 1/2
+    fillUnsent(f, previous, policy);
     previous = f;
   }
 }

@@ -59,6 +59,9 @@ struct FapSequence
 /// that had it defined is defined, with Zero only the sent ones are. The masks (what was sent)
 /// are left as they are. The .fap reader calls it; so can any other FAP source.
 void applyUnmaskedPolicy(FapSequence& seq, UnmaskedPolicy policy);
+/// The same for one frame that follows `previous` (what the decoder held before it): a live
+/// stream's frames are filled as they arrive.
+void fillUnsent(FapFrame& frame, const FapFrame& previous, UnmaskedPolicy policy);
 /// visage's left/right rule (FAPs::interpolateLR, fact sheet §9.3): a FAP of one side that is 0
 /// takes its mirror's value (sfae::mirrorFap) when that is defined and not 0, and becomes
 /// defined. Masks unchanged: a fill-in is never "sent".
